@@ -1,0 +1,20 @@
+# Reusable pieces, one static library per concept.
+add_library(q3common STATIC
+  common/log.cpp common/strings.cpp common/tokenizer.cpp common/safe_file.cpp
+  common/progress.cpp)
+target_include_directories(q3common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(q3common PUBLIC Threads::Threads)
+
+add_library(q3bsp STATIC
+  bsp/bsp_file.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
+  bsp/bsp_info.cpp)
+target_link_libraries(q3bsp PUBLIC q3common)
+
+add_library(q3vfs STATIC vfs/vfs.cpp)
+target_link_libraries(q3vfs PUBLIC q3common PkgConfig::MINIZIP ZLIB::ZLIB)
+
+add_library(q3shaders STATIC shaders/shader_parser.cpp shaders/shader_library.cpp)
+target_link_libraries(q3shaders PUBLIC q3vfs)
+
+add_library(q3image STATIC image/image.cpp)
+target_link_libraries(q3image PUBLIC q3vfs PkgConfig::STB)

@@ -1,0 +1,195 @@
+// IBSP version 46 records, laid out exactly as on disk (little endian).
+// See docs/formats.md and shared/reference.md section 1.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace q3 {
+
+inline constexpr int kBspVersion = 46;
+inline constexpr int kBspLumpCount = 17;
+inline constexpr int kLightmapPageSize = 128;
+inline constexpr size_t kLightmapPageBytes = 128 * 128 * 3;
+
+enum LumpIndex : int {
+    LumpEntities = 0,
+    LumpShaders,
+    LumpPlanes,
+    LumpNodes,
+    LumpLeafs,
+    LumpLeafSurfaces,
+    LumpLeafBrushes,
+    LumpModels,
+    LumpBrushes,
+    LumpBrushSides,
+    LumpDrawVerts,
+    LumpDrawIndexes,
+    LumpFogs,
+    LumpSurfaces,
+    LumpLightmaps,
+    LumpLightGrid,
+    LumpVisibility,
+};
+
+const char* lumpName(int lump);
+
+enum SurfaceType : int32_t {
+    SurfaceBad = 0,
+    SurfacePlanar = 1,
+    SurfacePatch = 2,
+    SurfaceTriangles = 3,
+    SurfaceFlare = 4,
+};
+
+inline constexpr int32_t kLightmapNone = -1;
+inline constexpr int32_t kLightmapByVertex = -3;
+
+struct Vec3f {
+    float x, y, z;
+    float& operator[](int i) { return (&x)[i]; }
+    float operator[](int i) const { return (&x)[i]; }
+};
+
+struct BspShader {
+    char name[64];
+    int32_t surfaceFlags;
+    int32_t contentFlags;
+    std::string nameString() const;
+};
+
+struct BspPlane {
+    Vec3f normal;
+    float dist;
+};
+
+struct BspNode {
+    int32_t planeNum;
+    int32_t children[2];  // negative: -(leaf + 1)
+    int32_t mins[3];
+    int32_t maxs[3];
+};
+
+struct BspLeaf {
+    int32_t cluster;
+    int32_t area;
+    int32_t mins[3];
+    int32_t maxs[3];
+    int32_t firstLeafSurface;
+    int32_t numLeafSurfaces;
+    int32_t firstLeafBrush;
+    int32_t numLeafBrushes;
+};
+
+struct BspModel {
+    Vec3f mins;
+    Vec3f maxs;
+    int32_t firstSurface;
+    int32_t numSurfaces;
+    int32_t firstBrush;
+    int32_t numBrushes;
+};
+
+struct BspBrush {
+    int32_t firstSide;
+    int32_t numSides;
+    int32_t shaderNum;
+};
+
+struct BspBrushSide {
+    int32_t planeNum;
+    int32_t shaderNum;
+};
+
+struct BspDrawVert {
+    Vec3f xyz;
+    float st[2];
+    float lightmap[2];
+    Vec3f normal;
+    uint8_t color[4];
+};
+
+struct BspFog {
+    char shader[64];
+    int32_t brushNum;
+    int32_t visibleSide;
+};
+
+struct BspSurface {
+    int32_t shaderNum;
+    int32_t fogNum;
+    int32_t surfaceType;
+    int32_t firstVert;
+    int32_t numVerts;
+    int32_t firstIndex;
+    int32_t numIndexes;
+    int32_t lightmapNum;
+    int32_t lightmapX, lightmapY;
+    int32_t lightmapWidth, lightmapHeight;
+    Vec3f lightmapOrigin;
+    Vec3f lightmapVecs[3];
+    int32_t patchWidth;
+    int32_t patchHeight;
+};
+
+struct BspGridPoint {
+    uint8_t ambient[3];
+    uint8_t directed[3];
+    uint8_t latLong[2];
+};
+
+static_assert(sizeof(BspShader) == 72);
+static_assert(sizeof(BspPlane) == 16);
+static_assert(sizeof(BspNode) == 36);
+static_assert(sizeof(BspLeaf) == 48);
+static_assert(sizeof(BspModel) == 40);
+static_assert(sizeof(BspBrush) == 12);
+static_assert(sizeof(BspBrushSide) == 8);
+static_assert(sizeof(BspDrawVert) == 44);
+static_assert(sizeof(BspFog) == 72);
+static_assert(sizeof(BspSurface) == 104);
+static_assert(sizeof(BspGridPoint) == 8);
+
+// How the lumps sat in the file they were read from, so an unchanged BSP is
+// written back byte for byte whatever tool wrote it.
+// Writers differ in lump order and padding; some add an 18th header entry,
+// which lands in headerGap and is kept as it was.
+struct BspLayout {
+    std::vector<int> order;  // non-empty lump indices in file order
+    std::array<int32_t, kBspLumpCount> offset{};
+    std::array<int32_t, kBspLumpCount> length{};
+    std::array<std::vector<uint8_t>, kBspLumpCount> gapAfter{};  // bytes up to the next lump / EOF
+    std::vector<uint8_t> headerGap;  // bytes between the 17-entry header and the first lump
+    bool valid = false;
+};
+
+struct Bsp {
+    int32_t version = kBspVersion;
+    std::string entities;  // raw lump bytes (text, usually NUL-terminated)
+    std::vector<BspShader> shaders;
+    std::vector<BspPlane> planes;
+    std::vector<BspNode> nodes;
+    std::vector<BspLeaf> leafs;
+    std::vector<int32_t> leafSurfaces;
+    std::vector<int32_t> leafBrushes;
+    std::vector<BspModel> models;
+    std::vector<BspBrush> brushes;
+    std::vector<BspBrushSide> brushSides;
+    std::vector<BspDrawVert> drawVerts;
+    std::vector<int32_t> drawIndexes;
+    std::vector<BspFog> fogs;
+    std::vector<BspSurface> surfaces;
+    std::vector<uint8_t> lightmaps;   // 128*128*3 bytes per page
+    std::vector<uint8_t> lightGrid;   // 8 bytes per point
+    std::vector<uint8_t> visibility;  // numClusters, bytesPerCluster, rows
+    BspLayout layout;
+
+    size_t lightmapPageCount() const { return lightmaps.size() / kLightmapPageBytes; }
+    // Entity text without trailing NULs.
+    std::string entityText() const;
+    void setEntityText(const std::string& text);
+};
+
+}  // namespace q3

@@ -1,0 +1,97 @@
+#include "bsp/srf_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "common/strings.h"
+#include "common/tokenizer.h"
+
+namespace q3 {
+
+namespace {
+
+bool readVector(Tokenizer& tok, Vec3f& out) {
+    std::string t;
+    if (!tok.nextOnLine(t) || t != "(") return false;
+    for (int i = 0; i < 3; ++i) {
+        if (!tok.nextOnLine(t)) return false;
+        auto v = parseNumber(t);
+        if (!v) return false;
+        out[i] = float(*v);
+    }
+    return tok.nextOnLine(t) && t == ")";
+}
+
+}  // namespace
+
+SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& log) {
+    SurfaceExtras out;
+    Tokenizer tok(text);
+    std::string t;
+    while (tok.next(t)) {
+        SurfaceExtra* se = nullptr;
+        if (iequals(t, "default")) {
+            se = &out.defaults;
+        } else {
+            auto n = parseInteger(t);
+            if (!n || *n < 0 || *n > 10'000'000) {
+                log.warning(format("%s:%d: \"%s\" is not a surface number; skipping the block",
+                                   source.c_str(), tok.line(), t.c_str()));
+                if (tok.next(t) && t == "{") tok.skipBlock();
+                continue;
+            }
+            if (size_t(*n) >= out.surfaces.size()) out.surfaces.resize(size_t(*n) + 1, out.defaults);
+            se = &out.surfaces[size_t(*n)];
+        }
+        if (!tok.next(t) || t != "{") {
+            log.warning(format("%s:%d: expected '{'", source.c_str(), tok.line()));
+            continue;
+        }
+        while (tok.next(t) && t != "}") {
+            std::string v;
+            int line = tok.line();
+            auto bad = [&](const char* what) {
+                log.warning(format("%s:%d: bad %s value", source.c_str(), line, what));
+            };
+            if (iequals(t, "shader")) {
+                if (tok.nextOnLine(v)) se->shader = v;
+            } else if (iequals(t, "parent") || iequals(t, "entity") || iequals(t, "castShadows") ||
+                       iequals(t, "receiveShadows") || iequals(t, "sampleSize")) {
+                auto n = tok.nextOnLine(v) ? parseInteger(v) : std::nullopt;
+                if (!n) {
+                    bad(t.c_str());
+                } else if (iequals(t, "parent")) {
+                    se->parentSurface = int(*n);
+                } else if (iequals(t, "entity")) {
+                    se->entity = int(*n);
+                } else if (iequals(t, "castShadows")) {
+                    se->castShadows = int(*n);
+                } else if (iequals(t, "receiveShadows")) {
+                    se->receiveShadows = int(*n);
+                } else {
+                    se->sampleSize = int(*n);
+                }
+            } else if (iequals(t, "longestCurve")) {
+                auto n = tok.nextOnLine(v) ? parseNumber(v) : std::nullopt;
+                if (n) se->longestCurve = float(*n);
+                else bad("longestCurve");
+            } else if (iequals(t, "lightmapAxis")) {
+                if (!readVector(tok, se->lightmapAxis)) bad("lightmapAxis");
+            } else if (iequals(t, "ambientColor")) {
+                if (!readVector(tok, se->ambientColor)) bad("ambientColor");
+            }
+            tok.skipRestOfLine();
+        }
+    }
+    return out;
+}
+
+std::optional<SurfaceExtras> readSrfFile(const std::filesystem::path& path, Log& log) {
+    std::ifstream in(path);
+    if (!in) return std::nullopt;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parseSrf(ss.str(), path.string(), log);
+}
+
+}  // namespace q3

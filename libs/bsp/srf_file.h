@@ -1,0 +1,41 @@
+// The .srf surface-extra file written by q3map2's BSP stage: per-surface
+// shader, sample size, lightmap axis, shadow flags and patch curve length.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bsp/bsp_types.h"
+#include "common/log.h"
+
+namespace q3 {
+
+struct SurfaceExtra {
+    std::string shader;
+    int parentSurface = -1;
+    int entity = 0;
+    int castShadows = 1;
+    int receiveShadows = 1;
+    int sampleSize = 0;          // 0: use the global default
+    Vec3f ambientColor{0, 0, 0}; // zero: use the global ambient
+    float longestCurve = 0;
+    Vec3f lightmapAxis{0, 0, 0}; // zero: derive from the plane
+};
+
+struct SurfaceExtras {
+    SurfaceExtra defaults;
+    std::vector<SurfaceExtra> surfaces;
+    const SurfaceExtra& forSurface(size_t i) const {
+        return i < surfaces.size() ? surfaces[i] : defaults;
+    }
+};
+
+// Parses .srf text; malformed blocks are warned about (with file and line)
+// and skipped.
+SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& log);
+// nullopt when the file does not exist.
+std::optional<SurfaceExtras> readSrfFile(const std::filesystem::path& path, Log& log);
+
+}  // namespace q3

@@ -1,0 +1,64 @@
+// Diagnostics sink passed explicitly to every stage (no global logger).
+#pragma once
+
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace q3 {
+
+enum class LogLevel { Verbose, Info, Warning, Error };
+
+class Log {
+public:
+    explicit Log(bool verbose = false, std::FILE* out = stdout, std::FILE* err = stderr)
+        : verbose_(verbose), out_(out), err_(err) {}
+    virtual ~Log() = default;
+
+    void verbose(std::string_view msg) { write(LogLevel::Verbose, msg); }
+    void info(std::string_view msg) { write(LogLevel::Info, msg); }
+    void warning(std::string_view msg) { write(LogLevel::Warning, msg); }
+    void error(std::string_view msg) { write(LogLevel::Error, msg); }
+
+    bool isVerbose() const { return verbose_; }
+    void setVerbose(bool v) { verbose_ = v; }
+    size_t warningCount() const { return warnings_; }
+
+    // Prints a warning only the first time `key` is seen, so repeated problems
+    // (one missing texture used by 500 surfaces) are reported once.
+    void warningOnce(const std::string& key, std::string_view msg);
+
+    // For progress lines that overwrite themselves on a terminal.
+    std::FILE* stream() const { return out_; }
+
+protected:
+    virtual void write(LogLevel level, std::string_view msg);
+
+private:
+    bool verbose_;
+    std::FILE* out_;
+    std::FILE* err_;
+    size_t warnings_ = 0;
+    std::mutex mutex_;
+    std::vector<std::string> onceKeys_;
+};
+
+// A log that keeps every message, for tests.
+class CaptureLog : public Log {
+public:
+    CaptureLog() : Log(true, nullptr, nullptr) {}
+    struct Entry {
+        LogLevel level;
+        std::string text;
+    };
+    std::vector<Entry> entries;
+    size_t count(LogLevel level) const;
+    bool contains(std::string_view needle) const;
+
+protected:
+    void write(LogLevel level, std::string_view msg) override;
+};
+
+}  // namespace q3

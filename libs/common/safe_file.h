@@ -1,0 +1,51 @@
+// Writing output without ever damaging what is already there: data goes to a
+// temporary file in the destination's directory, is flushed to disk, and
+// only then renamed over the destination. A failure at any point leaves the
+// old file untouched and removes the temporary.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace q3 {
+
+class WriteError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Test hooks: fail as if the disk filled after `failAfterBytes` bytes, or
+// sleep between chunks so a test can kill the process mid-write.
+struct WriteFaults {
+    int64_t failAfterBytes = -1;
+    int delayPerChunkMs = 0;
+    // Reads Q3MAP2_TEST_FAIL_WRITE_AFTER and Q3MAP2_TEST_WRITE_DELAY_MS.
+    static WriteFaults fromEnvironment();
+};
+
+void writeFileAtomic(const std::filesystem::path& dest, const std::vector<uint8_t>& bytes,
+                     const WriteFaults& faults = {});
+
+// Several files that must change together (a BSP and its sidecars): each is
+// written to a temporary, and only when all succeeded are they renamed in
+// turn. When any write fails, no destination is touched.
+class AtomicFileSet {
+public:
+    explicit AtomicFileSet(WriteFaults faults = {}) : faults_(faults) {}
+    ~AtomicFileSet();
+    void add(const std::filesystem::path& dest, const std::vector<uint8_t>& bytes);
+    void commit();
+
+private:
+    struct Pending {
+        std::filesystem::path dest, temp;
+    };
+    std::vector<Pending> pending_;
+    WriteFaults faults_;
+    bool committed_ = false;
+};
+
+}  // namespace q3

@@ -1,0 +1,109 @@
+#include "common/strings.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+
+namespace q3 {
+
+std::string toLower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(a[i])) !=
+            std::tolower(static_cast<unsigned char>(b[i])))
+            return false;
+    return true;
+}
+
+bool istartsWith(std::string_view s, std::string_view prefix) {
+    return s.size() >= prefix.size() && iequals(s.substr(0, prefix.size()), prefix);
+}
+
+bool iendsWith(std::string_view s, std::string_view suffix) {
+    return s.size() >= suffix.size() && iequals(s.substr(s.size() - suffix.size()), suffix);
+}
+
+std::string normalizeGamePath(std::string_view path) {
+    std::string out;
+    out.reserve(path.size());
+    for (char c : path) {
+        if (c == '\\') c = '/';
+        if (c == '/' && !out.empty() && out.back() == '/') continue;
+        out += char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    while (out.rfind("./", 0) == 0) out.erase(0, 2);
+    while (!out.empty() && out.front() == '/') out.erase(0, 1);
+    return out;
+}
+
+std::string stripExtension(std::string_view path) {
+    size_t slash = path.find_last_of('/');
+    size_t dot = path.find_last_of('.');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
+        return std::string(path);
+    return std::string(path.substr(0, dot));
+}
+
+std::string extensionOf(std::string_view path) {
+    size_t slash = path.find_last_of('/');
+    size_t dot = path.find_last_of('.');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
+        return {};
+    return toLower(path.substr(dot));
+}
+
+std::optional<double> parseNumber(std::string_view s) {
+    std::string tmp(s);
+    if (tmp.empty()) return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(tmp.c_str(), &end);
+    if (end == tmp.c_str() || errno == ERANGE) return std::nullopt;
+    return v;
+}
+
+std::optional<long long> parseInteger(std::string_view s) {
+    std::string tmp(s);
+    if (tmp.empty()) return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    long long v = std::strtoll(tmp.c_str(), &end, 10);
+    if (end == tmp.c_str() || errno == ERANGE) return std::nullopt;
+    return v;
+}
+
+std::vector<std::string> splitWhitespace(std::string_view s) {
+    std::vector<std::string> out;
+    size_t i = 0;
+    while (i < s.size()) {
+        while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+        size_t j = i;
+        while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
+        if (j > i) out.emplace_back(s.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+std::string format(const char* fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    va_list ap2;
+    va_copy(ap2, ap);
+    int n = std::vsnprintf(nullptr, 0, fmt, ap);
+    va_end(ap);
+    std::string out(size_t(n > 0 ? n : 0), '\0');
+    if (n > 0) std::vsnprintf(out.data(), size_t(n) + 1, fmt, ap2);
+    va_end(ap2);
+    return out;
+}
+
+}  // namespace q3

@@ -1,0 +1,127 @@
+// What the light stage needs to know about one shader, as parsed from a
+// scripts/*.shader file (or implied for a texture without a script).
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace q3 {
+
+using Color3 = std::array<float, 3>;
+
+// Surface parameters that change lighting or tracing.
+enum SurfaceParm : uint32_t {
+    ParmSky = 1u << 0,
+    ParmNoLightmap = 1u << 1,
+    ParmPointLight = 1u << 2,
+    ParmTrans = 1u << 3,
+    ParmNoDraw = 1u << 4,
+    ParmNonSolid = 1u << 5,
+    ParmAlphaShadow = 1u << 6,
+    ParmLightFilter = 1u << 7,
+    ParmFog = 1u << 8,
+    ParmWater = 1u << 9,
+    ParmLava = 1u << 10,
+    ParmSlime = 1u << 11,
+    ParmPlayerClip = 1u << 12,
+    ParmStructural = 1u << 13,
+    ParmDetail = 1u << 14,
+    ParmAreaPortal = 1u << 15,
+    ParmHint = 1u << 16,
+    ParmOrigin = 1u << 17,
+    ParmNoDlight = 1u << 18,
+    ParmNoImpact = 1u << 19,
+    ParmNoMarks = 1u << 20,
+    ParmLightGrid = 1u << 21,
+    ParmAntiPortal = 1u << 22,
+    ParmSkip = 1u << 23,
+    ParmClusterPortal = 1u << 24,
+    ParmDoNotEnter = 1u << 25,
+    ParmBotClip = 1u << 26,
+    ParmMetalSteps = 1u << 27,
+    ParmFleshSteps = 1u << 28,
+    ParmNoSteps = 1u << 29,
+    ParmSlick = 1u << 30,
+    ParmDust = 1u << 31,
+};
+
+// Maps a surfaceparm name to its flag; 0 for names that do not matter here
+// (they are still recorded in ShaderInfo::surfaceParmNames).
+uint32_t surfaceParmFlag(const std::string& name);
+
+struct SunParams {
+    Color3 color{1, 1, 1};
+    float intensity = 0;
+    float yawDegrees = 0;
+    float elevationDegrees = 0;
+    float devianceDegrees = 0;  // q3map_sunExt only
+    int samples = 1;
+};
+
+struct SkyLightParams {
+    float value = 0;
+    int iterations = 1;
+};
+
+struct ShaderStage {
+    std::string map;        // first map/clampMap/animMap image, "$lightmap", "$whiteimage", ...
+    bool lightmapStage = false;
+    bool normalMap = false;  // a normalMap/bumpMap stage (or "stage normalmap")
+    std::string blendFunc;
+};
+
+struct ShaderInfo {
+    std::string name;
+    std::string file;  // script it came from; empty when implicit
+    int line = 0;
+    bool fromScript = false;
+
+    uint32_t parms = 0;
+    std::vector<std::string> surfaceParmNames;
+
+    std::vector<SunParams> suns;
+    std::vector<SkyLightParams> skyLights;
+    float surfaceLight = 0;
+    std::optional<Color3> lightRGB;
+    std::string lightImage;
+    float lightSubdivide = 999;
+    std::optional<float> backsplashPercent;  // as written: percent of the light
+    std::optional<float> backsplashDistance;
+
+    std::optional<std::array<float, 3>> lightmapAxis;
+    int lightmapSampleSize = 0;  // 0: not set
+    float lightmapSampleOffset = 1.0f;
+    float lightmapBrightness = 1.0f;
+    std::optional<float> lightmapFilterRadius;
+    std::optional<float> lightFilterRadius;
+    float vertexScale = 1.0f;
+    bool noVertexLight = false;
+    bool forceSunlight = false;
+    std::optional<float> bounceScale;
+    bool noDirty = false;
+    std::string normalImage;
+    std::optional<float> shadeAngleDegrees;
+    bool patchShadows = false;
+    bool noClip = false;
+
+    std::string editorImage;    // qer_editorImage
+    std::string implicitImage;  // q3map_implicitMap / implicitMask / implicitBlend
+    std::vector<ShaderStage> stages;
+    std::vector<std::string> skyParms;
+
+    // Every q3map_ / qer_ key seen, lower-cased, with its arguments, so later
+    // stages can read keys this struct does not name yet.
+    std::multimap<std::string, std::vector<std::string>> keys;
+
+    bool has(SurfaceParm p) const { return (parms & p) != 0; }
+    // Images that give this shader its colour, best first (light image,
+    // implicit map, editor image, first stage map, the shader name).
+    std::vector<std::string> colorImageCandidates() const;
+    // The bump map: q3map_normalImage or a normalMap stage; empty when none.
+    std::string normalMapPath() const;
+};
+
+}  // namespace q3

@@ -1,0 +1,277 @@
+#include "shaders/shader_parser.h"
+
+#include "common/strings.h"
+#include "common/tokenizer.h"
+
+namespace q3 {
+
+namespace {
+
+struct ParmName {
+    const char* name;
+    uint32_t flag;
+};
+
+const ParmName kParms[] = {
+    {"sky", ParmSky},           {"nolightmap", ParmNoLightmap},   {"pointlight", ParmPointLight},
+    {"trans", ParmTrans},       {"nodraw", ParmNoDraw},           {"nonsolid", ParmNonSolid},
+    {"alphashadow", ParmAlphaShadow}, {"lightfilter", ParmLightFilter}, {"fog", ParmFog},
+    {"water", ParmWater},       {"lava", ParmLava},               {"slime", ParmSlime},
+    {"playerclip", ParmPlayerClip}, {"structural", ParmStructural}, {"detail", ParmDetail},
+    {"areaportal", ParmAreaPortal}, {"hint", ParmHint},           {"origin", ParmOrigin},
+    {"nodlight", ParmNoDlight}, {"noimpact", ParmNoImpact},       {"nomarks", ParmNoMarks},
+    {"lightgrid", ParmLightGrid}, {"antiportal", ParmAntiPortal}, {"skip", ParmSkip},
+    {"clusterportal", ParmClusterPortal}, {"donotenter", ParmDoNotEnter}, {"botclip", ParmBotClip},
+    {"metalsteps", ParmMetalSteps}, {"fleshsteps", ParmFleshSteps}, {"nosteps", ParmNoSteps},
+    {"slick", ParmSlick},       {"dust", ParmDust},
+};
+
+class Parser {
+public:
+    Parser(const std::string& text, const std::string& file, Log& log)
+        : tok_(text), file_(file), log_(log) {}
+
+    std::vector<ShaderInfo> run();
+
+private:
+    void warn(const std::string& msg) {
+        log_.warning(format("%s:%d: %s", file_.c_str(), tok_.line(), msg.c_str()));
+    }
+    // Reads the rest of the line as arguments.
+    std::vector<std::string> args() {
+        std::vector<std::string> out;
+        std::string t;
+        while (tok_.nextOnLine(t)) out.push_back(t);
+        return out;
+    }
+    std::optional<float> num(const std::vector<std::string>& a, size_t i, const std::string& key) {
+        if (i >= a.size()) {
+            warn(format("%s: missing argument %zu", key.c_str(), i + 1));
+            return std::nullopt;
+        }
+        auto v = parseNumber(a[i]);
+        if (!v) warn(format("%s: \"%s\" is not a number", key.c_str(), a[i].c_str()));
+        return v ? std::optional<float>(float(*v)) : std::nullopt;
+    }
+    bool parseBody(ShaderInfo& si);  // after '{'; false when the text ended inside
+    bool parseStage(ShaderInfo& si);
+    void directive(ShaderInfo& si, const std::string& key);
+
+    Tokenizer tok_;
+    const std::string& file_;
+    Log& log_;
+};
+
+std::vector<ShaderInfo> Parser::run() {
+    std::vector<ShaderInfo> out;
+    std::string name;
+    bool pending = false;  // `name` already holds the next shader name
+    while (pending || tok_.next(name)) {
+        pending = false;
+        if (!tok_.lastWasQuoted() && (name == "{" || name == "}")) {
+            warn(format("unexpected '%s' outside a shader; skipped", name.c_str()));
+            if (name == "{") tok_.skipBlock();
+            continue;
+        }
+        std::string brace;
+        if (!tok_.next(brace)) {
+            warn(format("shader \"%s\" has no body", name.c_str()));
+            break;
+        }
+        if (brace != "{") {
+            // Resynchronise: the unexpected token may be the next shader's name.
+            warn(format("expected '{' after shader name \"%s\", found \"%s\"", name.c_str(),
+                        brace.c_str()));
+            name = brace;
+            pending = brace != "}";
+            continue;
+        }
+        ShaderInfo si;
+        si.name = normalizeGamePath(name);
+        si.file = file_;
+        si.line = tok_.line();
+        si.fromScript = true;
+        bool complete = parseBody(si);
+        out.push_back(std::move(si));
+        if (!complete) {
+            warn(format("shader \"%s\" is not closed before the end of the file",
+                        out.back().name.c_str()));
+            break;
+        }
+    }
+    return out;
+}
+
+bool Parser::parseBody(ShaderInfo& si) {
+    std::string t;
+    while (tok_.next(t)) {
+        if (!tok_.lastWasQuoted() && t == "}") return true;
+        if (!tok_.lastWasQuoted() && t == "{") {
+            if (!parseStage(si)) return false;
+            continue;
+        }
+        directive(si, toLower(t));
+    }
+    return false;
+}
+
+bool Parser::parseStage(ShaderInfo& si) {
+    ShaderStage st;
+    std::string t;
+    while (tok_.next(t)) {
+        if (!tok_.lastWasQuoted() && t == "}") {
+            si.stages.push_back(std::move(st));
+            return true;
+        }
+        if (!tok_.lastWasQuoted() && t == "{") {
+            warn("'{' inside a stage; skipping the nested block");
+            tok_.skipBlock();
+            continue;
+        }
+        std::string key = toLower(t);
+        std::vector<std::string> a = args();
+        if ((key == "map" || key == "clampmap") && !a.empty()) {
+            if (st.map.empty()) st.map = a[0];
+            if (iequals(a[0], "$lightmap")) st.lightmapStage = true;
+        } else if (key == "animmap" && a.size() >= 2) {
+            if (st.map.empty()) st.map = a[1];
+        } else if ((key == "normalmap" || key == "bumpmap") && !a.empty()) {
+            st.map = a[0];
+            st.normalMap = true;
+        } else if (key == "stage" && !a.empty()) {
+            if (iequals(a[0], "normalmap") || iequals(a[0], "bumpmap")) st.normalMap = true;
+        } else if (key == "blendfunc") {
+            for (const auto& s : a) st.blendFunc += (st.blendFunc.empty() ? "" : " ") + s;
+        }
+    }
+    si.stages.push_back(std::move(st));
+    return false;
+}
+
+void Parser::directive(ShaderInfo& si, const std::string& key) {
+    std::vector<std::string> a = args();
+    if (istartsWith(key, "q3map_") || istartsWith(key, "qer_")) si.keys.emplace(key, a);
+
+    if (key == "surfaceparm") {
+        if (a.empty()) {
+            warn("surfaceparm without a name");
+            return;
+        }
+        std::string p = toLower(a[0]);
+        si.surfaceParmNames.push_back(p);
+        si.parms |= surfaceParmFlag(p);
+    } else if (key == "q3map_sun" || key == "q3map_sunext") {
+        bool ext = key == "q3map_sunext";
+        SunParams s;
+        auto r = num(a, 0, key), g = num(a, 1, key), b = num(a, 2, key), in = num(a, 3, key),
+             yaw = num(a, 4, key), el = num(a, 5, key);
+        if (!r || !g || !b || !in || !yaw || !el) return;
+        s.color = {*r, *g, *b};
+        s.intensity = *in;
+        s.yawDegrees = *yaw;
+        s.elevationDegrees = *el;
+        if (ext) {
+            if (a.size() > 6) s.devianceDegrees = num(a, 6, key).value_or(0);
+            if (a.size() > 7) s.samples = std::max(1, int(num(a, 7, key).value_or(1)));
+        }
+        si.suns.push_back(s);
+    } else if (key == "q3map_skylight") {
+        auto v = num(a, 0, key), it = num(a, 1, key);
+        if (v && it) si.skyLights.push_back({*v, std::max(1, int(*it))});
+    } else if (key == "q3map_surfacelight" || key == "light") {
+        if (auto v = num(a, 0, key)) si.surfaceLight = *v;
+    } else if (key == "q3map_lightrgb") {
+        auto r = num(a, 0, key), g = num(a, 1, key), b = num(a, 2, key);
+        if (r && g && b) si.lightRGB = Color3{*r, *g, *b};
+    } else if (key == "q3map_lightimage") {
+        if (!a.empty()) si.lightImage = normalizeGamePath(a[0]);
+    } else if (key == "q3map_lightsubdivide") {
+        if (auto v = num(a, 0, key)) si.lightSubdivide = *v;
+    } else if (key == "q3map_backsplash") {
+        auto p = num(a, 0, key), d = num(a, 1, key);
+        if (p) si.backsplashPercent = *p;
+        if (d) si.backsplashDistance = *d;
+    } else if (key == "q3map_lightmapaxis") {
+        if (a.empty()) return;
+        std::string ax = toLower(a[0]);
+        if (ax == "x") si.lightmapAxis = std::array<float, 3>{1, 0, 0};
+        else if (ax == "y") si.lightmapAxis = std::array<float, 3>{0, 1, 0};
+        else if (ax == "z") si.lightmapAxis = std::array<float, 3>{0, 0, 1};
+        else warn(format("q3map_lightmapAxis: \"%s\" is not x, y or z", a[0].c_str()));
+    } else if (key == "q3map_lightmapsamplesize") {
+        if (auto v = num(a, 0, key)) si.lightmapSampleSize = std::max(1, int(*v));
+    } else if (key == "q3map_lightmapsampleoffset") {
+        if (auto v = num(a, 0, key)) si.lightmapSampleOffset = *v;
+    } else if (key == "q3map_lightmapbrightness" || key == "q3map_lightmapgamma") {
+        if (auto v = num(a, 0, key)) si.lightmapBrightness = *v;
+    } else if (key == "q3map_lightmapfilterradius") {
+        auto lm = num(a, 0, key), lt = num(a, 1, key);
+        if (lm) si.lightmapFilterRadius = *lm;
+        if (lt) si.lightFilterRadius = *lt;
+    } else if (key == "q3map_vertexscale") {
+        if (auto v = num(a, 0, key)) si.vertexScale = *v;
+    } else if (key == "q3map_novertexlight") {
+        si.noVertexLight = true;
+    } else if (key == "q3map_forcesunlight") {
+        si.forceSunlight = true;
+    } else if (key == "q3map_bouncescale") {
+        if (auto v = num(a, 0, key)) si.bounceScale = *v;
+    } else if (key == "q3map_nodirty") {
+        si.noDirty = true;
+    } else if (key == "q3map_normalimage") {
+        if (!a.empty()) si.normalImage = normalizeGamePath(a[0]);
+    } else if (key == "q3map_shadeangle") {
+        if (auto v = num(a, 0, key)) si.shadeAngleDegrees = *v;
+    } else if (key == "q3map_patchshadows") {
+        si.patchShadows = true;
+    } else if (key == "q3map_noclip") {
+        si.noClip = true;
+    } else if (key == "qer_editorimage") {
+        if (!a.empty()) si.editorImage = normalizeGamePath(a[0]);
+    } else if (key == "q3map_implicitmap" || key == "q3map_implicitmask" ||
+               key == "q3map_implicitblend") {
+        if (!a.empty()) si.implicitImage = a[0] == "-" ? si.name : normalizeGamePath(a[0]);
+    } else if (key == "skyparms") {
+        si.skyParms = a;
+    }
+}
+
+}  // namespace
+
+uint32_t surfaceParmFlag(const std::string& name) {
+    for (const ParmName& p : kParms)
+        if (iequals(name, p.name)) return p.flag;
+    return 0;
+}
+
+std::vector<std::string> ShaderInfo::colorImageCandidates() const {
+    std::vector<std::string> out;
+    auto add = [&](const std::string& p) {
+        if (p.empty() || p[0] == '$' || p[0] == '*') return;
+        std::string n = normalizeGamePath(p);
+        for (const auto& o : out)
+            if (o == n) return;
+        out.push_back(n);
+    };
+    add(lightImage);
+    add(implicitImage);
+    add(editorImage);
+    for (const ShaderStage& s : stages)
+        if (!s.normalMap && !s.lightmapStage) add(s.map);
+    add(name);
+    return out;
+}
+
+std::string ShaderInfo::normalMapPath() const {
+    if (!normalImage.empty()) return normalImage;
+    for (const ShaderStage& s : stages)
+        if (s.normalMap && !s.map.empty()) return normalizeGamePath(s.map);
+    return {};
+}
+
+std::vector<ShaderInfo> parseShaderScript(const std::string& text, const std::string& file, Log& log) {
+    Parser p(text, file, log);
+    return p.run();
+}
+
+}  // namespace q3

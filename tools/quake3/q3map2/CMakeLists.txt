@@ -1,0 +1,12 @@
+# The light stage as a library (so tests can drive it in-process) and the
+# thin q3map2 executable.
+add_library(q3light STATIC
+  command_line.cpp light_options.cpp map_paths.cpp shader_usage.cpp info.cpp upstream.cpp
+  light_inputs.cpp light.cpp)
+target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(q3light PUBLIC q3bsp q3shaders q3image)
+target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")
+
+add_executable(q3map2 main.cpp)
+target_link_libraries(q3map2 PRIVATE q3light)
+set_target_properties(q3map2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

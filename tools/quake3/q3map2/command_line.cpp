@@ -1,0 +1,167 @@
+#include "command_line.h"
+
+#include "common/strings.h"
+
+namespace q3 {
+
+namespace {
+
+const char* const kUpstreamStages[] = {
+    "-bsp",    "-vis",    "-analyze", "-scale",   "-shift",    "-convert", "-export", "-import",
+    "-exportents", "-fixaas", "-minimap", "-pk3", "-repack", "-json", "-mergebsp", "-navmesh",
+    "-onlyents", "-fakemap", "-bspinfo"};
+
+// Options that may precede or follow the stage switch: name and argument count.
+struct CommonSpec {
+    const char* name;
+    int args;
+};
+const CommonSpec kCommon[] = {
+    {"-v", 0},          {"-threads", 1},      {"-game", 1},         {"-fs_basepath", 1},
+    {"-fs_game", 1},    {"-fs_basegame", 1},  {"-fs_homepath", 1},  {"-fs_home", 1},
+    {"-fs_homebase", 1}, {"-fs_pakpath", 1},  {"-fs_forbiddenpath", 1}, {"-fs_nobasepath", 0},
+    {"-fs_nohomepath", 0}, {"-fs_nomagicpath", 0}, {"-connect", 1}, {"-force", 0},
+    {"-subdivisions", 1}, {"-maxmapdrawsurfs", 1}, {"-nocmdline", 0},
+};
+
+const CommonSpec* commonSpec(const std::string& a) {
+    for (const CommonSpec& c : kCommon)
+        if (iequals(a, c.name)) return &c;
+    return nullptr;
+}
+
+}  // namespace
+
+bool isUpstreamStage(const std::string& arg) {
+    for (const char* s : kUpstreamStages)
+        if (iequals(arg, s)) return true;
+    return false;
+}
+
+CommandLine parseCommandLine(const std::vector<std::string>& args) {
+    CommandLine cl;
+    std::string home, homeBase = ".q3a";
+    bool noHome = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (cl.stage == Stage::None) {
+            if (iequals(a, "-light")) {
+                cl.stage = Stage::Light;
+                cl.stageName = "-light";
+                continue;
+            }
+            if (iequals(a, "-info")) {
+                cl.stage = Stage::Info;
+                cl.stageName = "-info";
+                continue;
+            }
+            if (iequals(a, "-help") || iequals(a, "--help") || iequals(a, "-h")) {
+                cl.stage = Stage::Help;
+                cl.stageName = "-help";
+                continue;
+            }
+            if (iequals(a, "-version") || iequals(a, "--version")) {
+                cl.stage = Stage::Version;
+                continue;
+            }
+            if (isUpstreamStage(a)) {
+                cl.stage = Stage::Upstream;
+                cl.stageName = toLower(a);
+                continue;
+            }
+        }
+        const CommonSpec* cs = commonSpec(a);
+        // "-fast", "-v -v" and friends belong to stages; common names are
+        // taken only when they are not a stage option with the same name.
+        if (cs && !(cl.stage == Stage::Upstream && iequals(a, "-v"))) {
+            if (i + size_t(cs->args) >= args.size() && cs->args > 0) {
+                cl.errors.push_back(format("option %s needs an argument", a.c_str()));
+                break;
+            }
+            std::string v = cs->args > 0 ? args[i + 1] : "";
+            i += size_t(cs->args);
+            std::string n = toLower(a);
+            if (n == "-v") cl.common.verbose = true;
+            else if (n == "-threads") {
+                auto t = parseInteger(v);
+                if (!t || *t < 0 || *t > 1024) cl.errors.push_back(format("-threads: \"%s\" is not a thread count", v.c_str()));
+                else cl.common.threads = int(*t);
+            } else if (n == "-game") cl.common.game.game = v;
+            else if (n == "-fs_basepath") cl.common.game.basePaths.emplace_back(v);
+            else if (n == "-fs_game") cl.common.game.fsGames.push_back(v);
+            else if (n == "-fs_basegame") cl.common.game.baseGame = v;
+            else if (n == "-fs_homepath") cl.common.game.homePaths.emplace_back(v);
+            else if (n == "-fs_home") home = v;
+            else if (n == "-fs_homebase") homeBase = v;
+            else if (n == "-fs_pakpath") cl.common.game.pakPaths.emplace_back(v);
+            else if (n == "-fs_forbiddenpath") cl.common.forbiddenPaths.push_back(v);
+            else if (n == "-fs_nohomepath") noHome = true;
+            else if (n == "-connect") {
+                cl.common.connect = v;
+                cl.notes.push_back("-connect " + v + ": the Radiant XML protocol is not spoken; output goes to the console");
+            } else if (n == "-force") cl.common.force = true;
+            else if (n == "-subdivisions") {
+                auto s = parseNumber(v);
+                if (!s || *s <= 0) cl.errors.push_back(format("-subdivisions: \"%s\" is not a positive number", v.c_str()));
+                else cl.common.subdivisions = float(*s);
+            } else {
+                cl.notes.push_back(a + (v.empty() ? "" : " " + v) + ": accepted, no effect on the light stage");
+            }
+            continue;
+        }
+        if (cl.stage == Stage::None && !a.empty() && a[0] == '-') {
+            cl.errors.push_back(format("unknown option \"%s\" before the stage switch (try -help)", a.c_str()));
+            continue;
+        }
+        if (cl.stage == Stage::None) {
+            // A bare file with no stage: q3map2 compiles it (-bsp).
+            cl.stage = Stage::Upstream;
+            cl.stageName = "-bsp";
+            cl.files.push_back(a);
+            continue;
+        }
+        if (cl.stage == Stage::Light || cl.stage == Stage::Help || cl.stage == Stage::Upstream) {
+            cl.stageArgs.push_back(a);
+            continue;
+        }
+        if (!a.empty() && a[0] == '-') {
+            cl.stageArgs.push_back(a);
+            continue;
+        }
+        cl.files.push_back(a);
+    }
+    // The light stage's last argument is the map; the rest are its options
+    // (some of which take values, so only the stage can split them).
+    if ((cl.stage == Stage::Light || cl.stage == Stage::Upstream) && !cl.stageArgs.empty() &&
+        cl.stageArgs.back()[0] != '-') {
+        cl.files.push_back(cl.stageArgs.back());
+        cl.stageArgs.pop_back();
+    }
+    if (!home.empty() && !noHome) cl.common.game.homePaths.emplace_back(std::filesystem::path(home) / homeBase);
+    return cl;
+}
+
+std::string mainHelp() {
+    return "Usage: q3map2 [common options] -light [light options] <map.bsp|map.map>\n"
+           "       q3map2 [common options] -info <map.bsp> [more.bsp ...]\n"
+           "       q3map2 -help [light|info]\n"
+           "\n"
+           "This q3map2 implements the light stage (and -info). Other stages (-bsp, -vis,\n"
+           "-convert, ...) are handed to an upstream q3map2 named by the environment\n"
+           "variable Q3MAP2_UPSTREAM, with the same arguments.\n"
+           "\n"
+           "Common options:\n"
+           "  -v                        verbose output\n"
+           "  -threads <N>              worker threads (default: every core)\n"
+           "  -game <name>              quake3 (baseq3, default) or oa (baseoa)\n"
+           "  -fs_basepath <path>       game base directory (repeatable; later ones win)\n"
+           "  -fs_game <dir>            mod directory over the base game (repeatable)\n"
+           "  -fs_basegame <dir>        base game directory (default from -game)\n"
+           "  -fs_homepath <path>       home directory, searched before base paths\n"
+           "  -fs_pakpath <path>        extra directory of pk3 files (lowest priority)\n"
+           "  -connect <address>        accepted; Radiant's XML protocol is not spoken\n"
+           "  -force                    accepted\n"
+           "  -subdivisions <F>         patch tessellation quality multiplier\n";
+}
+
+}  // namespace q3

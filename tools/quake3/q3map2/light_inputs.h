@@ -1,0 +1,37 @@
+// Everything the light stage reads before it lights anything: the BSP, its
+// shaders through the VFS, the .srf surface extras and the light entities.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "bsp/bsp_types.h"
+#include "bsp/entities.h"
+#include "bsp/map_lights.h"
+#include "bsp/srf_file.h"
+#include "command_line.h"
+#include "image/image.h"
+#include "map_paths.h"
+#include "shaders/shader_library.h"
+#include "vfs/vfs.h"
+
+namespace q3 {
+
+struct LightInputs {
+    MapPaths paths;
+    Bsp bsp;
+    std::vector<Entity> entities;  // BSP entities, lights resolved per q3map2's rule
+    LightEntitySet lights;
+    SurfaceExtras extras;
+    bool haveSrf = false;
+    Vfs vfs;
+    ShaderLibrary shaders;
+    std::vector<ShaderInfo> surfaceShaders;  // per BSP shader index
+    std::unique_ptr<ImageCache> images;
+};
+
+// Throws BspError (bad BSP) or std::runtime_error (missing file); warns once
+// for a missing .srf and for each shader with neither script nor image.
+LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOptions& common, Log& log);
+
+}  // namespace q3

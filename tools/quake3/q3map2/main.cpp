@@ -1,0 +1,37 @@
+// q3map2 entry point: parse the command line and hand it to a stage.
+#include <cstdio>
+#include <exception>
+
+#include "command_line.h"
+#include "common/log.h"
+#include "common/strings.h"
+#include "info.h"
+#include "light.h"
+#include "light_options.h"
+#include "upstream.h"
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    q3::CommandLine cl = q3::parseCommandLine(args);
+    q3::Log log(cl.common.verbose);
+    try {
+        if (cl.stage == q3::Stage::Upstream) return q3::runUpstream(cl.stageName, args, log);
+        for (const std::string& e : cl.errors) log.error(e);
+        if (!cl.errors.empty()) return 2;
+        for (const std::string& n : cl.notes) log.info("note: " + n);
+        switch (cl.stage) {
+        case q3::Stage::Light: return q3::lightMain(cl, log);
+        case q3::Stage::Info: return q3::infoMain(cl, log);
+        case q3::Stage::Version: log.info("q3map2 (q3light) " Q3LIGHT_VERSION); return 0;
+        case q3::Stage::Help:
+            if (!cl.stageArgs.empty() && q3::iequals(cl.stageArgs[0], "light")) log.info(q3::lightOptionsHelp());
+            else log.info(q3::mainHelp());
+            return 0;
+        case q3::Stage::None:
+        default: log.info(q3::mainHelp()); return 2;
+        }
+    } catch (const std::exception& e) {
+        log.error(e.what());
+        return 1;
+    }
+}
