@@ -21,3 +21,11 @@ set_tests_properties(bsp_fuzz_test PROPERTIES ENVIRONMENT "GTEST_FILTER=BspFuzz.
 add_test(NAME bsp_fuzz_corpus_test COMMAND bsp_fuzz_test --gtest_filter=BspFuzzCorpus.*)
 set_tests_properties(bsp_fuzz_corpus_test PROPERTIES LABELS corpus TIMEOUT 900)
 q3_test(bsp_corpus_test LABEL corpus SOURCES bsp_corpus_test.cpp)
+
+q3_test(text_formats_test LABEL unit SOURCES text_formats_test.cpp)
+q3_test(vfs_test LABEL unit SOURCES vfs_test.cpp LIBS q3vfs)
+q3_test(shaders_test LABEL unit SOURCES shaders_test.cpp LIBS q3shaders)
+q3_test(image_test LABEL unit SOURCES image_test.cpp LIBS q3image)
+q3_test(safe_file_test LABEL unit SOURCES safe_file_test.cpp)
+q3_test(command_line_test LABEL unit SOURCES command_line_test.cpp LIBS q3light)
+q3_test(info_corpus_test LABEL corpus SOURCES info_corpus_test.cpp)

@@ -35,7 +35,7 @@ int infoMain(const CommandLine& cl, Log& log) {
         log.error("-info needs at least one BSP file");
         return 2;
     }
-    bool listAll = false;
+    bool listAll = true;  // every shader, with where it was found
     for (const std::string& a : cl.stageArgs) {
         if (iequals(a, "-shaders")) listAll = true;
         else log.warning(format("-info: option %s is not known; ignored", a.c_str()));

@@ -210,6 +210,8 @@ LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& lo
             std::string near = nearestOption(arg);
             r.errors.push_back(format("unknown light option \"%s\"%s", arg.c_str(),
                                       near.empty() ? "" : format(" (did you mean %s?)", near.c_str()).c_str()));
+            // Its values belong to it; do not report each as another unknown option.
+            while (i + 1 < args.size() && parseNumber(args[i + 1])) ++i;
             continue;
         }
         Args values;

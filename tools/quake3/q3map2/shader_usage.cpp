@@ -19,7 +19,7 @@ ShaderUsage analyzeShaderUsage(const Bsp& bsp, const ShaderLibrary& library, con
             su.scriptOrigin = vfs.origin(found->file);
             ++u.withScript;
         }
-        su.needsImage = !(si.has(ParmNoDraw) || si.has(ParmSky) || istartsWith(su.name, "noshader") ||
+        su.needsImage = su.surfaceCount > 0 && !(si.has(ParmNoDraw) || si.has(ParmSky) || istartsWith(su.name, "noshader") ||
                           (si.has(ParmNonSolid) && si.has(ParmTrans) && si.stages.empty() && su.hasScript));
         for (const std::string& cand : si.colorImageCandidates()) {
             if (auto p = findImagePath(vfs, cand)) {

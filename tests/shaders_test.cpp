@@ -1,0 +1,185 @@
+// Shader script parsing and the library's file order rules.
+#include <gtest/gtest.h>
+
+#include "shaders/shader_library.h"
+#include "shaders/shader_parser.h"
+#include "support/test_support.h"
+
+using namespace q3;
+
+namespace {
+
+const char* kScript = R"(// test shaders
+textures/test/sky
+{
+	qer_editorimage textures/test/sky_ed.tga
+	surfaceparm sky
+	surfaceparm noimpact
+	surfaceparm nolightmap
+	q3map_sun 1 0.9 0.8 120 45 60
+	q3map_sunExt 0.5 0.5 1 80 200 30 2.5 16
+	q3map_skyLight 90 3
+	skyparms env/test - -
+}
+
+textures/test/lamp
+{
+	q3map_surfacelight 2500
+	q3map_lightRGB 1 0.5 0.25
+	q3map_lightSubdivide 64
+	q3map_backsplash 7 12
+	q3map_lightImage textures/test/lamp_glow.tga
+	surfaceparm nomarks
+	{
+		map $lightmap
+	}
+	{
+		map textures/test/lamp.tga
+		blendFunc GL_DST_COLOR GL_ZERO
+	}
+}
+
+textures/test/grate
+{
+	surfaceparm alphashadow
+	surfaceparm trans
+	surfaceparm LightFilter
+	q3map_lightmapAxis z
+	q3map_lightmapSampleSize 4
+	q3map_lightmapSampleOffset 2.5
+	q3map_lightmapBrightness 1.5
+	q3map_lightmapFilterRadius 2 8
+	q3map_vertexScale 0.5
+	q3map_noVertexLight
+	q3map_forceSunlight
+	q3map_bounceScale 1.75
+	q3map_nodirty
+	q3map_shadeAngle 120
+	q3map_patchShadows
+	q3map_normalImage textures/test/grate_n.tga
+	q3map_tcGen ivector ( 256 0 0 ) ( 0 256 0 )
+	{
+		animMap 10 textures/test/grate1.tga textures/test/grate2.tga
+	}
+}
+
+textures/test/bumped
+{
+	{
+		map textures/test/bumped_d.tga
+	}
+	{
+		stage normalmap
+		map textures/test/bumped_local.png
+	}
+}
+)";
+
+}  // namespace
+
+TEST(ShaderParser, ReadsEveryLightingKey) {
+    CaptureLog log;
+    auto shaders = parseShaderScript(kScript, "scripts/test.shader", log);
+    EXPECT_EQ(log.count(LogLevel::Warning), 0u) << (log.entries.empty() ? "" : log.entries[0].text);
+    ASSERT_EQ(shaders.size(), 4u);
+
+    const ShaderInfo& sky = shaders[0];
+    EXPECT_EQ(sky.name, "textures/test/sky");
+    EXPECT_EQ(sky.line, 3);
+    EXPECT_TRUE(sky.has(ParmSky) && sky.has(ParmNoImpact) && sky.has(ParmNoLightmap));
+    ASSERT_EQ(sky.suns.size(), 2u);
+    EXPECT_FLOAT_EQ(sky.suns[0].intensity, 120);
+    EXPECT_FLOAT_EQ(sky.suns[0].yawDegrees, 45);
+    EXPECT_FLOAT_EQ(sky.suns[0].elevationDegrees, 60);
+    EXPECT_FLOAT_EQ(sky.suns[0].color[2], 0.8f);
+    EXPECT_FLOAT_EQ(sky.suns[1].devianceDegrees, 2.5f);
+    EXPECT_EQ(sky.suns[1].samples, 16);
+    ASSERT_EQ(sky.skyLights.size(), 1u);
+    EXPECT_FLOAT_EQ(sky.skyLights[0].value, 90);
+    EXPECT_EQ(sky.skyLights[0].iterations, 3);
+    EXPECT_EQ(sky.skyParms.front(), "env/test");
+    EXPECT_EQ(sky.colorImageCandidates().front(), "textures/test/sky_ed.tga");
+
+    const ShaderInfo& lamp = shaders[1];
+    EXPECT_FLOAT_EQ(lamp.surfaceLight, 2500);
+    ASSERT_TRUE(lamp.lightRGB.has_value());
+    EXPECT_FLOAT_EQ((*lamp.lightRGB)[1], 0.5f);
+    EXPECT_FLOAT_EQ(lamp.lightSubdivide, 64);
+    EXPECT_FLOAT_EQ(lamp.backsplashPercent.value_or(0), 7);
+    EXPECT_FLOAT_EQ(lamp.backsplashDistance.value_or(0), 12);
+    ASSERT_EQ(lamp.stages.size(), 2u);
+    EXPECT_TRUE(lamp.stages[0].lightmapStage);
+    EXPECT_EQ(lamp.stages[1].map, "textures/test/lamp.tga");
+    std::vector<std::string> want = {"textures/test/lamp_glow.tga", "textures/test/lamp.tga", "textures/test/lamp"};
+    EXPECT_EQ(lamp.colorImageCandidates(), want);
+
+    const ShaderInfo& g = shaders[2];
+    EXPECT_TRUE(g.has(ParmAlphaShadow) && g.has(ParmTrans) && g.has(ParmLightFilter));
+    ASSERT_TRUE(g.lightmapAxis.has_value());
+    EXPECT_EQ((*g.lightmapAxis)[2], 1);
+    EXPECT_EQ(g.lightmapSampleSize, 4);
+    EXPECT_FLOAT_EQ(g.lightmapSampleOffset, 2.5f);
+    EXPECT_FLOAT_EQ(g.lightmapBrightness, 1.5f);
+    EXPECT_FLOAT_EQ(g.lightmapFilterRadius.value_or(0), 2);
+    EXPECT_FLOAT_EQ(g.lightFilterRadius.value_or(0), 8);
+    EXPECT_FLOAT_EQ(g.vertexScale, 0.5f);
+    EXPECT_TRUE(g.noVertexLight && g.forceSunlight && g.noDirty && g.patchShadows);
+    EXPECT_FLOAT_EQ(g.bounceScale.value_or(0), 1.75f);
+    EXPECT_FLOAT_EQ(g.shadeAngleDegrees.value_or(0), 120);
+    EXPECT_EQ(g.normalMapPath(), "textures/test/grate_n.tga");
+    EXPECT_EQ(g.stages[0].map, "textures/test/grate1.tga");
+    EXPECT_EQ(g.keys.count("q3map_tcgen"), 1u);
+
+    EXPECT_EQ(shaders[3].normalMapPath(), "textures/test/bumped_local.png");
+    EXPECT_EQ(shaders[3].colorImageCandidates().front(), "textures/test/bumped_d.tga");
+}
+
+TEST(ShaderParser, MalformedScriptsWarnWithFileAndLineAndContinue) {
+    CaptureLog log;
+    auto shaders = parseShaderScript("textures/a/one\n{\n q3map_surfacelight lots\n}\n"
+                                     "textures/a/two\n q3map_sun 1 1 1\n"
+                                     "textures/a/three\n{\n surfaceparm\n}\n"
+                                     "}\n"
+                                     "textures/a/four\n{\n {\n map x.tga\n",
+                                     "scripts/bad.shader", log);
+    EXPECT_TRUE(log.contains("scripts/bad.shader:3: q3map_surfacelight: \"lots\" is not a number"));
+    EXPECT_TRUE(log.contains("scripts/bad.shader:6: expected '{' after shader name \"textures/a/two\""));
+    EXPECT_TRUE(log.contains("scripts/bad.shader:9: surfaceparm without a name"));
+    EXPECT_TRUE(log.contains("scripts/bad.shader:11: unexpected '}' outside a shader"));
+    EXPECT_TRUE(log.contains("shader \"textures/a/four\" is not closed"));
+    ASSERT_GE(shaders.size(), 3u);
+    EXPECT_EQ(shaders[0].name, "textures/a/one");
+    EXPECT_EQ(shaders[1].name, "textures/a/three");
+    EXPECT_EQ(shaders.back().name, "textures/a/four");
+}
+
+TEST(ShaderLibrary, ShaderlistOrderDecidesDuplicatesAndUnlistedFilesAreRead) {
+    q3test::TempDir t;
+    q3test::writeFile(t / "b/baseq3/scripts/aaa.shader", std::string("textures/x/dup\n{\nq3map_surfacelight 1\n}\n"));
+    q3test::writeFile(t / "b/baseq3/scripts/zzz.shader", std::string("textures/x/dup\n{\nq3map_surfacelight 2\n}\n"));
+    q3test::writeFile(t / "b/baseq3/scripts/unlisted.shader", std::string("textures/x/extra\n{\n}\n"));
+    q3test::writeFile(t / "b/baseq3/scripts/shaderlist.txt", std::string("zzz\naaa\n"));
+    CaptureLog log;
+    Vfs vfs = Vfs::mount({{t / "b"}, {"baseq3"}, {}}, log);
+    ShaderLibrary lib = ShaderLibrary::load(vfs, log);
+    EXPECT_EQ(lib.fileCount(), 3u);
+    ASSERT_NE(lib.find("textures/x/dup"), nullptr);
+    EXPECT_FLOAT_EQ(lib.find("textures/x/dup")->surfaceLight, 2);  // zzz is listed first
+    EXPECT_EQ(lib.duplicateCount(), 1u);
+    EXPECT_NE(lib.find("TEXTURES/X/EXTRA"), nullptr);
+    ShaderInfo implicit = lib.resolve("textures/x/plain.tga");
+    EXPECT_FALSE(implicit.fromScript);
+    EXPECT_EQ(implicit.colorImageCandidates().front(), "textures/x/plain");
+}
+
+TEST(ShaderLibraryCorpus, LoadsOpenArenaScripts) {
+    SKIP_WITHOUT_CORPUS();
+    CaptureLog log;
+    Vfs vfs = Vfs::mount({{q3test::openArenaBasePath()}, {"baseoa"}, {}}, log);
+    ShaderLibrary lib = ShaderLibrary::load(vfs, log);
+    EXPECT_GE(lib.fileCount(), 100u);
+    EXPECT_GE(lib.size(), 1900u);
+    // The one real malformed line in the shipped scripts is reported, not fatal.
+    EXPECT_TRUE(log.contains("clown2.shader:168"));
+    EXPECT_LE(log.count(LogLevel::Warning), 3u);
+}
