@@ -7,7 +7,7 @@ target_link_libraries(q3common PUBLIC Threads::Threads)
 
 add_library(q3bsp STATIC
   bsp/bsp_file.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
-  bsp/bsp_info.cpp)
+  bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp)
 target_link_libraries(q3bsp PUBLIC q3common)
 
 add_library(q3vfs STATIC vfs/vfs.cpp)
@@ -18,3 +18,13 @@ target_link_libraries(q3shaders PUBLIC q3vfs)
 
 add_library(q3image STATIC image/image.cpp)
 target_link_libraries(q3image PUBLIC q3vfs PkgConfig::STB)
+
+add_library(q3threads STATIC threads/thread_pool.cpp)
+target_link_libraries(q3threads PUBLIC q3common)
+
+add_library(q3trace STATIC trace/trace_scene.cpp trace/native_bvh.cpp trace/native_scene.cpp trace/embree_scene.cpp)
+target_link_libraries(q3trace PUBLIC q3image glm::glm)
+if(Q3L_WITH_EMBREE)
+  target_link_libraries(q3trace PRIVATE embree)
+  target_compile_definitions(q3trace PRIVATE Q3L_HAVE_EMBREE=1)
+endif()

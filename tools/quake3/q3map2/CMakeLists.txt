@@ -2,9 +2,9 @@
 # thin q3map2 executable.
 add_library(q3light STATIC
   command_line.cpp light_options.cpp map_paths.cpp shader_usage.cpp info.cpp upstream.cpp
-  light_inputs.cpp light.cpp)
+  light_inputs.cpp light_trace.cpp light.cpp)
 target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3light PUBLIC q3bsp q3shaders q3image)
+target_link_libraries(q3light PUBLIC q3bsp q3shaders q3image q3trace q3threads)
 target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(q3map2 main.cpp)

@@ -1,0 +1,113 @@
+#include "bsp/patch_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace q3 {
+
+namespace {
+
+struct V {
+    float p[3], st[2], lm[2], n[3], c[4];
+};
+
+V fromDraw(const BspDrawVert& d) {
+    V v;
+    for (int i = 0; i < 3; ++i) {
+        v.p[i] = d.xyz[i];
+        v.n[i] = d.normal[i];
+    }
+    for (int i = 0; i < 2; ++i) {
+        v.st[i] = d.st[i];
+        v.lm[i] = d.lightmap[i];
+    }
+    for (int i = 0; i < 4; ++i) v.c[i] = d.color[i];
+    return v;
+}
+
+V quad(const V& a, const V& b, const V& c, float t) {
+    float w0 = (1 - t) * (1 - t), w1 = 2 * t * (1 - t), w2 = t * t;
+    V o;
+    float* out = &o.p[0];
+    const float *pa = &a.p[0], *pb = &b.p[0], *pc = &c.p[0];
+    for (size_t i = 0; i < sizeof(V) / sizeof(float); ++i) out[i] = w0 * pa[i] + w1 * pb[i] + w2 * pc[i];
+    return o;
+}
+
+BspDrawVert toDraw(const V& v) {
+    BspDrawVert d{};
+    for (int i = 0; i < 3; ++i) d.xyz[i] = v.p[i];
+    float len = std::sqrt(v.n[0] * v.n[0] + v.n[1] * v.n[1] + v.n[2] * v.n[2]);
+    for (int i = 0; i < 3; ++i) d.normal[i] = len > 0 ? v.n[i] / len : 0;
+    for (int i = 0; i < 2; ++i) {
+        d.st[i] = v.st[i];
+        d.lightmap[i] = v.lm[i];
+    }
+    for (int i = 0; i < 4; ++i) d.color[i] = uint8_t(std::clamp(std::lround(v.c[i]), 0L, 255L));
+    return d;
+}
+
+float deviation(const BspDrawVert& a, const BspDrawVert& b, const BspDrawVert& c) {
+    float d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        float m = (2 * b.xyz[i] - a.xyz[i] - c.xyz[i]) * 0.25f;
+        d2 += m * m;
+    }
+    return std::sqrt(d2);
+}
+
+int levelFor(float dev, float tolerance, int maxLevel) {
+    if (!(dev > tolerance)) return 1;
+    return std::clamp(int(std::ceil(std::sqrt(dev / tolerance))), 1, maxLevel);
+}
+
+}  // namespace
+
+PatchMesh tessellatePatch(const BspDrawVert* ctrl, int width, int height, float tolerance, int maxLevel) {
+    PatchMesh m;
+    if (width < 3 || height < 3 || width % 2 == 0 || height % 2 == 0) return m;
+    tolerance = std::max(tolerance, 0.01f);
+    int piecesX = (width - 1) / 2, piecesY = (height - 1) / 2;
+    // One subdivision count per column of pieces (along u) and per row (along v).
+    std::vector<int> levelU(size_t(piecesX), 1), levelV(size_t(piecesY), 1);
+    for (int px = 0; px < piecesX; ++px)
+        for (int row = 0; row < height; ++row) {
+            const BspDrawVert* r = ctrl + row * width + px * 2;
+            levelU[size_t(px)] = std::max(levelU[size_t(px)], levelFor(deviation(r[0], r[1], r[2]), tolerance, maxLevel));
+        }
+    for (int py = 0; py < piecesY; ++py)
+        for (int col = 0; col < width; ++col) {
+            const BspDrawVert* c = ctrl + py * 2 * width + col;
+            levelV[size_t(py)] =
+                std::max(levelV[size_t(py)], levelFor(deviation(c[0], c[width], c[2 * width]), tolerance, maxLevel));
+        }
+    // Parameter samples along each direction: (piece, t).
+    std::vector<std::pair<int, float>> us, vs;
+    for (int px = 0; px < piecesX; ++px)
+        for (int k = 0; k < levelU[size_t(px)] + (px == piecesX - 1 ? 1 : 0); ++k)
+            us.emplace_back(px, float(k) / float(levelU[size_t(px)]));
+    for (int py = 0; py < piecesY; ++py)
+        for (int k = 0; k < levelV[size_t(py)] + (py == piecesY - 1 ? 1 : 0); ++k)
+            vs.emplace_back(py, float(k) / float(levelV[size_t(py)]));
+    m.width = int(us.size());
+    m.height = int(vs.size());
+    m.verts.reserve(size_t(m.width) * size_t(m.height));
+    for (const auto& [py, tv] : vs) {
+        for (const auto& [px, tu] : us) {
+            V rows[3];
+            for (int j = 0; j < 3; ++j) {
+                const BspDrawVert* r = ctrl + (py * 2 + j) * width + px * 2;
+                rows[j] = quad(fromDraw(r[0]), fromDraw(r[1]), fromDraw(r[2]), tu);
+            }
+            m.verts.push_back(toDraw(quad(rows[0], rows[1], rows[2], tv)));
+        }
+    }
+    for (int y = 0; y + 1 < m.height; ++y)
+        for (int x = 0; x + 1 < m.width; ++x) {
+            uint32_t a = uint32_t(y * m.width + x), b = a + 1, c = a + uint32_t(m.width), d = c + 1;
+            m.indexes.insert(m.indexes.end(), {a, c, b, b, c, d});
+        }
+    return m;
+}
+
+}  // namespace q3

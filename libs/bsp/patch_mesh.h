@@ -1,0 +1,24 @@
+// Tessellation of bezier patch surfaces (grids of 3x3 quadratic pieces).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "bsp/bsp_types.h"
+
+namespace q3 {
+
+struct PatchMesh {
+    int width = 0, height = 0;            // vertices per row and per column
+    std::vector<BspDrawVert> verts;       // row-major, width * height
+    std::vector<uint32_t> indexes;        // triangles into verts
+};
+
+// Subdivides each 3x3 piece so that the curve strays at most `tolerance`
+// units from its chords (like the engine's r_subdivisions, default 4), with
+// every piece of a row (column) using the same count so neighbours meet.
+// Attributes (st, lightmap st, normal, colour) are interpolated too.
+PatchMesh tessellatePatch(const BspDrawVert* control, int width, int height, float tolerance = 4.0f,
+                          int maxLevel = 16);
+
+}  // namespace q3
