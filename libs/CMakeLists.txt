@@ -22,7 +22,7 @@ target_link_libraries(q3image PUBLIC q3vfs PkgConfig::STB)
 add_library(q3threads STATIC threads/thread_pool.cpp)
 target_link_libraries(q3threads PUBLIC q3common)
 
-add_library(q3trace STATIC trace/trace_scene.cpp trace/native_bvh.cpp trace/native_scene.cpp trace/embree_scene.cpp)
+add_library(q3trace STATIC trace/trace_scene.cpp trace/native_bvh.cpp trace/native_scene.cpp trace/embree_scene.cpp trace/ray_sets.cpp)
 target_link_libraries(q3trace PUBLIC q3image glm::glm)
 if(Q3L_WITH_EMBREE)
   target_link_libraries(q3trace PRIVATE embree)

@@ -110,18 +110,52 @@ public:
         }
     }
 
+    void closestHitBatch(std::span<const Ray> rays, TraceSet set, std::span<Hit> out) const override {
+        const auto& ids = set == TraceSet::Opaque ? opaqueTriangles_ : specialTriangles_;
+        RTCScene scene = set == TraceSet::Opaque ? opaque_ : special_;
+        constexpr size_t kChunk = 128;
+        RTCRayHit buf[kChunk];
+        for (size_t base = 0; base < rays.size(); base += kChunk) {
+            size_t n = std::min(kChunk, rays.size() - base);
+            bool anyFilter = false;
+            for (size_t i = 0; i < n; ++i) {
+                buf[i].ray = toRtc(rays[base + i]);
+                buf[i].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                buf[i].hit.primID = RTC_INVALID_GEOMETRY_ID;
+                anyFilter |= rays[base + i].ignoreSurface != UINT32_MAX;
+            }
+            if (anyFilter) {
+                for (size_t i = 0; i < n; ++i) out[base + i] = closestHit(rays[base + i], set);
+                continue;
+            }
+            FilterContext ctx = context(nullptr, ids);
+            rtcIntersect1M(scene, &ctx.base, buf, unsigned(n), sizeof(RTCRayHit));
+            for (size_t i = 0; i < n; ++i) {
+                Hit h;
+                if (buf[i].hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+                    h.hit = true;
+                    h.t = buf[i].ray.tfar;
+                    h.triangle = ids[buf[i].hit.primID];
+                    h.u = buf[i].hit.u;
+                    h.v = buf[i].hit.v;
+                }
+                out[base + i] = h;
+            }
+        }
+    }
+
 private:
     static RTCRay toRtc(const Ray& ray) {
         RTCRay r;
         r.org_x = ray.origin.x;
         r.org_y = ray.origin.y;
         r.org_z = ray.origin.z;
-        r.tnear = ray.tmin;
+        r.tnear = ray.tmin + kRayMinT;
         r.dir_x = ray.dir.x;
         r.dir_y = ray.dir.y;
         r.dir_z = ray.dir.z;
         r.time = 0;
-        r.tfar = ray.tmax;
+        r.tfar = ray.tmax - kRayMinT;
         r.mask = 0xffffffff;
         r.id = 0;
         r.flags = 0;

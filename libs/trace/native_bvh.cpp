@@ -1,7 +1,8 @@
 #include "trace/native_bvh.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -26,42 +27,73 @@ struct Aabb {
     }
 };
 
-struct BuildPrim {
+struct Prim {
     Aabb box;
     glm::vec3 centroid;
     uint32_t id;
 };
 
+// Binary SAH tree used only during the build.
+struct BinNode {
+    Aabb box;
+    int left = -1, right = -1;  // children, or -1 for a leaf
+    uint32_t first = 0, count = 0;
+};
+
 constexpr int kBins = 16;
-constexpr uint32_t kMaxLeaf = 8;
-constexpr float kTraversalCost = 1.0f, kIntersectCost = 1.0f;
+constexpr uint32_t kLeafSize = 4;
 
-struct Builder {
-    std::vector<BuildPrim>& prims;
-    std::vector<std::array<float, 8>> dummy;
-    int maxDepth = 0;
+class BinaryBuilder {
+public:
+    explicit BinaryBuilder(std::vector<Prim>& prims) : prims_(prims) {}
+    std::vector<BinNode> nodes;
 
-    struct Split {
+    // Past this depth splits are medians, so the tree (and the traversal
+    // stack, at most three entries per level) stays bounded on any input.
+    static constexpr int kSahDepth = 48;
+
+    int build(uint32_t first, uint32_t count, int depth = 0) {
+        int index = int(nodes.size());
+        nodes.push_back({});
+        Aabb box, cbox;
+        for (uint32_t i = first; i < first + count; ++i) {
+            box.grow(prims_[i].box);
+            cbox.grow(prims_[i].centroid);
+        }
+        nodes[size_t(index)].box = box;
+        nodes[size_t(index)].first = first;
+        nodes[size_t(index)].count = count;
+        if (count <= 1) return index;
         int axis = -1;
-        float pos = 0;
-        float cost = 1e30f;
-    };
-
-    Split findSplit(uint32_t first, uint32_t count, const Aabb& centroidBox) const {
-        Split best;
-        for (int axis = 0; axis < 3; ++axis) {
-            float lo = centroidBox.lo[axis], hi = centroidBox.hi[axis];
+        float pos = 0, bestCost = 1e30f;
+        if (depth >= kSahDepth) {
+            glm::vec3 ext = cbox.hi - cbox.lo;
+            int a = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
+            uint32_t mid = first + count / 2;
+            std::nth_element(prims_.begin() + first, prims_.begin() + mid, prims_.begin() + first + count,
+                             [a](const Prim& x, const Prim& y) {
+                                 return x.centroid[a] != y.centroid[a] ? x.centroid[a] < y.centroid[a] : x.id < y.id;
+                             });
+            if (count <= kLeafSize) return index;
+            int l = build(first, mid - first, depth + 1);
+            int r = build(mid, first + count - mid, depth + 1);
+            nodes[size_t(index)].left = l;
+            nodes[size_t(index)].right = r;
+            return index;
+        }
+        for (int a = 0; a < 3; ++a) {
+            float lo = cbox.lo[a], hi = cbox.hi[a];
             if (hi - lo < 1e-6f) continue;
             Aabb bins[kBins];
             uint32_t counts[kBins] = {};
             float scale = float(kBins) / (hi - lo);
             for (uint32_t i = first; i < first + count; ++i) {
-                int b = std::min(kBins - 1, int((prims[i].centroid[axis] - lo) * scale));
-                bins[b].grow(prims[i].box);
+                int b = std::min(kBins - 1, int((prims_[i].centroid[a] - lo) * scale));
+                bins[b].grow(prims_[i].box);
                 ++counts[b];
             }
-            float leftArea[kBins - 1];
-            uint32_t leftCount[kBins - 1];
+            float leftArea[kBins];
+            uint32_t leftCount[kBins];
             Aabb acc;
             uint32_t n = 0;
             for (int i = 0; i < kBins - 1; ++i) {
@@ -75,178 +107,247 @@ struct Builder {
             for (int i = kBins - 1; i > 0; --i) {
                 acc.grow(bins[i]);
                 n += counts[i];
+                if (leftCount[i - 1] == 0 || n == 0) continue;
                 float cost = leftArea[i - 1] * float(leftCount[i - 1]) + acc.area() * float(n);
-                if (leftCount[i - 1] > 0 && n > 0 && cost < best.cost) {
-                    best.cost = cost;
-                    best.axis = axis;
-                    best.pos = lo + float(i) / scale;
+                if (cost < bestCost) {
+                    bestCost = cost;
+                    axis = a;
+                    pos = lo + float(i) / scale;
                 }
             }
         }
-        return best;
+        // A leaf is one SSE test of four triangles; stop when splitting costs more.
+        float leafCost = box.area() * float((count + kLeafSize - 1) / kLeafSize) * 1.5f;
+        if (count <= kLeafSize && (axis < 0 || bestCost >= leafCost)) return index;
+        uint32_t mid = first + count / 2;
+        if (axis >= 0) {
+            auto it = std::partition(prims_.begin() + first, prims_.begin() + first + count,
+                                     [&](const Prim& p) { return p.centroid[axis] < pos; });
+            mid = uint32_t(it - prims_.begin());
+            if (mid == first || mid == first + count) mid = first + count / 2;
+        } else {
+            // Coincident centroids: a median split keeps leaves small.
+            std::sort(prims_.begin() + first, prims_.begin() + first + count,
+                      [](const Prim& a, const Prim& b) { return a.id < b.id; });
+        }
+        int l = build(first, mid - first, depth + 1);
+        int r = build(mid, first + count - mid, depth + 1);
+        nodes[size_t(index)].left = l;
+        nodes[size_t(index)].right = r;
+        return index;
     }
+
+private:
+    std::vector<Prim>& prims_;
 };
 
 }  // namespace
 
 NativeBvh::NativeBvh(const TraceGeometry& g, std::span<const uint32_t> ids) {
-    std::vector<BuildPrim> prims;
+    if (ids.empty()) return;
+    std::vector<Prim> prims;
     prims.reserve(ids.size());
     for (uint32_t id : ids) {
         const TraceTriangle& t = g.triangles[id];
-        BuildPrim p;
+        Prim p;
         for (const glm::vec3& v : t.v) p.box.grow(v);
         p.centroid = (p.box.lo + p.box.hi) * 0.5f;
         p.id = id;
         prims.push_back(p);
     }
-    Builder b{prims, {}, 0};
-    nodes_.reserve(prims.size() * 2 + 1);
-    nodes_.push_back({});
-    struct Task {
-        uint32_t node, first, count;
-        int depth;
+    BinaryBuilder bb(prims);
+    bb.build(0, uint32_t(prims.size()));
+    const std::vector<BinNode>& bn = bb.nodes;
+
+    auto makeLeaf = [&](const BinNode& n) -> int32_t {
+        Leaf4 leaf{};
+        for (int k = 0; k < 4; ++k) {
+            leaf.id[k] = UINT32_MAX;
+            for (int a = 0; a < 3; ++a) leaf.v0[a][k] = leaf.e1[a][k] = leaf.e2[a][k] = 0;
+        }
+        for (uint32_t k = 0; k < n.count; ++k) {
+            const TraceTriangle& t = g.triangles[prims[n.first + k].id];
+            glm::vec3 e1 = t.v[1] - t.v[0], e2 = t.v[2] - t.v[0];
+            for (int a = 0; a < 3; ++a) {
+                leaf.v0[a][k] = t.v[0][a];
+                leaf.e1[a][k] = e1[a];
+                leaf.e2[a][k] = e2[a];
+            }
+            leaf.id[k] = prims[n.first + k].id;
+        }
+        leaves_.push_back(leaf);
+        return -1 - int32_t(leaves_.size() - 1);
     };
-    std::vector<Task> stack;
-    if (!prims.empty()) stack.push_back({0, 0, uint32_t(prims.size()), 1});
-    else nodes_[0] = {{1e30f, 1e30f, 1e30f}, 0, {-1e30f, -1e30f, -1e30f}, 0};
-    while (!stack.empty()) {
-        Task task = stack.back();
-        stack.pop_back();
-        depth_ = std::max(depth_, task.depth);
-        Aabb box, cbox;
-        for (uint32_t i = task.first; i < task.first + task.count; ++i) {
-            box.grow(prims[i].box);
-            cbox.grow(prims[i].centroid);
+
+    // Collapse: each 4-wide node adopts up to four descendants of a binary
+    // node, opening the largest interior child first.
+    struct Pending {
+        int bin;
+        int32_t node4;  // index in nodes_
+    };
+    std::vector<Pending> work;
+    auto emit = [&](int bin) -> int32_t {
+        if (bn[size_t(bin)].left < 0) return makeLeaf(bn[size_t(bin)]);
+        nodes_.push_back({});
+        int32_t idx = int32_t(nodes_.size() - 1);
+        work.push_back({bin, idx});
+        return idx;
+    };
+    root_ = emit(0);
+    while (!work.empty()) {
+        Pending p = work.back();
+        work.pop_back();
+        std::vector<int> kids = {bn[size_t(p.bin)].left, bn[size_t(p.bin)].right};
+        while (kids.size() < 4) {
+            int best = -1;
+            float bestArea = -1;
+            for (size_t i = 0; i < kids.size(); ++i) {
+                const BinNode& k = bn[size_t(kids[i])];
+                if (k.left >= 0 && k.box.area() > bestArea) {
+                    bestArea = k.box.area();
+                    best = int(i);
+                }
+            }
+            if (best < 0) break;
+            int opened = kids[size_t(best)];
+            kids[size_t(best)] = bn[size_t(opened)].left;
+            kids.insert(kids.begin() + best + 1, bn[size_t(opened)].right);
         }
-        Node& node = nodes_[task.node];
-        for (int k = 0; k < 3; ++k) {
-            node.bmin[k] = box.lo[k];
-            node.bmax[k] = box.hi[k];
-        }
-        auto makeLeaf = [&] {
-            nodes_[task.node].leftOrFirst = task.first;
-            nodes_[task.node].count = task.count;
-        };
-        if (task.count <= 2) {
-            makeLeaf();
-            continue;
-        }
-        Builder::Split split = b.findSplit(task.first, task.count, cbox);
-        float leafCost = kIntersectCost * float(task.count);
-        float splitCost = kTraversalCost + kIntersectCost * split.cost / std::max(box.area(), 1e-12f);
-        if (split.axis < 0 || (splitCost >= leafCost && task.count <= kMaxLeaf)) {
-            if (split.axis < 0 && task.count > kMaxLeaf) {
-                // All centroids coincide: split the list in half.
-                split.axis = 0;
-            } else {
-                makeLeaf();
-                continue;
+        Node4 node{};
+        for (int k = 0; k < 4; ++k) {
+            node.child[k] = kEmpty;
+            for (int a = 0; a < 3; ++a) {
+                node.bmin[a][k] = 1e30f;
+                node.bmax[a][k] = -1e30f;
             }
         }
-        uint32_t mid;
-        if (split.cost < 1e30f) {
-            auto it = std::partition(prims.begin() + task.first, prims.begin() + task.first + task.count,
-                                     [&](const BuildPrim& p) { return p.centroid[split.axis] < split.pos; });
-            mid = uint32_t(it - prims.begin());
-        } else {
-            mid = task.first + task.count / 2;
+        for (size_t k = 0; k < kids.size(); ++k) {
+            const BinNode& c = bn[size_t(kids[k])];
+            for (int a = 0; a < 3; ++a) {
+                node.bmin[a][k] = c.box.lo[a];
+                node.bmax[a][k] = c.box.hi[a];
+            }
         }
-        if (mid == task.first || mid == task.first + task.count) mid = task.first + task.count / 2;
-        uint32_t left = uint32_t(nodes_.size());
-        nodes_.push_back({});
-        nodes_.push_back({});
-        nodes_[task.node].leftOrFirst = left;
-        nodes_[task.node].count = 0;
-        stack.push_back({left + 1, mid, task.first + task.count - mid, task.depth + 1});
-        stack.push_back({left, task.first, mid - task.first, task.depth + 1});
-    }
-    tris_.reserve(prims.size());
-    for (const BuildPrim& p : prims) {
-        const TraceTriangle& t = g.triangles[p.id];
-        tris_.push_back({t.v[0], t.v[1] - t.v[0], t.v[2] - t.v[0], p.id});
+        for (size_t k = 0; k < kids.size(); ++k) node.child[k] = emit(kids[k]);  // may grow nodes_
+        nodes_[size_t(p.node4)] = node;
     }
     nodes_.shrink_to_fit();
+    leaves_.shrink_to_fit();
 }
 
-size_t NativeBvh::memoryBytes() const { return nodes_.capacity() * sizeof(Node) + tris_.capacity() * sizeof(Tri); }
+size_t NativeBvh::memoryBytes() const {
+    return nodes_.capacity() * sizeof(Node4) + leaves_.capacity() * sizeof(Leaf4);
+}
 
 template <bool AnyHit>
 bool NativeBvh::traverse(const Ray& ray, const TraceGeometry& g, Hit* hit) const {
-    if (tris_.empty()) return false;
-    const glm::vec3 o = ray.origin, d = ray.dir;
-    const glm::vec3 inv(1.0f / (d.x != 0 ? d.x : 1e-30f), 1.0f / (d.y != 0 ? d.y : 1e-30f),
-                        1.0f / (d.z != 0 ? d.z : 1e-30f));
-    const glm::vec3 oi = o * inv;
+    if (root_ == kEmpty) return false;
+    auto safeInv = [](float d) { return 1.0f / (std::fabs(d) > 1e-20f ? d : (d < 0 ? -1e-20f : 1e-20f)); };
+    const __m128 ox = _mm_set1_ps(ray.origin.x), oy = _mm_set1_ps(ray.origin.y), oz = _mm_set1_ps(ray.origin.z);
+    const __m128 dx = _mm_set1_ps(ray.dir.x), dy = _mm_set1_ps(ray.dir.y), dz = _mm_set1_ps(ray.dir.z);
+    const __m128 ix = _mm_set1_ps(safeInv(ray.dir.x)), iy = _mm_set1_ps(safeInv(ray.dir.y)),
+                 iz = _mm_set1_ps(safeInv(ray.dir.z));
+    const __m128 oix = _mm_mul_ps(ox, ix), oiy = _mm_mul_ps(oy, iy), oiz = _mm_mul_ps(oz, iz);
+    const __m128 tminV = _mm_set1_ps(ray.tmin + kRayMinT);
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), detEps = _mm_set1_ps(1e-12f);
+    const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
     const bool filterSelf = ray.ignoreSurface != UINT32_MAX;
-    float tmax = ray.tmax;
+    float tmax = ray.tmax - kRayMinT;
     bool found = false;
-    uint32_t stack[96];
-    int sp = 0;
-    uint32_t nodeIndex = 0;
 
-    auto slab = [&](const Node& n, float& tnear) {
-        float tx1 = n.bmin[0] * inv.x - oi.x, tx2 = n.bmax[0] * inv.x - oi.x;
-        float ty1 = n.bmin[1] * inv.y - oi.y, ty2 = n.bmax[1] * inv.y - oi.y;
-        float tz1 = n.bmin[2] * inv.z - oi.z, tz2 = n.bmax[2] * inv.z - oi.z;
-        float t0 = std::max(std::max(std::min(tx1, tx2), std::min(ty1, ty2)), std::max(std::min(tz1, tz2), ray.tmin));
-        float t1 = std::min(std::min(std::max(tx1, tx2), std::max(ty1, ty2)), std::min(std::max(tz1, tz2), tmax));
-        tnear = t0;
-        return t0 <= t1;
+    struct Entry {
+        int32_t node;
+        float tnear;
     };
+    Entry stack[256];  // the build bounds depth (see kSahDepth)
+    int sp = 0;
+    stack[sp++] = {root_, ray.tmin};
 
-    {
-        float tn;
-        if (!slab(nodes_[0], tn)) return false;
-    }
-    for (;;) {
-        const Node& n = nodes_[nodeIndex];
-        if (n.count > 0) {
-            for (uint32_t i = n.leftOrFirst; i < n.leftOrFirst + n.count; ++i) {
-                const Tri& t = tris_[i];
-                glm::vec3 p = glm::cross(d, t.e2);
-                float det = glm::dot(t.e1, p);
-                if (std::fabs(det) < 1e-12f) continue;
-                float invDet = 1.0f / det;
-                glm::vec3 s = o - t.v0;
-                float u = glm::dot(s, p) * invDet;
-                if (u < 0.0f || u > 1.0f) continue;
-                glm::vec3 q = glm::cross(s, t.e1);
-                float v = glm::dot(d, q) * invDet;
-                if (v < 0.0f || u + v > 1.0f) continue;
-                float tt = glm::dot(t.e2, q) * invDet;
-                if (tt <= ray.tmin || tt >= tmax) continue;
-                if (filterSelf && ignoresHit(ray, g, t.id, tt)) continue;
-                if constexpr (AnyHit) return true;
-                found = true;
-                tmax = tt;
-                hit->hit = true;
-                hit->t = tt;
-                hit->triangle = t.id;
-                hit->u = u;
-                hit->v = v;
+    while (sp > 0) {
+        Entry e = stack[--sp];
+        if (e.tnear > tmax) continue;
+        int32_t ni = e.node;
+        // Descend through interior nodes, keeping the nearest child.
+        while (ni >= 0) {
+            const Node4& n = nodes_[size_t(ni)];
+            __m128 tmaxV = _mm_set1_ps(tmax);
+            __m128 t0x = _mm_sub_ps(_mm_mul_ps(_mm_load_ps(n.bmin[0]), ix), oix);
+            __m128 t1x = _mm_sub_ps(_mm_mul_ps(_mm_load_ps(n.bmax[0]), ix), oix);
+            __m128 t0y = _mm_sub_ps(_mm_mul_ps(_mm_load_ps(n.bmin[1]), iy), oiy);
+            __m128 t1y = _mm_sub_ps(_mm_mul_ps(_mm_load_ps(n.bmax[1]), iy), oiy);
+            __m128 t0z = _mm_sub_ps(_mm_mul_ps(_mm_load_ps(n.bmin[2]), iz), oiz);
+            __m128 t1z = _mm_sub_ps(_mm_mul_ps(_mm_load_ps(n.bmax[2]), iz), oiz);
+            __m128 tn = _mm_max_ps(_mm_max_ps(_mm_min_ps(t0x, t1x), _mm_min_ps(t0y, t1y)),
+                                   _mm_max_ps(_mm_min_ps(t0z, t1z), tminV));
+            __m128 tf = _mm_min_ps(_mm_min_ps(_mm_max_ps(t0x, t1x), _mm_max_ps(t0y, t1y)),
+                                   _mm_min_ps(_mm_max_ps(t0z, t1z), tmaxV));
+            int mask = _mm_movemask_ps(_mm_cmple_ps(tn, tf));
+            if (!mask) {
+                ni = kEmpty;
+                break;
             }
-        } else {
-            uint32_t a = n.leftOrFirst, b = a + 1;
-            float ta, tb;
-            bool ha = slab(nodes_[a], ta), hb = slab(nodes_[b], tb);
-            if (ha && hb) {
-                if (tb < ta) std::swap(a, b);
-                stack[sp++] = b;
-                nodeIndex = a;
-                continue;
+            alignas(16) float tnear[4];
+            _mm_store_ps(tnear, tn);
+            int32_t best = kEmpty;
+            float bestT = 1e30f;
+            for (int k = 0; k < 4; ++k) {
+                if (!(mask & (1 << k))) continue;
+                if (tnear[k] < bestT) {
+                    if (best != kEmpty) stack[sp++] = {best, bestT};
+                    best = n.child[k];
+                    bestT = tnear[k];
+                } else {
+                    stack[sp++] = {n.child[k], tnear[k]};
+                }
             }
-            if (ha) {
-                nodeIndex = a;
-                continue;
-            }
-            if (hb) {
-                nodeIndex = b;
-                continue;
+            ni = best;
+            if (!AnyHit && sp >= 2) {
+                // Keep the stack's top nearest so far-away entries are culled later.
+                for (int k = sp - 1; k > 0 && stack[k].tnear > stack[k - 1].tnear; --k) std::swap(stack[k], stack[k - 1]);
             }
         }
-        if (sp == 0) break;
-        nodeIndex = stack[--sp];
+        if (ni == kEmpty) continue;
+        const Leaf4& L = leaves_[size_t(-1 - ni)];
+        __m128 e1x = _mm_load_ps(L.e1[0]), e1y = _mm_load_ps(L.e1[1]), e1z = _mm_load_ps(L.e1[2]);
+        __m128 e2x = _mm_load_ps(L.e2[0]), e2y = _mm_load_ps(L.e2[1]), e2z = _mm_load_ps(L.e2[2]);
+        __m128 px = _mm_sub_ps(_mm_mul_ps(dy, e2z), _mm_mul_ps(dz, e2y));
+        __m128 py = _mm_sub_ps(_mm_mul_ps(dz, e2x), _mm_mul_ps(dx, e2z));
+        __m128 pz = _mm_sub_ps(_mm_mul_ps(dx, e2y), _mm_mul_ps(dy, e2x));
+        __m128 det = _mm_add_ps(_mm_add_ps(_mm_mul_ps(e1x, px), _mm_mul_ps(e1y, py)), _mm_mul_ps(e1z, pz));
+        __m128 okDet = _mm_cmpgt_ps(_mm_and_ps(det, absMask), detEps);
+        __m128 inv = _mm_div_ps(one, det);
+        __m128 sx = _mm_sub_ps(ox, _mm_load_ps(L.v0[0])), sy = _mm_sub_ps(oy, _mm_load_ps(L.v0[1])),
+               sz = _mm_sub_ps(oz, _mm_load_ps(L.v0[2]));
+        __m128 u = _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(sx, px), _mm_mul_ps(sy, py)), _mm_mul_ps(sz, pz)), inv);
+        __m128 qx = _mm_sub_ps(_mm_mul_ps(sy, e1z), _mm_mul_ps(sz, e1y));
+        __m128 qy = _mm_sub_ps(_mm_mul_ps(sz, e1x), _mm_mul_ps(sx, e1z));
+        __m128 qz = _mm_sub_ps(_mm_mul_ps(sx, e1y), _mm_mul_ps(sy, e1x));
+        __m128 v = _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, qx), _mm_mul_ps(dy, qy)), _mm_mul_ps(dz, qz)), inv);
+        __m128 t = _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(e2x, qx), _mm_mul_ps(e2y, qy)), _mm_mul_ps(e2z, qz)), inv);
+        __m128 ok = _mm_and_ps(okDet, _mm_cmpge_ps(u, zero));
+        ok = _mm_and_ps(ok, _mm_cmpge_ps(v, zero));
+        ok = _mm_and_ps(ok, _mm_cmple_ps(_mm_add_ps(u, v), one));
+        ok = _mm_and_ps(ok, _mm_cmpgt_ps(t, tminV));
+        ok = _mm_and_ps(ok, _mm_cmplt_ps(t, _mm_set1_ps(tmax)));
+        int hits = _mm_movemask_ps(ok);
+        if (!hits) continue;
+        alignas(16) float ts[4], us[4], vs[4];
+        _mm_store_ps(ts, t);
+        _mm_store_ps(us, u);
+        _mm_store_ps(vs, v);
+        for (int k = 0; k < 4; ++k) {
+            if (!(hits & (1 << k)) || L.id[k] == UINT32_MAX) continue;
+            if (ts[k] >= tmax) continue;
+            if (filterSelf && ignoresHit(ray, g, L.id[k], ts[k])) continue;
+            if constexpr (AnyHit) return true;
+            found = true;
+            tmax = ts[k];
+            hit->hit = true;
+            hit->t = ts[k];
+            hit->triangle = L.id[k];
+            hit->u = us[k];
+            hit->v = vs[k];
+        }
     }
     return found;
 }

@@ -1,14 +1,13 @@
-// The project's own BVH: binned SAH build, 32-byte nodes, Moller-Trumbore
-// triangle test, iterative traversal with near-child-first ordering and an
-// early exit for any-hit queries. The fallback where Embree is absent, and
-// the yardstick for the Embree path.
+// The project's own BVH: a binned-SAH binary build collapsed into a 4-wide
+// tree, so one SSE test covers four child boxes and one covers a leaf's four
+// triangles (Moller-Trumbore). Iterative traversal, near-child-first for
+// closest-hit queries, early exit for any-hit ones. The fallback where Embree
+// is absent, and the yardstick for the Embree path.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "trace/trace_types.h"
 
@@ -23,26 +22,27 @@ public:
     Hit closestHit(const Ray& ray, const TraceGeometry& g) const;
 
     size_t nodeCount() const { return nodes_.size(); }
+    size_t leafCount() const { return leaves_.size(); }
     size_t memoryBytes() const;
-    int depth() const { return depth_; }
+
+    struct alignas(16) Node4 {
+        float bmin[3][4];  // per axis, per child
+        float bmax[3][4];
+        int32_t child[4];  // >= 0 node; < 0 leaf -(1 + index); kEmpty for an unused slot
+    };
+    struct alignas(16) Leaf4 {
+        float v0[3][4], e1[3][4], e2[3][4];  // per axis, per triangle
+        uint32_t id[4];                      // UINT32_MAX for padding
+    };
+    static constexpr int32_t kEmpty = INT32_MIN;
 
 private:
-    struct Node {
-        float bmin[3];
-        uint32_t leftOrFirst;  // interior: left child (right = left + 1); leaf: first triangle
-        float bmax[3];
-        uint32_t count;        // 0 for interior nodes
-    };
-    struct Tri {
-        glm::vec3 v0, e1, e2;
-        uint32_t id;  // index into TraceGeometry::triangles
-    };
     template <bool AnyHit>
     bool traverse(const Ray& ray, const TraceGeometry& g, Hit* hit) const;
 
-    std::vector<Node> nodes_;
-    std::vector<Tri> tris_;
-    int depth_ = 0;
+    std::vector<Node4> nodes_;
+    std::vector<Leaf4> leaves_;
+    int32_t root_ = kEmpty;
 };
 
 }  // namespace q3

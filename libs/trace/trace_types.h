@@ -44,6 +44,11 @@ struct TraceGeometry {
     TraceGeometry() { materials.push_back({}); }
 };
 
+// Only hits in (tmin + kRayMinT, tmax - kRayMinT) count, in every backend:
+// a ray that starts on a surface does not hit it at t = 0, and a shadow ray
+// that ends exactly on a surface (a light on a wall) is not blocked by it.
+inline constexpr float kRayMinT = 1.0e-4f;
+
 struct Ray {
     glm::vec3 origin{0};
     float tmin = 0;

@@ -18,93 +18,18 @@
 #include "light_inputs.h"
 #include "light_trace.h"
 #include "threads/thread_pool.h"
+#include "trace/ray_sets.h"
 
 using namespace q3;
 
 namespace {
-
-struct SamplePoint {
-    glm::vec3 p, n;
-};
-
-// Area-weighted random points on drawn surfaces, 1 unit off the surface.
-std::vector<SamplePoint> samplePoints(const TraceGeometry& g, size_t count, uint32_t seed) {
-    std::vector<double> cdf;
-    std::vector<uint32_t> tris;
-    double total = 0;
-    for (uint32_t i = 0; i < g.triangles.size(); ++i) {
-        const TraceTriangle& t = g.triangles[i];
-        if (g.materials[t.material].kind != TraceMaterialKind::Opaque) continue;
-        total += 0.5 * glm::length(glm::cross(t.v[1] - t.v[0], t.v[2] - t.v[0]));
-        cdf.push_back(total);
-        tris.push_back(i);
-    }
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> U(0, 1);
-    std::vector<SamplePoint> pts;
-    while (pts.size() < count && !tris.empty()) {
-        size_t k = size_t(std::lower_bound(cdf.begin(), cdf.end(), U(rng) * total) - cdf.begin());
-        k = std::min(k, tris.size() - 1);
-        const TraceTriangle& t = g.triangles[tris[k]];
-        float a = float(U(rng)), b = float(U(rng));
-        if (a + b > 1) {
-            a = 1 - a;
-            b = 1 - b;
-        }
-        glm::vec3 n = glm::normalize(glm::cross(t.v[1] - t.v[0], t.v[2] - t.v[0]));
-        glm::vec3 p = t.v[0] + (t.v[1] - t.v[0]) * a + (t.v[2] - t.v[0]) * b;
-        pts.push_back({p + n, n});
-    }
-    return pts;
-}
-
-glm::vec3 hemisphere(const glm::vec3& n, std::mt19937& rng) {
-    std::uniform_real_distribution<float> U(0, 1);
-    float u1 = U(rng), u2 = U(rng);
-    float r = std::sqrt(u1), phi = 6.2831853f * u2;
-    glm::vec3 t = std::fabs(n.z) < 0.9f ? glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)))
-                                        : glm::normalize(glm::cross(n, glm::vec3(1, 0, 0)));
-    glm::vec3 bt = glm::cross(n, t);
-    return glm::normalize(t * (r * std::cos(phi)) + bt * (r * std::sin(phi)) + n * std::sqrt(std::max(0.f, 1 - u1)));
-}
 
 struct RaySets {
     std::vector<Ray> coherent, incoherent;
 };
 
 RaySets makeRays(const TraceGeometry& g, size_t count) {
-    RaySets rs;
-    std::vector<SamplePoint> pts = samplePoints(g, count, 7);
-    // Coherent: neighbouring luxels (points sorted along a space-filling order)
-    // towards one of 64 light positions, 4096 rays per light.
-    std::vector<SamplePoint> lights = samplePoints(g, 64, 99);
-    for (auto& l : lights) l.p += l.n * 48.0f;
-    std::vector<SamplePoint> sorted = pts;
-    std::sort(sorted.begin(), sorted.end(), [](const SamplePoint& a, const SamplePoint& b) {
-        auto key = [](const glm::vec3& p) {
-            return std::make_tuple(int(std::floor(p.z / 256)), int(std::floor(p.y / 256)), int(std::floor(p.x / 256)), p.x);
-        };
-        return key(a.p) < key(b.p);
-    });
-    for (size_t i = 0; i < sorted.size(); ++i) {
-        const SamplePoint& l = lights[(i / 4096) % lights.size()];
-        glm::vec3 d = l.p - sorted[i].p;
-        float len = glm::length(d);
-        Ray r;
-        r.origin = sorted[i].p;
-        r.dir = len > 0 ? d / len : glm::vec3(0, 0, 1);
-        r.tmax = len;
-        rs.coherent.push_back(r);
-    }
-    std::mt19937 rng(3);
-    for (const SamplePoint& s : pts) {
-        Ray r;
-        r.origin = s.p;
-        r.dir = hemisphere(s.n, rng);
-        r.tmax = 4096;
-        rs.incoherent.push_back(r);
-    }
-    return rs;
+    return {coherentShadowRays(g, count, 7), incoherentRays(g, count, 11)};
 }
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }

@@ -1,0 +1,71 @@
+// Brush face windings and patch tessellation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bsp/brush_winding.h"
+#include "bsp/patch_mesh.h"
+#include "support/test_support.h"
+
+using namespace q3;
+
+TEST(BrushWinding, BoxSidesAreSquaresOnTheirPlanes) {
+    Bsp b = q3test::makeSyntheticBsp();  // a box brush from -128 to 128
+    for (int k = 0; k < 6; ++k) {
+        Winding w = brushSideWinding(b, b.brushes[0], k);
+        ASSERT_EQ(w.size(), 4u) << k;
+        const BspPlane& p = b.planes[size_t(k)];
+        double area = 0;
+        for (size_t i = 1; i + 1 < w.size(); ++i) {
+            Vec3f a = w[0], c = w[i], d = w[i + 1];
+            double ux = c.x - a.x, uy = c.y - a.y, uz = c.z - a.z, vx = d.x - a.x, vy = d.y - a.y, vz = d.z - a.z;
+            double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+            area += 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+        }
+        EXPECT_NEAR(area, 256.0 * 256.0, 1.0) << k;
+        for (const Vec3f& v : w) {
+            EXPECT_NEAR(v.x * p.normal.x + v.y * p.normal.y + v.z * p.normal.z, p.dist, 1e-3);
+            EXPECT_LE(std::fabs(v.x), 128.01f);
+            EXPECT_LE(std::fabs(v.y), 128.01f);
+            EXPECT_LE(std::fabs(v.z), 128.01f);
+        }
+    }
+}
+
+TEST(BrushWinding, BevelPlaneHasNoFace) {
+    Bsp b = q3test::makeSyntheticBsp();
+    // A bevel touching the box along the edge x = 128, z = 128.
+    float s = std::sqrt(0.5f);
+    b.planes.push_back({{s, 0, s}, 256 * s});
+    b.brushSides.push_back({6, 0});
+    b.brushes[0].numSides = 7;
+    EXPECT_TRUE(brushSideWinding(b, b.brushes[0], 6).empty());
+}
+
+TEST(PatchMesh, FlatPatchStaysFlatAndCurvedPatchFollowsTheCurve) {
+    BspDrawVert ctrl[9] = {};
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) {
+            BspDrawVert& v = ctrl[y * 3 + x];
+            v.xyz = {float(x * 64), float(y * 64), 0};
+            v.normal = {0, 0, 1};
+            v.st[0] = float(x) / 2;
+        }
+    PatchMesh flat = tessellatePatch(ctrl, 3, 3, 4.0f);
+    EXPECT_EQ(flat.width, 2);  // straight: no subdivision needed
+    EXPECT_EQ(flat.height, 2);
+    EXPECT_EQ(flat.indexes.size(), 6u);
+    // Arch: the middle row raised by 64 units.
+    for (int x = 0; x < 3; ++x) ctrl[3 + x].xyz.z = 64;
+    PatchMesh arch = tessellatePatch(ctrl, 3, 3, 1.0f);
+    EXPECT_EQ(arch.width, 2);
+    EXPECT_GE(arch.height, 5);
+    // Bezier: z(t) = 2 t (1 - t) * 64; every tessellated vertex lies on it.
+    for (int r = 0; r < arch.height; ++r) {
+        const BspDrawVert& v = arch.verts[size_t(r * arch.width)];
+        float t = v.xyz.y / 128.0f;
+        EXPECT_NEAR(v.xyz.z, 2 * t * (1 - t) * 64, 1e-3);
+    }
+    EXPECT_NEAR(arch.verts[1].st[0], 1.0f, 1e-6);  // attributes interpolated
+    EXPECT_TRUE(tessellatePatch(ctrl, 2, 3).verts.empty());
+}
