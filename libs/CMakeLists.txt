@@ -7,7 +7,7 @@ target_link_libraries(q3common PUBLIC Threads::Threads)
 
 add_library(q3bsp STATIC
   bsp/bsp_file.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
-  bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp)
+  bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/bsp_tree.cpp)
 target_link_libraries(q3bsp PUBLIC q3common)
 
 add_library(q3vfs STATIC vfs/vfs.cpp)
@@ -16,7 +16,7 @@ target_link_libraries(q3vfs PUBLIC q3common PkgConfig::MINIZIP ZLIB::ZLIB)
 add_library(q3shaders STATIC shaders/shader_parser.cpp shaders/shader_library.cpp)
 target_link_libraries(q3shaders PUBLIC q3vfs)
 
-add_library(q3image STATIC image/image.cpp)
+add_library(q3image STATIC image/image.cpp image/tga_write.cpp)
 target_link_libraries(q3image PUBLIC q3vfs PkgConfig::STB)
 
 add_library(q3threads STATIC threads/thread_pool.cpp)

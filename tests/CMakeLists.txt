@@ -1,8 +1,8 @@
 find_package(GTest REQUIRED)
 
-add_library(q3testsupport STATIC support/test_support.cpp)
+add_library(q3testsupport STATIC support/test_support.cpp support/box_map.cpp support/light_probe.cpp)
 target_include_directories(q3testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3testsupport PUBLIC q3bsp PkgConfig::MINIZIP GTest::gtest)
+target_link_libraries(q3testsupport PUBLIC q3light PkgConfig::MINIZIP GTest::gtest glm::glm)
 target_compile_definitions(q3testsupport PUBLIC Q3MAP2_BINARY="$<TARGET_FILE:q3map2>")
 
 # Fast tests (label "unit") and the real-corpus group (label "corpus").
@@ -37,3 +37,4 @@ endif()
 q3_test(geometry_test LABEL unit SOURCES geometry_test.cpp)
 q3_test(thread_pool_test LABEL unit SOURCES thread_pool_test.cpp LIBS q3threads)
 q3_test(trace_agreement_test LABEL corpus SOURCES trace_agreement_test.cpp LIBS q3light)
+q3_test(light_analytic_test LABEL unit SOURCES light_analytic_test.cpp)

@@ -110,4 +110,34 @@ PatchMesh tessellatePatch(const BspDrawVert* ctrl, int width, int height, float 
     return m;
 }
 
+BspDrawVert evaluatePatch(const BspDrawVert* ctrl, int width, int height, float u, float v) {
+    int piecesX = (width - 1) / 2, piecesY = (height - 1) / 2;
+    float fu = std::clamp(u, 0.0f, 1.0f) * float(piecesX), fv = std::clamp(v, 0.0f, 1.0f) * float(piecesY);
+    int px = std::min(piecesX - 1, int(fu)), py = std::min(piecesY - 1, int(fv));
+    float tu = fu - float(px), tv = fv - float(py);
+    V rows[3];
+    for (int j = 0; j < 3; ++j) {
+        const BspDrawVert* r = ctrl + (py * 2 + j) * width + px * 2;
+        rows[j] = quad(fromDraw(r[0]), fromDraw(r[1]), fromDraw(r[2]), tu);
+    }
+    return toDraw(quad(rows[0], rows[1], rows[2], tv));
+}
+
+float patchLongestCurve(const BspDrawVert* ctrl, int width, int height, bool alongU) {
+    PatchMesh m = tessellatePatch(ctrl, width, height, 1.0f);
+    float best = 0;
+    int lines = alongU ? m.height : m.width, steps = alongU ? m.width : m.height;
+    for (int a = 0; a < lines; ++a) {
+        float len = 0;
+        for (int b = 1; b < steps; ++b) {
+            const BspDrawVert& p = alongU ? m.verts[size_t(a * m.width + b - 1)] : m.verts[size_t((b - 1) * m.width + a)];
+            const BspDrawVert& q = alongU ? m.verts[size_t(a * m.width + b)] : m.verts[size_t(b * m.width + a)];
+            float dx = q.xyz.x - p.xyz.x, dy = q.xyz.y - p.xyz.y, dz = q.xyz.z - p.xyz.z;
+            len += std::sqrt(dx * dx + dy * dy + dz * dz);
+        }
+        best = std::max(best, len);
+    }
+    return best;
+}
+
 }  // namespace q3

@@ -21,4 +21,11 @@ struct PatchMesh {
 PatchMesh tessellatePatch(const BspDrawVert* control, int width, int height, float tolerance = 4.0f,
                           int maxLevel = 16);
 
+// The patch surface at parameters (u, v) in [0,1] across the whole control
+// grid, each 3x3 piece taking an equal share (the engine's lightmap mapping).
+BspDrawVert evaluatePatch(const BspDrawVert* control, int width, int height, float u, float v);
+
+// Length of the longest row (alongU) or column of the tessellated patch.
+float patchLongestCurve(const BspDrawVert* control, int width, int height, bool alongU);
+
 }  // namespace q3

@@ -106,6 +106,7 @@ struct ShaderInfo {
     std::optional<float> shadeAngleDegrees;
     bool patchShadows = false;
     bool noClip = false;
+    bool twoSided = false;  // cull none / cull disable / cull twosided
 
     std::string editorImage;    // qer_editorImage
     std::string implicitImage;  // q3map_implicitMap / implicitMask / implicitBlend

@@ -1,12 +1,323 @@
+// The light stage: entry point, entity lights, and the pass order
+// (inputs -> lights -> trace scene -> grid -> luxels -> vertexes -> output).
 #include "light.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <random>
 
 #include "bsp/bsp_file.h"
 #include "common/progress.h"
+#include "common/safe_file.h"
 #include "common/strings.h"
+#include "image/tga_write.h"
+#include "light_grid.h"
 #include "light_inputs.h"
 #include "light_options.h"
+#include "light_trace.h"
+#include "light_vertex.h"
+#include "lightmaps_ydnar.h"
+#include "luxel_lighting.h"
 
 namespace q3 {
+
+namespace {
+
+glm::vec3 vecKey(const Entity& e, const char* key, glm::vec3 fallback) {
+    auto v = e.vector3(key);
+    return v ? glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2])) : fallback;
+}
+
+glm::vec3 normalizeColor(glm::vec3 c) {
+    float m = std::max({c.x, c.y, c.z});
+    return m > 0 ? c / m : glm::vec3(1);
+}
+
+const Entity* findTarget(const std::vector<Entity>& ents, const std::string& name) {
+    for (const Entity& e : ents)
+        if (e.value("targetname") == name) return &e;
+    return nullptr;
+}
+
+float firstNumber(const Entity& e, std::initializer_list<const char*> keys, float fallback) {
+    for (const char* k : keys)
+        if (auto v = e.number(k)) return float(*v);
+    return fallback;
+}
+
+// The brushes that light cannot pass: solid contents, no translucent side.
+std::vector<bool> opaqueBrushes(const LightInputs& in) {
+    const Bsp& b = in.bsp;
+    std::vector<bool> out(b.brushes.size(), false);
+    for (size_t i = 0; i < b.brushes.size(); ++i) {
+        const BspBrush& br = b.brushes[i];
+        if (!(b.shaders[size_t(br.shaderNum)].contentFlags & 1)) continue;
+        bool opaque = true;
+        for (int s = 0; s < br.numSides && opaque; ++s) {
+            int sh = b.brushSides[size_t(br.firstSide + s)].shaderNum;
+            if (sh < 0) continue;
+            const ShaderInfo& si = in.surfaceShaders[size_t(sh)];
+            if (si.has(ParmTrans) || si.has(ParmNonSolid) || si.has(ParmFog) || si.has(ParmAlphaShadow) ||
+                si.has(ParmLightFilter))
+                opaque = false;
+        }
+        out[i] = opaque;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const LightOptions& opt, Log& log) {
+    std::vector<Light> out;
+    float pointScale = kPointScale * opt.pointScale * opt.scale;
+    float spotScale = kPointScale * opt.spotScale * opt.scale;
+    for (size_t ei = 0; ei < entities.size(); ++ei) {
+        const Entity& e = entities[ei];
+        std::string cls = e.classname();
+        bool junior = iequals(cls, "lightJunior");
+        if (!junior && !istartsWith(cls, "light")) continue;
+        int spawnflags = int(e.number("spawnflags").value_or(0));
+        Light l;
+        if (!opt.wolfLinear) {
+            if (spawnflags & 1) {
+                l.attenLinear = true;
+                l.attenAngle = false;
+            }
+            if (spawnflags & 2) l.attenAngle = false;
+        } else {
+            l.attenLinear = true;
+            l.attenAngle = false;
+            if (spawnflags & 1) {
+                l.attenLinear = false;
+                l.attenAngle = true;
+            }
+            if (spawnflags & 2) l.attenAngle = true;
+        }
+        if (spawnflags & 16) l.grid = false;
+        if (junior) {
+            l.grid = true;
+            l.surfaces = false;
+        }
+        if (l.attenLinear) {
+            l.fade = float(e.number("fade").value_or(0));
+            if (l.fade == 0) l.fade = 1;
+        }
+        l.angleScale = float(e.number("_anglescale").value_or(0));
+        if (l.angleScale != 0) l.attenAngle = true;
+        l.origin = vecKey(e, "origin", glm::vec3(0));
+        float intensity = firstNumber(e, {"_light", "light"}, 300);
+        if (intensity == 0) intensity = 300;
+        if (float s = float(e.number("scale").value_or(0)); s != 0) intensity *= s;
+        float deviance = std::max(0.0f, firstNumber(e, {"_deviance", "_deviation", "_jitter"}, 0));
+        int samples = std::max(1, int(e.number("_samples").value_or(1)));
+        intensity /= float(samples);
+        if (e.has("_color")) {
+            l.color = vecKey(e, "_color", glm::vec3(1));
+            if (!(spawnflags & 32)) l.color = normalizeColor(l.color);
+        }
+        l.extraDist = float(e.number("_extradist").value_or(opt.extraDist));
+        l.photons = intensity;
+        l.type = LightType::Point;
+        l.falloffTolerance = kFalloffTolerance / float(samples);
+        std::string target = e.value("target");
+        if (!target.empty()) {
+            const Entity* t = findTarget(entities, target);
+            if (!t) {
+                log.warning(format("light at (%d %d %d) has missing target \"%s\"", int(l.origin.x), int(l.origin.y),
+                                   int(l.origin.z), target.c_str()));
+                l.photons *= pointScale;
+            } else {
+                glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
+                float dist = glm::length(d);
+                l.normal = dist > 0 ? d / dist : glm::vec3(0, 0, -1);
+                float radius = float(e.number("radius").value_or(0));
+                if (radius == 0) radius = 64;
+                if (dist == 0) dist = 64;
+                l.radiusByDist = (radius + 16) / dist;
+                l.type = LightType::Spot;
+                l.attenLinear = false;
+                l.attenAngle = true;
+                l.fade = 1;
+                if (e.number("_sun").value_or(0) != 0) {
+                    // A spot with _sun is a sun shining along the spot's axis.
+                    Light sun;
+                    sun.type = LightType::Sun;
+                    sun.color = l.color;
+                    std::mt19937 rng(uint32_t(0x50000 + ei));
+                    std::uniform_real_distribution<float> U(-1, 1);
+                    float dev = deviance * 3.14159265358979323846f / 180.0f;
+                    glm::vec3 base = -l.normal;
+                    for (int k = 0; k < samples; ++k) {
+                        glm::vec3 dir = base;
+                        if (k > 0 && dev > 0) {
+                            float hd = std::sqrt(base.x * base.x + base.y * base.y);
+                            float a = std::atan2(base.y, base.x), el = std::atan2(base.z, hd), da, de;
+                            do {
+                                da = U(rng) * dev;
+                                de = U(rng) * dev;
+                            } while (da * da + de * de > dev * dev);
+                            a += da;
+                            el += de;
+                            dir = {std::cos(a) * std::cos(el), std::sin(a) * std::cos(el), std::sin(el)};
+                        }
+                        sun.normal = glm::normalize(dir);
+                        sun.origin = sun.normal * kWorldEnvelope;
+                        sun.photons = intensity * opt.skyScale * opt.scale;
+                        out.push_back(sun);
+                    }
+                    continue;
+                }
+                l.photons *= spotScale;
+            }
+        } else {
+            l.photons *= pointScale;
+        }
+        out.push_back(l);
+        // Jittered copies in a cube of +-deviance, seeded per entity.
+        std::mt19937 rng(uint32_t(0x10000 + ei));
+        std::uniform_real_distribution<float> U(-1, 1);
+        for (int k = 1; k < samples; ++k) {
+            Light c = l;
+            c.origin += glm::vec3(U(rng), U(rng), U(rng)) * deviance;
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log) {
+    LightRun run;
+    RunSummary& summary = run.summary;
+    auto stageStart = std::chrono::steady_clock::now();
+    auto endStage = [&](const char* name) {
+        auto now = std::chrono::steady_clock::now();
+        summary.addStage(name, std::chrono::duration<double>(now - stageStart).count());
+        stageStart = now;
+    };
+    // Worldspawn ambient and minimum light.
+    const Entity* world = in.entities.empty() ? nullptr : &in.entities[0];
+    glm::vec3 worldColor = world ? vecKey(*world, "_color", glm::vec3(0)) : glm::vec3(0);
+    if (glm::length(worldColor) == 0) worldColor = glm::vec3(1);
+    glm::vec3 ambient = worldColor * (world ? firstNumber(*world, {"_ambient", "ambient"}, 0) : 0.0f);
+    glm::vec3 minLight(0), minVertex(0), minGrid(0);
+    if (world) {
+        if (auto v = world->number("_minlight")) minLight = minVertex = minGrid = worldColor * float(*v);
+        if (auto v = world->number("_minvertexlight")) minVertex = worldColor * float(*v);
+        if (auto v = world->number("_mingridlight")) minGrid = worldColor * float(*v);
+    }
+
+    BspTree tree(in.bsp);
+    tree.setOpaqueBrushes(opaqueBrushes(in));
+    std::vector<Light> lights = createEntityLights(in.lights.entities, opt, log);
+    std::vector<Light> shaderLights = createSurfaceLights(in, opt, log);
+    lights.insert(lights.end(), shaderLights.begin(), shaderLights.end());
+    LightCounts counts;
+    for (const Light& l : lights) {
+        counts.point += l.type == LightType::Point;
+        counts.spot += l.type == LightType::Spot;
+        counts.area += l.type == LightType::Area;
+        counts.sun += l.type == LightType::Sun;
+    }
+    log.info(format("lights: %zu point, %zu spot, %zu area, %zu sun/sky (entity lights from %s)", counts.point,
+                    counts.spot, counts.area, counts.sun, in.lights.lightSource.c_str()));
+    std::unique_ptr<TraceScene> scene = buildLightTraceScene(in, opt, log);
+    endStage("lights and trace scene");
+
+    ColorConversion cc = ColorConversion::fromOptions(opt);
+    run.bsp = in.bsp;
+    run.entities = in.entities;
+    Bsp& out = run.bsp;
+    std::vector<Entity>& entities = run.entities;
+
+    // Light grid.
+    uint64_t rays = 0;
+    if (!opt.noGrid && !in.bsp.models.empty()) {
+        GridLayout grid = layoutGrid(in.bsp, in.entities);
+        if (grid.sizeChanged && !entities.empty()) {
+            entities[0].set("gridsize", format("%.0f %.0f %.0f", double(grid.size.x), double(grid.size.y), double(grid.size.z)));
+            log.info(format("grid size grown to %s to stay under %zu points", entities[0].value("gridsize").c_str(),
+                            kMaxGridPoints));
+        }
+        std::vector<Light> gridLights = lights;
+        setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt, nullptr);
+        Illuminator gridIllum(*scene, tree, gridLights, opt);
+        run.grid = computeGrid(grid, gridIllum, tree, ambient, minGrid, opt, pool, log);
+        out.lightGrid = encodeGrid(run.grid, opt, cc);
+        rays += gridIllum.raysTraced();
+        summary.addCount("grid points", run.grid.size());
+        endStage("light grid");
+    }
+
+    // Lightmaps.
+    setupEnvelopes(lights, in.bsp, tree, opt.fast, opt, &counts);
+    Illuminator illum(*scene, tree, lights, opt);
+    run.settings = resolveSurfaceSettings(in, opt, log);
+    const std::vector<SurfaceSettings>& settings = run.settings;
+    run.layout = layoutLightmaps(in.bsp, settings, opt, log);
+    LightmapLayout& layout = run.layout;
+    if (layout.grownSurfaces)
+        log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
+                           "(-debugsamplesize lists them)",
+                           layout.grownSurfaces, opt.lightmapSize));
+    size_t luxels = 0, mappedLuxels = 0, solidLuxels = 0;
+    for (const RawLightmap& r : layout.raws) luxels += r.luxelCount();
+    {
+        Progress progress(log, "mapping luxels", layout.raws.size());
+        pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
+            mapLuxels(layout.raws[i], in.bsp, tree);
+            progress.advance();
+        }, 4);
+    }
+    for (const RawLightmap& r : layout.raws)
+        for (size_t i = 0; i < r.luxelCount(); ++i) {
+            if (r.luxelTri[i] < 0) continue;
+            ++mappedLuxels;
+            solidLuxels += r.samples[i].cluster < 0;
+        }
+    log.info(format("%zu raw lightmaps, %zu luxels, %zu mapped, %zu in solid", layout.raws.size(), luxels, mappedLuxels,
+                    solidLuxels));
+    endStage("lightmap layout");
+    std::vector<LuxelStore>& stores = run.stores;
+    stores.resize(layout.raws.size());
+    if (!opt.noLightmaps) {
+        LuxelLightingContext ctx{in.bsp, tree, *scene, illum, opt, ambient, minLight};
+        Progress progress(log, "illuminating luxels", luxels);
+        pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
+            illuminateRawLightmap(layout.raws[i], i, stores[i], ctx);
+            progress.advance(layout.raws[i].luxelCount());
+        }, 1);
+    } else {
+        for (size_t i = 0; i < layout.raws.size(); ++i) stores[i].resize(layout.raws[i].width, layout.raws[i].height);
+    }
+    endStage("luxels");
+
+    VertexLightStats vstats;
+    run.vertexLight = illuminateVertexes(out, settings, layout, stores, illum, tree, ambient, minVertex, opt, cc, pool, &vstats);
+    endStage("vertexes");
+    rays += illum.raysTraced();
+
+    run.stored = storeLightmaps(out, layout, stores, opt, cc);
+    out.lightmaps.clear();
+    if (!run.external())
+        for (size_t p = 0; p < run.stored.pages.size(); ++p) {
+            out.lightmaps.insert(out.lightmaps.end(), run.stored.pages[p].begin(), run.stored.pages[p].end());
+            if (opt.deluxe)
+                out.lightmaps.insert(out.lightmaps.end(), run.stored.deluxePages[p].begin(), run.stored.deluxePages[p].end());
+        }
+    if (unparseEntities(entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(entities));
+    endStage("store lightmaps");
+    run.external_ = opt.external || opt.lightmapSize != 128;
+    summary.addCount("raw lightmaps", layout.raws.size());
+    summary.addCount("luxels", luxels);
+    summary.addCount("lightmap pages", run.stored.pages.size());
+    summary.addCount("vertexes lit", vstats.litVertexes);
+    summary.addCount("lights", lights.size());
+    summary.addCount("lights culled", counts.culled);
+    summary.addCount("rays traced", rays);
+    return run;
+}
 
 int lightMain(const CommandLine& cl, Log& log) {
     if (cl.files.size() != 1) {
@@ -17,24 +328,66 @@ int lightMain(const CommandLine& cl, Log& log) {
     LightParseResult parsed = parseLightOptions(cl.stageArgs, log);
     for (const std::string& e : parsed.errors) log.error(e);
     if (!parsed.errors.empty()) return 2;
+    const LightOptions& opt = parsed.options;
+    if (opt.bounce > 0) log.warning("-bounce is not supported yet (radiosity comes with -radiosity later); no bounce light");
 
-    RunSummary summary;
+    auto t0 = std::chrono::steady_clock::now();
     LightInputs in;
     try {
-        StageTimer t(summary, "load");
         in = loadLightInputs(cl.files.front(), cl.common, log);
-    } catch (const BspError& e) {
-        log.error(e.what());
-        return 1;
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {
         log.error(e.what());
         return 1;
     }
-    log.info(format("%s: %zu surfaces, %zu shaders, %zu light entities from %s", in.paths.bsp.string().c_str(),
-                    in.bsp.surfaces.size(), in.bsp.shaders.size(), in.lights.lightCount,
-                    in.lights.lightSource.c_str()));
-    log.error("the light computation is not built yet in this version; the BSP was validated and left unchanged");
-    return 3;
+    BspCheck check = checkBsp(in.bsp, in.paths.bsp.string(), 3);
+    if (check.warningCount)
+        log.warning(format("%s: %zu tolerated quirks, first: %s", in.paths.bsp.string().c_str(), check.warningCount,
+                           check.warnings.front().c_str()));
+    double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    ThreadPool pool(unsigned(std::max(0, cl.common.threads)));
+    log.info(format("%s: %zu surfaces, %zu shaders, %u threads", in.paths.bsp.string().c_str(), in.bsp.surfaces.size(),
+                    in.bsp.shaders.size(), pool.size()));
+    LightRun run;
+    try {
+        run = runLight(in, opt, pool, log);
+    } catch (const std::exception& e) {
+        log.error(e.what());
+        return 1;
+    }
+    auto t1 = std::chrono::steady_clock::now();
+    try {
+        writeLightOutputs(run, in, opt);
+    } catch (const std::exception& e) {
+        log.error(e.what());
+        return 1;
+    }
+    run.summary.addStage("load", loadSeconds);
+    run.summary.addStage("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    log.info(format("wrote %s: %zu lightmap pages (%.1f%% of texels used; %zu uniform collapsed, %zu shared)%s",
+                    in.paths.bsp.string().c_str(), run.stored.pages.size(), 100.0 * run.stored.packingRatio(),
+                    run.stored.collapsedUniform, run.stored.shared, run.external() ? ", external" : ""));
+    log.info(run.summary.text());
+    return 0;
+}
+
+void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt) {
+    AtomicFileSet files(WriteFaults::fromEnvironment());
+    if (run.external()) {
+        std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
+                                                            : std::filesystem::path(opt.lightmapDir);
+        std::filesystem::create_directories(dir);
+        int index = 0;
+        for (size_t p = 0; p < run.stored.pages.size(); ++p) {
+            files.add(dir / format("lm_%04d.tga", index++),
+                      encodeTga24(run.stored.pages[p], run.stored.pageSize, run.stored.pageSize));
+            if (opt.deluxe)
+                files.add(dir / format("lm_%04d.tga", index++),
+                          encodeTga24(run.stored.deluxePages[p], run.stored.pageSize, run.stored.pageSize));
+        }
+    }
+    files.add(in.paths.bsp, serializeBsp(run.bsp));
+    files.commit();
 }
 
 }  // namespace q3

@@ -26,10 +26,10 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
                            "entity keys and planes",
                            in.paths.srf.string().c_str()));
     }
-    in.vfs = Vfs::mount(makeVfsConfig(common.game, in.paths.bsp, log), log);
-    in.shaders = ShaderLibrary::load(in.vfs, log);
-    in.images = std::make_unique<ImageCache>(in.vfs);
-    ShaderUsage usage = analyzeShaderUsage(in.bsp, in.shaders, in.vfs);
+    in.vfs = std::make_unique<Vfs>(Vfs::mount(makeVfsConfig(common.game, in.paths.bsp, log), log));
+    in.shaders = ShaderLibrary::load(*in.vfs, log);
+    in.images = std::make_unique<ImageCache>(*in.vfs);
+    ShaderUsage usage = analyzeShaderUsage(in.bsp, in.shaders, *in.vfs);
     for (const ShaderUse& su : usage.shaders) {
         if (!su.hasScript && su.imagePath.empty())
             log.warning(format("shader %s (%d surfaces): no script and no image found; lit as plain grey",

@@ -24,7 +24,7 @@ struct LightInputs {
     LightEntitySet lights;
     SurfaceExtras extras;
     bool haveSrf = false;
-    Vfs vfs;
+    std::unique_ptr<Vfs> vfs;  // stable address: the image cache refers to it
     ShaderLibrary shaders;
     std::vector<ShaderInfo> surfaceShaders;  // per BSP shader index
     std::unique_ptr<ImageCache> images;

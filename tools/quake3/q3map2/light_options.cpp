@@ -56,7 +56,7 @@ const std::vector<OptionSpec>& specs() {
         {{"-debugdeluxe"}, 0, NotYet, "debug: show deluxemaps", nullptr},
         {{"-debugnormals"}, 0, NotYet, "debug: colour by normal", nullptr},
         {{"-debugorigin"}, 0, NotYet, "debug: colour by luxel origin", nullptr},
-        {{"-debugsamplesize"}, 0, NotYet, "print every sample size warning", nullptr},
+        {{"-debugsamplesize"}, 0, Impl, "print every sample size warning", SET_TRUE(debugSampleSize)},
         {{"-debugsurfaces", "-debugsurface"}, 0, NotYet, "debug: colour by surface", nullptr},
         {{"-debug"}, 0, NotYet, "debug: mark lightmaps by cluster", nullptr},
         {{"-deluxemode"}, 1, NotYet, "0 world-space, 1 tangent-space deluxemaps", SET_INT(deluxeMode)},
@@ -119,7 +119,7 @@ const std::vector<OptionSpec>& specs() {
              o.noVertex = true;
              if (!a.empty()) o.constantVertexLight = f(a, 0);
          }},
-        {{"-onesky"}, 0, NotYet, "every sky emits every sun", nullptr},
+        {{"-onesky"}, 0, NotYet, "every sky emits every sun", SET_TRUE(oneSky)},
         {{"-patchshadows"}, 0, NotYet, "patches cast shadows", SET_TRUE(patchShadows)},
         {{"-pointscale", "-point"}, 1, NotYet, "scale point and spot lights",
          [](LightOptions& o, const Args& a) { o.pointScale = o.spotScale = f(a, 0); }},

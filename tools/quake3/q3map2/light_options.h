@@ -20,6 +20,8 @@ struct LightOptions {
     bool wolfLinear = false;     // -wolf: linear falloff by default
     bool fast = false, faster = false, fastGrid = false, fastBounce = false;
     bool noFastPoint = false;
+    bool oneSky = false;
+    bool debugSampleSize = false;
     // Sampling.
     int sampleSize = 16;
     float sampleScale = 1;

@@ -1,0 +1,32 @@
+// Point queries against a BSP's tree: which leaf and cluster a point is in,
+// whether two clusters see each other (PVS), and whether a point lies in
+// an opaque brush.
+#pragma once
+
+#include <vector>
+
+#include "bsp/bsp_types.h"
+
+namespace q3 {
+
+class BspTree {
+public:
+    explicit BspTree(const Bsp& bsp);
+
+    int leafForPoint(const float p[3]) const;
+    // -1 when the point is outside the world (solid leaf) or inside an
+    // opaque brush of its leaf (within `epsilon` of its faces counts as inside).
+    int clusterForPoint(const float p[3], float epsilon = 0.125f) const;
+    bool clusterVisible(int a, int b) const;
+    int clusterCount() const { return numClusters_; }
+
+    // Marks which brushes block light (solid contents, no translucent side).
+    void setOpaqueBrushes(std::vector<bool> opaque) { opaque_ = std::move(opaque); }
+
+private:
+    const Bsp& bsp_;
+    std::vector<bool> opaque_;
+    int numClusters_ = 0, bytesPerCluster_ = 0;
+};
+
+}  // namespace q3

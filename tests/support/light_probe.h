@@ -1,0 +1,35 @@
+// Reading light back at world points after an in-process light run, the
+// way light compilers test themselves: find the luxel of the surface at a
+// point, and return its value with the sample point it was computed at.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "light.h"
+
+namespace q3test {
+
+struct LuxelProbe {
+    glm::vec3 value;   // HDR float, 0..255 scale
+    glm::vec3 origin;  // the luxel's sample point
+    glm::vec3 normal;
+    size_t raw = 0, index = 0;
+};
+
+// The luxel nearest to `point` on a lightmapped surface facing `normal`.
+std::optional<LuxelProbe> probeLuxel(const q3::LightRun& run, const q3::Bsp& bsp, const glm::vec3& point,
+                                     const glm::vec3& normal);
+
+// Loads <bsp> with the VFS rooted at its base directory, lights it with the
+// given options (q3map2 syntax, e.g. "-fast -super 2") and returns the run.
+struct LitMap {
+    q3::LightInputs inputs;
+    q3::LightRun run;
+};
+LitMap lightMap(const std::filesystem::path& bsp, const std::string& options, unsigned threads = 2);
+
+}  // namespace q3test

@@ -1,0 +1,68 @@
+#include "color_convert.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace q3 {
+
+namespace {
+
+float linearToSrgb(float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float maxComponent(const glm::vec3& v) { return std::max({v.x, v.y, v.z}); }
+
+}  // namespace
+
+ColorConversion ColorConversion::fromOptions(const LightOptions& o) {
+    ColorConversion c;
+    c.gamma = o.gamma > 0 ? o.gamma : 1;
+    c.compensate = o.compensate > 0 ? o.compensate : 1;
+    c.exposure = std::max(0.0f, o.exposure);
+    c.saturation = o.saturation;
+    // -contrast takes -255..255; 0 leaves values unchanged.
+    float k = std::clamp(o.contrast, -254.0f, 254.0f);
+    c.contrast = (259.0f * (k + 255.0f)) / (255.0f * (259.0f - k));
+    c.srgb = o.srgbLight;
+    return c;
+}
+
+glm::vec3 convertColor(const glm::vec3& color, float scale, const ColorConversion& cc) {
+    if (scale <= 0) scale = 1;
+    glm::vec3 s = color * scale;
+    if (cc.saturation != 1) {
+        // Luminance weights for linear RGB.
+        const glm::vec3 w(0.3086f, 0.6094f, 0.0820f);
+        float gray = s.x * w.x + s.y * w.y + s.z * w.z;
+        s = glm::vec3(gray) * (1 - cc.saturation) + s * cc.saturation;
+    }
+    float invGamma = 1.0f / cc.gamma;
+    for (int i = 0; i < 3; ++i) s[i] = s[i] < 0 ? 0 : std::pow(s[i] / 255.0f, invGamma) * 255.0f;
+    float m = maxComponent(s);
+    if (cc.exposure == 0) {
+        if (m > cc.maxLight) s *= cc.maxLight / m;
+    } else {
+        float dif = (1 - std::exp(-m / cc.exposure)) * 255.0f;
+        s *= m > 0 ? dif / m : 0.0f;
+    }
+    s *= 1.0f / cc.compensate;
+    if (cc.contrast != 1) {
+        for (int i = 0; i < 3; ++i) s[i] = std::max(0.0f, cc.contrast * (s[i] - 128) + 128);
+        m = maxComponent(s);
+        if (m > 255) s *= 255 / m;
+    }
+    if (cc.srgb)
+        for (int i = 0; i < 3; ++i) s[i] = std::floor(linearToSrgb(s[i] / 255.0f) * 255.0f + 0.5f);
+    return s;
+}
+
+std::array<uint8_t, 3> colorToBytes(const glm::vec3& color, float scale, const ColorConversion& cc) {
+    glm::vec3 s = convertColor(color, scale, cc);
+    std::array<uint8_t, 3> b{};
+    for (int i = 0; i < 3; ++i) b[size_t(i)] = uint8_t(std::clamp(s[i], 0.0f, 255.0f));
+    return b;
+}
+
+}  // namespace q3

@@ -1,0 +1,101 @@
+#include "light_dirt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace q3 {
+
+namespace {
+
+constexpr int kAngleSteps = 16, kElevationSteps = 3;
+constexpr float kConeDegrees = 88.0f;
+
+uint64_t mix(uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+float unit(uint64_t& state) {
+    state = mix(state);
+    return float(state >> 40) / float(1ull << 24);
+}
+
+std::vector<glm::vec3> orderedVectors() {
+    std::vector<glm::vec3> v;
+    const float pi = 3.14159265358979323846f;
+    float angleStep = 2 * pi / kAngleSteps, elevationStep = kConeDegrees * pi / 180.0f / kElevationSteps;
+    for (int i = 0; i < kAngleSteps; ++i)
+        for (int j = 0; j < kElevationSteps; ++j) {
+            float a = float(i) * angleStep, e = elevationStep * (0.5f + float(j));
+            v.push_back({std::sin(e) * std::cos(a), std::sin(e) * std::sin(a), std::cos(e)});
+        }
+    return v;
+}
+
+}  // namespace
+
+std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
+                                  const LightOptions& opt, uint64_t seed) {
+    static const std::vector<glm::vec3> ordered = orderedVectors();
+    std::vector<float> out(samples.size(), 1.0f);
+    const float depth = opt.dirtDepth > 0 ? opt.dirtDepth : 128.0f;
+    const float cone = kConeDegrees * 3.14159265358979323846f / 180.0f;
+    for (size_t i = 0; i < samples.size(); ++i) {
+        const SurfaceSample& s = samples[i];
+        if (s.cluster < 0) continue;
+        glm::vec3 n = s.normal;
+        glm::vec3 rt = std::fabs(n.z) > 0.999f ? glm::vec3(n.z > 0 ? 1 : -1, 0, 0) : glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
+        glm::vec3 up = glm::normalize(glm::cross(rt, n));
+        float gather = 0;
+        int count = 0;
+        uint64_t state = mix(seed ^ (uint64_t(i) * 0x100000001b3ull));
+        auto traceDir = [&](const glm::vec3& d) {
+            Ray r;
+            r.origin = s.origin;
+            r.dir = d;
+            r.tmax = depth;
+            Hit h = scene.closestHit(r, TraceSet::Opaque);
+            if (h.hit) gather += 1.0f - h.t / depth;
+            ++count;
+        };
+        for (size_t k = 0; k < ordered.size(); ++k) {
+            glm::vec3 t = ordered[k];
+            if (opt.dirtMode == 1) {
+                float a = unit(state) * 6.28318530718f, e = unit(state) * cone;
+                t = {std::sin(e) * std::cos(a), std::sin(e) * std::sin(a), std::cos(e)};
+            }
+            traceDir(glm::normalize(rt * t.x + up * t.y + n * t.z));
+        }
+        traceDir(n);
+        float dirt = count ? gather / float(count) : 0;
+        dirt = std::pow(std::max(0.0f, dirt), opt.dirtGain > 0 ? opt.dirtGain : 1.0f) * opt.dirtScale;
+        out[i] = 1.0f - std::clamp(dirt, 0.0f, 1.0f);
+    }
+    return out;
+}
+
+void filterDirt(std::vector<float>& dirt, int width, int height, const std::vector<SurfaceSample>& samples) {
+    std::vector<float> src = dirt;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            size_t i = size_t(y) * size_t(width) + size_t(x);
+            if (samples[i].cluster < 0) continue;
+            float sum = 0;
+            int n = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
+                    size_t j = size_t(yy) * size_t(width) + size_t(xx);
+                    if (samples[j].cluster < 0) continue;
+                    sum += src[j];
+                    ++n;
+                }
+            dirt[i] = n ? sum / float(n) : src[i];
+        }
+}
+
+}  // namespace q3

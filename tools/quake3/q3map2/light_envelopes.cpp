@@ -1,0 +1,121 @@
+// Light envelopes and the polygon form factor shared by every light type.
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "light_sources.h"
+
+namespace q3 {
+
+float pointToPolygonFormFactor(const glm::vec3& point, const glm::vec3& normal, const std::vector<glm::vec3>& w) {
+    // Lambert's polygon formula: F = (1/2pi) sum of edge angle times the
+    // cosine between n and the edge's plane normal. Windings are stored with
+    // their right-hand normal along the light's facing; seen from the front
+    // the edge normals then point away from n, hence the minus sign.
+    size_t n = w.size();
+    if (n < 3 || n > 64) return 0;
+    glm::vec3 dirs[65];
+    for (size_t i = 0; i < n; ++i) {
+        glm::vec3 d = w[i] - point;
+        float l = glm::length(d);
+        if (l < 1e-6f) return 0;
+        dirs[i] = d / l;
+    }
+    dirs[n] = dirs[0];
+    double total = 0;
+    for (size_t i = 0; i < n; ++i) {
+        glm::vec3 tri = glm::cross(dirs[i], dirs[i + 1]);
+        float tl = glm::length(tri);
+        if (tl < 1e-4f) continue;
+        tri /= tl;
+        double angle = std::acos(std::clamp(double(glm::dot(dirs[i], dirs[i + 1])), -1.0, 1.0));
+        total += double(glm::dot(normal, tri)) * angle;
+    }
+    return float(-total / (2.0 * 3.14159265358979323846));
+}
+
+void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag,
+                    const LightOptions& opt, LightCounts* counts) {
+    std::vector<Light> kept;
+    kept.reserve(lights.size());
+    size_t culled = 0;
+    for (Light& l : lights) {
+        if (l.type == LightType::Sun) {
+            l.cluster = 0;
+            l.envelope = kWorldEnvelope;
+            kept.push_back(std::move(l));
+            continue;
+        }
+        float p[3] = {l.origin.x, l.origin.y, l.origin.z};
+        l.cluster = tree.clusterForPoint(p, 0.125f);
+        if (l.cluster < 0) {
+            // Nudge by 0, +-2, +-4 units per axis, as q3map2 does.
+            static const int steps[4] = {0, 1, -1, 2};
+            for (int x = 0; x < 4 && l.cluster < 0; ++x)
+                for (int y = 0; y < 4 && l.cluster < 0; ++y)
+                    for (int z = 0; z < 4 && l.cluster < 0; ++z) {
+                        glm::vec3 o = l.origin + glm::vec3(float(steps[x]), float(steps[y]), float(steps[z])) * 2.0f;
+                        float q[3] = {o.x, o.y, o.z};
+                        int c = tree.clusterForPoint(q, 0.125f);
+                        if (c >= 0) {
+                            l.cluster = c;
+                            l.origin = o;
+                        }
+                    }
+        }
+        if (l.cluster < 0) {
+            ++culled;
+            continue;
+        }
+        l.fast = fastFlag || (!opt.noFastPoint && l.type != LightType::Area);
+        l.envelope = 0;
+        float radius = 0;
+        if (l.type == LightType::Area && !l.winding.empty()) {
+            l.envelope = kWorldEnvelope;
+            if (l.fast) {
+                glm::vec3 dir = -l.normal;
+                for (radius = 100.0f; radius < kWorldEnvelope; radius += 10.0f) {
+                    glm::vec3 o = l.origin + l.normal * radius;
+                    if (std::fabs(pointToPolygonFormFactor(o, dir, l.winding)) * l.add <= l.falloffTolerance) {
+                        l.envelope = radius;
+                        break;
+                    }
+                }
+            }
+        }
+        if (l.envelope <= 0) {
+            float intensity = l.photons;
+            if (!l.attenDistance) l.envelope = kWorldEnvelope;
+            else if (l.fast) {
+                l.envelope = l.attenLinear ? (intensity * kLinearScale - l.falloffTolerance) / l.fade
+                                           : std::sqrt(intensity / l.falloffTolerance) + 0;
+            } else {
+                l.envelope = l.attenLinear ? (intensity * kLinearScale) / l.fade : kWorldEnvelope;
+            }
+        }
+        // The bounds of every leaf the light's cluster sees; reflected about
+        // the light, they bound how far it can reach.
+        glm::vec3 mins(1e30f), maxs(-1e30f);
+        for (const BspLeaf& leaf : bsp.leafs) {
+            if (leaf.cluster < 0 || !tree.clusterVisible(l.cluster, leaf.cluster)) continue;
+            mins = glm::min(mins, glm::vec3(float(leaf.mins[0]), float(leaf.mins[1]), float(leaf.mins[2])));
+            maxs = glm::max(maxs, glm::vec3(float(leaf.maxs[0]), float(leaf.maxs[1]), float(leaf.maxs[2])));
+        }
+        mins = glm::min(mins, l.origin);
+        maxs = glm::max(maxs, l.origin);
+        l.pvsMins = mins;
+        l.pvsMaxs = maxs;
+        glm::vec3 rmins = glm::min(mins, l.origin * 2.0f - maxs), rmaxs = glm::max(maxs, l.origin * 2.0f - mins);
+        float pvsRadius = glm::length(rmaxs - l.origin);
+        l.envelope = std::min(l.envelope, pvsRadius);
+        if (l.envelope <= 0) {
+            ++culled;
+            continue;
+        }
+        kept.push_back(std::move(l));
+    }
+    lights.swap(kept);
+    if (counts) counts->culled = culled;
+}
+
+}  // namespace q3

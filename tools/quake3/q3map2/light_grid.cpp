@@ -1,0 +1,132 @@
+#include "light_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "common/progress.h"
+#include "common/strings.h"
+
+namespace q3 {
+
+GridLayout layoutGrid(const Bsp& bsp, const std::vector<Entity>& entities) {
+    GridLayout g;
+    if (!entities.empty())
+        if (auto v = entities[0].vector3("gridsize")) g.size = {float((*v)[0]), float((*v)[1]), float((*v)[2])};
+    glm::vec3 requested = g.size;
+    for (int i = 0; i < 3; ++i) g.size[i] = std::max(8.0f, std::floor(g.size[i]));
+    if (bsp.models.empty()) return g;
+    const BspModel& w = bsp.models[0];
+    for (int j = 0;;) {
+        size_t n = 1;
+        for (int i = 0; i < 3; ++i) {
+            g.mins[i] = g.size[i] * std::ceil(w.mins[i] / g.size[i]);
+            float max = g.size[i] * std::floor(w.maxs[i] / g.size[i]);
+            g.bounds[i] = std::max(0, int((max - g.mins[i]) / g.size[i]) + 1);
+            n *= size_t(g.bounds[i]);
+        }
+        if (n <= kMaxGridPoints) break;
+        g.size[j++ % 3] += 16.0f;
+    }
+    g.sizeChanged = g.size != requested;
+    return g;
+}
+
+void normalToLatLong(const glm::vec3& n, uint8_t out[2]) {
+    if (n.x == 0 && n.y == 0) {
+        out[0] = n.z > 0 ? 0 : 128;
+        out[1] = 0;
+        return;
+    }
+    const float toByte = 255.0f / 360.0f, toDeg = 180.0f / 3.14159265358979323846f;
+    int a = int(std::atan2(n.y, n.x) * toDeg * toByte);
+    int b = int(std::acos(std::clamp(n.z, -1.0f, 1.0f)) * toDeg * toByte);
+    out[0] = uint8_t(b & 0xff);
+    out[1] = uint8_t(a & 0xff);
+}
+
+namespace {
+
+// A reproducible pseudo-random value in [0,1) per grid point and try.
+float hashUnit(uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    return float(x >> 40) / float(1ull << 24);
+}
+
+}  // namespace
+
+std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const BspTree& tree,
+                                    const glm::vec3& ambient, const glm::vec3& minGridLight, const LightOptions& opt,
+                                    ThreadPool& pool, Log& log) {
+    std::vector<GridSample> out(grid.points());
+    Progress progress(log, "light grid", out.size());
+    const int bx = grid.bounds[0], by = grid.bounds[1];
+    pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned) {
+        std::vector<Illuminator::PointContribution> contribs;
+        for (size_t num = begin; num < end; ++num) {
+            int z = int(num / size_t(bx * by)), rem = int(num % size_t(bx * by)), y = rem / bx, x = rem % bx;
+            glm::vec3 origin = grid.mins + glm::vec3(float(x), float(y), float(z)) * grid.size;
+            float p[3] = {origin.x, origin.y, origin.z};
+            int cluster = tree.clusterForPoint(p, 0.125f);
+            if (cluster < 0) {
+                // Try nearby points, further out each time, as q3map2 does.
+                glm::vec3 base = origin;
+                int tries = 0;
+                for (float step = 0.005f; step <= 1.0f && cluster < 0; step += 0.005f, ++tries) {
+                    glm::vec3 r(hashUnit(num * 3 * 256 + size_t(tries) * 3) - 0.5f,
+                                hashUnit(num * 3 * 256 + size_t(tries) * 3 + 1) - 0.5f,
+                                hashUnit(num * 3 * 256 + size_t(tries) * 3 + 2) - 0.5f);
+                    origin = base + r * step * grid.size;
+                    float q[3] = {origin.x, origin.y, origin.z};
+                    cluster = tree.clusterForPoint(q, 0.125f);
+                }
+                if (cluster < 0) continue;
+            }
+            illum.pointContributions(origin, cluster, contribs);
+            GridSample& g = out[num];
+            g.valid = true;
+            glm::vec3 dirSum(0);
+            for (const auto& c : contribs) dirSum += c.dir * glm::length(c.color);
+            float l = glm::length(dirSum);
+            glm::vec3 mainDir = l > 0 ? dirSum / l : glm::vec3(0, 0, 1);
+            g.ambient = ambient;
+            for (const auto& c : contribs) {
+                float d = glm::dot(c.dir, mainDir);
+                d = std::max(0.0f, opt.gridAmbientDirectionality + d * (opt.gridDirectionality - opt.gridAmbientDirectionality));
+                g.directed += c.color * d;
+                g.ambient += c.color * (0.25f * (1.0f - d));
+            }
+            g.ambient = glm::max(g.ambient, minGridLight);
+            g.dir = mainDir;
+        }
+        progress.advance(end - begin);
+    });
+    return out;
+}
+
+std::vector<uint8_t> encodeGrid(const std::vector<GridSample>& samples, const LightOptions& opt, const ColorConversion& cc) {
+    std::vector<uint8_t> out(samples.size() * 8, 0);
+    for (size_t i = 0; i < samples.size(); ++i) {
+        const GridSample& g = samples[i];
+        if (!g.valid) continue;
+        uint8_t* o = &out[i * 8];
+        auto a = colorToBytes(g.ambient, opt.gridScale * opt.gridAmbientScale, cc);
+        auto d = colorToBytes(g.directed, opt.gridScale, cc);
+        // The engine treats an all-zero cell as solid; a lit cell is never that.
+        if (a[0] + a[1] + a[2] == 0) a = {1, 1, 1};
+        o[0] = a[0];
+        o[1] = a[1];
+        o[2] = a[2];
+        o[3] = d[0];
+        o[4] = d[1];
+        o[5] = d[2];
+        normalToLatLong(g.dir, o + 6);
+    }
+    return out;
+}
+
+}  // namespace q3

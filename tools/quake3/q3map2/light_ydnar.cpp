@@ -1,0 +1,264 @@
+#include "light_ydnar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+
+namespace q3 {
+
+namespace {
+
+float gray(const glm::vec3& c) { return c.x * 0.299f + c.y * 0.587f + c.z * 0.114f; }
+
+float distanceToBox(const glm::vec3& p, const glm::vec3& mins, const glm::vec3& maxs) {
+    glm::vec3 d = glm::max(glm::max(mins - p, p - maxs), glm::vec3(0));
+    return glm::length(d);
+}
+
+}  // namespace
+
+Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
+                         const LightOptions& opt)
+    : scene_(scene), tree_(tree), lights_(lights), opt_(opt) {}
+
+std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::vec3& maxs,
+                                              const std::vector<int>& clusters) const {
+    std::vector<uint32_t> out;
+    for (uint32_t i = 0; i < lights_.size(); ++i) {
+        const Light& l = lights_[i];
+        if (!l.surfaces) continue;
+        if (l.type != LightType::Sun) {
+            if (distanceToBox(l.origin, mins, maxs) >= l.envelope) continue;
+            bool visible = false;
+            for (int c : clusters)
+                if (tree_.clusterVisible(c, l.cluster)) {
+                    visible = true;
+                    break;
+                }
+            if (!visible) continue;
+            if (l.type == LightType::Area && !l.twoSided) {
+                // Entirely behind the emitter's plane?
+                glm::vec3 far(l.normal.x > 0 ? maxs.x : mins.x, l.normal.y > 0 ? maxs.y : mins.y,
+                              l.normal.z > 0 ? maxs.z : mins.z);
+                if (glm::dot(far, l.normal) - l.planeDist < -1) continue;
+            }
+        }
+        out.push_back(i);
+    }
+    return out;
+}
+
+bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& color,
+                               glm::vec3& dirOut, Ray& ray) const {
+    float add = 0;
+    glm::vec3 toLight;
+    float dist;
+    bool twoSided = f.twoSided || l.twoSided;
+    if (l.type == LightType::Sun) {
+        float angle = l.attenAngle ? glm::dot(s.normal, l.normal) : 1.0f;
+        if (f.twoSided && angle < 0) angle = -angle;
+        add = l.photons * angle;
+        if (add <= 0) return false;
+        color = l.color * add;
+        dirOut = l.normal * (add * gray(l.color));
+        ray.origin = s.origin;
+        ray.dir = l.normal;
+        ray.tmin = 0;
+        ray.tmax = kWorldEnvelope;
+        return true;
+    }
+    if (!f.twoSided && glm::dot(l.origin - s.origin, s.normal) < 0) return false;
+    if (!tree_.clusterVisible(s.cluster, l.cluster)) return false;
+    toLight = l.origin - s.origin;
+    dist = glm::length(toLight);
+    if (dist >= l.envelope || dist <= 0) return false;
+    glm::vec3 dir = toLight / dist;
+    glm::vec3 target = l.origin;
+
+    if (l.type == LightType::Area) {
+        float d = glm::dot(s.origin, l.normal) - l.planeDist;
+        if (d < 3.0f) {
+            if (!l.twoSided && d < -1.0f) return false;
+            if (d > -3.0f && glm::dot(s.normal, l.normal) > 0.9f) return false;  // coplanar with the emitter
+        }
+        glm::vec3 pushed = (d > -8.0f && d < 8.0f) ? s.origin + l.normal * (8.0f - d) : s.origin;
+        if (opt_.faster) {
+            float angle = glm::dot(s.normal, dir);
+            if (f.twoSided && angle < 0) angle = -angle;
+            angle *= -glm::dot(l.normal, dir);
+            if (angle < 0 && twoSided) angle = -angle;
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = l.photons / (dd * dd) * angle;
+        } else {
+            float factor = pointToPolygonFormFactor(pushed, s.normal, l.winding);
+            if (factor <= 0) {
+                if (twoSided && factor < 0) {
+                    factor = -factor;
+                    target = l.origin - l.normal * 2.0f;
+                } else {
+                    return false;
+                }
+            }
+            add = factor * l.add;
+        }
+    } else {
+        float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+        float angle = 1.0f;
+        if (l.attenAngle) {
+            angle = glm::dot(s.normal, dir);
+            if (f.twoSided && angle < 0) angle = -angle;
+        }
+        if (l.angleScale != 0) angle = std::min(1.0f, angle / l.angleScale);
+        if (l.attenLinear) add = std::max(0.0f, angle * l.photons * kLinearScale - dd * l.fade);
+        else add = std::max(0.0f, l.photons / (dd * dd) * angle);
+        if (l.type == LightType::Spot) {
+            float distByNormal = glm::dot(s.origin - l.origin, l.normal);
+            if (distByNormal < 0) return false;
+            glm::vec3 pointAtDist = l.origin + l.normal * distByNormal;
+            float radiusAtDist = l.radiusByDist * distByNormal;
+            float sampleRadius = glm::length(s.origin - pointAtDist);
+            if (sampleRadius >= radiusAtDist) return false;
+            if (sampleRadius > radiusAtDist - 32.0f) add = std::max(0.0f, add * (radiusAtDist - sampleRadius) / 32.0f);
+        }
+    }
+    if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
+    color = l.color * add;
+    dirOut = dir * (add * gray(l.color));
+    glm::vec3 seg = target - s.origin;
+    float len = glm::length(seg);
+    ray.origin = s.origin;
+    ray.dir = len > 0 ? seg / len : dir;
+    ray.tmin = 0;
+    ray.tmax = len;
+    return true;
+}
+
+void Illuminator::illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
+                             const std::vector<uint32_t>& lights, std::span<SampleLight> out) const {
+    std::vector<uint32_t> idx;
+    std::vector<Ray> rays;
+    std::vector<glm::vec3> colors, dirs;
+    std::vector<uint8_t> occ;
+    bool trace = !opt_.notrace && flags.receiveShadows;
+    uint64_t traced = 0;
+    for (uint32_t li : lights) {
+        const Light& l = lights_[li];
+        idx.clear();
+        rays.clear();
+        colors.clear();
+        dirs.clear();
+        for (uint32_t i = 0; i < samples.size(); ++i) {
+            const SurfaceSample& s = samples[i];
+            if (s.cluster < 0) continue;
+            glm::vec3 c, d;
+            Ray r;
+            if (!contribution(l, s, flags, c, d, r)) continue;
+            idx.push_back(i);
+            rays.push_back(r);
+            colors.push_back(c);
+            dirs.push_back(d);
+        }
+        if (idx.empty()) continue;
+        bool isSun = l.type == LightType::Sun;
+        if (!trace || (isSun && flags.forceSunlight)) {
+            for (size_t k = 0; k < idx.size(); ++k) {
+                out[idx[k]].color += colors[k];
+                out[idx[k]].dir += dirs[k];
+            }
+            continue;
+        }
+        traced += idx.size();
+        if (!isSun && !scene_.hasSpecial()) {
+            occ.resize(rays.size());
+            scene_.occludedBatch(rays, occ);
+            for (size_t k = 0; k < idx.size(); ++k)
+                if (!occ[k]) {
+                    out[idx[k]].color += colors[k];
+                    out[idx[k]].dir += dirs[k];
+                }
+            continue;
+        }
+        for (size_t k = 0; k < idx.size(); ++k) {
+            Transmission t = isSun ? scene_.toSky(rays[k], l.skyShader) : scene_.transmission(rays[k]);
+            if (t.blocked()) continue;
+            out[idx[k]].color += colors[k] * t.color;
+            out[idx[k]].dir += dirs[k];
+        }
+    }
+    rays_.fetch_add(traced, std::memory_order_relaxed);
+}
+
+void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
+    out.clear();
+    uint64_t traced = 0;
+    for (const Light& l : lights_) {
+        if (!l.grid) continue;
+        float add = 0;
+        Ray ray;
+        ray.origin = p;
+        glm::vec3 dir;
+        if (l.type == LightType::Sun) {
+            add = l.photons;
+            if (add <= 0) continue;
+            dir = l.normal;
+            ray.dir = dir;
+            ray.tmax = kWorldEnvelope;
+            ++traced;
+            Transmission t = opt_.notrace ? Transmission{} : scene_.toSky(ray, l.skyShader);
+            if (!opt_.notrace && t.blocked()) continue;
+            out.push_back({l.color * add * t.color, dir});
+            continue;
+        }
+        if (!tree_.clusterVisible(cluster, l.cluster)) continue;
+        if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) continue;
+        glm::vec3 toLight = l.origin - p;
+        float dist = glm::length(toLight);
+        if (dist > l.envelope || dist <= 0) continue;
+        dir = toLight / dist;
+        glm::vec3 target = l.origin;
+        if (l.type == LightType::Area) {
+            if (opt_.faster) {
+                float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+                add = l.photons / (dd * dd);
+            } else {
+                float d = glm::dot(p, l.normal) - l.planeDist;
+                if (!l.twoSided && d < -1.0f) continue;
+                glm::vec3 pushed = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
+                float factor = pointToPolygonFormFactor(pushed, dir, l.winding);
+                if (factor == 0) continue;
+                if (factor < 0) {
+                    if (!l.twoSided) continue;
+                    factor = -factor;
+                }
+                add = factor * l.add;
+            }
+        } else {
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = l.attenLinear ? std::max(0.0f, l.photons * kLinearScale - dd * l.fade) : l.photons / (dd * dd);
+            if (l.type == LightType::Spot) {
+                float distByNormal = glm::dot(p - l.origin, l.normal);
+                if (distByNormal < 0) continue;
+                float radiusAtDist = l.radiusByDist * distByNormal;
+                float sampleRadius = glm::length(p - (l.origin + l.normal * distByNormal));
+                if (sampleRadius >= radiusAtDist) continue;
+                if (sampleRadius > radiusAtDist - 32.0f) add *= (radiusAtDist - sampleRadius) / 32.0f;
+            }
+        }
+        if (add <= 0 || (l.fast && add <= l.falloffTolerance)) continue;
+        glm::vec3 color = l.color * add;
+        if (!opt_.notrace) {
+            glm::vec3 seg = target - p;
+            ray.tmax = glm::length(seg);
+            ray.dir = ray.tmax > 0 ? seg / ray.tmax : dir;
+            ++traced;
+            Transmission t = scene_.transmission(ray);
+            if (t.blocked()) continue;
+            color *= t.color;
+        }
+        out.push_back({color, dir});
+    }
+    rays_.fetch_add(traced, std::memory_order_relaxed);
+}
+
+}  // namespace q3

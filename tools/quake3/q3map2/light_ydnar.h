@@ -1,0 +1,71 @@
+// Illumination: how much of each light reaches a surface sample (luxel or
+// vertex) or a point in space (grid), with q3map2's light model, traced
+// through the shared scene. Used by lightmaps, vertex light and the grid.
+#pragma once
+
+#include <atomic>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "bsp/bsp_tree.h"
+#include "light_options.h"
+#include "light_sources.h"
+#include "trace/trace_scene.h"
+
+namespace q3 {
+
+struct SurfaceSample {
+    glm::vec3 origin{0};
+    glm::vec3 normal{0, 0, 1};
+    int cluster = -1;  // -1: not lit (in solid)
+};
+
+struct SampleLight {
+    glm::vec3 color{0};
+    glm::vec3 dir{0};  // brightness-weighted light direction (deluxe maps)
+};
+
+struct SampleFlags {
+    bool twoSided = false;
+    bool receiveShadows = true;
+    bool forceSunlight = false;
+};
+
+class Illuminator {
+public:
+    Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights, const LightOptions& opt);
+
+    // Indices of the lights that may reach samples inside [mins, maxs] in any
+    // of `clusters` (envelope, PVS and plane culling).
+    std::vector<uint32_t> candidates(const glm::vec3& mins, const glm::vec3& maxs, const std::vector<int>& clusters) const;
+
+    // Adds every candidate light's contribution to out[i] for samples[i].
+    // Lights are taken in index order, so results do not depend on threads.
+    void illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
+                    const std::vector<uint32_t>& lights, std::span<SampleLight> out) const;
+
+    // Contributions of every grid light to a point in space (no surface
+    // normal), each with its direction; for the light grid.
+    struct PointContribution {
+        glm::vec3 color, dir;
+    };
+    void pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const;
+
+    uint64_t raysTraced() const { return rays_.load(); }
+    const std::vector<Light>& lights() const { return lights_; }
+
+private:
+    // Returns the unoccluded contribution and fills the shadow ray; false
+    // when the light cannot reach the sample at all.
+    bool contribution(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& color, glm::vec3& dir,
+                      Ray& ray) const;
+    const TraceScene& scene_;
+    const BspTree& tree_;
+    const std::vector<Light>& lights_;
+    const LightOptions& opt_;
+    mutable std::atomic<uint64_t> rays_{0};
+};
+
+}  // namespace q3

@@ -1,0 +1,521 @@
+#include "lightmaps_ydnar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <glm/geometric.hpp>
+#include <map>
+#include <tuple>
+#include <unordered_map>
+
+#include "bsp/patch_mesh.h"
+#include "common/strings.h"
+
+namespace q3 {
+
+namespace {
+
+glm::vec3 gv(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+void projectionAxes(int axis, int& s, int& t) {
+    if (axis == 0) {
+        s = 1;
+        t = 2;
+    } else if (axis == 1) {
+        s = 0;
+        t = 2;
+    } else {
+        s = 0;
+        t = 1;
+    }
+}
+
+struct Extent {
+    double minS = 1e30, maxS = -1e30, minT = 1e30, maxT = -1e30;
+    void add(double s, double t) {
+        minS = std::min(minS, s);
+        maxS = std::max(maxS, s);
+        minT = std::min(minT, t);
+        maxT = std::max(maxT, t);
+    }
+    void add(const Extent& e) {
+        minS = std::min(minS, e.minS);
+        maxS = std::max(maxS, e.maxS);
+        minT = std::min(minT, e.minT);
+        maxT = std::max(maxT, e.maxT);
+    }
+    // Luxels needed at sample size ss: centres from floor(min) to floor(max) + 1.
+    int width(double ss) const { return int(std::floor(maxS / ss) - std::floor(minS / ss)) + 2; }
+    int height(double ss) const { return int(std::floor(maxT / ss) - std::floor(minT / ss)) + 2; }
+};
+
+Extent surfaceExtent(const Bsp& b, const BspSurface& s, int sAxis, int tAxis) {
+    Extent e;
+    for (int i = 0; i < s.numVerts; ++i) {
+        const Vec3f& p = b.drawVerts[size_t(s.firstVert + i)].xyz;
+        e.add(p[sAxis], p[tAxis]);
+    }
+    return e;
+}
+
+}  // namespace
+
+glm::vec2 RawLightmap::vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) const {
+    const BspSurface& s = bsp.surfaces[surface];
+    if (patch) {
+        int i = vert % s.patchWidth, j = vert / s.patchWidth;
+        return {float(i) / float(s.patchWidth - 1) * float(width - 1), float(j) / float(s.patchHeight - 1) * float(height - 1)};
+    }
+    const Vec3f& p = bsp.drawVerts[size_t(s.firstVert + vert)].xyz;
+    return {float(double(p[sAxis]) / sampleSize - baseS), float(double(p[tAxis]) / sampleSize - baseT)};
+}
+
+LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
+                               Log& log) {
+    LightmapLayout layout;
+    layout.surfaceRaw.assign(b.surfaces.size(), -1);
+    const int maxSize = std::max(4, opt.lightmapSize);
+
+    // Planar surfaces grouped by what must agree to share a projection.
+    using Key = std::tuple<int, int, int, int, int, long, long, long, long, int>;
+    std::map<Key, std::vector<uint32_t>> groups;
+    std::vector<uint32_t> singles;
+    for (uint32_t i = 0; i < b.surfaces.size(); ++i) {
+        const SurfaceSettings& ss = settings[i];
+        if (ss.lighting != SurfaceLighting::Lightmap) continue;
+        const BspSurface& s = b.surfaces[i];
+        if (s.surfaceType == SurfacePlanar) {
+            const Vec3f& p0 = b.drawVerts[size_t(s.firstVert)].xyz;
+            float dist = glm::dot(ss.planeNormal, gv(p0));
+            Key k{s.shaderNum, ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
+                  std::lround(ss.planeNormal.x * 1000), std::lround(ss.planeNormal.y * 1000),
+                  std::lround(ss.planeNormal.z * 1000), std::lround(dist * 8), s.fogNum};
+            groups[k].push_back(i);
+        } else {
+            singles.push_back(i);
+        }
+    }
+
+    auto finishRaw = [&](RawLightmap& raw, const Extent& e) {
+        raw.baseS = std::floor(e.minS / raw.sampleSize);
+        raw.baseT = std::floor(e.minT / raw.sampleSize);
+        raw.width = e.width(raw.sampleSize);
+        raw.height = e.height(raw.sampleSize);
+    };
+    auto growToFit = [&](int& sampleSize, const std::function<std::pair<int, int>(int)>& size) {
+        auto [w, h] = size(sampleSize);
+        if (w <= maxSize && h <= maxSize) return false;
+        while (w > maxSize || h > maxSize) {
+            int m = std::max(w, h);
+            sampleSize = std::max(sampleSize + 1, int(std::ceil(double(sampleSize) * double(m) / double(maxSize - 2))));
+            std::tie(w, h) = size(sampleSize);
+        }
+        return true;
+    };
+
+    for (auto& [key, members] : groups) {
+        int axis = std::get<2>(key), sAxis, tAxis;
+        projectionAxes(axis, sAxis, tAxis);
+        std::vector<RawLightmap> open;
+        std::vector<Extent> extents;
+        for (uint32_t si : members) {
+            Extent e = surfaceExtent(b, b.surfaces[si], sAxis, tAxis);
+            int ss = settings[si].sampleSize;
+            bool placed = false;
+            for (size_t k = 0; k < open.size() && !placed; ++k) {
+                if (open[k].sampleSize != ss) continue;
+                Extent merged = extents[k];
+                merged.add(e);
+                if (merged.width(ss) <= maxSize && merged.height(ss) <= maxSize) {
+                    open[k].surfaces.push_back(si);
+                    extents[k] = merged;
+                    placed = true;
+                }
+            }
+            if (placed) continue;
+            RawLightmap raw;
+            raw.axis = axis;
+            raw.sAxis = sAxis;
+            raw.tAxis = tAxis;
+            raw.sampleSize = ss;
+            if (growToFit(raw.sampleSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); })) {
+                ++layout.grownSurfaces;
+                if (opt.debugSampleSize || layout.grownSurfaces <= 3)
+                    log.verbose(format("surface %u is too large for sample size %d and lightmap size %d: using %d", si,
+                                       ss, maxSize, raw.sampleSize));
+            }
+            raw.surfaces.push_back(si);
+            open.push_back(std::move(raw));
+            extents.push_back(e);
+        }
+        for (size_t k = 0; k < open.size(); ++k) {
+            finishRaw(open[k], extents[k]);
+            layout.raws.push_back(std::move(open[k]));
+        }
+    }
+
+    for (uint32_t si : singles) {
+        const BspSurface& s = b.surfaces[si];
+        RawLightmap raw;
+        raw.sampleSize = settings[si].sampleSize;
+        raw.surfaces.push_back(si);
+        if (s.surfaceType == SurfacePatch) {
+            raw.patch = true;
+            const BspDrawVert* ctrl = &b.drawVerts[size_t(s.firstVert)];
+            float lu = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, true);
+            float lv = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, false);
+            auto size = [&](int ss) {
+                return std::make_pair(std::max(2, int(std::ceil(lu / float(ss))) + 1),
+                                      std::max(2, int(std::ceil(lv / float(ss))) + 1));
+            };
+            if (growToFit(raw.sampleSize, size)) ++layout.grownSurfaces;
+            std::tie(raw.width, raw.height) = size(raw.sampleSize);
+        } else {
+            raw.axis = settings[si].axis;
+            projectionAxes(raw.axis, raw.sAxis, raw.tAxis);
+            Extent e = surfaceExtent(b, s, raw.sAxis, raw.tAxis);
+            if (growToFit(raw.sampleSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
+                ++layout.grownSurfaces;
+            finishRaw(raw, e);
+        }
+        layout.raws.push_back(std::move(raw));
+    }
+
+    // Deterministic order (by first surface), then the surface -> raw map.
+    std::sort(layout.raws.begin(), layout.raws.end(),
+              [](const RawLightmap& x, const RawLightmap& y) { return x.surfaces.front() < y.surfaces.front(); });
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        RawLightmap& raw = layout.raws[r];
+        for (uint32_t si : raw.surfaces) layout.surfaceRaw[si] = int32_t(r);
+        const SurfaceSettings& ss = settings[raw.surfaces.front()];
+        raw.shader = ss.shader;
+        raw.sampleOffset = ss.shader ? ss.shader->lightmapSampleOffset : 1.0f;
+        raw.brightness = ss.shader ? ss.shader->lightmapBrightness : 1.0f;
+        raw.flags.receiveShadows = ss.receiveShadows;
+        raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
+        raw.flags.twoSided = ss.shader && ss.shader->twoSided;
+        if (!raw.patch) {
+            for (uint32_t si : raw.surfaces) {
+                const BspSurface& s = b.surfaces[si];
+                const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+                for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+                    LightmapTriangle t;
+                    t.surface = si;
+                    for (int c = 0; c < 3; ++c) {
+                        int vi = b.drawIndexes[size_t(s.firstIndex + k + c)];
+                        t.p[c] = raw.vertexLuxel(b, si, vi);
+                        t.w[c] = gv(v[vi].xyz);
+                        t.n[c] = gv(v[vi].normal);
+                        if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
+                    }
+                    raw.tris.push_back(t);
+                }
+            }
+        }
+    }
+    return layout;
+}
+
+namespace {
+
+// Barycentric coordinates of p in the 2D triangle, and how far outside it
+// p lies (0 when inside), in luxels.
+bool barycentric(const LightmapTriangle& t, const glm::vec2& p, float& l0, float& l1, float& l2, float& outside) {
+    glm::vec2 e1 = t.p[1] - t.p[0], e2 = t.p[2] - t.p[0], d = p - t.p[0];
+    float det = e1.x * e2.y - e1.y * e2.x;
+    if (std::fabs(det) < 1e-8f) return false;
+    l1 = (d.x * e2.y - d.y * e2.x) / det;
+    l2 = (e1.x * d.y - e1.y * d.x) / det;
+    l0 = 1 - l1 - l2;
+    outside = 0;
+    const glm::vec2* P = t.p;
+    float ls[3] = {l0, l1, l2};
+    for (int k = 0; k < 3; ++k) {
+        if (ls[k] >= 0) continue;
+        // Distance to the edge opposite vertex k: the barycentric coordinate
+        // times the height of the triangle over that edge.
+        glm::vec2 a = P[(k + 1) % 3], b = P[(k + 2) % 3];
+        float len = glm::length(b - a);
+        if (len < 1e-6f) continue;
+        float height = std::fabs(det) / len;
+        outside = std::max(outside, -ls[k] * height);
+    }
+    return true;
+}
+
+void fromTriangle(const LightmapTriangle& t, float l0, float l1, float l2, glm::vec3& pos, glm::vec3& normal) {
+    pos = t.w[0] * l0 + t.w[1] * l1 + t.w[2] * l2;
+    float c0 = std::max(0.0f, l0), c1 = std::max(0.0f, l1), c2 = std::max(0.0f, l2), s = c0 + c1 + c2;
+    if (s <= 0) s = c0 = 1;
+    glm::vec3 n = (t.n[0] * c0 + t.n[1] * c1 + t.n[2] * c2) / s;
+    float l = glm::length(n);
+    normal = l > 1e-6f ? n / l : glm::vec3(0, 0, 1);
+}
+
+// Offsets the point along the normal and out of solid, as q3map2 does:
+// first as is, then nudged half a luxel in the lightmap plane.
+int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& normal, const glm::vec3& sDir,
+                const glm::vec3& tDir, float luxelSize) {
+    float p[3] = {origin.x, origin.y, origin.z};
+    int c = tree.clusterForPoint(p, 0.125f);
+    if (c >= 0) return c;
+    static const float nudges[8][2] = {{-0.5f, 0}, {0.5f, 0}, {0, 0.5f}, {0, -0.5f},
+                                       {-0.5f, 0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, -0.5f}};
+    for (const auto& n : nudges) {
+        glm::vec3 o = origin + (sDir * n[0] + tDir * n[1]) * luxelSize;
+        float q[3] = {o.x, o.y, o.z};
+        c = tree.clusterForPoint(q, 0.125f);
+        if (c >= 0) {
+            origin = o;
+            return c;
+        }
+    }
+    glm::vec3 o = origin + normal;
+    float q[3] = {o.x, o.y, o.z};
+    c = tree.clusterForPoint(q, 0.125f);
+    if (c >= 0) origin = o;
+    return c;
+}
+
+glm::vec3 axisDir(int axis) {
+    glm::vec3 d(0);
+    d[axis] = 1;
+    return d;
+}
+
+}  // namespace
+
+bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
+               SurfaceSample& out) {
+    glm::vec3 pos, normal, sDir, tDir;
+    if (raw.patch) {
+        const BspSurface& s = bsp.surfaces[raw.surfaces.front()];
+        float u = raw.width > 1 ? fx / float(raw.width - 1) : 0, v = raw.height > 1 ? fy / float(raw.height - 1) : 0;
+        BspDrawVert dv = evaluatePatch(&bsp.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, u, v);
+        pos = gv(dv.xyz);
+        normal = gv(dv.normal);
+        if (glm::length(normal) < 0.5f) normal = glm::vec3(0, 0, 1);
+        glm::vec3 ref = std::fabs(normal.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+        sDir = glm::normalize(glm::cross(ref, normal));
+        tDir = glm::cross(normal, sDir);
+    } else {
+        int ti = raw.luxelTri[size_t(luxel)];
+        if (ti < 0) return false;
+        const LightmapTriangle& t = raw.tris[size_t(ti)];
+        float l0, l1, l2, outside;
+        if (!barycentric(t, {fx, fy}, l0, l1, l2, outside)) return false;
+        fromTriangle(t, l0, l1, l2, pos, normal);
+        sDir = axisDir(raw.sAxis);
+        tDir = axisDir(raw.tAxis);
+    }
+    out.normal = normal;
+    out.origin = pos + normal * raw.sampleOffset;
+    out.cluster = placeSample(tree, out.origin, normal, sDir, tDir, float(raw.sampleSize));
+    return true;
+}
+
+void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
+    size_t n = raw.luxelCount();
+    raw.samples.assign(n, SurfaceSample{});
+    raw.luxelTri.assign(n, -1);
+    if (!raw.patch) {
+        std::vector<float> best(n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
+        std::vector<uint8_t> inside(n, 0);
+        for (size_t ti = 0; ti < raw.tris.size(); ++ti) {
+            const LightmapTriangle& t = raw.tris[ti];
+            float minx = std::min({t.p[0].x, t.p[1].x, t.p[2].x}), maxx = std::max({t.p[0].x, t.p[1].x, t.p[2].x});
+            float miny = std::min({t.p[0].y, t.p[1].y, t.p[2].y}), maxy = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
+            int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(raw.width - 1, int(std::ceil(maxx)) + 1);
+            int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(raw.height - 1, int(std::ceil(maxy)) + 1);
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) {
+                    float l0, l1, l2, outside;
+                    if (!barycentric(t, {float(x), float(y)}, l0, l1, l2, outside)) continue;
+                    size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                    bool in = outside <= 1e-4f;
+                    if (inside[i] && !in) continue;
+                    if ((in && !inside[i]) || outside < best[i]) {
+                        best[i] = outside;
+                        inside[i] = in;
+                        raw.luxelTri[i] = int32_t(ti);
+                    }
+                }
+        }
+    }
+    for (int y = 0; y < raw.height; ++y)
+        for (int x = 0; x < raw.width; ++x) {
+            size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+            if (!raw.patch && raw.luxelTri[i] < 0) continue;
+            SurfaceSample s;
+            if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s)) continue;
+            raw.samples[i] = s;
+            if (raw.patch) raw.luxelTri[i] = 0;
+        }
+    raw.mins = glm::vec3(1e30f);
+    raw.maxs = glm::vec3(-1e30f);
+    raw.clusters.clear();
+    for (const SurfaceSample& s : raw.samples) {
+        if (s.cluster < 0) continue;
+        raw.mins = glm::min(raw.mins, s.origin);
+        raw.maxs = glm::max(raw.maxs, s.origin);
+        raw.clusters.push_back(s.cluster);
+    }
+    std::sort(raw.clusters.begin(), raw.clusters.end());
+    raw.clusters.erase(std::unique(raw.clusters.begin(), raw.clusters.end()), raw.clusters.end());
+}
+
+double StoredLightmaps::packingRatio() const {
+    size_t total = pages.size() * size_t(pageSize) * size_t(pageSize);
+    return total ? double(usedTexels) / double(total) : 0.0;
+}
+
+namespace {
+
+struct Shelf {
+    int y, height, x;
+};
+struct Page {
+    std::vector<Shelf> shelves;
+    int nextY = 0;
+};
+
+// First fit over pages, tightest shelf within a page; new shelves open below.
+bool placeRect(std::vector<Page>& pages, int size, int w, int h, int& page, int& px, int& py) {
+    for (size_t p = 0;; ++p) {
+        if (p == pages.size()) pages.emplace_back();
+        Page& pg = pages[p];
+        int bestShelf = -1;
+        for (size_t s = 0; s < pg.shelves.size(); ++s) {
+            const Shelf& sh = pg.shelves[s];
+            if (sh.height >= h && sh.x + w <= size &&
+                (bestShelf < 0 || sh.height < pg.shelves[size_t(bestShelf)].height))
+                bestShelf = int(s);
+        }
+        if (bestShelf >= 0) {
+            Shelf& sh = pg.shelves[size_t(bestShelf)];
+            page = int(p);
+            px = sh.x;
+            py = sh.y;
+            sh.x += w;
+            return true;
+        }
+        if (pg.nextY + h <= size && w <= size) {
+            pg.shelves.push_back({pg.nextY, h, w});
+            page = int(p);
+            px = 0;
+            py = pg.nextY;
+            pg.nextY += h;
+            return true;
+        }
+        if (pg.shelves.empty()) return false;  // does not fit an empty page
+    }
+}
+
+}  // namespace
+
+StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
+                               const LightOptions& opt, const ColorConversion& cc) {
+    StoredLightmaps out;
+    out.pageSize = opt.lightmapSize;
+    const int P = out.pageSize;
+    const bool collapse = !opt.noCollapse && !opt.deluxe;
+    struct Encoded {
+        int w, h;
+        std::vector<uint8_t> rgb, dir;
+        int page = -1, x = 0, y = 0;
+        int sameAs = -1;
+        bool uniform = false;
+    };
+    std::vector<Encoded> enc(layout.raws.size());
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        const RawLightmap& raw = layout.raws[r];
+        const LuxelStore& st = stores[r];
+        Encoded& e = enc[r];
+        e.w = raw.width;
+        e.h = raw.height;
+        e.rgb.resize(raw.luxelCount() * 3);
+        float scale = raw.brightness * opt.brightness;
+        for (size_t i = 0; i < raw.luxelCount(); ++i) {
+            auto b = colorToBytes(st.light[i], scale, cc);
+            std::memcpy(&e.rgb[i * 3], b.data(), 3);
+        }
+        if (opt.deluxe) {
+            e.dir.resize(raw.luxelCount() * 3);
+            for (size_t i = 0; i < raw.luxelCount(); ++i) {
+                glm::vec3 d = st.dir[i];
+                float l = glm::length(d);
+                d = l > 1e-8f ? d / l : raw.samples[i].normal;
+                for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));
+            }
+        }
+        if (collapse) {
+            bool uniform = true;
+            for (size_t i = 1; i < raw.luxelCount() && uniform; ++i)
+                uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0;
+            if (uniform && raw.luxelCount() > 1) {
+                e.uniform = true;
+                e.w = e.h = 1;
+                e.rgb.resize(3);
+                ++out.collapsedUniform;
+            }
+        }
+    }
+    // Identical lightmaps share one place.
+    if (collapse) {
+        std::unordered_map<std::string, int> seen;
+        for (size_t r = 0; r < enc.size(); ++r) {
+            std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
+            auto [it, fresh] = seen.emplace(std::move(key), int(r));
+            if (!fresh) {
+                enc[r].sameAs = it->second;
+                ++out.shared;
+            }
+        }
+    }
+    // Pack tall ones first.
+    std::vector<size_t> order;
+    for (size_t r = 0; r < enc.size(); ++r)
+        if (enc[r].sameAs < 0) order.push_back(r);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        return enc[a].h != enc[b].h ? enc[a].h > enc[b].h : enc[a].w > enc[b].w;
+    });
+    std::vector<Page> pages;
+    for (size_t r : order) {
+        Encoded& e = enc[r];
+        if (!placeRect(pages, P, e.w, e.h, e.page, e.x, e.y))
+            throw std::runtime_error(format("lightmap of %dx%d does not fit a %d page", e.w, e.h, P));
+        out.usedTexels += size_t(e.w) * size_t(e.h);
+    }
+    out.pages.assign(pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P) * 3, 0));
+    if (opt.deluxe) out.deluxePages.assign(pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P) * 3, 127));
+    for (size_t r : order) {
+        const Encoded& e = enc[r];
+        for (int y = 0; y < e.h; ++y) {
+            std::memcpy(&out.pages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3], &e.rgb[size_t(y * e.w) * 3],
+                        size_t(e.w) * 3);
+            if (opt.deluxe)
+                std::memcpy(&out.deluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
+                            &e.dir[size_t(y * e.w) * 3], size_t(e.w) * 3);
+        }
+    }
+    // Drawvert lightmap coordinates and surface page numbers.
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        const RawLightmap& raw = layout.raws[r];
+        const Encoded& e = enc[enc[r].sameAs >= 0 ? size_t(enc[r].sameAs) : r];
+        int pageNum = opt.deluxe ? e.page * 2 : e.page;
+        for (uint32_t si : raw.surfaces) {
+            BspSurface& s = bsp.surfaces[si];
+            s.lightmapNum = pageNum;
+            for (int v = 0; v < s.numVerts; ++v) {
+                BspDrawVert& dv = bsp.drawVerts[size_t(s.firstVert + v)];
+                glm::vec2 l = e.w == 1 && e.h == 1 ? glm::vec2(0) : raw.vertexLuxel(bsp, si, v);
+                dv.lightmap[0] = (float(e.x) + l.x + 0.5f) / float(P);
+                dv.lightmap[1] = (float(e.y) + l.y + 0.5f) / float(P);
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace q3

@@ -1,0 +1,86 @@
+// Lightmap layout and storage: raw lightmaps (one or more surfaces sharing
+// a projection, or one patch), luxel placement on the surfaces, and at the
+// end packing into pages with collapse of uniform and identical lightmaps.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "color_convert.h"
+#include "light_store.h"
+#include "light_ydnar.h"
+#include "surface_settings.h"
+
+namespace q3 {
+
+struct LightmapTriangle {
+    glm::vec2 p[3];   // luxel coordinates
+    glm::vec3 w[3];   // world positions
+    glm::vec3 n[3];   // vertex normals
+    uint32_t surface = 0;
+};
+
+struct RawLightmap {
+    std::vector<uint32_t> surfaces;
+    int sampleSize = 16;
+    int axis = 2;          // projection axis; unused for patches
+    bool patch = false;
+    int width = 0, height = 0;
+    double baseS = 0, baseT = 0;  // luxel x = world[sAxis] / sampleSize - baseS
+    int sAxis = 0, tAxis = 1;
+    std::vector<LightmapTriangle> tris;
+    std::vector<int32_t> luxelTri;  // per luxel: triangle that maps it, -1 unmapped
+    std::vector<SurfaceSample> samples;  // per luxel, the sample point (cluster -1: unlit)
+    SampleFlags flags;
+    float sampleOffset = 1.0f;
+    float brightness = 1.0f;
+    const ShaderInfo* shader = nullptr;
+    glm::vec3 mins{1e30f}, maxs{-1e30f};  // bounds of the sample points
+    std::vector<int> clusters;            // distinct clusters of the samples
+
+    size_t luxelCount() const { return size_t(width) * size_t(height); }
+    // Luxel coordinates of a drawvert of one of this lightmap's surfaces.
+    glm::vec2 vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) const;
+};
+
+struct LightmapLayout {
+    std::vector<RawLightmap> raws;
+    std::vector<int32_t> surfaceRaw;  // per BSP surface, -1 when not lightmapped
+    size_t grownSurfaces = 0;         // surfaces whose sample size grew to fit a page
+};
+
+// Builds raw lightmaps for every lightmapped surface: planar surfaces with
+// the same shader, plane, sample size and entity share one while it fits
+// the page; other surfaces and patches get their own.
+LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
+                               Log& log);
+
+// Places every luxel's sample point on its surface (offset along the
+// normal and nudged out of solid).
+void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree);
+
+// A sample at luxel coordinates (fx, fy), for supersampling; false when the
+// position cannot be mapped onto the surface.
+bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
+               SurfaceSample& out);
+
+// Result of storage: what ends up in lump 14 (or external files).
+struct StoredLightmaps {
+    int pageSize = 128;
+    std::vector<std::vector<uint8_t>> pages;      // RGB, pageSize^2 * 3 each
+    std::vector<std::vector<uint8_t>> deluxePages;  // same layout, when -deluxe
+    size_t usedTexels = 0;
+    size_t collapsedUniform = 0, shared = 0;
+    double packingRatio() const;
+};
+
+// Encodes the float store to bytes, collapses uniform lightmaps to one
+// texel and shares identical ones (unless -nocollapse or -deluxe), packs
+// them into pages and writes drawvert lightmap st and surface lightmapNum.
+StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
+                               const LightOptions& opt, const ColorConversion& cc);
+
+}  // namespace q3

@@ -1,0 +1,173 @@
+#include "luxel_lighting.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+
+#include "light_dirt.h"
+
+namespace q3 {
+
+namespace {
+
+float maxDiff(const glm::vec3& a, const glm::vec3& b) {
+    glm::vec3 d = glm::abs(a - b);
+    return std::max({d.x, d.y, d.z});
+}
+
+// Lights `count` sub-samples per luxel on an n x n grid inside the luxel and
+// returns their averages; luxels where no sub-sample maps keep `fallback`.
+void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
+                 const std::vector<size_t>& luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
+    std::vector<SurfaceSample> subs;
+    std::vector<size_t> owner;
+    std::vector<uint32_t> perLuxel(luxels.size(), 0);
+    for (size_t k = 0; k < luxels.size(); ++k) {
+        size_t i = luxels[k];
+        int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+        for (int sy = 0; sy < n; ++sy)
+            for (int sx = 0; sx < n; ++sx) {
+                float fx = float(x) + (float(sx) + 0.5f) / float(n) - 0.5f;
+                float fy = float(y) + (float(sy) + 0.5f) / float(n) - 0.5f;
+                SurfaceSample s;
+                if (!subSample(raw, ctx.bsp, ctx.tree, int(i), fx, fy, s) || s.cluster < 0) {
+                    if (darkOutside) ++perLuxel[k];  // counts as black
+                    continue;
+                }
+                subs.push_back(s);
+                owner.push_back(k);
+                ++perLuxel[k];
+            }
+    }
+    std::vector<SampleLight> lit(subs.size());
+    ctx.illum.illuminate(subs, raw.flags, lights, lit);
+    std::vector<SampleLight> sum(luxels.size());
+    for (size_t j = 0; j < subs.size(); ++j) {
+        sum[owner[j]].color += lit[j].color;
+        sum[owner[j]].dir += lit[j].dir;
+    }
+    for (size_t k = 0; k < luxels.size(); ++k) {
+        if (perLuxel[k] == 0) continue;
+        result[luxels[k]].color = sum[k].color / float(perLuxel[k]);
+        result[luxels[k]].dir = sum[k].dir / float(perLuxel[k]);
+    }
+}
+
+}  // namespace
+
+void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const LuxelLightingContext& ctx) {
+    const LightOptions& opt = ctx.opt;
+    store.resize(raw.width, raw.height);
+    const size_t n = raw.luxelCount();
+    std::vector<uint32_t> lights;
+    if (!raw.clusters.empty()) lights = ctx.illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
+
+    std::vector<SampleLight> lit(n);
+    std::vector<size_t> mapped;
+    for (size_t i = 0; i < n; ++i)
+        if (raw.samples[i].cluster >= 0) mapped.push_back(i);
+    if (opt.superSample > 1) {
+        superSample(raw, ctx, lights, mapped, opt.superSample, lit, opt.dark);
+    } else {
+        ctx.illum.illuminate(raw.samples, raw.flags, lights, lit);
+    }
+
+    // Adaptive supersampling where a luxel disagrees with a neighbour.
+    if (opt.samples > 1 && !lights.empty()) {
+        const float threshold = 4.0f;
+        std::vector<size_t> redo;
+        for (size_t i : mapped) {
+            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+            bool differs = false;
+            for (int d = 0; d < 4 && !differs; ++d) {
+                int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
+                if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                if (raw.samples[j].cluster < 0) continue;
+                differs = maxDiff(lit[i].color, lit[j].color) > threshold;
+            }
+            if (differs) redo.push_back(i);
+        }
+        if (!redo.empty()) {
+            std::vector<SampleLight> refined = lit;
+            superSample(raw, ctx, lights, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
+            lit.swap(refined);
+        }
+    }
+
+    // Ambient, minlight, dirt.
+    std::vector<float> dirt;
+    if (opt.dirty && !(raw.shader && raw.shader->noDirty)) {
+        dirt = dirtForSamples(raw.samples, ctx.scene, opt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
+        filterDirt(dirt, raw.width, raw.height, raw.samples);
+    }
+    for (size_t i : mapped) {
+        glm::vec3 c = lit[i].color + ctx.ambient;
+        if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
+        if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
+        c = glm::max(c, ctx.minLight);
+        store.light[i] = c;
+        store.dir[i] = lit[i].dir;
+    }
+
+    // -filter: a 3x3 tent over mapped luxels.
+    std::vector<uint8_t> valid(n, 0);
+    for (size_t i : mapped) valid[i] = 1;
+    if (opt.filter) {
+        std::vector<glm::vec3> src = store.light;
+        for (size_t i : mapped) {
+            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+            glm::vec3 sum(0);
+            float w = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                    if (!valid[j]) continue;
+                    float k = float((dx == 0 ? 2 : 1) * (dy == 0 ? 2 : 1));
+                    sum += src[j] * k;
+                    w += k;
+                }
+            store.light[i] = sum / w;
+        }
+    }
+
+    // Unmapped luxels take the average of mapped neighbours so the engine's
+    // bilinear filter never pulls black into a surface edge.
+    for (int pass = 0; pass < 4; ++pass) {
+        std::vector<size_t> filled;
+        std::vector<glm::vec3> values, dirs;
+        for (size_t i = 0; i < n; ++i) {
+            if (valid[i]) continue;
+            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+            glm::vec3 sum(0), dsum(0);
+            int count = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                    if (!valid[j]) continue;
+                    sum += store.light[j];
+                    dsum += store.dir[j];
+                    ++count;
+                }
+            if (count) {
+                filled.push_back(i);
+                values.push_back(sum / float(count));
+                dirs.push_back(dsum);
+            }
+        }
+        if (filled.empty()) break;
+        for (size_t k = 0; k < filled.size(); ++k) {
+            store.light[filled[k]] = values[k];
+            store.dir[filled[k]] = dirs[k];
+            valid[filled[k]] = 1;
+        }
+    }
+    for (size_t i = 0; i < n; ++i)
+        if (!valid[i]) store.light[i] = glm::max(ctx.ambient, ctx.minLight);
+}
+
+}  // namespace q3

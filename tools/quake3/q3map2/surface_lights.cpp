@@ -1,0 +1,234 @@
+// Lights that shaders create: suns, sky domes and q3map_surfacelight areas.
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <random>
+
+#include "bsp/patch_mesh.h"
+#include "common/strings.h"
+#include "light_sources.h"
+
+namespace q3 {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+glm::vec3 normalizeColor(glm::vec3 c) {
+    float m = std::max({c.x, c.y, c.z});
+    return m > 0 ? c / m : glm::vec3(1);
+}
+
+glm::vec3 sphericalDirection(float angle, float elevation) {
+    return {std::cos(angle) * std::cos(elevation), std::sin(angle) * std::cos(elevation), std::sin(elevation)};
+}
+
+// One sun, or `samples` jittered within `deviance` radians, each with an
+// equal share of the light. The jitter is seeded by the caller.
+void addSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec3& color, float photons, float deviance,
+             int samples, int skyShader, std::mt19937& rng, float skyScale) {
+    samples = std::max(1, samples);
+    std::uniform_real_distribution<float> U(-1, 1);
+    for (int i = 0; i < samples; ++i) {
+        glm::vec3 dir = direction;
+        if (i > 0 && deviance > 0) {
+            float d = std::sqrt(direction.x * direction.x + direction.y * direction.y);
+            float angle = std::atan2(direction.y, direction.x), elevation = std::atan2(direction.z, d);
+            float da, de;
+            do {
+                da = U(rng) * deviance;
+                de = U(rng) * deviance;
+            } while (da * da + de * de > deviance * deviance);
+            dir = sphericalDirection(angle + da, elevation + de);
+        }
+        Light l;
+        l.type = LightType::Sun;
+        l.normal = glm::normalize(dir);
+        l.origin = l.normal * kWorldEnvelope;
+        l.color = color;
+        l.photons = photons / float(samples) * skyScale;
+        l.skyShader = skyShader;
+        out.push_back(l);
+    }
+}
+
+// q3map2's sky dome: (iterations - 1) * 4 azimuths per elevation ring,
+// rings from half an elevation step up to the top, and one sun straight up.
+void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, int skyShader,
+                float skyScale) {
+    if (sky.value <= 0 || sky.iterations < 2) return;
+    const int angleSteps = (sky.iterations - 1) * 4;
+    const float eleStep = 90.0f / float(sky.iterations);
+    const float eleMin = eleStep * 0.5f, eleMax = 90.0f - eleStep * 1.5f;
+    const int elevationSteps = int(1 + std::max(0.0f, (eleMax - eleMin) / eleStep));
+    const int numSuns = angleSteps * elevationSteps + 1;
+    const float photons = sky.value / float(numSuns);
+    const float angleStep = 2 * kPi / float(angleSteps), elevationStep = eleStep * kPi / 180.0f;
+    float elevation = eleMin * kPi / 180.0f, angle = 0;
+    std::mt19937 unused(0);
+    for (int i = 0; i < elevationSteps; ++i) {
+        for (int j = 0; j < angleSteps; ++j) {
+            addSuns(out, sphericalDirection(angle, elevation), color, photons, 0, 1, skyShader, unused, skyScale);
+            angle += angleStep;
+        }
+        elevation += elevationStep;
+        angle += angleStep / float(elevationSteps);
+    }
+    addSuns(out, glm::vec3(0, 0, 1), color, photons, 0, 1, skyShader, unused, skyScale);
+}
+
+using Polygon = std::vector<glm::vec3>;
+
+// Splits `w` by the plane axis = dist into front (>=) and back parts.
+void clipAxial(const Polygon& w, int axis, float dist, Polygon& front, Polygon& back) {
+    const float eps = 0.125f;
+    front.clear();
+    back.clear();
+    for (size_t i = 0; i < w.size(); ++i) {
+        const glm::vec3 &a = w[i], &b = w[(i + 1) % w.size()];
+        float da = a[axis] - dist, db = b[axis] - dist;
+        if (da >= -eps) front.push_back(a);
+        if (da <= eps) back.push_back(a);
+        if ((da > eps && db < -eps) || (da < -eps && db > eps)) {
+            glm::vec3 m = a + (b - a) * (da / (da - db));
+            front.push_back(m);
+            back.push_back(m);
+        }
+    }
+}
+
+float polygonArea(const Polygon& w) {
+    glm::vec3 s(0);
+    for (size_t i = 2; i < w.size(); ++i) s += glm::cross(w[i - 1] - w[0], w[i] - w[0]);
+    return 0.5f * glm::length(s);
+}
+
+struct AreaSource {
+    const ShaderInfo* si;
+    glm::vec3 color;
+    float value;
+    float backsplashFraction, backsplashDistance;
+    int32_t surface;
+    bool twoSided;
+};
+
+void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, const glm::vec3& normalHint,
+              const LightOptions& opt, float subdivide, int depth) {
+    if (w.size() < 3) return;
+    glm::vec3 mins(1e30f), maxs(-1e30f);
+    for (const glm::vec3& p : w) {
+        mins = glm::min(mins, p);
+        maxs = glm::max(maxs, p);
+    }
+    if (depth < 24)
+        for (int axis = 0; axis < 3; ++axis)
+            if (maxs[axis] - mins[axis] > subdivide) {
+                Polygon f, b;
+                clipAxial(w, axis, (maxs[axis] + mins[axis]) * 0.5f, f, b);
+                emitArea(out, src, f, normalHint, opt, subdivide, depth + 1);
+                emitArea(out, src, b, normalHint, opt, subdivide, depth + 1);
+                return;
+            }
+    float area = polygonArea(w);
+    if (area < 1.0f || area > 20000000.0f) return;
+    glm::vec3 n = normalHint;
+    Light l;
+    l.type = LightType::Area;
+    // Store the winding with its right-hand normal along the facing.
+    l.winding = w;
+    if (glm::dot(glm::cross(w[1] - w[0], w[2] - w[0]), n) < 0) std::reverse(l.winding.begin(), l.winding.end());
+    l.photons = src.value * area * kAreaScale * opt.areaScale * opt.scale;
+    l.add = src.value * kFormFactorValueScale * kAreaScale * opt.areaScale * opt.scale;
+    l.color = src.color;
+    l.normal = n;
+    l.origin = (mins + maxs) * 0.5f + n;
+    l.planeDist = glm::dot(l.origin, n);
+    l.twoSided = src.twoSided;
+    l.emitterSurface = src.surface;
+    out.push_back(l);
+    if (src.backsplashFraction > 0 && !src.si->has(ParmSky)) {
+        Light s = l;
+        s.photons = l.photons * 7.0f * src.backsplashFraction;
+        s.add = l.add * 7.0f * src.backsplashFraction;
+        s.winding.clear();
+        for (auto it = w.rbegin(); it != w.rend(); ++it) s.winding.push_back(*it + n * src.backsplashDistance);
+        if (glm::dot(glm::cross(s.winding[1] - s.winding[0], s.winding[2] - s.winding[0]), -n) < 0)
+            std::reverse(s.winding.begin(), s.winding.end());
+        s.origin = l.origin + n * src.backsplashDistance;
+        s.normal = -n;
+        s.planeDist = glm::dot(s.origin, s.normal);
+        s.twoSided = false;
+        s.emitterSurface = -1;
+        out.push_back(std::move(s));
+    }
+}
+
+glm::vec3 vec(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images) {
+    if (si.lightRGB) return normalizeColor({(*si.lightRGB)[0], (*si.lightRGB)[1], (*si.lightRGB)[2]});
+    for (const std::string& c : si.colorImageCandidates())
+        if (auto img = images.get(c)) return normalizeColor({img->averageColor[0], img->averageColor[1], img->averageColor[2]});
+    return glm::vec3(1);
+}
+
+std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions& opt, Log& log) {
+    std::vector<Light> out;
+    const Bsp& b = in.bsp;
+    bool noShaderSun = !in.entities.empty() && in.entities[0].number("_noshadersun").value_or(0) != 0;
+    std::vector<bool> sunDone(b.shaders.size(), false);
+    size_t areaSurfaces = 0;
+    for (size_t i = 0; i < b.surfaces.size(); ++i) {
+        const BspSurface& s = b.surfaces[i];
+        const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
+        if (!sunDone[size_t(s.shaderNum)] && (!si.suns.empty() || !si.skyLights.empty())) {
+            sunDone[size_t(s.shaderNum)] = true;
+            int skyShader = opt.oneSky ? -1 : s.shaderNum;
+            std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
+            if (!noShaderSun)
+                for (const SunParams& sun : si.suns) {
+                    float yaw = sun.yawDegrees * kPi / 180.0f, el = sun.elevationDegrees * kPi / 180.0f;
+                    addSuns(out, sphericalDirection(yaw, el), normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
+                            sun.intensity * opt.scale, sun.devianceDegrees * kPi / 180.0f, sun.samples, skyShader, rng,
+                            opt.skyScale);
+                }
+            glm::vec3 skyColor = shaderLightColor(si, *in.images);
+            for (const SkyLightParams& sky : si.skyLights)
+                addSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, skyShader, opt.skyScale);
+        }
+        if (si.surfaceLight <= 0) continue;
+        if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
+        ++areaSurfaces;
+        AreaSource src{&si,
+                       shaderLightColor(si, *in.images),
+                       si.surfaceLight,
+                       si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
+                       si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,
+                       int32_t(i),
+                       si.has(ParmFog)};
+        float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;
+        auto emitTriangle = [&](const BspDrawVert& a, const BspDrawVert& c, const BspDrawVert& d) {
+            Polygon w = {vec(a.xyz), vec(c.xyz), vec(d.xyz)};
+            glm::vec3 n = vec(a.normal) + vec(c.normal) + vec(d.normal);
+            float l = glm::length(n);
+            if (l < 1e-6f) return;
+            emitArea(out, src, w, n / l, opt, subdivide, 0);
+        };
+        if (s.surfaceType == SurfacePatch) {
+            PatchMesh pm = tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f);
+            for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
+                emitTriangle(pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]], pm.verts[pm.indexes[k + 2]]);
+        } else {
+            const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+            for (int k = 0; k + 2 < s.numIndexes; k += 3)
+                emitTriangle(v[b.drawIndexes[size_t(s.firstIndex + k)]], v[b.drawIndexes[size_t(s.firstIndex + k + 1)]],
+                             v[b.drawIndexes[size_t(s.firstIndex + k + 2)]]);
+        }
+    }
+    log.verbose(format("%zu surfaces emit area light", areaSurfaces));
+    return out;
+}
+
+}  // namespace q3

@@ -1,0 +1,131 @@
+#include "surface_settings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "common/strings.h"
+
+namespace q3 {
+
+int dominantAxis(const glm::vec3& n) {
+    float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+    if (az >= ax && az >= ay) return 2;
+    if (ay >= ax) return 1;
+    return 0;
+}
+
+namespace {
+
+std::optional<double> firstNumber(const Entity& e, std::initializer_list<const char*> keys) {
+    for (const char* k : keys)
+        if (auto v = e.number(k)) return v;
+    return std::nullopt;
+}
+
+glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
+    glm::vec3 n(0);
+    if (s.surfaceType == SurfacePlanar && s.numIndexes >= 3) {
+        // The plane of the first non-degenerate triangle.
+        const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+            const Vec3f& a = v[b.drawIndexes[size_t(s.firstIndex + k)]].xyz;
+            const Vec3f& c = v[b.drawIndexes[size_t(s.firstIndex + k + 1)]].xyz;
+            const Vec3f& d = v[b.drawIndexes[size_t(s.firstIndex + k + 2)]].xyz;
+            glm::vec3 e1(c.x - a.x, c.y - a.y, c.z - a.z), e2(d.x - a.x, d.y - a.y, d.z - a.z);
+            glm::vec3 cr = glm::cross(e1, e2);
+            if (glm::length(cr) > 1e-3f) {
+                n = glm::normalize(cr);
+                // Winding order varies; agree with the vertex normals.
+                const Vec3f& vn = v[b.drawIndexes[size_t(s.firstIndex + k)]].normal;
+                if (glm::dot(n, glm::vec3(vn.x, vn.y, vn.z)) < 0) n = -n;
+                return n;
+            }
+        }
+    }
+    for (int i = 0; i < s.numVerts; ++i) {
+        const Vec3f& vn = b.drawVerts[size_t(s.firstVert + i)].normal;
+        n += glm::vec3(vn.x, vn.y, vn.z);
+    }
+    float l = glm::length(n);
+    return l > 1e-6f ? n / l : glm::vec3(0, 0, 1);
+}
+
+}  // namespace
+
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt, Log& log) {
+    const Bsp& b = in.bsp;
+    std::vector<SurfaceSettings> out(b.surfaces.size());
+    // Model -> entity.
+    std::vector<int> modelEntity(b.models.size(), 0);
+    for (size_t e = 0; e < in.entities.size(); ++e) {
+        std::string m = in.entities[e].value("model");
+        if (m.size() > 1 && m[0] == '*')
+            if (auto idx = parseInteger(m.substr(1)); idx && *idx > 0 && size_t(*idx) < modelEntity.size())
+                modelEntity[size_t(*idx)] = int(e);
+    }
+    for (size_t m = 0; m < b.models.size(); ++m)
+        for (int i = 0; i < b.models[m].numSurfaces; ++i) out[size_t(b.models[m].firstSurface + i)].model = int(m);
+
+    size_t grown = 0;
+    for (size_t i = 0; i < b.surfaces.size(); ++i) {
+        const BspSurface& s = b.surfaces[i];
+        SurfaceSettings& ss = out[i];
+        ss.shader = &in.surfaceShaders[size_t(s.shaderNum)];
+        const ShaderInfo& si = *ss.shader;
+        ss.entity = ss.model >= 0 ? modelEntity[size_t(ss.model)] : 0;
+        const Entity* ent = size_t(ss.entity) < in.entities.size() ? &in.entities[size_t(ss.entity)] : nullptr;
+        const SurfaceExtra* extra = in.haveSrf && i < in.extras.surfaces.size() ? &in.extras.surfaces[i] : nullptr;
+
+        // Lighting kind: keep the BSP stage's decision where it made one.
+        if (s.surfaceType == SurfaceFlare || s.surfaceType == SurfaceBad) ss.lighting = SurfaceLighting::None;
+        else if (si.has(ParmSky)) ss.lighting = SurfaceLighting::None;
+        else if (si.has(ParmNoLightmap) || si.has(ParmPointLight)) ss.lighting = SurfaceLighting::Vertex;
+        else if (s.lightmapNum >= 0) ss.lighting = SurfaceLighting::Lightmap;
+        else if (s.lightmapNum == kLightmapByVertex) ss.lighting = SurfaceLighting::Vertex;
+        else if (s.surfaceType == SurfaceTriangles) ss.lighting = SurfaceLighting::Vertex;
+        else ss.lighting = si.has(ParmNoDraw) ? SurfaceLighting::None : SurfaceLighting::Lightmap;
+
+        // Shadows.
+        if (extra) {
+            ss.castShadows = extra->castShadows > 0;
+            ss.receiveShadows = extra->receiveShadows > 0;
+        } else if (ent && ss.entity != 0) {
+            ss.castShadows = firstNumber(*ent, {"_castShadows", "_cs"}).value_or(0) > 0;
+            ss.receiveShadows = firstNumber(*ent, {"_receiveShadows", "_rs"}).value_or(1) > 0;
+        }
+
+        // Sample size.
+        double size = 0;
+        if (si.lightmapSampleSize > 0) size = si.lightmapSampleSize;
+        else if (extra && extra->sampleSize > 0) size = extra->sampleSize;
+        else {
+            if (ent) size = firstNumber(*ent, {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
+            if (size <= 0 && !in.entities.empty())
+                size = firstNumber(in.entities[0], {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
+            if (size <= 0) size = opt.sampleSize;
+            if (ent) {
+                double scale = firstNumber(*ent, {"_lightmapscale", "_ls"}).value_or(0);
+                if (scale > 0) size *= scale;
+            }
+        }
+        size *= opt.sampleScale > 0 ? opt.sampleScale : 1;
+        ss.sampleSize = std::max({1, opt.minSampleSize, static_cast<int>(std::lround(size))});
+
+        ss.planeNormal = averageNormal(b, s);
+        glm::vec3 axisVec = ss.planeNormal;
+        if (si.lightmapAxis) axisVec = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
+        else if (extra && (extra->lightmapAxis.x != 0 || extra->lightmapAxis.y != 0 || extra->lightmapAxis.z != 0))
+            axisVec = {extra->lightmapAxis.x, extra->lightmapAxis.y, extra->lightmapAxis.z};
+        ss.axis = dominantAxis(axisVec);
+
+        if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
+        else if (opt.shade) ss.shadeAngleDegrees = opt.shadeAngle > 0 ? opt.shadeAngle : 80;
+        (void)grown;
+    }
+    if (!in.haveSrf)
+        log.verbose(format("surface settings derived for %zu surfaces without a .srf", out.size()));
+    return out;
+}
+
+}  // namespace q3

@@ -1,0 +1,39 @@
+// Per-surface light settings, resolved once from the .srf, shader and
+// entity keys (q3map2's priorities), or derived when there is no .srf.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "light_inputs.h"
+#include "light_options.h"
+
+namespace q3 {
+
+enum class SurfaceLighting { None, Lightmap, Vertex };
+
+struct SurfaceSettings {
+    const ShaderInfo* shader = nullptr;
+    int model = -1;         // BSP model index, -1 when no model lists it
+    int entity = 0;         // entity owning the model (0 = worldspawn)
+    SurfaceLighting lighting = SurfaceLighting::None;
+    int sampleSize = 16;    // world units per luxel
+    int axis = 2;           // projection axis for planar lightmaps (0 x, 1 y, 2 z)
+    bool castShadows = true;
+    bool receiveShadows = true;
+    glm::vec3 planeNormal{0, 0, 1};  // average normal (the plane for planar surfaces)
+    float shadeAngleDegrees = 0;     // 0: no phong smoothing
+};
+
+// Sample size: shader q3map_lightmapSampleSize, else the .srf, else the
+// entity's _lightmapsamplesize/_samplesize/_ss, else -samplesize; without a
+// .srf times the entity's _lightmapscale/_ls; then times -samplescale and no
+// smaller than -minsamplesize. Axis: q3map_lightmapAxis, else the .srf's,
+// else the dominant axis of the surface normal.
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt, Log& log);
+
+// 0, 1 or 2: the largest component of n (ties prefer z, then y, like q3map2).
+int dominantAxis(const glm::vec3& n);
+
+}  // namespace q3
