@@ -107,6 +107,7 @@ struct ShaderInfo {
     bool patchShadows = false;
     bool noClip = false;
     bool twoSided = false;  // cull none / cull disable / cull twosided
+    bool autosprite = false;  // deformVertexes autosprite / autosprite2
 
     std::string editorImage;    // qer_editorImage
     std::string implicitImage;  // q3map_implicitMap / implicitMask / implicitBlend

@@ -231,6 +231,8 @@ void Parser::directive(ShaderInfo& si, const std::string& key) {
     } else if (key == "q3map_implicitmap" || key == "q3map_implicitmask" ||
                key == "q3map_implicitblend") {
         if (!a.empty()) si.implicitImage = a[0] == "-" ? si.name : normalizeGamePath(a[0]);
+    } else if (key == "deformvertexes") {
+        if (!a.empty() && (iequals(a[0], "autosprite") || iequals(a[0], "autosprite2"))) si.autosprite = true;
     } else if (key == "cull") {
         if (!a.empty() && (iequals(a[0], "none") || iequals(a[0], "disable") || iequals(a[0], "twosided")))
             si.twoSided = true;

@@ -83,6 +83,21 @@ int main(int argc, char** argv) {
     double median = ratios.empty() ? 0 : ratios[ratios.size() / 2];
     std::printf("vertices %zu  pearson %.3f  within25%% %.1f%%  median_ratio %.3f  mean_ref %.1f  mean_relit %.1f\n", n,
                 pearson, n ? 100.0 * double(within) / double(n) : 0.0, median, ma, mb);
+    if (argc >= 4 && std::string(argv[3]) == "-bins") {
+        // Mean relit value per band of reference values, to see systematic bias.
+        const double edges[] = {0, 16, 32, 48, 64, 80, 96, 128, 160, 192, 224, 256};
+        for (size_t k = 0; k + 1 < std::size(edges); ++k) {
+            double sum = 0;
+            size_t cnt = 0;
+            for (size_t i = 0; i < n; ++i)
+                if (ra[i] >= edges[k] && ra[i] < edges[k + 1]) {
+                    sum += rb[i];
+                    ++cnt;
+                }
+            std::printf("  ref %3.0f..%3.0f: %6zu vertices, relit mean %.1f\n", edges[k], edges[k + 1], cnt,
+                        cnt ? sum / double(cnt) : 0.0);
+        }
+    }
     if (argc >= 5 && std::string(argv[3]) == "-png") {
         for (size_t p = 0; p < b.lightmapPageCount(); ++p) {
             std::string name = std::string(argv[4]) + std::to_string(p) + ".png";

@@ -1,6 +1,7 @@
 // Lights that shaders create: suns, sky domes and q3map_surfacelight areas.
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <random>
 
@@ -200,6 +201,22 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
         }
         if (si.surfaceLight <= 0) continue;
         if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
+        if (si.autosprite) {
+            // Sprites (flames, coronas) light like a point light at their centre.
+            glm::vec3 mins(1e30f), maxs(-1e30f);
+            for (int k = 0; k < s.numVerts; ++k) {
+                glm::vec3 p = vec(b.drawVerts[size_t(s.firstVert + k)].xyz);
+                mins = glm::min(mins, p);
+                maxs = glm::max(maxs, p);
+            }
+            Light l;
+            l.type = LightType::Point;
+            l.origin = (mins + maxs) * 0.5f;
+            l.photons = si.surfaceLight * kPointScale * opt.pointScale * opt.scale;
+            l.color = shaderLightColor(si, *in.images);
+            out.push_back(l);
+            continue;
+        }
         ++areaSurfaces;
         AreaSource src{&si,
                        shaderLightColor(si, *in.images),
@@ -207,7 +224,7 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
                        si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
                        si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,
                        int32_t(i),
-                       si.has(ParmFog)};
+                       si.has(ParmFog) || si.twoSided};
         float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;
         auto emitTriangle = [&](const BspDrawVert& a, const BspDrawVert& c, const BspDrawVert& d) {
             Polygon w = {vec(a.xyz), vec(c.xyz), vec(d.xyz)};
