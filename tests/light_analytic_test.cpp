@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "support/box_map.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
+#include "bsp/bsp_file.h"
+#include <stb/stb_image_write.h>
 
 using namespace q3;
 using namespace q3test;
@@ -18,6 +21,28 @@ namespace {
 const char* kShaders = R"(
 textures/test/wall
 {
+	{
+		map $lightmap
+	}
+}
+
+textures/test/sky
+{
+	surfaceparm sky
+	surfaceparm noimpact
+	surfaceparm nolightmap
+	q3map_sun 1 1 1 100 0 60
+	q3map_lightRGB 1 1 1
+}
+
+textures/test/grate
+{
+	surfaceparm alphashadow
+	surfaceparm trans
+	{
+		map textures/test/grate.tga
+		blendFunc GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA
+	}
 	{
 		map $lightmap
 	}
@@ -92,4 +117,142 @@ TEST(LightAnalytic, AreaLightMatchesTheDiskFormFactor) {
     ASSERT_TRUE(q.has_value());
     EXPECT_LT(q->value.x, p->value.x * 0.2f);
     EXPECT_GT(q->value.x, 0.0f);
+}
+
+TEST(LightAnalytic, LinearLightFallsOffByDistance) {
+    // spawnflags 1: add = cos * photons / 8000 - distance * fade, no angle term.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.mins = {-512, -512, 0};
+    m.maxs = {512, 512, 512};
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n\"spawnflags\" \"1\"\n}\n";
+    LitMap lit = lightMap(m.write(t.path(), "linear"), "");
+    for (float x : {0.0f, 100.0f, 180.0f}) {
+        auto p = probeLuxel(lit.run, lit.run.bsp, {x, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(p.has_value());
+        float d = glm::length(glm::vec3(0, 0, 200) - p->origin);
+        float expected = std::max(0.0f, 300.0f * 7500.0f / 8000.0f - d);
+        EXPECT_NEAR(p->value.x, expected, 0.01f * expected + 0.05f) << "x=" << x;
+    }
+    auto far = probeLuxel(lit.run, lit.run.bsp, {400, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(far.has_value());
+    EXPECT_FLOAT_EQ(far->value.x, 0.0f);  // beyond 281 units nothing arrives
+}
+
+TEST(LightAnalytic, SpotConeEdges) {
+    // A spot at height 300 aimed at the floor, radius 64: the cone's radius at
+    // distance D along the axis is (64 + 16) / 300 * D, fading linearly over
+    // its outer 32 units.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.mins = {-512, -512, 0};
+    m.maxs = {512, 512, 512};
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 300\"\n\"light\" \"300\"\n\"target\" \"t1\"\n}\n"
+                 "{\n\"classname\" \"target_position\"\n\"origin\" \"0 0 0\"\n\"targetname\" \"t1\"\n}\n";
+    LitMap lit = lightMap(m.write(t.path(), "spot"), "");
+    const float photons = 300.0f * 7500.0f;
+    float lastLit = -1, firstDark = 1e9f;
+    for (float x = 0; x <= 160; x += 8) {
+        auto p = probeLuxel(lit.run, lit.run.bsp, {x, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(p.has_value());
+        glm::vec3 toLight = glm::vec3(0, 0, 300) - p->origin;
+        float d = glm::length(toLight), along = 300 - p->origin.z;
+        float radiusAtDist = 80.0f / 300.0f * along, r = glm::length(glm::vec2(p->origin.x, p->origin.y));
+        float expected = photons / (d * d) * (toLight.z / d);
+        if (r >= radiusAtDist) expected = 0;
+        else if (r > radiusAtDist - 32) expected *= (radiusAtDist - r) / 32;
+        EXPECT_NEAR(p->value.x, expected, 0.01f * expected + 0.05f) << "r=" << r;
+        if (p->value.x > 0) lastLit = r;
+        else firstDark = std::min(firstDark, r);
+    }
+    EXPECT_LT(lastLit, 80.0f);   // the edge lies at about 79.7 units
+    EXPECT_GT(firstDark, 72.0f);
+}
+
+TEST(LightAnalytic, SunThroughAHoleCastsTheRightShadowEdges) {
+    // Sky ceiling, a roof slab under it with a 128-unit hole, a sun at 60
+    // degrees elevation along +x: the floor is lit where a ray towards the sun
+    // passes the hole, x in (-64 - 230.4, 64 - 230.4) at y = 0.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.mins = {-768, -768, 0};
+    m.maxs = {768, 768, 512};
+    m.ceilingShader = "textures/test/sky";
+    const float z0 = 400, z1 = 416;
+    m.solids.push_back({{-768, -768, z0}, {-64, 768, z1}});
+    m.solids.push_back({{64, -768, z0}, {768, 768, z1}});
+    m.solids.push_back({{-64, -768, z0}, {64, -64, z1}});
+    m.solids.push_back({{-64, 64, z0}, {64, 768, z1}});
+    LitMap lit = lightMap(m.write(t.path(), "sun"), "");
+    const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
+    float shift = (z0 - 1) / std::tan(glm::radians(60.0f));
+    int litCount = 0, darkCount = 0;
+    for (float x = -400; x <= 0; x += 4) {
+        auto p = probeLuxel(lit.run, lit.run.bsp, {x, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(p.has_value());
+        float xs = p->origin.x + (z0 - p->origin.z) / std::tan(glm::radians(60.0f));
+        bool inside = xs > -64 && xs < 64;
+        float margin = std::fabs(std::fabs(xs) - 64);
+        if (margin < 2) continue;  // on the edge itself
+        if (inside) {
+            EXPECT_NEAR(p->value.x, sunAdd, 0.01f * sunAdd) << "x=" << p->origin.x;
+            ++litCount;
+        } else {
+            EXPECT_LT(p->value.x, 0.01f) << "x=" << p->origin.x;
+            ++darkCount;
+        }
+    }
+    EXPECT_GT(litCount, 10);
+    EXPECT_GT(darkCount, 10);
+    EXPECT_NEAR(shift, 230.4f, 0.1f);
+}
+
+TEST(LightAnalytic, AlphaShadowPassesTheTransparentFraction) {
+    // A grate whose texture alpha is 128 between a point light and the floor
+    // lets 1 - 128/255 of the light through.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    std::vector<uint8_t> px(8 * 8 * 4, 200);
+    for (size_t i = 3; i < px.size(); i += 4) px[i] = 128;
+    std::string tga;
+    stbi_write_tga_to_func([](void* c, void* d, int n) { static_cast<std::string*>(c)->append(static_cast<char*>(d), size_t(n)); },
+                           &tga, 8, 8, 4, px.data());
+    writeFile(t / "baseq3/textures/test/grate.tga", tga);
+    BoxMap m;
+    m.mins = {-512, -512, 0};
+    m.maxs = {512, 512, 512};
+    m.quads.push_back({{{-128, -128, 100}, {128, -128, 100}, {128, 128, 100}, {-128, 128, 100}}, "textures/test/grate"});
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 300\"\n\"light\" \"300\"\n}\n";
+    LitMap lit = lightMap(m.write(t.path(), "grate"), "");
+    auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto beside = probeLuxel(lit.run, lit.run.bsp, {0, 400, 0}, {0, 0, 1});
+    ASSERT_TRUE(under.has_value() && beside.has_value());
+    auto unshadowed = [](const glm::vec3& o) {
+        glm::vec3 l = glm::vec3(0, 0, 300) - o;
+        float d = glm::length(l);
+        return 300.0f * 7500.0f / (d * d) * (l.z / d);
+    };
+    EXPECT_NEAR(under->value.x, unshadowed(under->origin) * (1 - 128.0f / 255.0f), 0.01f * unshadowed(under->origin));
+    EXPECT_NEAR(beside->value.x, unshadowed(beside->origin), 0.01f * unshadowed(beside->origin));
+}
+
+TEST(LightAnalytic, ByteIdenticalForOneAndTwoThreads) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.solids.push_back({{-32, -32, 0}, {32, 32, 128}});
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"100 60 200\"\n\"light\" \"400\"\n\"_deviance\" \"8\"\n\"_samples\" \"4\"\n}\n";
+    m.polygons.push_back({disk({-150, 0, 255}, 40, 12), {0, 0, -1}, "textures/test/lamp"});
+    auto path = m.write(t.path(), "threads");
+    LitMap a = lightMap(path, "-super 2 -samples 2 -dirty -filter", 1);
+    LitMap b = lightMap(path, "-super 2 -samples 2 -dirty -filter", 2);
+    EXPECT_EQ(serializeBsp(a.run.bsp), serializeBsp(b.run.bsp));
+    // The pillar shadows the floor behind it (seen from the light).
+    auto shadowed = probeLuxel(a.run, a.run.bsp, {-80, -48, 0}, {0, 0, 1});
+    auto open = probeLuxel(a.run, a.run.bsp, {150, 100, 0}, {0, 0, 1});
+    ASSERT_TRUE(shadowed && open);
+    EXPECT_LT(shadowed->value.x, open->value.x * 0.5f);
 }

@@ -31,11 +31,12 @@ std::optional<LuxelProbe> probeLuxel(const LightRun& run, const Bsp& bsp, const 
     return best;
 }
 
-LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options, unsigned threads) {
+LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options, unsigned threads,
+                const std::filesystem::path& basePath) {
     LitMap m;
     CaptureLog log;
     CommonOptions common;
-    common.game.basePaths = {bspPath.parent_path().parent_path().parent_path()};
+    common.game.basePaths = {basePath.empty() ? bspPath.parent_path().parent_path().parent_path() : basePath};
     m.inputs = loadLightInputs(bspPath, common, log);
     std::vector<std::string> args;
     std::istringstream ss(options);

@@ -30,6 +30,7 @@ struct LitMap {
     q3::LightInputs inputs;
     q3::LightRun run;
 };
-LitMap lightMap(const std::filesystem::path& bsp, const std::string& options, unsigned threads = 2);
+LitMap lightMap(const std::filesystem::path& bsp, const std::string& options, unsigned threads = 2,
+                const std::filesystem::path& basePath = {});
 
 }  // namespace q3test

@@ -1,0 +1,92 @@
+// Relighting real OpenArena maps: the output validates, every lump the light
+// stage does not own is unchanged, the run is deterministic, and the
+// lightmaps agree with the ones q3map2 shipped at least as well as the
+// stored regression floors (sampled at every lightmapped vertex; see
+// docs/light-quality.md). A change that moves these numbers must update
+// the floors in the same commit and say why.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "bsp/bsp_file.h"
+#include "bsp/lightmap_metrics.h"
+#include "support/light_probe.h"
+#include "support/test_support.h"
+
+using namespace q3;
+
+namespace {
+
+struct Case {
+    const char* map;
+    const char* options;  // the map's own _q3map2_cmdline light options, minus -bounce
+    double pearson, within25, medianLo, medianHi;
+};
+
+void expectSameExceptLight(const Bsp& in, const Bsp& out, const char* map) {
+    EXPECT_EQ(0, std::memcmp(in.shaders.data(), out.shaders.data(), in.shaders.size() * sizeof(BspShader))) << map;
+    EXPECT_EQ(in.planes.size(), out.planes.size());
+    EXPECT_EQ(0, std::memcmp(in.planes.data(), out.planes.data(), in.planes.size() * sizeof(BspPlane))) << map;
+    EXPECT_EQ(0, std::memcmp(in.nodes.data(), out.nodes.data(), in.nodes.size() * sizeof(BspNode))) << map;
+    EXPECT_EQ(0, std::memcmp(in.leafs.data(), out.leafs.data(), in.leafs.size() * sizeof(BspLeaf))) << map;
+    EXPECT_EQ(in.leafSurfaces, out.leafSurfaces) << map;
+    EXPECT_EQ(in.leafBrushes, out.leafBrushes) << map;
+    EXPECT_EQ(0, std::memcmp(in.models.data(), out.models.data(), in.models.size() * sizeof(BspModel))) << map;
+    EXPECT_EQ(0, std::memcmp(in.brushes.data(), out.brushes.data(), in.brushes.size() * sizeof(BspBrush))) << map;
+    EXPECT_EQ(0, std::memcmp(in.brushSides.data(), out.brushSides.data(), in.brushSides.size() * sizeof(BspBrushSide)));
+    EXPECT_EQ(in.drawIndexes, out.drawIndexes) << map;
+    EXPECT_EQ(in.visibility, out.visibility) << map;
+    ASSERT_EQ(in.drawVerts.size(), out.drawVerts.size());
+    for (size_t i = 0; i < in.drawVerts.size(); ++i) {
+        const BspDrawVert &a = in.drawVerts[i], &b = out.drawVerts[i];
+        ASSERT_EQ(0, std::memcmp(&a.xyz, &b.xyz, sizeof(a.xyz) + sizeof(a.st))) << map << " drawvert " << i;
+        ASSERT_EQ(0, std::memcmp(&a.normal, &b.normal, sizeof(a.normal))) << map << " drawvert " << i;
+        ASSERT_EQ(a.color[3], b.color[3]);
+    }
+    ASSERT_EQ(in.surfaces.size(), out.surfaces.size());
+    for (size_t i = 0; i < in.surfaces.size(); ++i) {
+        BspSurface a = in.surfaces[i], b = out.surfaces[i];
+        a.lightmapNum = b.lightmapNum = 0;
+        ASSERT_EQ(0, std::memcmp(&a, &b, sizeof(a))) << map << " surface " << i;
+    }
+    EXPECT_EQ(out.lightGrid.size() % 8, 0u);
+    EXPECT_EQ(out.lightmaps.size() % kLightmapPageBytes, 0u);
+}
+
+}  // namespace
+
+TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
+    SKIP_WITHOUT_CORPUS();
+    // Floors: what this light stage reaches today, a little below, so a
+    // regression fails. Targets (q3map2 relighting itself) are in the docs.
+    const Case cases[] = {
+        {"oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.66, 0.81, 0.97, 1.03},
+        {"oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.80, 0.17, 0.55, 0.70},
+    };
+    q3test::TempDir t;
+    for (const Case& c : cases) {
+        std::filesystem::path bsp = q3test::extractCorpusMap(c.map, t.path());
+        Bsp original = readBspFile(bsp);
+        q3test::LitMap lit = q3test::lightMap(bsp, c.options, 2, q3test::openArenaBasePath());
+        std::vector<uint8_t> bytes = serializeBsp(lit.run.bsp);
+        Bsp relit = parseBsp(bytes, std::string(c.map) + " (relit)");
+        expectSameExceptLight(original, relit, c.map);
+        LightmapAgreement m = compareLightmaps(original, relit);
+        std::printf("%s: %zu vertices, pearson %.3f, within 25%% %.1f%%, median ratio %.3f\n", c.map, m.vertices, m.pearson,
+                    100 * m.within25, m.medianRatio);
+        EXPECT_GT(m.vertices, 5000u);
+        EXPECT_GE(m.pearson, c.pearson) << c.map;
+        EXPECT_GE(m.within25, c.within25) << c.map;
+        EXPECT_GE(m.medianRatio, c.medianLo) << c.map;
+        EXPECT_LE(m.medianRatio, c.medianHi) << c.map;
+    }
+}
+
+TEST(LightCorpus, ThreadCountDoesNotChangeTheOutput) {
+    SKIP_WITHOUT_CORPUS();
+    q3test::TempDir t;
+    std::filesystem::path bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
+    q3test::LitMap one = q3test::lightMap(bsp, "-fast -samples 2 -dirty", 1, q3test::openArenaBasePath());
+    q3test::LitMap two = q3test::lightMap(bsp, "-fast -samples 2 -dirty", 2, q3test::openArenaBasePath());
+    EXPECT_TRUE(serializeBsp(one.run.bsp) == serializeBsp(two.run.bsp));
+}
