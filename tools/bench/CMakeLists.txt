@@ -5,3 +5,6 @@ set_target_properties(trace_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 add_executable(lightmap_compare lightmap_compare.cpp)
 target_link_libraries(lightmap_compare PRIVATE q3bsp PkgConfig::STB)
 set_target_properties(lightmap_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(falloff_plot falloff_plot.cpp)
+target_link_libraries(falloff_plot PRIVATE q3light PkgConfig::STB)
+set_target_properties(falloff_plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

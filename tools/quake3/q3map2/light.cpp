@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <random>
 
 #include "bsp/bsp_file.h"
@@ -46,6 +47,105 @@ float firstNumber(const Entity& e, std::initializer_list<const char*> keys, floa
     return fallback;
 }
 
+// Source's "r g b brightness" form of _light / _ambient.
+bool sourceColor(const Entity& e, const char* key, glm::vec3& color, float& brightness) {
+    const std::string* v = e.find(key);
+    if (!v) return false;
+    auto parts = splitWhitespace(*v);
+    if (parts.size() < 4) return false;
+    double n[4];
+    for (int i = 0; i < 4; ++i) {
+        auto x = parseNumber(parts[size_t(i)]);
+        if (!x) return false;
+        n[i] = *x;
+    }
+    color = glm::vec3(float(n[0]), float(n[1]), float(n[2])) / 255.0f;
+    brightness = float(n[3]);
+    return true;
+}
+
+// Source's entity direction: "pitch" (negative looks down) overrides the
+// pitch of "angles" (Source convention, positive looks down); "angle" is
+// the yaw, -1 straight up and -2 straight down.
+glm::vec3 sourceDirection(const Entity& e) {
+    float pitch = 0, yaw = 0;
+    if (auto a = e.vector3("angles")) {
+        pitch = -float((*a)[0]);
+        yaw = float((*a)[1]);
+    }
+    if (auto y = e.number("angle")) {
+        if (*y == -1) return {0, 0, 1};
+        if (*y == -2) return {0, 0, -1};
+        yaw = float(*y);
+    }
+    if (auto p = e.number("pitch")) pitch = float(*p);
+    float pr = glm::radians(pitch), yr = glm::radians(yaw);
+    return {std::cos(pr) * std::cos(yr), std::cos(pr) * std::sin(yr), std::sin(pr)};
+}
+
+// Directions over the upper hemisphere with a cosine-weighted density, the
+// same every run (a Fibonacci spiral).
+std::vector<glm::vec3> skyDirections(int n) {
+    std::vector<glm::vec3> out;
+    const float golden = 2.39996322972865332f;
+    for (int i = 0; i < n; ++i) {
+        float u = (float(i) + 0.5f) / float(n);
+        float r = std::sqrt(u), phi = golden * float(i);
+        out.push_back({r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1 - u))});
+    }
+    return out;
+}
+
+void addEnvironmentLights(const Entity& e, size_t index, const LightOptions& opt, std::vector<Light>& out) {
+    glm::vec3 color(1);
+    float brightness = 0;
+    if (!sourceColor(e, "_light", color, brightness)) {
+        brightness = float(e.number("_light").value_or(e.number("light").value_or(200)));
+        color = glm::vec3(1);
+    }
+    glm::vec3 toSun = -sourceDirection(e);
+    float spread = float(e.number("SunSpreadAngle").value_or(0));
+    int samples = spread > 0 ? 16 : 1;
+    std::mt19937 rng(uint32_t(0x70000 + index));
+    std::uniform_real_distribution<float> U(-1, 1);
+    float dev = glm::radians(spread) * 0.5f;
+    for (int k = 0; k < samples; ++k) {
+        glm::vec3 d = toSun;
+        if (k > 0) {
+            float hd = std::sqrt(d.x * d.x + d.y * d.y), a = std::atan2(d.y, d.x), el = std::atan2(d.z, hd), da, de;
+            do {
+                da = U(rng) * dev;
+                de = U(rng) * dev;
+            } while (da * da + de * de > dev * dev);
+            d = {std::cos(a + da) * std::cos(el + de), std::sin(a + da) * std::cos(el + de), std::sin(el + de)};
+        }
+        Light sun;
+        sun.type = LightType::Sun;
+        sun.normal = glm::normalize(d);
+        sun.origin = sun.normal * kWorldEnvelope;
+        sun.color = color;
+        sun.photons = brightness / float(samples) * opt.skyScale * opt.scale;
+        out.push_back(sun);
+    }
+    // Sky ambient: the cosine-weighted visible fraction of the sky.
+    glm::vec3 ambColor = color;
+    float ambBrightness = brightness * 0.5f;
+    sourceColor(e, "_ambient", ambColor, ambBrightness);
+    if (ambBrightness <= 0) return;
+    std::vector<glm::vec3> dirs = skyDirections(opt.fast ? 162 : 162);
+    float cosSum = 0;
+    for (const glm::vec3& d : dirs) cosSum += d.z;
+    for (const glm::vec3& d : dirs) {
+        Light sky;
+        sky.type = LightType::Sun;
+        sky.normal = d;
+        sky.origin = d * kWorldEnvelope;
+        sky.color = ambColor;
+        sky.photons = ambBrightness / cosSum * opt.skyScale * opt.scale;
+        out.push_back(sky);
+    }
+}
+
 // The brushes that light cannot pass: solid contents, no translucent side.
 std::vector<bool> opaqueBrushes(const LightInputs& in) {
     const Bsp& b = in.bsp;
@@ -78,6 +178,10 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
         std::string cls = e.classname();
         bool junior = iequals(cls, "lightJunior");
         if (!junior && !istartsWith(cls, "light")) continue;
+        if (iequals(cls, "light_environment")) {
+            addEnvironmentLights(e, ei, opt, out);
+            continue;
+        }
         int spawnflags = int(e.number("spawnflags").value_or(0));
         Light l;
         if (!opt.wolfLinear) {
@@ -121,6 +225,58 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
         l.photons = intensity;
         l.type = LightType::Point;
         l.falloffTolerance = kFalloffTolerance / float(samples);
+
+        // Source lights: "r g b brightness", c/l/q or fitted falloff, cones.
+        glm::vec3 srcColor;
+        float srcBrightness;
+        bool srcLight = sourceColor(e, "_light", srcColor, srcBrightness);
+        bool srcFalloff = parseSourceFalloff(e, l, log);
+        bool srcCone = iequals(cls, "light_spot") || e.has("_cone") || e.has("_inner_cone");
+        if (srcLight || srcFalloff || srcCone) {
+            if (srcLight) {
+                l.color = srcColor;
+                intensity = srcBrightness / float(samples);
+            }
+            if (!l.sourceFalloff) {
+                l.sourceFalloff = true;
+                l.constantAttn = 1;
+            }
+            float ratio = l.constantAttn + 100 * l.linearAttn + 10000 * l.quadraticAttn;
+            l.photons = intensity * (ratio > 0 ? ratio : 1.0f) * opt.pointScale * opt.scale;
+            l.attenLinear = false;
+            if (srcCone) {
+                float inner = float(e.number("_inner_cone").value_or(0));
+                if (inner == 0) inner = 10;
+                float outer = float(e.number("_cone").value_or(0));
+                if (outer == 0 || outer < inner) outer = std::max(outer, inner);
+                if (!(inner >= 180 && outer >= 180)) {
+                    inner = std::min(inner, 90.0f);
+                    outer = std::min(outer, 90.0f);
+                    l.type = LightType::Spot;
+                    l.sourceCone = true;
+                    l.coneInnerCos = std::cos(glm::radians(inner));
+                    l.coneOuterCos = std::cos(glm::radians(outer));
+                    l.coneExponent = float(e.number("_exponent").value_or(0));
+                    std::string target = e.value("target");
+                    const Entity* t = target.empty() ? nullptr : findTarget(entities, target);
+                    if (t) {
+                        glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
+                        l.normal = glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, -1);
+                    } else {
+                        l.normal = glm::normalize(sourceDirection(e));
+                    }
+                }
+            }
+            out.push_back(l);
+            std::mt19937 rng(uint32_t(0x10000 + ei));
+            std::uniform_real_distribution<float> U(-1, 1);
+            for (int k = 1; k < samples; ++k) {
+                Light c = l;
+                c.origin += glm::vec3(U(rng), U(rng), U(rng)) * deviance;
+                out.push_back(c);
+            }
+            continue;
+        }
         std::string target = e.value("target");
         if (!target.empty()) {
             const Entity* t = findTarget(entities, target);

@@ -83,6 +83,17 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
                 }
             }
         }
+        if (l.envelope <= 0 && l.sourceFalloff) {
+            // Where photons / (c + l d + q d^2) falls to the tolerance.
+            l.envelope = kWorldEnvelope;
+            if (l.fast) {
+                double a = l.quadraticAttn, b = l.linearAttn, c = l.constantAttn - l.photons / l.falloffTolerance;
+                double r = -1;
+                if (a > 0) r = (-b + std::sqrt(std::max(0.0, b * b - 4 * a * c))) / (2 * a);
+                else if (b > 0) r = -c / b;
+                if (r > 0) l.envelope = float(r);
+            }
+        }
         if (l.envelope <= 0) {
             float intensity = l.photons;
             if (!l.attenDistance) l.envelope = kWorldEnvelope;
@@ -93,6 +104,7 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
                 l.envelope = l.attenLinear ? (intensity * kLinearScale) / l.fade : kWorldEnvelope;
             }
         }
+        if (l.fadeEnd > 0) l.envelope = std::min(l.envelope, l.fadeEnd);
         // The bounds of every leaf the light's cluster sees; reflected about
         // the light, they bound how far it can reach.
         glm::vec3 mins(1e30f), maxs(-1e30f);

@@ -50,7 +50,31 @@ struct Light {
     int skyShader = -1;         // sun: the BSP shader whose sky it must reach (-1: any sky)
     int32_t emitterSurface = -1;
     glm::vec3 pvsMins{-kWorldEnvelope}, pvsMaxs{kWorldEnvelope};
+
+    // Source-style falloff (light_falloff.cpp): 1 / (c + l d + q d^2), d >= 1.
+    bool sourceFalloff = false;
+    float constantAttn = 0, linearAttn = 0, quadraticAttn = 0;
+    // Fade to exactly zero between these distances (hard falloff or the
+    // explicit _falloff_start/_falloff_end pair); fadeEnd 0: no fade.
+    float fadeStart = 0, fadeEnd = 0;
+    // Source spot cone: cosines of the inner and outer angles, and exponent.
+    bool sourceCone = false;
+    float coneInnerCos = 1, coneOuterCos = 1, coneExponent = 0;
 };
+
+// Distance attenuation of a point or spot light at distance d, q3map2's
+// or Source's, including any fade: the factor the light's photons (or
+// Source intensity) are multiplied by before the angle term.
+float distanceFalloff(const Light& l, float d);
+// Source spot cone factor for cos(angle from the axis): 1 inside the inner
+// cone, ((dot - cos outer) / (cos inner - cos outer))^exponent between,
+// 0 outside; times dot, as VRAD does.
+float sourceConeFactor(const Light& l, float axisDot);
+// The smooth fade: 1 - t^3 (t (6t - 15) + 10) over [start, end].
+float fadeFactor(float d, float start, float end);
+// Reads the Source falloff keys of a light entity into l; returns false when
+// the entity has none of them (the light keeps q3map2's model).
+bool parseSourceFalloff(const Entity& e, Light& l, Log& log);
 
 struct LightCounts {
     size_t point = 0, spot = 0, area = 0, sun = 0, culled = 0;

@@ -103,23 +103,37 @@ bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const Sam
             add = factor * l.add;
         }
     } else {
-        float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
         float angle = 1.0f;
         if (l.attenAngle) {
             angle = glm::dot(s.normal, dir);
             if (f.twoSided && angle < 0) angle = -angle;
         }
         if (l.angleScale != 0) angle = std::min(1.0f, angle / l.angleScale);
-        if (l.attenLinear) add = std::max(0.0f, angle * l.photons * kLinearScale - dd * l.fade);
-        else add = std::max(0.0f, l.photons / (dd * dd) * angle);
+        if (l.attenLinear) {
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = std::max(0.0f, angle * l.photons * kLinearScale - dd * l.fade);
+            if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
+        } else if (l.sourceFalloff) {
+            add = std::max(0.0f, l.photons * distanceFalloff(l, dist) * angle);
+        } else {
+            // Kept in q3map2's operation order so maps without Source keys
+            // come out bit for bit as before they existed.
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = std::max(0.0f, l.photons / (dd * dd) * angle);
+            if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
+        }
         if (l.type == LightType::Spot) {
-            float distByNormal = glm::dot(s.origin - l.origin, l.normal);
-            if (distByNormal < 0) return false;
-            glm::vec3 pointAtDist = l.origin + l.normal * distByNormal;
-            float radiusAtDist = l.radiusByDist * distByNormal;
-            float sampleRadius = glm::length(s.origin - pointAtDist);
-            if (sampleRadius >= radiusAtDist) return false;
-            if (sampleRadius > radiusAtDist - 32.0f) add = std::max(0.0f, add * (radiusAtDist - sampleRadius) / 32.0f);
+            if (l.sourceCone) {
+                add *= sourceConeFactor(l, glm::dot(-dir, l.normal));
+            } else {
+                float distByNormal = glm::dot(s.origin - l.origin, l.normal);
+                if (distByNormal < 0) return false;
+                glm::vec3 pointAtDist = l.origin + l.normal * distByNormal;
+                float radiusAtDist = l.radiusByDist * distByNormal;
+                float sampleRadius = glm::length(s.origin - pointAtDist);
+                if (sampleRadius >= radiusAtDist) return false;
+                if (sampleRadius > radiusAtDist - 32.0f) add = std::max(0.0f, add * (radiusAtDist - sampleRadius) / 32.0f);
+            }
         }
     }
     if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
@@ -234,15 +248,28 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vecto
                 add = factor * l.add;
             }
         } else {
-            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
-            add = l.attenLinear ? std::max(0.0f, l.photons * kLinearScale - dd * l.fade) : l.photons / (dd * dd);
+            if (l.attenLinear) {
+                float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+                add = std::max(0.0f, l.photons * kLinearScale - dd * l.fade);
+                if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
+            } else if (l.sourceFalloff) {
+                add = l.photons * distanceFalloff(l, dist);
+            } else {
+                float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+                add = l.photons / (dd * dd);
+                if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
+            }
             if (l.type == LightType::Spot) {
-                float distByNormal = glm::dot(p - l.origin, l.normal);
-                if (distByNormal < 0) continue;
-                float radiusAtDist = l.radiusByDist * distByNormal;
-                float sampleRadius = glm::length(p - (l.origin + l.normal * distByNormal));
-                if (sampleRadius >= radiusAtDist) continue;
-                if (sampleRadius > radiusAtDist - 32.0f) add *= (radiusAtDist - sampleRadius) / 32.0f;
+                if (l.sourceCone) {
+                    add *= sourceConeFactor(l, glm::dot(-dir, l.normal));
+                } else {
+                    float distByNormal = glm::dot(p - l.origin, l.normal);
+                    if (distByNormal < 0) continue;
+                    float radiusAtDist = l.radiusByDist * distByNormal;
+                    float sampleRadius = glm::length(p - (l.origin + l.normal * distByNormal));
+                    if (sampleRadius >= radiusAtDist) continue;
+                    if (sampleRadius > radiusAtDist - 32.0f) add *= (radiusAtDist - sampleRadius) / 32.0f;
+                }
             }
         }
         if (add <= 0 || (l.fast && add <= l.falloffTolerance)) continue;
