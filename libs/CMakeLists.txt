@@ -28,3 +28,7 @@ if(Q3L_WITH_EMBREE)
   target_link_libraries(q3trace PRIVATE embree)
   target_compile_definitions(q3trace PRIVATE Q3L_HAVE_EMBREE=1)
 endif()
+
+add_library(q3hdr STATIC hdr/rgbe.cpp hdr/hdr_files.cpp)
+target_include_directories(q3hdr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(q3hdr PUBLIC PkgConfig::OPENEXR)

@@ -8,3 +8,6 @@ set_target_properties(lightmap_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_executable(falloff_plot falloff_plot.cpp)
 target_link_libraries(falloff_plot PRIVATE q3light PkgConfig::STB)
 set_target_properties(falloff_plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(hdr_exposures hdr_exposures.cpp)
+target_link_libraries(hdr_exposures PRIVATE q3hdr PkgConfig::STB)
+set_target_properties(hdr_exposures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -6,7 +6,7 @@ add_library(q3light STATIC
   surface_lights.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_grid.cpp light_dirt.cpp luxel_lighting.cpp
   light_vertex.cpp light_falloff.cpp)
 target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3light PUBLIC q3bsp q3shaders q3image q3trace q3threads)
+target_link_libraries(q3light PUBLIC q3bsp q3shaders q3image q3trace q3threads q3hdr)
 target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(q3map2 main.cpp)

@@ -6,12 +6,15 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <cstring>
 #include <random>
 
 #include "bsp/bsp_file.h"
 #include "common/progress.h"
 #include "common/safe_file.h"
 #include "common/strings.h"
+#include "hdr/hdr_files.h"
+#include "hdr/rgbe.h"
 #include "image/tga_write.h"
 #include "light_grid.h"
 #include "light_inputs.h"
@@ -542,8 +545,54 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOp
                           encodeTga24(run.stored.deluxePages[p], run.stored.pageSize, run.stored.pageSize));
         }
     }
+    if (opt.hdr) {
+        std::filesystem::create_directories(in.paths.bsp.parent_path() / in.paths.name);
+        for (const auto& [name, bytes] : hdrSidecars(run, opt)) files.add(in.paths.bsp.parent_path() / in.paths.name / name, bytes);
+    }
     files.add(in.paths.bsp, serializeBsp(run.bsp));
     files.commit();
+}
+
+std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run, const LightOptions& opt) {
+    std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
+    const StoredLightmaps& st = run.stored;
+    const int P = st.pageSize;
+    RgbeSet rgbe;
+    rgbe.pageSize = P;
+    rgbe.layers = {"light"};
+    for (size_t k = 0; k < st.hdrPages.size(); ++k) {
+        int lumpPage = int(opt.deluxe ? 2 * k : k);
+        std::vector<HdrLayer> layers = {{"", st.hdrPages[k]}};
+        if (opt.deluxe) layers.push_back({"deluxe", st.hdrDeluxePages[k]});
+        out.emplace_back(format("lm_%04d.exr", lumpPage), encodeExr(P, P, layers));
+        std::vector<uint8_t> page(size_t(P) * size_t(P) * 4);
+        for (size_t i = 0; i < size_t(P) * size_t(P); ++i) {
+            auto v = encodeRgbe(st.hdrPages[k][i * 3], st.hdrPages[k][i * 3 + 1], st.hdrPages[k][i * 3 + 2]);
+            std::memcpy(&page[i * 4], v.data(), 4);
+        }
+        rgbe.pages.push_back(std::move(page));
+        if (opt.ioq3Hdr && P == 128) {
+            std::vector<float> scaled = st.hdrPages[k];
+            for (float& f : scaled) f *= 255.0f;
+            out.emplace_back(format("lm_%04d.hdr", lumpPage), encodeIoq3Hdr(scaled, P));
+        }
+    }
+    out.emplace_back("lightmaps.rgbe", encodeRgbeSet(rgbe));
+    std::vector<float> verts;
+    verts.reserve(run.vertexLight.size() * 3);
+    for (const glm::vec3& v : run.vertexLight)
+        for (int c = 0; c < 3; ++c) verts.push_back(v[c] / 255.0f);
+    out.emplace_back("vertexlight.q3lf", encodeFloatSidecar("VERT", 3, verts));
+    std::vector<float> grid;
+    grid.reserve(run.grid.size() * 10);
+    for (const GridSample& g : run.grid) {
+        for (int c = 0; c < 3; ++c) grid.push_back(g.ambient[c] / 255.0f);
+        for (int c = 0; c < 3; ++c) grid.push_back(g.directed[c] / 255.0f);
+        for (int c = 0; c < 3; ++c) grid.push_back(g.dir[c]);
+        grid.push_back(g.valid ? 1.0f : 0.0f);
+    }
+    out.emplace_back("lightgrid.q3lf", encodeFloatSidecar("GRID", 10, grid));
+    return out;
 }
 
 }  // namespace q3

@@ -39,6 +39,9 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
 // Writes the BSP (and external lightmaps) through one atomic file set.
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt);
 
+// The -hdr sidecars (file name inside maps/<map>/ and contents).
+std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run, const LightOptions& opt);
+
 int lightMain(const CommandLine& cl, Log& log);
 
 }  // namespace q3

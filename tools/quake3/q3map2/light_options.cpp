@@ -157,7 +157,9 @@ const std::vector<OptionSpec>& specs() {
         {{"-vertexscale"}, 1, Impl, "scale vertex light", SET_FLOAT(vertexScale)},
         {{"-wolf"}, 0, Impl, "linear falloff by default", SET_TRUE(wolfLinear)},
         // This build's own options.
-        {{"-hdr"}, 0, NotYet, "write HDR lightmaps (OpenEXR, RGBE32)", SET_TRUE(hdr)},
+        {{"-hdr"}, 0, Impl, "write HDR lightmaps (OpenEXR, RGBE32) and HDR vertex/grid sidecars", SET_TRUE(hdr)},
+        {{"-ioq3hdr"}, 0, Impl, "with -hdr, also ioquake3 opengl2 lm_NNNN.hdr files",
+         [](LightOptions& o, const Args&) { o.hdr = o.ioq3Hdr = true; }},
         {{"-rnm"}, 0, NotYet, "radiosity normal mapping", SET_TRUE(rnm)},
         {{"-radiosity"}, 0, NotYet, "patch-based progressive radiosity", SET_TRUE(radiosity)},
         {{"-trace"}, 1, Impl, "tracer: embree (default) or native", nullptr},

@@ -64,6 +64,7 @@ struct LightOptions {
     bool bounceOnly = false, bounceGrid = false;
     // Source-style features from the brief.
     bool hdr = false, rnm = false, radiosity = false;
+    bool ioq3Hdr = false;  // also write ioquake3's maps/<map>/lm_NNNN.hdr
     TraceBackend trace = TraceBackend::Embree;
     // Everything the user gave that this build accepts but does not act on.
     std::vector<std::string> notSupported;

@@ -423,6 +423,7 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     struct Encoded {
         int w, h;
         std::vector<uint8_t> rgb, dir;
+        std::vector<float> hdr, hdrDir;  // linear, 1.0 = byte 255
         int page = -1, x = 0, y = 0;
         int sameAs = -1;
         bool uniform = false;
@@ -436,27 +437,37 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
         e.h = raw.height;
         e.rgb.resize(raw.luxelCount() * 3);
         float scale = raw.brightness * opt.brightness;
+        e.hdr.resize(raw.luxelCount() * 3);
         for (size_t i = 0; i < raw.luxelCount(); ++i) {
             auto b = colorToBytes(st.light[i], scale, cc);
             std::memcpy(&e.rgb[i * 3], b.data(), 3);
+            for (int c = 0; c < 3; ++c) e.hdr[i * 3 + size_t(c)] = st.light[i][c] * scale / 255.0f;
         }
         if (opt.deluxe) {
             e.dir.resize(raw.luxelCount() * 3);
+            e.hdrDir.resize(raw.luxelCount() * 3);
             for (size_t i = 0; i < raw.luxelCount(); ++i) {
                 glm::vec3 d = st.dir[i];
                 float l = glm::length(d);
                 d = l > 1e-8f ? d / l : raw.samples[i].normal;
+                for (int c = 0; c < 3; ++c) e.hdrDir[i * 3 + size_t(c)] = d[c];
                 for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));
             }
         }
         if (collapse) {
+            // Uniform means equal bytes and floats within one byte step, so
+            // a saturated (above 255) lightmap keeps its HDR detail; the
+            // decision does not depend on -hdr, so neither does lump 14.
             bool uniform = true;
             for (size_t i = 1; i < raw.luxelCount() && uniform; ++i)
-                uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0;
+                uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0 &&
+                          std::fabs(e.hdr[i * 3] - e.hdr[0]) * 255 <= 1 && std::fabs(e.hdr[i * 3 + 1] - e.hdr[1]) * 255 <= 1 &&
+                          std::fabs(e.hdr[i * 3 + 2] - e.hdr[2]) * 255 <= 1;
             if (uniform && raw.luxelCount() > 1) {
                 e.uniform = true;
                 e.w = e.h = 1;
                 e.rgb.resize(3);
+                e.hdr.resize(3);
                 ++out.collapsedUniform;
             }
         }
@@ -468,8 +479,14 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
             std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
             auto [it, fresh] = seen.emplace(std::move(key), int(r));
             if (!fresh) {
-                enc[r].sameAs = it->second;
-                ++out.shared;
+                const Encoded& first = enc[size_t(it->second)];
+                bool close = true;
+                for (size_t i = 0; i < first.hdr.size() && close; ++i)
+                    close = std::fabs(first.hdr[i] - enc[r].hdr[i]) * 255 <= 1;
+                if (close) {
+                    enc[r].sameAs = it->second;
+                    ++out.shared;
+                }
             }
         }
     }
@@ -489,6 +506,10 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     }
     out.pages.assign(pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P) * 3, 0));
     if (opt.deluxe) out.deluxePages.assign(pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P) * 3, 127));
+    if (opt.hdr) {
+        out.hdrPages.assign(pages.size(), std::vector<float>(size_t(P) * size_t(P) * 3, 0.0f));
+        if (opt.deluxe) out.hdrDeluxePages.assign(pages.size(), std::vector<float>(size_t(P) * size_t(P) * 3, 0.0f));
+    }
     for (size_t r : order) {
         const Encoded& e = enc[r];
         for (int y = 0; y < e.h; ++y) {
@@ -497,6 +518,13 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
             if (opt.deluxe)
                 std::memcpy(&out.deluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
                             &e.dir[size_t(y * e.w) * 3], size_t(e.w) * 3);
+            if (opt.hdr) {
+                std::memcpy(&out.hdrPages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
+                            &e.hdr[size_t(y * e.w) * 3], size_t(e.w) * 3 * sizeof(float));
+                if (opt.deluxe)
+                    std::memcpy(&out.hdrDeluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
+                                &e.hdrDir[size_t(y * e.w) * 3], size_t(e.w) * 3 * sizeof(float));
+            }
         }
     }
     // Drawvert lightmap coordinates and surface page numbers.

@@ -72,6 +72,9 @@ struct StoredLightmaps {
     int pageSize = 128;
     std::vector<std::vector<uint8_t>> pages;      // RGB, pageSize^2 * 3 each
     std::vector<std::vector<uint8_t>> deluxePages;  // same layout, when -deluxe
+    // With -hdr: the same pages as linear floats (RGB), 1.0 = byte 255 before
+    // the conversion chain, and the deluxe directions as floats.
+    std::vector<std::vector<float>> hdrPages, hdrDeluxePages;
     size_t usedTexels = 0;
     size_t collapsedUniform = 0, shared = 0;
     double packingRatio() const;
