@@ -12,6 +12,7 @@
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
 #include <stb/stb_image_write.h>
+#include "light_phong.h"
 
 using namespace q3;
 using namespace q3test;
@@ -255,4 +256,48 @@ TEST(LightAnalytic, ByteIdenticalForOneAndTwoThreads) {
     auto open = probeLuxel(a.run, a.run.bsp, {150, 100, 0}, {0, 0, 1});
     ASSERT_TRUE(shadowed && open);
     EXPECT_LT(shadowed->value.x, open->value.x * 0.5f);
+}
+
+TEST(LightFeatures, FloodlightBrightensOpenAreasMoreThanCorners) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.mins = {-512, -512, 0};
+    m.maxs = {512, 512, 1024};
+    auto path = m.write(t.path(), "flood");
+    LitMap dark = lightMap(path, "");
+    LitMap flood = lightMap(path, "-floodlight");
+    auto centreDark = probeLuxel(dark.run, dark.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto centre = probeLuxel(flood.run, flood.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto corner = probeLuxel(flood.run, flood.run.bsp, {500, 500, 0}, {0, 0, 1});
+    ASSERT_TRUE(centreDark && centre && corner);
+    EXPECT_EQ(centreDark->value.x, 0.0f);
+    // Default colour (0.94 0.94 1) normalised, intensity 128: the open centre
+    // of a 1024-unit-high room sees about as far as the ray range.
+    EXPECT_GT(centre->value.z, 100.0f);
+    EXPECT_LE(centre->value.z, 128.0f + 1e-3f);
+    EXPECT_NEAR(centre->value.x / centre->value.z, 0.94f, 1e-4f);
+    EXPECT_LT(corner->value.z, centre->value.z * 0.8f);
+}
+
+TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
+    Bsp b = BoxMap().build();
+    std::vector<SurfaceSettings> s(b.surfaces.size());
+    for (auto& x : s) x.shadeAngleDegrees = 100;
+    std::vector<Vec3f> smooth = smoothNormals(b, s);
+    // A room corner: three faces meet, each at 90 degrees to the others.
+    size_t found = 0;
+    for (size_t i = 0; i < b.drawVerts.size(); ++i) {
+        const Vec3f& p = b.drawVerts[i].xyz;
+        if (p.x == -256 && p.y == -256 && p.z == 0) {
+            EXPECT_NEAR(smooth[i].x, 1 / std::sqrt(3.0f), 1e-5f);
+            EXPECT_NEAR(smooth[i].y, 1 / std::sqrt(3.0f), 1e-5f);
+            EXPECT_NEAR(smooth[i].z, 1 / std::sqrt(3.0f), 1e-5f);
+            ++found;
+        }
+    }
+    EXPECT_EQ(found, 3u);
+    for (auto& x : s) x.shadeAngleDegrees = 60;  // 90-degree edges stay sharp
+    std::vector<Vec3f> sharp = smoothNormals(b, s);
+    for (size_t i = 0; i < b.drawVerts.size(); ++i) EXPECT_FLOAT_EQ(sharp[i].z, b.drawVerts[i].normal.z);
 }

@@ -40,6 +40,8 @@ LightmapAgreement compareLightmaps(const Bsp& a, const Bsp& b) {
             if (la < 0 || lb < 0 || (la <= 2 && lb <= 2)) continue;
             r.ref.push_back(la);
             r.relit.push_back(lb);
+            r.surface.push_back(uint32_t(i));
+            r.vertex.push_back(uint32_t(sa.firstVert + v));
         }
     }
     size_t n = r.ref.size();

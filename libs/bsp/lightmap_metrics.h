@@ -18,6 +18,7 @@ struct LightmapAgreement {
     double medianRatio = 0;  // median of relit / ref
     double meanRef = 0, meanRelit = 0;
     std::vector<double> ref, relit;  // the samples, for further analysis
+    std::vector<uint32_t> surface, vertex;  // where each sample came from
 };
 
 // Throws std::runtime_error when the BSPs do not share surfaces and vertices.

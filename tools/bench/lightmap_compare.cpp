@@ -5,6 +5,7 @@
 //
 //   lightmap_compare reference.bsp relit.bsp [-png prefix]
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -46,6 +47,21 @@ int main(int argc, char** argv) {
                 }
             std::printf("  ref %3.0f..%3.0f: %6zu vertices, relit mean %.1f\n", edges[k], edges[k + 1], cnt,
                         cnt ? sum / double(cnt) : 0.0);
+        }
+    }
+    if (argc >= 5 && std::string(argv[3]) == "-worst") {
+        std::vector<size_t> idx(n);
+        for (size_t i = 0; i < n; ++i) idx[i] = i;
+        std::sort(idx.begin(), idx.end(), [&](size_t x, size_t y) {
+            return std::fabs(rb[x] - ra[x]) > std::fabs(rb[y] - ra[y]);
+        });
+        for (size_t k = 0; k < std::min<size_t>(idx.size(), size_t(std::atoi(argv[4]))); ++k) {
+            size_t i = idx[k];
+            const BspDrawVert& v = a.drawVerts[m.vertex[i]];
+            const BspSurface& s = a.surfaces[m.surface[i]];
+            std::printf("  surf %5u %-40s at (%7.1f %7.1f %7.1f) n(%.2f %.2f %.2f) ref %6.1f relit %6.1f\n", m.surface[i],
+                        a.shaders[size_t(s.shaderNum)].nameString().c_str(), double(v.xyz.x), double(v.xyz.y),
+                        double(v.xyz.z), double(v.normal.x), double(v.normal.y), double(v.normal.z), ra[i], rb[i]);
         }
     }
     if (argc >= 5 && std::string(argv[3]) == "-png") {

@@ -18,6 +18,8 @@
 #include "image/tga_write.h"
 #include "light_grid.h"
 #include "light_inputs.h"
+#include "light_phong.h"
+#include "light_floodlight.h"
 #include "light_options.h"
 #include "light_trace.h"
 #include "light_vertex.h"
@@ -414,7 +416,8 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     Illuminator illum(*scene, tree, lights, opt);
     run.settings = resolveSurfaceSettings(in, opt, log);
     const std::vector<SurfaceSettings>& settings = run.settings;
-    run.layout = layoutLightmaps(in.bsp, settings, opt, log);
+    std::vector<Vec3f> shadingNormals = smoothNormals(in.bsp, settings);
+    run.layout = layoutLightmaps(in.bsp, settings, opt, log, &shadingNormals);
     LightmapLayout& layout = run.layout;
     if (layout.grownSurfaces)
         log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
@@ -441,7 +444,8 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     std::vector<LuxelStore>& stores = run.stores;
     stores.resize(layout.raws.size());
     if (!opt.noLightmaps) {
-        LuxelLightingContext ctx{in.bsp, tree, *scene, illum, opt, ambient, minLight};
+        std::optional<Floodlight> flood = floodlightSettings(in.entities, opt);
+        LuxelLightingContext ctx{in.bsp, tree, *scene, illum, opt, ambient, minLight, flood ? &*flood : nullptr};
         Progress progress(log, "illuminating luxels", luxels);
         pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
             illuminateRawLightmap(layout.raws[i], i, stores[i], ctx);

@@ -117,7 +117,7 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
         maxs = glm::max(maxs, l.origin);
         l.pvsMins = mins;
         l.pvsMaxs = maxs;
-        glm::vec3 rmins = glm::min(mins, l.origin * 2.0f - maxs), rmaxs = glm::max(maxs, l.origin * 2.0f - mins);
+        glm::vec3 rmaxs = glm::max(maxs, l.origin * 2.0f - mins);
         float pvsRadius = glm::length(rmaxs - l.origin);
         l.envelope = std::min(l.envelope, pvsRadius);
         if (l.envelope <= 0) {

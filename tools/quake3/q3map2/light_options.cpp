@@ -82,7 +82,7 @@ const std::vector<OptionSpec>& specs() {
         {{"-fill"}, 0, NotYet, "fill unused lightmap texels", nullptr},
         {{"-fillpink"}, 0, NotYet, "fill unused lightmap texels pink", nullptr},
         {{"-filter"}, 0, Impl, "lightmap filtering", SET_TRUE(filter)},
-        {{"-floodlight"}, 0, NotYet, "floodlight", SET_TRUE(floodlight)},
+        {{"-floodlight"}, 0, Impl, "floodlight", SET_TRUE(floodlight)},
         {{"-gamma"}, 1, Impl, "lightmap gamma", SET_FLOAT(gamma)},
         {{"-gridambientdirectionality"}, 1, Impl, "grid ambient directionality",
          SET_FLOAT(gridAmbientDirectionality)},
@@ -133,12 +133,12 @@ const std::vector<OptionSpec>& specs() {
         {{"-samples"}, 1, Impl, "adaptive supersampling", SET_INT(samples)},
         {{"-saturation"}, 1, Impl, "lighting saturation", SET_FLOAT(saturation)},
         {{"-scale"}, 1, Impl, "scale every light", SET_FLOAT(scale)},
-        {{"-shadeangle"}, 1, NotYet, "phong shading angle",
+        {{"-shadeangle"}, 1, Impl, "phong shading angle",
          [](LightOptions& o, const Args& a) {
              o.shade = true;
              o.shadeAngle = f(a, 0);
          }},
-        {{"-shade"}, 0, NotYet, "phong shading at the default angle", SET_TRUE(shade)},
+        {{"-shade"}, 0, Impl, "phong shading at the default angle", SET_TRUE(shade)},
         {{"-skyscale", "-sky"}, 1, Impl, "scale sky and sun light", SET_FLOAT(skyScale)},
         {{"-slowallocate"}, 0, Ignore, "old lightmap packing", nullptr},
         {{"-sphericalscale", "-spherical"}, 1, Impl, "scale point lights", SET_FLOAT(pointScale)},

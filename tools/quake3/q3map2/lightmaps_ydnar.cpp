@@ -72,7 +72,7 @@ glm::vec2 RawLightmap::vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) c
 }
 
 LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
-                               Log& log) {
+                               Log& log, const std::vector<Vec3f>* normals) {
     LightmapLayout layout;
     layout.surfaceRaw.assign(b.surfaces.size(), -1);
     const int maxSize = std::max(4, opt.lightmapSize);
@@ -206,7 +206,7 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
                         int vi = b.drawIndexes[size_t(s.firstIndex + k + c)];
                         t.p[c] = raw.vertexLuxel(b, si, vi);
                         t.w[c] = gv(v[vi].xyz);
-                        t.n[c] = gv(v[vi].normal);
+                        t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
                         if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
                     }
                     raw.tris.push_back(t);

@@ -55,8 +55,9 @@ struct LightmapLayout {
 // Builds raw lightmaps for every lightmapped surface: planar surfaces with
 // the same shader, plane, sample size and entity share one while it fits
 // the page; other surfaces and patches get their own.
+// `normals` (one per drawvert) are the shading normals, phong-smoothed or not.
 LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
-                               Log& log);
+                               Log& log, const std::vector<Vec3f>* normals = nullptr);
 
 // Places every luxel's sample point on its surface (offset along the
 // normal and nudged out of solid).

@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 
 #include "light_dirt.h"
+#include "light_floodlight.h"
 
 namespace q3 {
 
@@ -101,8 +102,11 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         dirt = dirtForSamples(raw.samples, ctx.scene, opt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
         filterDirt(dirt, raw.width, raw.height, raw.samples);
     }
+    std::vector<glm::vec3> flood;
+    if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight);
     for (size_t i : mapped) {
         glm::vec3 c = lit[i].color + ctx.ambient;
+        if (!flood.empty()) c += flood[i];
         if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
         if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
         c = glm::max(c, ctx.minLight);

@@ -16,6 +16,7 @@ struct LuxelLightingContext {
     const LightOptions& opt;
     glm::vec3 ambient{0};
     glm::vec3 minLight{0};
+    const struct Floodlight* floodlight = nullptr;
 };
 
 void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const LuxelLightingContext& ctx);

@@ -1,0 +1,63 @@
+#include "light_floodlight.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "common/strings.h"
+
+namespace q3 {
+
+std::optional<Floodlight> floodlightSettings(const std::vector<Entity>& entities, const LightOptions& opt) {
+    Floodlight f;
+    bool enabled = opt.floodlight;
+    if (!entities.empty())
+        if (const std::string* v = entities[0].find("_floodlight")) {
+            auto parts = splitWhitespace(*v);
+            double n[5] = {0, 0, 0, 0, 0};
+            for (size_t i = 0; i < parts.size() && i < 5; ++i) n[i] = parseNumber(parts[i]).value_or(0);
+            if (n[0] > 0 || n[1] > 0 || n[2] > 0) f.color = {float(n[0]), float(n[1]), float(n[2])};
+            f.distance = n[3] >= 1 ? float(n[3]) : 1024.0f;
+            f.intensity = n[4] >= 1 ? float(n[4]) : 128.0f;
+            enabled = true;
+        }
+    if (!enabled) return std::nullopt;
+    float m = std::max({f.color.x, f.color.y, f.color.z});
+    if (m > 0) f.color /= m;
+    return f;
+}
+
+std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
+                                            const Floodlight& f) {
+    static const std::vector<glm::vec3> dirs = [] {
+        std::vector<glm::vec3> v;
+        const float pi = 3.14159265358979323846f, angleStep = 2 * pi / 16, elevationStep = 88.0f * pi / 180.0f / 4;
+        for (int i = 0; i < 16; ++i)
+            for (int j = 0; j < 4; ++j) {
+                float a = float(i) * angleStep, e = elevationStep * (0.5f + float(j));
+                v.push_back({std::sin(e) * std::cos(a), std::sin(e) * std::sin(a), std::cos(e)});
+            }
+        return v;
+    }();
+    std::vector<glm::vec3> out(samples.size(), glm::vec3(0));
+    for (size_t i = 0; i < samples.size(); ++i) {
+        const SurfaceSample& s = samples[i];
+        if (s.cluster < 0) continue;
+        glm::vec3 n = s.normal;
+        glm::vec3 rt = std::fabs(n.z) > 0.999f ? glm::vec3(n.z > 0 ? 1 : -1, 0, 0) : glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
+        glm::vec3 up = glm::normalize(glm::cross(rt, n));
+        float gather = 0;
+        for (const glm::vec3& d : dirs) {
+            Ray r;
+            r.origin = s.origin;
+            r.dir = glm::normalize(rt * d.x + up * d.y + n * d.z);
+            r.tmax = f.distance;
+            Hit h = scene.closestHit(r, TraceSet::Opaque);
+            gather += h.hit ? std::min(1.0f, h.t / f.distance) : 1.0f;
+        }
+        out[i] = f.color * (f.intensity * std::min(1.0f, gather / float(dirs.size())));
+    }
+    return out;
+}
+
+}  // namespace q3
