@@ -15,10 +15,9 @@ unzip -o -q -j "$base/baseoa/pak1-maps.pk3" "maps/$map.bsp" -d "$work/baseoa/map
 echo "== q3map2 -info"
 "$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -info "$work/baseoa/maps/$map.bsp" | head -40
 echo "== q3map2 -light"
-set +e
-"$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -threads "$(nproc)" -light -fast -hdr \
+"$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -threads "$(nproc)" -light -fast -patchshadows -hdr \
     "$work/baseoa/maps/$map.bsp"
-rc=$?
-set -e
-echo "== outputs in $work/baseoa/maps (light stage exit code $rc)"
-ls -l "$work/baseoa/maps"
+echo "== outputs"
+echo "relit BSP:    $work/baseoa/maps/$map.bsp"
+echo "HDR sidecars: $work/baseoa/maps/$map/ (OpenEXR pages, RGBE32 set, float vertex light and grid; docs/formats.md)"
+ls -l "$work/baseoa/maps" "$work/baseoa/maps/$map"
