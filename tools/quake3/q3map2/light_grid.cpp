@@ -65,6 +65,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     std::vector<GridSample> out(grid.points());
     Progress progress(log, "light grid", out.size());
     const int bx = grid.bounds[0], by = grid.bounds[1];
+    const std::vector<std::vector<uint32_t>> byCluster = illum.gridLightsByCluster(tree.clusterCount());
     pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned) {
         std::vector<Illuminator::PointContribution> contribs;
         for (size_t num = begin; num < end; ++num) {
@@ -86,7 +87,8 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 }
                 if (cluster < 0) continue;
             }
-            illum.pointContributions(origin, cluster, contribs);
+            if (size_t(cluster) < byCluster.size()) illum.pointContributions(origin, cluster, byCluster[size_t(cluster)], contribs);
+            else illum.pointContributions(origin, cluster, contribs);
             GridSample& g = out[num];
             g.valid = true;
             glm::vec3 dirSum(0);

@@ -203,10 +203,29 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     rays_.fetch_add(traced, std::memory_order_relaxed);
 }
 
+std::vector<std::vector<uint32_t>> Illuminator::gridLightsByCluster(int clusterCount) const {
+    std::vector<std::vector<uint32_t>> out(size_t(std::max(1, clusterCount)));
+    for (size_t c = 0; c < out.size(); ++c)
+        for (uint32_t i = 0; i < lights_.size(); ++i) {
+            const Light& l = lights_[i];
+            if (!l.grid) continue;
+            if (l.type == LightType::Sun || tree_.clusterVisible(int(c), l.cluster)) out[c].push_back(i);
+        }
+    return out;
+}
+
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
+    std::vector<uint32_t> all;
+    for (uint32_t i = 0; i < lights_.size(); ++i) all.push_back(i);
+    pointContributions(p, cluster, all, out);
+}
+
+void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lightList,
+                                     std::vector<PointContribution>& out) const {
     out.clear();
     uint64_t traced = 0;
-    for (const Light& l : lights_) {
+    for (uint32_t li : lightList) {
+        const Light& l = lights_[li];
         if (!l.grid) continue;
         float add = 0;
         Ray ray;

@@ -52,6 +52,11 @@ public:
         glm::vec3 color, dir;
     };
     void pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const;
+    // The same over a precomputed list of lights (those the cluster can see).
+    void pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lights,
+                            std::vector<PointContribution>& out) const;
+    // Per PVS cluster, the grid lights it can see (suns always), in light order.
+    std::vector<std::vector<uint32_t>> gridLightsByCluster(int clusterCount) const;
 
     uint64_t raysTraced() const { return rays_.load(); }
     const std::vector<Light>& lights() const { return lights_; }
