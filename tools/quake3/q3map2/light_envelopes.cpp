@@ -22,16 +22,16 @@ float pointToPolygonFormFactor(const glm::vec3& point, const glm::vec3& normal, 
         dirs[i] = d / l;
     }
     dirs[n] = dirs[0];
-    double total = 0;
+    float total = 0;
     for (size_t i = 0; i < n; ++i) {
         glm::vec3 tri = glm::cross(dirs[i], dirs[i + 1]);
         float tl = glm::length(tri);
         if (tl < 1e-4f) continue;
-        tri /= tl;
-        double angle = std::acos(std::clamp(double(glm::dot(dirs[i], dirs[i + 1])), -1.0, 1.0));
-        total += double(glm::dot(normal, tri)) * angle;
+        // The edge's angle from its sine (tl) and cosine, in single precision.
+        float angle = std::atan2(tl, glm::dot(dirs[i], dirs[i + 1]));
+        total += glm::dot(normal, tri) * (angle / tl);
     }
-    return float(-total / (2.0 * 3.14159265358979323846));
+    return -total / (2.0f * 3.14159265358979323846f);
 }
 
 void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag,

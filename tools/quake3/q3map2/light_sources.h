@@ -46,6 +46,8 @@ struct Light {
     bool fast = false;          // contributions below falloffTolerance are dropped
     bool grid = true, surfaces = true;
     std::vector<glm::vec3> winding;  // area lights
+    float area = 0;          // area lights: winding area
+    float radius = 0;        // area lights: farthest winding point from origin
     int cluster = -1;
     int skyShader = -1;         // sun: the BSP shader whose sky it must reach (-1: any sky)
     int32_t emitterSurface = -1;

@@ -83,6 +83,13 @@ bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const Sam
             if (d > -3.0f && glm::dot(s.normal, l.normal) > 0.9f) return false;  // coplanar with the emitter
         }
         glm::vec3 pushed = (d > -8.0f && d < 8.0f) ? s.origin + l.normal * (8.0f - d) : s.origin;
+        if (l.fast && !opt_.faster && l.area > 0) {
+            // The form factor never exceeds area / (pi d^2) for the nearest
+            // possible distance d, so this skips only contributions that the
+            // fast cut-off below would drop anyway.
+            float dmin = glm::length(l.origin - pushed) - l.radius;
+            if (dmin > 1.0f && l.add * l.area / (3.14159265f * dmin * dmin) <= l.falloffTolerance) return false;
+        }
         if (opt_.faster) {
             float angle = glm::dot(s.normal, dir);
             if (f.twoSided && angle < 0) angle = -angle;

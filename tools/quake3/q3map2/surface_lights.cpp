@@ -144,6 +144,8 @@ void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, 
     l.normal = n;
     l.origin = (mins + maxs) * 0.5f + n;
     l.planeDist = glm::dot(l.origin, n);
+    l.area = area;
+    for (const glm::vec3& p : w) l.radius = std::max(l.radius, glm::length(p - l.origin));
     l.twoSided = src.twoSided;
     l.emitterSurface = src.surface;
     out.push_back(l);
@@ -156,6 +158,8 @@ void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, 
         if (glm::dot(glm::cross(s.winding[1] - s.winding[0], s.winding[2] - s.winding[0]), -n) < 0)
             std::reverse(s.winding.begin(), s.winding.end());
         s.origin = l.origin + n * src.backsplashDistance;
+        s.radius = 0;
+        for (const glm::vec3& p : s.winding) s.radius = std::max(s.radius, glm::length(p - s.origin));
         s.normal = -n;
         s.planeDist = glm::dot(s.origin, s.normal);
         s.twoSided = false;
