@@ -13,7 +13,9 @@ mkdir -p "$work/baseoa/maps"
 map=oa_dm1
 unzip -o -q -j "$base/baseoa/pak1-maps.pk3" "maps/$map.bsp" -d "$work/baseoa/maps"
 echo "== q3map2 -info"
-"$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -info "$work/baseoa/maps/$map.bsp" | head -40
+"$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -info "$work/baseoa/maps/$map.bsp" > "$work/info.txt"
+head -25 "$work/info.txt"
+echo "... (full report in $work/info.txt)"
 echo "== q3map2 -light"
 "$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -threads "$(nproc)" -light -fast -patchshadows -hdr \
     "$work/baseoa/maps/$map.bsp"

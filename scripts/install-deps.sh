@@ -8,7 +8,7 @@ BUILD_PKGS=(cmake g++ make pkg-config libglm-dev libopenexr-dev openexr libembre
 # The real-world corpus: OpenArena maps, shaders and textures, and the
 # dedicated server used to check that relit maps still load.
 CORPUS_PKGS=(openarena-081-maps openarena-085-data openarena-088-data
-             openarena-081-textures openarena-data ioquake3-server)
+             openarena-081-textures openarena-data ioquake3-server openarena-server)
 
 want=("${BUILD_PKGS[@]}")
 if [[ "${1:-}" != "--build-only" ]]; then
