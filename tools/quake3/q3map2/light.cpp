@@ -151,6 +151,19 @@ void addEnvironmentLights(const Entity& e, size_t index, const LightOptions& opt
     }
 }
 
+// The light and samples - 1 copies jittered in a cube of +-deviance, seeded
+// per entity so runs repeat.
+void addWithJitter(std::vector<Light>& out, const Light& l, int samples, float deviance, uint32_t seed) {
+    out.push_back(l);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> U(-1, 1);
+    for (int k = 1; k < samples; ++k) {
+        Light c = l;
+        c.origin += glm::vec3(U(rng), U(rng), U(rng)) * deviance;
+        out.push_back(c);
+    }
+}
+
 // The brushes that light cannot pass: solid contents, no translucent side.
 std::vector<bool> opaqueBrushes(const LightInputs& in) {
     const Bsp& b = in.bsp;
@@ -272,14 +285,7 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
                     }
                 }
             }
-            out.push_back(l);
-            std::mt19937 rng(uint32_t(0x10000 + ei));
-            std::uniform_real_distribution<float> U(-1, 1);
-            for (int k = 1; k < samples; ++k) {
-                Light c = l;
-                c.origin += glm::vec3(U(rng), U(rng), U(rng)) * deviance;
-                out.push_back(c);
-            }
+            addWithJitter(out, l, samples, deviance, uint32_t(0x10000 + ei));
             continue;
         }
         std::string target = e.value("target");
@@ -335,15 +341,7 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
         } else {
             l.photons *= pointScale;
         }
-        out.push_back(l);
-        // Jittered copies in a cube of +-deviance, seeded per entity.
-        std::mt19937 rng(uint32_t(0x10000 + ei));
-        std::uniform_real_distribution<float> U(-1, 1);
-        for (int k = 1; k < samples; ++k) {
-            Light c = l;
-            c.origin += glm::vec3(U(rng), U(rng), U(rng)) * deviance;
-            out.push_back(c);
-        }
+        addWithJitter(out, l, samples, deviance, uint32_t(0x10000 + ei));
     }
     return out;
 }

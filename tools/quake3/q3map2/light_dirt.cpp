@@ -47,8 +47,8 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
         const SurfaceSample& s = samples[i];
         if (s.cluster < 0) continue;
         glm::vec3 n = s.normal;
-        glm::vec3 rt = std::fabs(n.z) > 0.999f ? glm::vec3(n.z > 0 ? 1 : -1, 0, 0) : glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
-        glm::vec3 up = glm::normalize(glm::cross(rt, n));
+        glm::vec3 rt, up;
+        tangentFrame(n, rt, up);
         float gather = 0;
         int count = 0;
         uint64_t state = mix(seed ^ (uint64_t(i) * 0x100000001b3ull));

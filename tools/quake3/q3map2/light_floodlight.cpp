@@ -44,8 +44,8 @@ std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& sa
         const SurfaceSample& s = samples[i];
         if (s.cluster < 0) continue;
         glm::vec3 n = s.normal;
-        glm::vec3 rt = std::fabs(n.z) > 0.999f ? glm::vec3(n.z > 0 ? 1 : -1, 0, 0) : glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
-        glm::vec3 up = glm::normalize(glm::cross(rt, n));
+        glm::vec3 rt, up;
+        tangentFrame(n, rt, up);
         float gather = 0;
         for (const glm::vec3& d : dirs) {
             Ray r;

@@ -18,6 +18,11 @@ float distanceToBox(const glm::vec3& p, const glm::vec3& mins, const glm::vec3& 
 
 }  // namespace
 
+void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up) {
+    right = std::fabs(n.z) > 0.999f ? glm::vec3(n.z > 0 ? 1 : -1, 0, 0) : glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
+    up = glm::normalize(glm::cross(right, n));
+}
+
 Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
                          const LightOptions& opt)
     : scene_(scene), tree_(tree), lights_(lights), opt_(opt) {}

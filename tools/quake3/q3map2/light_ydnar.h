@@ -22,6 +22,10 @@ struct SurfaceSample {
     int cluster = -1;  // -1: not lit (in solid)
 };
 
+// Two unit vectors completing n to a right-handed tangent frame, for ray
+// cones around a sample normal (dirt, floodlight).
+void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up);
+
 struct SampleLight {
     glm::vec3 color{0};
     glm::vec3 dir{0};  // brightness-weighted light direction (deluxe maps)
