@@ -31,7 +31,7 @@ set_tests_properties(bsp_fuzz_corpus_test PROPERTIES LABELS corpus TIMEOUT 900)
 q3_test(bsp_corpus_test LABEL corpus SOURCES bsp_corpus_test.cpp)
 
 q3_test(text_formats_test LABEL unit SOURCES text_formats_test.cpp)
-q3_test(vfs_test LABEL unit SOURCES vfs_test.cpp LIBS q3vfs)
+q3_test(vfs_test LABEL unit SOURCES vfs_test.cpp LIBS q3vfs q3light)
 q3_test(shaders_test LABEL unit SOURCES shaders_test.cpp LIBS q3shaders)
 q3_test(image_test LABEL unit SOURCES image_test.cpp LIBS q3image)
 q3_test(safe_file_test LABEL unit SOURCES safe_file_test.cpp)

@@ -4,6 +4,7 @@
 #include "common/log.h"
 #include "support/test_support.h"
 #include "vfs/vfs.h"
+#include "command_line.h"
 
 using namespace q3;
 using q3test::TempDir;
@@ -119,4 +120,20 @@ TEST(VfsCorpus, MountsOpenArena) {
     auto bsp = vfs.read("maps/oa_ctf2.bsp");
     ASSERT_TRUE(bsp.has_value());
     EXPECT_EQ(bsp->size(), 1435000u);
+}
+
+TEST(Vfs, ForbiddenPatternsLeaveArchivesAndDirectoriesOut) {
+    TempDir t;
+    q3test::writePk3(t / "b/baseq3/pak0.pk3", {{"a.txt", "pak0"}});
+    q3test::writePk3(t / "b/baseq3/zpatch.pk3", {{"a.txt", "zpatch"}, {"b.txt", "b"}});
+    q3test::writeFile(t / "b/mod/c.txt", std::string("c"));
+    CaptureLog log;
+    VfsConfig c{{t / "b"}, {"baseq3", "mod"}, {}, {"zpatch.PK3", "mo?"}};
+    Vfs vfs = Vfs::mount(c, log);
+    EXPECT_EQ(readText(vfs, "a.txt"), "pak0");
+    EXPECT_FALSE(vfs.exists("b.txt"));
+    EXPECT_FALSE(vfs.exists("c.txt"));
+    CommandLine cl = parseCommandLine({"-fs_forbiddenpath", "pak?.pk3", "-info", "m.bsp"});
+    ASSERT_EQ(cl.common.game.forbidden.size(), 1u);
+    EXPECT_EQ(cl.common.game.forbidden[0], "pak?.pk3");
 }

@@ -1,5 +1,6 @@
 #include "vfs/vfs.h"
 
+#include <fnmatch.h>
 #include <unzip.h>
 
 #include <algorithm>
@@ -43,6 +44,13 @@ struct Vfs::Impl {
     void mountArchive(const fs::path& path, Log& log);
     void mountDirectory(const fs::path& dir);
     void mountGameDir(const fs::path& dir, Log& log);
+    std::vector<std::string> forbidden;
+    bool isForbidden(const fs::path& p) const {
+        std::string name = p.filename().string();
+        for (const std::string& pat : forbidden)
+            if (fnmatch(pat.c_str(), name.c_str(), FNM_CASEFOLD) == 0) return true;
+        return false;
+    }
 };
 
 Vfs::Vfs() : impl_(std::make_unique<Impl>()) {}
@@ -103,10 +111,10 @@ void Vfs::Impl::mountDirectory(const fs::path& dir) {
 
 void Vfs::Impl::mountGameDir(const fs::path& dir, Log& log) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return;
+    if (!fs::is_directory(dir, ec) || isForbidden(dir)) return;
     std::vector<fs::path> pk3s;
     for (const auto& de : fs::directory_iterator(dir, ec))
-        if (de.is_regular_file(ec) && iendsWith(de.path().filename().string(), ".pk3"))
+        if (de.is_regular_file(ec) && iendsWith(de.path().filename().string(), ".pk3") && !isForbidden(de.path()))
             pk3s.push_back(de.path());
     // The engine sorts pk3 names and lets later ones win.
     std::sort(pk3s.begin(), pk3s.end(),
@@ -117,6 +125,7 @@ void Vfs::Impl::mountGameDir(const fs::path& dir, Log& log) {
 
 Vfs Vfs::mount(const VfsConfig& config, Log& log) {
     Vfs vfs;
+    vfs.impl_->forbidden = config.forbidden;
     for (const fs::path& pak : config.pakPaths) vfs.impl_->mountGameDir(pak, log);
     for (const std::string& game : config.gameDirs)
         for (const fs::path& base : config.basePaths) vfs.impl_->mountGameDir(base / game, log);
@@ -197,6 +206,7 @@ VfsConfig makeVfsConfig(const GameSettings& s, const fs::path& mapPath, Log& log
     VfsConfig cfg;
     cfg.basePaths = s.basePaths;
     cfg.pakPaths = s.pakPaths;
+    cfg.forbidden = s.forbidden;
     std::string guessedGameDir;
     // <base>/<game>/maps/<name>.bsp: the game directory and base path of the map.
     fs::path abs = fs::absolute(mapPath).lexically_normal();

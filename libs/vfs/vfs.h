@@ -21,6 +21,9 @@ struct VfsConfig {
     std::vector<std::filesystem::path> basePaths;  // lowest priority first
     std::vector<std::string> gameDirs;             // base game first, then fs_game dirs
     std::vector<std::filesystem::path> pakPaths;   // directories of pk3s, lowest priority
+    // Glob patterns (fnmatch, case-insensitive) of pk3 names and directories
+    // to leave out, as q3map2's -fs_forbiddenpath ("pak?.pk3").
+    std::vector<std::string> forbidden;
 };
 
 class Vfs {
@@ -66,6 +69,7 @@ struct GameSettings {
     std::vector<std::filesystem::path> basePaths;
     std::vector<std::filesystem::path> homePaths;
     std::vector<std::filesystem::path> pakPaths;
+    std::vector<std::string> forbidden;
 };
 
 // Known -game names and their base directories.

@@ -94,7 +94,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             else if (n == "-fs_home") home = v;
             else if (n == "-fs_homebase") homeBase = v;
             else if (n == "-fs_pakpath") cl.common.game.pakPaths.emplace_back(v);
-            else if (n == "-fs_forbiddenpath") cl.common.forbiddenPaths.push_back(v);
+            else if (n == "-fs_forbiddenpath") cl.common.game.forbidden.push_back(v);
             else if (n == "-fs_nohomepath") noHome = true;
             else if (n == "-connect") {
                 cl.common.connect = v;

@@ -17,7 +17,6 @@ struct CommonOptions {
     bool force = false;
     std::string connect;
     float subdivisions = 1;
-    std::vector<std::string> forbiddenPaths;
 };
 
 struct CommandLine {
