@@ -459,7 +459,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     endStage("vertexes");
     rays += illum.raysTraced();
 
-    run.stored = storeLightmaps(out, layout, stores, opt, cc);
+    run.stored = storeLightmaps(out, layout, stores, opt, cc, &pool);
     out.lightmaps.clear();
     if (!run.external())
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {

@@ -415,7 +415,7 @@ bool placeRect(std::vector<Page>& pages, int size, int w, int h, int& page, int&
 }  // namespace
 
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const LightOptions& opt, const ColorConversion& cc) {
+                               const LightOptions& opt, const ColorConversion& cc, ThreadPool* pool) {
     StoredLightmaps out;
     out.pageSize = opt.lightmapSize;
     const int P = out.pageSize;
@@ -429,7 +429,7 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
         bool uniform = false;
     };
     std::vector<Encoded> enc(layout.raws.size());
-    for (size_t r = 0; r < layout.raws.size(); ++r) {
+    auto encode = [&](size_t r, unsigned) {
         const RawLightmap& raw = layout.raws[r];
         const LuxelStore& st = stores[r];
         Encoded& e = enc[r];
@@ -468,10 +468,13 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
                 e.w = e.h = 1;
                 e.rgb.resize(3);
                 e.hdr.resize(3);
-                ++out.collapsedUniform;
             }
         }
-    }
+    };
+    if (pool) pool->forEach(enc.size(), encode, 8);
+    else
+        for (size_t r = 0; r < enc.size(); ++r) encode(r, 0);
+    for (const Encoded& e : enc) out.collapsedUniform += e.uniform;
     // Identical lightmaps share one place.
     if (collapse) {
         std::unordered_map<std::string, int> seen;

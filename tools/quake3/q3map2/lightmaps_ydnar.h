@@ -13,6 +13,7 @@
 #include "light_store.h"
 #include "light_ydnar.h"
 #include "surface_settings.h"
+#include "threads/thread_pool.h"
 
 namespace q3 {
 
@@ -85,6 +86,6 @@ struct StoredLightmaps {
 // texel and shares identical ones (unless -nocollapse or -deluxe), packs
 // them into pages and writes drawvert lightmap st and surface lightmapNum.
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const LightOptions& opt, const ColorConversion& cc);
+                               const LightOptions& opt, const ColorConversion& cc, ThreadPool* pool = nullptr);
 
 }  // namespace q3
