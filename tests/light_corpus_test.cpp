@@ -18,6 +18,7 @@ using namespace q3;
 namespace {
 
 struct Case {
+    const char* pk3;  // nullptr: the copy the game would load
     const char* map;
     const char* options;  // the map's own _q3map2_cmdline light options, minus -bounce
     double pearson, within25, medianLo, medianHi;
@@ -60,12 +61,17 @@ TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     // Floors: what this light stage reaches today, a little below, so a
     // regression fails. Targets (q3map2 relighting itself) are in the docs.
     const Case cases[] = {
-        {"oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.66, 0.81, 0.97, 1.03},
-        {"oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.80, 0.17, 0.55, 0.70},
+        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.66, 0.81, 0.97, 1.03},
+        {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.80, 0.17, 0.55, 0.70},
+        // openarena-081-maps versions that keep their light entities (no cmdline recorded).
+        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.93, 0.74, 0.95, 1.03},
+        {"pak1-maps.pk3", "kaos", "-fast -patchshadows", 0.74, 0.55, 0.90, 1.00},
+        {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.83, 0.84, 0.97, 1.03},
     };
     q3test::TempDir t;
     for (const Case& c : cases) {
-        std::filesystem::path bsp = q3test::extractCorpusMap(c.map, t.path());
+        std::filesystem::path bsp = c.pk3 ? q3test::extractCorpusMapFrom(c.pk3, c.map, t.path())
+                                          : q3test::extractCorpusMap(c.map, t.path());
         Bsp original = readBspFile(bsp);
         q3test::LitMap lit = q3test::lightMap(bsp, c.options, 2, q3test::openArenaBasePath());
         std::vector<uint8_t> bytes = serializeBsp(lit.run.bsp);
@@ -74,7 +80,7 @@ TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
         LightmapAgreement m = compareLightmaps(original, relit);
         std::printf("%s: %zu vertices, pearson %.3f, within 25%% %.1f%%, median ratio %.3f\n", c.map, m.vertices, m.pearson,
                     100 * m.within25, m.medianRatio);
-        EXPECT_GT(m.vertices, 5000u);
+        EXPECT_GT(m.vertices, 4000u);
         EXPECT_GE(m.pearson, c.pearson) << c.map;
         EXPECT_GE(m.within25, c.within25) << c.map;
         EXPECT_GE(m.medianRatio, c.medianLo) << c.map;

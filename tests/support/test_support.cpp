@@ -193,6 +193,13 @@ fs::path extractCorpusMap(const std::string& name, const fs::path& dir) {
     return out;
 }
 
+fs::path extractCorpusMapFrom(const std::string& pk3, const std::string& name, const fs::path& dir) {
+    fs::path archive = openArenaBasePath() / "baseoa" / pk3;
+    fs::path out = dir / "baseoa" / "maps" / (name + ".bsp");
+    writeFile(out, readPk3Entry(archive, "maps/" + name + ".bsp"));
+    return out;
+}
+
 fs::path q3map2Binary() { return Q3MAP2_BINARY; }
 
 RunResult runCommand(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env) {

@@ -48,6 +48,9 @@ std::vector<CorpusEntry> corpusBspEntries();
 std::vector<uint8_t> readPk3Entry(const std::filesystem::path& pk3, const std::string& entry);
 // Extracts the winning copy of maps/<name>.bsp to <dir>/baseoa/maps/<name>.bsp.
 std::filesystem::path extractCorpusMap(const std::string& name, const std::filesystem::path& dir);
+// The copy in one given pk3 (e.g. "pak1-maps.pk3", the openarena-081-maps versions).
+std::filesystem::path extractCorpusMapFrom(const std::string& pk3, const std::string& name,
+                                           const std::filesystem::path& dir);
 
 // Path of the built q3map2 binary (set by CMake).
 std::filesystem::path q3map2Binary();
