@@ -10,7 +10,7 @@ namespace q3test {
 
 using namespace q3;
 
-std::optional<LuxelProbe> probeLuxel(const LightRun& run, const Bsp& bsp, const glm::vec3& point, const glm::vec3& normal) {
+std::optional<LuxelProbe> probeLuxel(const LightRun& run, const Bsp&, const glm::vec3& point, const glm::vec3& normal) {
     std::optional<LuxelProbe> best;
     float bestDist = 1e30f;
     for (size_t r = 0; r < run.layout.raws.size(); ++r) {
@@ -27,7 +27,6 @@ std::optional<LuxelProbe> probeLuxel(const LightRun& run, const Bsp& bsp, const 
             }
         }
     }
-    (void)bsp;
     return best;
 }
 

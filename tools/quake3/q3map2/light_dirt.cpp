@@ -1,5 +1,7 @@
 #include "light_dirt.h"
 
+#include "luxel_neighbours.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -23,23 +25,11 @@ float unit(uint64_t& state) {
     return float(state >> 40) / float(1ull << 24);
 }
 
-std::vector<glm::vec3> orderedVectors() {
-    std::vector<glm::vec3> v;
-    const float pi = 3.14159265358979323846f;
-    float angleStep = 2 * pi / kAngleSteps, elevationStep = kConeDegrees * pi / 180.0f / kElevationSteps;
-    for (int i = 0; i < kAngleSteps; ++i)
-        for (int j = 0; j < kElevationSteps; ++j) {
-            float a = float(i) * angleStep, e = elevationStep * (0.5f + float(j));
-            v.push_back({std::sin(e) * std::cos(a), std::sin(e) * std::sin(a), std::cos(e)});
-        }
-    return v;
-}
-
 }  // namespace
 
 std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
                                   const LightOptions& opt, uint64_t seed) {
-    static const std::vector<glm::vec3> ordered = orderedVectors();
+    static const std::vector<glm::vec3> ordered = coneDirections(kAngleSteps, kElevationSteps, kConeDegrees);
     std::vector<float> out(samples.size(), 1.0f);
     const float depth = opt.dirtDepth > 0 ? opt.dirtDepth : 128.0f;
     const float cone = kConeDegrees * 3.14159265358979323846f / 180.0f;
@@ -79,23 +69,17 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
 
 void filterDirt(std::vector<float>& dirt, int width, int height, const std::vector<SurfaceSample>& samples) {
     std::vector<float> src = dirt;
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            size_t i = size_t(y) * size_t(width) + size_t(x);
-            if (samples[i].cluster < 0) continue;
-            float sum = 0;
-            int n = 0;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    int xx = x + dx, yy = y + dy;
-                    if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
-                    size_t j = size_t(yy) * size_t(width) + size_t(xx);
-                    if (samples[j].cluster < 0) continue;
-                    sum += src[j];
-                    ++n;
-                }
-            dirt[i] = n ? sum / float(n) : src[i];
-        }
+    for (size_t i = 0; i < dirt.size(); ++i) {
+        if (samples[i].cluster < 0) continue;
+        float sum = 0;
+        int n = 0;
+        forEachNeighbour(width, height, i, [&](size_t j, int, int) {
+            if (samples[j].cluster < 0) return;
+            sum += src[j];
+            ++n;
+        });
+        dirt[i] = n ? sum / float(n) : src[i];
+    }
 }
 
 }  // namespace q3

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "common/strings.h"
+#include "luxel_neighbours.h"
 
 namespace q3 {
 
@@ -29,16 +30,7 @@ std::optional<Floodlight> floodlightSettings(const std::vector<Entity>& entities
 
 std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
                                             const Floodlight& f) {
-    static const std::vector<glm::vec3> dirs = [] {
-        std::vector<glm::vec3> v;
-        const float pi = 3.14159265358979323846f, angleStep = 2 * pi / 16, elevationStep = 88.0f * pi / 180.0f / 4;
-        for (int i = 0; i < 16; ++i)
-            for (int j = 0; j < 4; ++j) {
-                float a = float(i) * angleStep, e = elevationStep * (0.5f + float(j));
-                v.push_back({std::sin(e) * std::cos(a), std::sin(e) * std::sin(a), std::cos(e)});
-            }
-        return v;
-    }();
+    static const std::vector<glm::vec3> dirs = coneDirections(16, 4, 88.0f);
     std::vector<glm::vec3> out(samples.size(), glm::vec3(0));
     for (size_t i = 0; i < samples.size(); ++i) {
         const SurfaceSample& s = samples[i];

@@ -6,6 +6,7 @@
 
 #include "light_dirt.h"
 #include "light_floodlight.h"
+#include "luxel_neighbours.h"
 
 namespace q3 {
 
@@ -120,19 +121,14 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
     if (opt.filter) {
         std::vector<glm::vec3> src = store.light;
         for (size_t i : mapped) {
-            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
             glm::vec3 sum(0);
             float w = 0;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    int xx = x + dx, yy = y + dy;
-                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
-                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
-                    if (!valid[j]) continue;
-                    float k = float((dx == 0 ? 2 : 1) * (dy == 0 ? 2 : 1));
-                    sum += src[j] * k;
-                    w += k;
-                }
+            forEachNeighbour(raw.width, raw.height, i, [&](size_t j, int dx, int dy) {
+                if (!valid[j]) return;
+                float k = float((dx == 0 ? 2 : 1) * (dy == 0 ? 2 : 1));
+                sum += src[j] * k;
+                w += k;
+            });
             store.light[i] = sum / w;
         }
     }
@@ -144,19 +140,14 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         std::vector<glm::vec3> values, dirs;
         for (size_t i = 0; i < n; ++i) {
             if (valid[i]) continue;
-            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
             glm::vec3 sum(0), dsum(0);
             int count = 0;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    int xx = x + dx, yy = y + dy;
-                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
-                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
-                    if (!valid[j]) continue;
-                    sum += store.light[j];
-                    dsum += store.dir[j];
-                    ++count;
-                }
+            forEachNeighbour(raw.width, raw.height, i, [&](size_t j, int, int) {
+                if (!valid[j]) return;
+                sum += store.light[j];
+                dsum += store.dir[j];
+                ++count;
+            });
             if (count) {
                 filled.push_back(i);
                 values.push_back(sum / float(count));

@@ -67,7 +67,6 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
     for (size_t m = 0; m < b.models.size(); ++m)
         for (int i = 0; i < b.models[m].numSurfaces; ++i) out[size_t(b.models[m].firstSurface + i)].model = int(m);
 
-    size_t grown = 0;
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
         SurfaceSettings& ss = out[i];
@@ -121,7 +120,6 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
 
         if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
         else if (opt.shade) ss.shadeAngleDegrees = opt.shadeAngle > 0 ? opt.shadeAngle : 80;
-        (void)grown;
     }
     if (!in.haveSrf)
         log.verbose(format("surface settings derived for %zu surfaces without a .srf", out.size()));
