@@ -6,8 +6,8 @@ find_package(GTest REQUIRED)
 add_library(q3testcore STATIC support/test_support.cpp)
 target_include_directories(q3testcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3testcore PUBLIC q3bsp PkgConfig::MINIZIP GTest::gtest glm::glm)
-target_compile_definitions(q3testcore PUBLIC Q3MAP2_BINARY="$<TARGET_FILE:q3map2>")
-add_library(q3testsupport STATIC support/box_map.cpp support/light_probe.cpp)
+target_compile_definitions(q3testcore PUBLIC Q3MAP2_BINARY="$<TARGET_FILE:q3map2>" Q3L_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_library(q3testsupport STATIC support/box_map.cpp support/light_probe.cpp support/sample_maps.cpp)
 target_link_libraries(q3testsupport PUBLIC q3testcore q3light)
 
 # Fast tests (label "unit") and the real-corpus group (label "corpus").
@@ -54,3 +54,7 @@ set_tests_properties(hdr_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-HdrCorpus.*"
 add_test(NAME hdr_corpus_test COMMAND hdr_test --gtest_filter=HdrCorpus.*)
 set_tests_properties(hdr_corpus_test PROPERTIES LABELS corpus TIMEOUT 900)
 q3_test(engine_load_test LABEL corpus SOURCES engine_load_test.cpp)
+q3_test(sample_maps_test LABEL unit SOURCES sample_maps_test.cpp)
+add_dependencies(sample_maps_test q3map2)
+q3_test(bsp_stage_test LABEL unit SOURCES bsp_stage_test.cpp)
+add_dependencies(bsp_stage_test q3map2)

@@ -86,6 +86,33 @@ SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& 
     return out;
 }
 
+std::string formatSrf(const SurfaceExtras& extras, const std::string& comment) {
+    std::string out = "// " + comment + "\n\n";
+    auto vec = [](const Vec3f& v) { return format("( %g %g %g )", v.x, v.y, v.z); };
+    auto block = [&](const std::string& name, const SurfaceExtra& e, const SurfaceExtra* base) {
+        out += name + "\n{\n";
+        if (!e.shader.empty()) out += "\tshader " + e.shader + "\n";
+        auto differs = [&](auto SurfaceExtra::*m) { return !base || !(e.*m == base->*m); };
+        auto vdiffers = [&](Vec3f SurfaceExtra::*m) {
+            const Vec3f& a = e.*m;
+            return !base || a.x != (base->*m).x || a.y != (base->*m).y || a.z != (base->*m).z;
+        };
+        if (e.parentSurface >= 0 && differs(&SurfaceExtra::parentSurface))
+            out += format("\tparent %d\n", e.parentSurface);
+        if (differs(&SurfaceExtra::entity)) out += format("\tentity %d\n", e.entity);
+        if (differs(&SurfaceExtra::castShadows)) out += format("\tcastShadows %d\n", e.castShadows);
+        if (differs(&SurfaceExtra::receiveShadows)) out += format("\treceiveShadows %d\n", e.receiveShadows);
+        if (differs(&SurfaceExtra::sampleSize)) out += format("\tsampleSize %d\n", e.sampleSize);
+        if (differs(&SurfaceExtra::longestCurve)) out += format("\tlongestCurve %g\n", e.longestCurve);
+        if (vdiffers(&SurfaceExtra::lightmapAxis)) out += "\tlightmapAxis " + vec(e.lightmapAxis) + "\n";
+        if (vdiffers(&SurfaceExtra::ambientColor)) out += "\tambientColor " + vec(e.ambientColor) + "\n";
+        out += "}\n\n";
+    };
+    block("default", extras.defaults, nullptr);
+    for (size_t i = 0; i < extras.surfaces.size(); ++i) block(std::to_string(i), extras.surfaces[i], &extras.defaults);
+    return out;
+}
+
 std::optional<SurfaceExtras> readSrfFile(const std::filesystem::path& path, Log& log) {
     std::ifstream in(path);
     if (!in) return std::nullopt;

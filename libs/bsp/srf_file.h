@@ -35,6 +35,10 @@ struct SurfaceExtras {
 // Parses .srf text; malformed blocks are warned about (with file and line)
 // and skipped.
 SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& log);
+// The text of a .srf file for `extras`: the default block, then one block
+// per surface with the keys that differ from it (shader always).
+std::string formatSrf(const SurfaceExtras& extras, const std::string& comment);
+
 // nullopt when the file does not exist.
 std::optional<SurfaceExtras> readSrfFile(const std::filesystem::path& path, Log& log);
 

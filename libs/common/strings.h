@@ -26,6 +26,9 @@ std::optional<long long> parseInteger(std::string_view s);
 std::vector<std::string> splitWhitespace(std::string_view s);
 
 // printf-style formatting into a std::string.
+// Levenshtein distance, letters compared case-insensitively.
+size_t editDistance(std::string_view a, std::string_view b);
+
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace q3

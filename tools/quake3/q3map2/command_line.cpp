@@ -1,5 +1,6 @@
 #include "command_line.h"
 
+#include "bsp_options.h"
 #include "common/strings.h"
 
 namespace q3 {
@@ -62,6 +63,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             }
             if (iequals(a, "-version") || iequals(a, "--version")) {
                 cl.stage = Stage::Version;
+                continue;
+            }
+            if (isBspOption(a)) {
+                // q3map2 with no stage switch compiles: its options may come first.
+                cl.stage = Stage::Upstream;
+                cl.stageName = "-bsp";
+                cl.stageArgs.push_back(a);
                 continue;
             }
             if (isUpstreamStage(a)) {
@@ -143,12 +151,14 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
 
 std::string mainHelp() {
     return "Usage: q3map2 [common options] -light [light options] <map.bsp|map.map>\n"
+           "       q3map2 [common options] -bsp [bsp options] <map.map>\n"
            "       q3map2 [common options] -info <map.bsp> [more.bsp ...]\n"
-           "       q3map2 -help [light|info]\n"
+           "       q3map2 -help [light|bsp|info]\n"
            "\n"
-           "This q3map2 implements the light stage (and -info). Other stages (-bsp, -vis,\n"
-           "-convert, ...) are handed to an upstream q3map2 named by the environment\n"
-           "variable Q3MAP2_UPSTREAM, with the same arguments.\n"
+           "This q3map2 implements the light stage, -info, and a simple -bsp for small\n"
+           "maps (no vis, fog, meta surfaces; see -help bsp). Other stages (-vis,\n"
+           "-convert, ...), and -bsp too when Q3MAP2_UPSTREAM is set, are handed to the\n"
+           "upstream q3map2 that environment variable names, with the same arguments.\n"
            "\n"
            "Common options:\n"
            "  -v                        verbose output\n"

@@ -1,10 +1,13 @@
 // q3map2 entry point: parse the command line and hand it to a stage.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "command_line.h"
 #include "common/log.h"
 #include "common/strings.h"
+#include "bsp.h"
+#include "bsp_options.h"
 #include "info.h"
 #include "light.h"
 #include "light_options.h"
@@ -15,16 +18,21 @@ int main(int argc, char** argv) {
     q3::CommandLine cl = q3::parseCommandLine(args);
     q3::Log log(cl.common.verbose);
     try {
-        if (cl.stage == q3::Stage::Upstream) return q3::runUpstream(cl.stageName, args, log);
+        // -bsp runs here unless an upstream q3map2 is named to do it.
+        const char* upstream = std::getenv("Q3MAP2_UPSTREAM");
+        bool ownBsp = cl.stage == q3::Stage::Upstream && cl.stageName == "-bsp" && (!upstream || !*upstream);
+        if (cl.stage == q3::Stage::Upstream && !ownBsp) return q3::runUpstream(cl.stageName, args, log);
         for (const std::string& e : cl.errors) log.error(e);
         if (!cl.errors.empty()) return 2;
         for (const std::string& n : cl.notes) log.info("note: " + n);
         switch (cl.stage) {
         case q3::Stage::Light: return q3::lightMain(cl, log);
+        case q3::Stage::Upstream: return q3::bspMain(cl, log);
         case q3::Stage::Info: return q3::infoMain(cl, log);
         case q3::Stage::Version: log.info("q3map2 (q3light) " Q3LIGHT_VERSION); return 0;
         case q3::Stage::Help:
             if (!cl.stageArgs.empty() && q3::iequals(cl.stageArgs[0], "light")) log.info(q3::lightOptionsHelp());
+            else if (!cl.stageArgs.empty() && q3::iequals(cl.stageArgs[0], "bsp")) log.info(q3::bspOptionsHelp());
             else log.info(q3::mainHelp());
             return 0;
         case q3::Stage::None:

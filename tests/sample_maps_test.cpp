@@ -1,0 +1,139 @@
+// The sample maps of maps/: each is compiled by this project's BSP stage
+// (the real q3map2 binary), checked for a sound BSP, lit with the default
+// and a high-quality option set, and its named luxels (maps/<name>.points)
+// compared with analytic values or reviewed baselines. The lit BSPs are
+// then loaded by ioquake3's dedicated server.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "bsp/bsp_file.h"
+#include "common/strings.h"
+#include "support/light_probe.h"
+#include "support/sample_maps.h"
+#include "support/test_support.h"
+
+using namespace q3;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::map<std::string, std::string> kOptionSets = {
+    {"default", ""},
+    {"hq", "-super 2 -samples 2 -patchshadows"},
+};
+
+class SampleMaps : public ::testing::TestWithParam<std::string> {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = new q3test::TempDir();
+        mapsDir_ = new fs::path(q3test::makeSampleGame(dir_->path()));
+    }
+    static void TearDownTestSuite() {
+        delete mapsDir_;
+        delete dir_;
+    }
+    // Compiles the map once per test; returns the BSP path.
+    fs::path compile(const std::string& name) {
+        fs::path map = *mapsDir_ / (name + ".map");
+        auto r = q3test::runCommand({Q3MAP2_BINARY, "-bsp", map.string()});
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_EQ(q3::toLower(r.output).find("warning"), std::string::npos) << r.output;
+        return *mapsDir_ / (name + ".bsp");
+    }
+    static fs::path gameRoot() { return dir_->path(); }
+    static q3test::TempDir* dir_;
+    static fs::path* mapsDir_;
+};
+q3test::TempDir* SampleMaps::dir_ = nullptr;
+fs::path* SampleMaps::mapsDir_ = nullptr;
+
+float mean(const glm::vec3& v) { return (v.x + v.y + v.z) / 3.0f; }
+
+}  // namespace
+
+TEST_P(SampleMaps, CompilesToASoundBsp) {
+    const std::string name = GetParam();
+    fs::path bspPath = compile(name);
+    Bsp bsp = readBspFile(bspPath);
+    BspCheck check = checkBsp(bsp, bspPath.string());
+    EXPECT_TRUE(check.errors.empty()) << check.errors.front();
+    ASSERT_FALSE(bsp.nodes.empty());
+    ASSERT_FALSE(bsp.models.empty());
+    EXPECT_GT(bsp.surfaces.size(), 0u);
+    // Every world surface is in at least one leaf with a cluster, and every
+    // world brush in at least one leaf; the first six sides of each brush
+    // are its axial bounds (-x +x -y +y -z +z), as collision code assumes.
+    std::vector<int> surfaceLeafs(bsp.surfaces.size(), 0), brushLeafs(bsp.brushes.size(), 0);
+    for (const BspLeaf& l : bsp.leafs) {
+        for (int i = 0; i < l.numLeafSurfaces; ++i)
+            if (l.cluster >= 0) ++surfaceLeafs[size_t(bsp.leafSurfaces[size_t(l.firstLeafSurface + i)])];
+        for (int i = 0; i < l.numLeafBrushes; ++i) ++brushLeafs[size_t(bsp.leafBrushes[size_t(l.firstLeafBrush + i)])];
+    }
+    for (int i = 0; i < bsp.models[0].numSurfaces; ++i) EXPECT_GT(surfaceLeafs[size_t(i)], 0) << "surface " << i;
+    for (int i = 0; i < bsp.models[0].numBrushes; ++i) {
+        EXPECT_GT(brushLeafs[size_t(i)], 0) << "brush " << i;
+        const BspBrush& b = bsp.brushes[size_t(i)];
+        ASSERT_GE(b.numSides, 6);
+        for (int k = 0; k < 6; ++k) {
+            const BspPlane& p = bsp.planes[size_t(bsp.brushSides[size_t(b.firstSide + k)].planeNum)];
+            float want[3] = {0, 0, 0};
+            want[k / 2] = k % 2 ? 1.0f : -1.0f;
+            EXPECT_EQ(p.normal.x, want[0]);
+            EXPECT_EQ(p.normal.y, want[1]);
+            EXPECT_EQ(p.normal.z, want[2]);
+        }
+    }
+    // Light entities stay in the .map (q3map2's rule without _keepLights).
+    EXPECT_EQ(bsp.entityText().find("\"classname\" \"light\""), std::string::npos);
+    EXPECT_TRUE(fs::exists(*mapsDir_ / (name + ".srf")));
+}
+
+TEST_P(SampleMaps, NamedLuxelsMatchAnalyticValuesAndBaselines) {
+    const std::string name = GetParam();
+    fs::path bspPath = compile(name);
+    auto checks = q3test::readPointChecks(q3test::sampleMapsDir() / (name + ".points"));
+    ASSERT_FALSE(checks.empty());
+    for (const auto& [set, options] : kOptionSets) {
+        q3test::LitMap lit = q3test::lightMap(bspPath, options, 2, gameRoot());
+        for (const q3test::PointCheck& c : checks) {
+            if (c.set != "all" && c.set != set) continue;
+            auto p = q3test::probeLuxel(lit.run, lit.run.bsp, c.point, c.normal);
+            ASSERT_TRUE(p) << name << ".points:" << c.line << " " << c.name << ": no luxel there";
+            float got = mean(p->value);
+            float want = q3test::expectedValue(c, p->origin, p->normal);
+            std::printf("%-20s %-22s %-8s value %10.3f  expected %10.3f  (%s) at %.1f %.1f %.1f\n", name.c_str(),
+                        c.name.c_str(), set.c_str(), got, want, c.kind.c_str(), p->origin.x, p->origin.y,
+                        p->origin.z);
+            std::string where = name + ".points:" + std::to_string(c.line) + " " + c.name + " [" + set + "]";
+            if (c.kind == "zero") EXPECT_LE(std::fabs(got), c.tolerance) << where;
+            else if (c.kind == "above") EXPECT_GE(got, want) << where;
+            else EXPECT_NEAR(got, want, c.tolerance * std::max(1.0f, std::fabs(want))) << where;
+        }
+    }
+}
+
+TEST_P(SampleMaps, LitMapLoadsInTheDedicatedServer) {
+    const fs::path server = "/usr/games/openarena-server";
+    if (!fs::exists(server))
+        GTEST_SKIP() << "openarena-server is not installed (scripts/install-deps.sh installs it)";
+    const std::string name = GetParam();
+    fs::path bspPath = compile(name);
+    q3test::LitMap lit = q3test::lightMap(bspPath, "-fast", 2, gameRoot());
+    q3test::TempDir home;
+    fs::create_directories(home.path() / "baseoa" / "maps");
+    q3test::writeFile(home.path() / "baseoa" / "maps" / (name + ".bsp"), serializeBsp(lit.run.bsp));
+    auto r = q3test::runCommand({"/usr/bin/timeout", "60", server.string(), "+set", "fs_homepath",
+                                 home.path().string(), "+set", "sv_pure", "0", "+set", "bot_enable", "0", "+set",
+                                 "developer", "1", "+map", name, "+wait", "50", "+quit"});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Server: " + name), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("ShutdownGame"), std::string::npos) << r.output;
+    for (const char* bad : {"ERROR", "WARNING", "Couldn't", "LoadMap:", "funny lump size"})
+        EXPECT_EQ(r.output.find(bad), std::string::npos) << bad << "\n" << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, SampleMaps, ::testing::ValuesIn(q3test::sampleMapNames()),
+                         [](const auto& info) { return info.param; });

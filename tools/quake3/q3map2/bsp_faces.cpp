@@ -1,0 +1,166 @@
+#include "bsp_faces.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "common/strings.h"
+
+namespace q3 {
+
+namespace {
+
+bool boundsOverlap(const BuildBrush& a, const BuildBrush& b, double eps = 0.1) {
+    for (int i = 0; i < 3; ++i)
+        if (a.mins[i] > b.maxs[i] + eps || b.mins[i] > a.maxs[i] + eps) return false;
+    return true;
+}
+
+// Parts of `w` (on a face of brush `self`, facing `faceNormal`) outside brush
+// `other`; sets `covered` when some part was inside it.
+std::vector<DWinding> subtractBrush(const BuildMap& bm, const DWinding& w, const glm::dvec3& faceNormal, int self,
+                                    int otherIndex, bool& covered) {
+    const BuildBrush& other = bm.brushes[size_t(otherIndex)];
+    std::vector<DWinding> outside;
+    DWinding rest = w;
+    covered = false;
+    for (const BuildSide& s : other.sides) {
+        glm::dvec3 n = bm.planes.normal(s.planeNum);
+        double d = bm.planes.dist(s.planeNum);
+        if (classifyWinding(rest, n, d) == PlaneSide::On) {
+            // Coplanar faces facing the same way: the earlier brush keeps its face.
+            if (glm::dot(n, faceNormal) > 0 && otherIndex > self) return {w};
+            continue;  // facing each other (or a later duplicate): inside this plane
+        }
+        DWinding front, back;
+        splitWinding(rest, n, d, kOnPlaneEpsilon, front, back);
+        if (!front.empty()) outside.push_back(std::move(front));
+        rest = std::move(back);
+        if (rest.empty()) return {w};  // wholly outside: keep it uncut
+    }
+    covered = true;
+    return outside;
+}
+
+const glm::dvec3* escapeDirections(size_t& count) {
+    static std::vector<glm::dvec3> dirs = [] {
+        std::vector<glm::dvec3> d;
+        for (int x = -1; x <= 1; ++x)
+            for (int y = -1; y <= 1; ++y)
+                for (int z = -1; z <= 1; ++z)
+                    if (x || y || z) d.push_back(glm::normalize(glm::dvec3(x, y, z) + glm::dvec3(0.013, 0.007, 0.011)));
+        return d;
+    }();
+    count = dirs.size();
+    return dirs.data();
+}
+
+}  // namespace
+
+bool rayEscapes(const BuildMap& bm, const glm::dvec3& origin, const glm::dvec3& dir) {
+    for (const BuildBrush& b : bm.brushes) {
+        if (b.entity != 0 || !b.opaque) continue;
+        double t0 = 0, t1 = 1e9;
+        bool hit = true;
+        for (const BuildSide& s : b.sides) {
+            glm::dvec3 n = bm.planes.normal(s.planeNum);
+            double d = bm.planes.dist(s.planeNum);
+            double dn = glm::dot(n, dir), dist = glm::dot(n, origin) - d;
+            if (std::fabs(dn) < 1e-12) {
+                if (dist > 0) {
+                    hit = false;
+                    break;
+                }
+                continue;
+            }
+            double t = -dist / dn;
+            if (dn < 0) t0 = std::max(t0, t);
+            else t1 = std::min(t1, t);
+            if (t0 > t1) {
+                hit = false;
+                break;
+            }
+        }
+        if (hit) return false;
+    }
+    return true;
+}
+
+std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& log) {
+    std::vector<FacePiece> out;
+    for (size_t bi = 0; bi < bm.brushes.size(); ++bi) {
+        const BuildBrush& b = bm.brushes[bi];
+        for (size_t si = 0; si < b.sides.size(); ++si) {
+            const BuildSide& s = b.sides[si];
+            if (s.bevel || s.winding.empty()) continue;
+            if (bm.shaders[size_t(s.shader)].flags.surface & flags::SurfNoDraw) continue;
+            ++stats.sides;
+            glm::dvec3 n = bm.planes.normal(s.planeNum);
+            std::vector<DWinding> pieces = {s.winding};
+            bool cut = false;
+            for (size_t oi = 0; oi < bm.brushes.size() && !pieces.empty(); ++oi) {
+                const BuildBrush& o = bm.brushes[oi];
+                if (oi == bi || !o.opaque || o.entity != b.entity || !boundsOverlap(b, o)) continue;
+                std::vector<DWinding> next;
+                for (const DWinding& p : pieces) {
+                    bool covered = false;
+                    for (DWinding& q : subtractBrush(bm, p, n, int(bi), int(oi), covered)) next.push_back(std::move(q));
+                    cut |= covered;
+                }
+                pieces = std::move(next);
+            }
+            if (pieces.empty()) ++stats.hidden;
+            else if (cut) ++stats.fragmented;
+            for (DWinding& p : pieces)
+                if (windingArea(p) > 0.01) out.push_back({int(bi), int(si), std::move(p)});
+        }
+    }
+
+    // A sealed map: no point entity sees the void. Then world faces whose
+    // front looks into the void (straight out and most of the half-space
+    // above them) are the outer skin of the map and are dropped.
+    size_t ndir = 0;
+    const glm::dvec3* dirs = escapeDirections(ndir);
+    for (size_t ei = 1; ei < bm.map.entities.size() && !stats.leaked; ++ei) {
+        const MapEntity& e = bm.map.entities[ei];
+        if (!e.brushes.empty() || !e.patches.empty() || !e.has("origin")) continue;
+        auto v = splitWhitespace(e.value("origin"));
+        if (v.size() != 3) continue;
+        glm::dvec3 o(parseNumber(v[0]).value_or(0), parseNumber(v[1]).value_or(0), parseNumber(v[2]).value_or(0));
+        for (size_t k = 0; k < ndir; ++k)
+            if (rayEscapes(bm, o, dirs[k])) {
+                stats.leaked = true;
+                stats.leakEntity = int(ei);
+                log.warning(format("map leaks: entity %zu (%s at %s) sees the void; faces on the outside of the "
+                                   "map are kept",
+                                   ei, e.classname().c_str(), e.value("origin").c_str()));
+                break;
+            }
+    }
+    if (stats.leaked) return out;
+    std::vector<FacePiece> kept;
+    for (FacePiece& f : out) {
+        const BuildBrush& b = bm.brushes[size_t(f.brush)];
+        if (b.entity != 0) {
+            kept.push_back(std::move(f));
+            continue;
+        }
+        glm::dvec3 n = bm.planes.normal(b.sides[size_t(f.side)].planeNum);
+        glm::dvec3 p = windingCenter(f.winding) + n * 0.5;
+        bool outside = false;
+        if (rayEscapes(bm, p, n)) {
+            size_t up = 0, escaped = 0;
+            for (size_t k = 0; k < ndir; ++k) {
+                if (glm::dot(dirs[k], n) < 0.1) continue;
+                ++up;
+                escaped += rayEscapes(bm, p, dirs[k]);
+            }
+            outside = escaped * 2 >= up;
+        }
+        if (outside) ++stats.outside;
+        else kept.push_back(std::move(f));
+    }
+    return kept;
+}
+
+}  // namespace q3
