@@ -72,4 +72,40 @@ LightmapAgreement compareLightmaps(const Bsp& a, const Bsp& b) {
     return r;
 }
 
+LightingStats lightingStats(const Bsp& bsp) {
+    LightingStats st;
+    auto luma = [](double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; };
+    st.pages = bsp.lightmapPageCount();
+    size_t texels = bsp.lightmaps.size() / 3;
+    for (size_t i = 0; i < texels; ++i) {
+        const uint8_t* p = &bsp.lightmaps[i * 3];
+        st.meanR += p[0];
+        st.meanG += p[1];
+        st.meanB += p[2];
+        uint8_t m = std::max({p[0], p[1], p[2]});
+        st.saturated += m >= 254;
+        st.black += m <= 2;
+    }
+    if (texels) {
+        st.meanR /= double(texels);
+        st.meanG /= double(texels);
+        st.meanB /= double(texels);
+        st.saturated /= double(texels);
+        st.black /= double(texels);
+    }
+    for (const BspDrawVert& v : bsp.drawVerts) st.vertexLuminance += luma(v.color[0], v.color[1], v.color[2]);
+    if (!bsp.drawVerts.empty()) st.vertexLuminance /= double(bsp.drawVerts.size());
+    size_t points = bsp.lightGrid.size() / 8;
+    for (size_t i = 0; i < points; ++i) {
+        const uint8_t* g = &bsp.lightGrid[i * 8];
+        st.gridAmbient += luma(g[0], g[1], g[2]);
+        st.gridDirected += luma(g[3], g[4], g[5]);
+    }
+    if (points) {
+        st.gridAmbient /= double(points);
+        st.gridDirected /= double(points);
+    }
+    return st;
+}
+
 }  // namespace q3

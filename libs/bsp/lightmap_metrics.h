@@ -24,4 +24,17 @@ struct LightmapAgreement {
 // Throws std::runtime_error when the BSPs do not share surfaces and vertices.
 LightmapAgreement compareLightmaps(const Bsp& reference, const Bsp& relit);
 
+// Summary figures of one BSP's baked light, for regression baselines: lump
+// 14 texel means (bytes), its saturated (max channel >= 254) and black (max
+// channel <= 2) fractions, the mean Rec. 709 luminance of drawvert colours,
+// and the light grid's mean ambient and directed luminance.
+struct LightingStats {
+    size_t pages = 0;
+    double meanR = 0, meanG = 0, meanB = 0;
+    double saturated = 0, black = 0;
+    double vertexLuminance = 0;
+    double gridAmbient = 0, gridDirected = 0;
+};
+LightingStats lightingStats(const Bsp& bsp);
+
 }  // namespace q3

@@ -174,4 +174,29 @@ std::string mainHelp() {
            "  -subdivisions <F>         patch tessellation quality multiplier\n";
 }
 
+std::vector<std::string> recordedStageOptions(const std::string& cmdline, const std::string& stage,
+                                              const std::vector<std::string>& drop) {
+    std::vector<std::string> out;
+    size_t start = 0;
+    while (start <= cmdline.size()) {
+        size_t end = cmdline.find(';', start);
+        if (end == std::string::npos) end = cmdline.size();
+        std::vector<std::string> words = splitWhitespace(cmdline.substr(start, end - start));
+        if (!words.empty() && iequals(words[0], stage)) {
+            for (size_t i = 1; i < words.size(); ++i) {
+                bool dropped = false;
+                for (const std::string& d : drop) dropped |= iequals(words[i], d);
+                if (dropped) {
+                    while (i + 1 < words.size() && parseNumber(words[i + 1])) ++i;
+                    continue;
+                }
+                out.push_back(words[i]);
+            }
+            return out;
+        }
+        start = end + 1;
+    }
+    return out;
+}
+
 }  // namespace q3

@@ -36,4 +36,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args);
 
 std::string mainHelp();
 
+// The options a map was built with, from the "_q3map2_cmdline" worldspawn
+// key q3map2 records ("-meta; -vis; -light -fast -bounce 8 ..."): the words
+// after `stage` (e.g. "-light") in its ';'-separated part, without the
+// options in `drop` (each with its numeric value). Empty when the stage is
+// not recorded.
+std::vector<std::string> recordedStageOptions(const std::string& cmdline, const std::string& stage,
+                                              const std::vector<std::string>& drop = {});
+
 }  // namespace q3
