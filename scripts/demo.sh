@@ -1,25 +1,44 @@
 #!/usr/bin/env bash
-# README command 1: installs dependencies, builds, and runs the light stage
-# on a sample map (an OpenArena map from the Debian packages), printing where
-# the outputs are.
+# README command 1: installs dependencies, builds, compiles the sample map
+# maps/sun_courtyard.map with this project's BSP stage, lights it with -hdr,
+# and prints where the outputs are. `scripts/demo.sh <sample>` picks another
+# map of maps/ (point_room, cornell_box, ...); `scripts/demo.sh oa_dm1`
+# relights that OpenArena map from the Debian packages instead.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 bin="${BUILD_DIR:-$root/build}/bin/q3map2"
-base=/usr/share/games/openarena
 work="${DEMO_DIR:-$root/build/demo}"
-mkdir -p "$work/baseoa/maps"
-map=oa_dm1
-unzip -o -q -j "$base/baseoa/pak1-maps.pk3" "maps/$map.bsp" -d "$work/baseoa/maps"
-echo "== q3map2 -info"
-"$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -info "$work/baseoa/maps/$map.bsp" > "$work/info.txt"
-head -25 "$work/info.txt"
-echo "... (full report in $work/info.txt)"
-echo "== q3map2 -light"
-"$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -threads "$(nproc)" -light -fast -patchshadows -hdr \
-    "$work/baseoa/maps/$map.bsp"
+map="${1:-sun_courtyard}"
+
+if [ -f "$root/maps/$map.map" ]; then
+    # A game directory holding the sample's shaders, textures and models.
+    game="$work/baseq3"
+    mkdir -p "$game/maps"
+    cp -r "$root/maps/scripts" "$root/maps/textures" "$root/maps/models" "$game/"
+    cp "$root/maps/$map.map" "$game/maps/"
+    echo "== q3map2 -bsp maps/$map.map"
+    "$bin" -bsp "$game/maps/$map.map"
+    echo "== q3map2 -light -hdr"
+    "$bin" -threads "$(nproc)" -light -hdr -patchshadows -super 2 "$game/maps/$map.bsp"
+    maps="$game/maps"
+else
+    base=/usr/share/games/openarena
+    game="$work/baseoa"
+    mkdir -p "$game/maps"
+    unzip -o -q -j "$base/baseoa/pak1-maps.pk3" "maps/$map.bsp" -d "$game/maps"
+    echo "== q3map2 -info"
+    "$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -info "$game/maps/$map.bsp" > "$work/info.txt"
+    head -25 "$work/info.txt"
+    echo "... (full report in $work/info.txt)"
+    echo "== q3map2 -light -hdr"
+    "$bin" -game quake3 -fs_basepath "$base" -fs_game baseoa -threads "$(nproc)" -light -fast -patchshadows -hdr \
+        "$game/maps/$map.bsp"
+    maps="$game/maps"
+fi
 echo "== outputs"
-echo "relit BSP:    $work/baseoa/maps/$map.bsp"
-echo "HDR sidecars: $work/baseoa/maps/$map/ (OpenEXR pages, RGBE32 set, float vertex light and grid; docs/formats.md)"
-ls -l "$work/baseoa/maps" "$work/baseoa/maps/$map"
+echo "BSP (lit, loads in ioquake3): $maps/$map.bsp"
+[ -f "$maps/$map.srf" ] && echo "surface extras:               $maps/$map.srf"
+echo "HDR sidecars:                 $maps/$map/ (OpenEXR pages, RGBE32 set, float vertex light and grid; docs/formats.md)"
+ls -l "$maps" "$maps/$map"
