@@ -133,3 +133,16 @@ TEST(Binary, HelpListsLightOptions) {
     EXPECT_NE(r.output.find("-samples <N>"), std::string::npos);
     EXPECT_NE(r.output.find("-trace <N>"), std::string::npos);
 }
+
+TEST(CommandLine, RecordedStageOptionsComeFromTheLightPartOfTheCmdline) {
+    const std::string cmd =
+        "-flares -meta -patchmeta -verboseentities; -vis; -light -dark -fast -filter -patchshadows -dirty -bounce 8 "
+        "-samples 3 -gamma 1";
+    std::vector<std::string> got = recordedStageOptions(cmd, "-light", {"-bounce"});
+    std::vector<std::string> want = {"-dark", "-fast", "-filter", "-patchshadows", "-dirty", "-samples", "3", "-gamma",
+                                     "1"};
+    EXPECT_EQ(got, want);
+    EXPECT_EQ(recordedStageOptions(cmd, "-vis").size(), 0u);
+    EXPECT_TRUE(recordedStageOptions("-meta", "-light").empty());
+    EXPECT_EQ(recordedStageOptions("-light -super 2", "-LIGHT"), (std::vector<std::string>{"-super", "2"}));
+}
