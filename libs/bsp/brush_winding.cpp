@@ -26,7 +26,10 @@ Winding brushSideWinding(const Bsp& bsp, const BspBrush& brush, int sideIndex) {
     glm::dvec3 n;
     double dist;
     if (!unitPlane(bsp.planes[size_t(side.planeNum)], n, dist)) return {};
-    DWinding w = baseWinding(n, dist);
+    // Counter-clockwise seen from the front: the order the trace scene's
+    // triangles were built and measured with.
+    DWinding base = baseWinding(n, dist);
+    DWinding w = {base[0], base[3], base[2], base[1]};
     for (int k = 0; k < brush.numSides && !w.empty(); ++k) {
         if (k == sideIndex) continue;
         const BspBrushSide& other = bsp.brushSides[size_t(brush.firstSide + k)];
