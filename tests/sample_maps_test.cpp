@@ -137,3 +137,17 @@ TEST_P(SampleMaps, LitMapLoadsInTheDedicatedServer) {
 
 INSTANTIATE_TEST_SUITE_P(Maps, SampleMaps, ::testing::ValuesIn(q3test::sampleMapNames()),
                          [](const auto& info) { return info.param; });
+
+TEST(SampleTextures, TheGeneratorReproducesTheCommittedImages) {
+    q3test::TempDir t;
+    auto r = q3test::runCommand({MAKE_SAMPLE_TEXTURES_BINARY, t.path().string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(q3test::sampleMapsDir() / "textures" / "samples")) {
+        fs::path made = t.path() / "textures" / "samples" / e.path().filename();
+        ASSERT_TRUE(fs::exists(made)) << made;
+        EXPECT_EQ(q3test::readFile(made), q3test::readFile(e.path())) << e.path().filename();
+        ++n;
+    }
+    EXPECT_EQ(n, 11u);
+}
