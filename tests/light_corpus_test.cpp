@@ -61,7 +61,7 @@ TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     // Floors: what this light stage reaches today, a little below, so a
     // regression fails. Targets (q3map2 relighting itself) are in the docs.
     const Case cases[] = {
-        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.66, 0.81, 0.97, 1.03},
+        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.88, 0.93, 0.97, 1.03},
         {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.80, 0.17, 0.55, 0.70},
         // openarena-081-maps versions that keep their light entities (no cmdline recorded).
         {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.93, 0.74, 0.95, 1.03},

@@ -44,6 +44,21 @@ enum SurfaceType : int32_t {
     SurfaceFlare = 4,
 };
 
+// Quake 3 content and surface flags (the game's surfaceflags.h values).
+namespace flags {
+inline constexpr int32_t ContentsSolid = 0x1, ContentsLava = 0x8, ContentsSlime = 0x10, ContentsWater = 0x20,
+                         ContentsFog = 0x40, ContentsAreaPortal = 0x8000, ContentsPlayerClip = 0x10000,
+                         ContentsMonsterClip = 0x20000, ContentsClusterPortal = 0x100000,
+                         ContentsDoNotEnter = 0x200000, ContentsBotClip = 0x400000, ContentsOrigin = 0x1000000,
+                         ContentsDetail = 0x8000000, ContentsStructural = 0x10000000,
+                         ContentsTranslucent = 0x20000000;
+inline constexpr int32_t SurfSlick = 0x2, SurfSky = 0x4, SurfNoImpact = 0x10, SurfNoMarks = 0x20,
+                         SurfNoDraw = 0x80, SurfHint = 0x100, SurfSkip = 0x200, SurfNoLightmap = 0x400,
+                         SurfPointLight = 0x800, SurfMetalSteps = 0x1000, SurfNoSteps = 0x2000,
+                         SurfNonSolid = 0x4000, SurfLightFilter = 0x8000, SurfAlphaShadow = 0x10000,
+                         SurfNoDlight = 0x20000, SurfDust = 0x40000;
+}  // namespace flags
+
 inline constexpr int32_t kLightmapNone = -1;
 inline constexpr int32_t kLightmapByVertex = -3;
 

@@ -12,7 +12,6 @@ namespace q3 {
 
 namespace {
 
-constexpr int32_t kContentsSolid = 1;
 constexpr int32_t kSurfSky = 0x4;
 
 // Which model each surface and brush belongs to, and whether it casts.
@@ -168,7 +167,7 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
         const BspBrush& br = b.brushes[bi];
         int model = mc.brushModel[bi];
         if (model < 0 || !mc.modelCasts[size_t(model)]) continue;
-        if (!(b.shaders[size_t(br.shaderNum)].contentFlags & kContentsSolid)) continue;
+        if (!(b.shaders[size_t(br.shaderNum)].contentFlags & flags::ContentsSolid)) continue;
         for (int k = 0; k < br.numSides; ++k) {
             const BspBrushSide& side = b.brushSides[size_t(br.firstSide + k)];
             int shader = side.shaderNum >= 0 ? side.shaderNum : br.shaderNum;

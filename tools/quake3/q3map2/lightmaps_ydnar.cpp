@@ -195,6 +195,7 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
         raw.flags.receiveShadows = ss.receiveShadows;
         raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
         raw.flags.twoSided = ss.shader && ss.shader->twoSided;
+        raw.collisionOnly = ss.collisionOnly;
         if (!raw.patch) {
             for (uint32_t si : raw.surfaces) {
                 const BspSurface& s = b.surfaces[si];

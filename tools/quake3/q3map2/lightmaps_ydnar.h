@@ -36,6 +36,7 @@ struct RawLightmap {
     std::vector<int32_t> luxelTri;  // per luxel: triangle that maps it, -1 unmapped
     std::vector<SurfaceSample> samples;  // per luxel, the sample point (cluster -1: unlit)
     SampleFlags flags;
+    bool collisionOnly = false;  // see SurfaceSettings::collisionOnly
     float sampleOffset = 1.0f;
     float brightness = 1.0f;
     const ShaderInfo* shader = nullptr;

@@ -62,7 +62,8 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
     store.resize(raw.width, raw.height);
     const size_t n = raw.luxelCount();
     std::vector<uint32_t> lights;
-    if (!raw.clusters.empty()) lights = ctx.illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
+    if (!raw.clusters.empty() && !raw.collisionOnly)
+        lights = ctx.illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
 
     std::vector<SampleLight> lit(n);
     std::vector<size_t> mapped;

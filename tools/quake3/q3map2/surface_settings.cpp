@@ -85,6 +85,9 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
         else if (s.surfaceType == SurfaceTriangles) ss.lighting = SurfaceLighting::Vertex;
         else ss.lighting = si.has(ParmNoDraw) ? SurfaceLighting::None : SurfaceLighting::Lightmap;
 
+        ss.collisionOnly = (b.shaders[size_t(s.shaderNum)].surfaceFlags & flags::SurfNoDraw) != 0 &&
+                           ss.lighting == SurfaceLighting::Lightmap;
+
         // Shadows.
         if (extra) {
             ss.castShadows = extra->castShadows > 0;

@@ -24,6 +24,11 @@ struct SurfaceSettings {
     bool receiveShadows = true;
     glm::vec3 planeNormal{0, 0, 1};  // average normal (the plane for planar surfaces)
     float shadeAngleDegrees = 0;     // 0: no phong smoothing
+    // The BSP stage marked the surface not drawn in the shader lump (q3map2
+    // -patchmeta keeps patches this way for collision only). It keeps its
+    // lightmap but gets no light beyond ambient and minlight, as q3map2's
+    // output for such surfaces shows.
+    bool collisionOnly = false;
 };
 
 // Sample size: shader q3map_lightmapSampleSize, else the .srf, else the
