@@ -5,6 +5,7 @@
 
 #include "bsp/brush_winding.h"
 #include "bsp/patch_mesh.h"
+#include "common/fast_math.h"
 #include "support/test_support.h"
 
 using namespace q3;
@@ -68,4 +69,22 @@ TEST(PatchMesh, FlatPatchStaysFlatAndCurvedPatchFollowsTheCurve) {
     }
     EXPECT_NEAR(arch.verts[1].st[0], 1.0f, 1e-6);  // attributes interpolated
     EXPECT_TRUE(tessellatePatch(ctrl, 2, 3).verts.empty());
+}
+
+TEST(FastMath, Atan2ForNonNegativeSinesMatchesLibm) {
+    double worst = 0;
+    for (int i = 0; i <= 20000; ++i) {
+        double a = 3.14159265358979 * i / 20000.0;
+        for (double r : {1e-6, 0.5, 1.0, 1e4}) {
+            float y = float(r * std::sin(a)), x = float(r * std::cos(a));
+            if (y < 0) y = 0;
+            double want = std::atan2(double(y), double(x));
+            double got = q3::atan2NonNegativeY(y, x);
+            if (want > 1e-30) worst = std::max(worst, std::fabs(got - want) / want);
+        }
+    }
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_EQ(q3::atan2NonNegativeY(0, 1), 0.0f);
+    EXPECT_NEAR(q3::atan2NonNegativeY(0, -1), 3.14159265f, 1e-6f);
+    EXPECT_NEAR(q3::atan2NonNegativeY(1, 0), 1.5707963f, 1e-6f);
 }

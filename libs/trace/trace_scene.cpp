@@ -108,6 +108,42 @@ Transmission TraceScene::toSky(const Ray& ray, int skyShader) const {
     return t;
 }
 
+void TraceScene::transmissionBatch(std::span<const Ray> rays, std::span<Transmission> out) const {
+    std::vector<uint8_t> occ(rays.size());
+    occludedBatch(rays, occ);
+    for (size_t i = 0; i < rays.size(); ++i) {
+        out[i] = Transmission{};
+        if (occ[i]) out[i].color = glm::vec3(0);
+        else if (hasSpecial()) walkSpecial(rays[i], out[i], false, -1);
+    }
+}
+
+void TraceScene::toSkyBatch(std::span<const Ray> rays, int skyShader, std::span<Transmission> out) const {
+    // Sky first (the special set is small), then one opaque batch up to it.
+    std::vector<Ray> clipped;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        out[i] = Transmission{};
+        float tSky = hasSpecial() ? walkSpecial(rays[i], out[i], true, skyShader) : -1;
+        if (tSky < 0) {
+            out[i].color = glm::vec3(0);
+            out[i].reachedSky = false;
+            continue;
+        }
+        Ray r = rays[i];
+        r.tmax = tSky;
+        clipped.push_back(r);
+        which.push_back(i);
+    }
+    std::vector<uint8_t> occ(clipped.size());
+    occludedBatch(clipped, occ);
+    for (size_t k = 0; k < which.size(); ++k)
+        if (occ[k]) {
+            out[which[k]].color = glm::vec3(0);
+            out[which[k]].reachedSky = false;
+        }
+}
+
 std::unique_ptr<TraceScene> makeNativeScene(std::shared_ptr<const TraceGeometry> g);
 std::unique_ptr<TraceScene> makeEmbreeScene(std::shared_ptr<const TraceGeometry> g);
 

@@ -36,6 +36,9 @@ public:
     // A sun or sky ray: must reach a sky surface (any, or `skyShader` when it
     // is >= 0) before any opaque one, tinted by what it passes through.
     Transmission toSky(const Ray& ray, int skyShader = -1) const;
+    // The same answers for many rays, with the opaque tests batched.
+    void transmissionBatch(std::span<const Ray> rays, std::span<Transmission> out) const;
+    void toSkyBatch(std::span<const Ray> rays, int skyShader, std::span<Transmission> out) const;
 
     const TraceGeometry& geometry() const { return *geometry_; }
     size_t memoryBytes() const { return memoryBytes_; }

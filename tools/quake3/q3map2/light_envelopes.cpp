@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "common/fast_math.h"
 #include "light_sources.h"
 
 namespace q3 {
@@ -27,8 +28,8 @@ float pointToPolygonFormFactor(const glm::vec3& point, const glm::vec3& normal, 
         glm::vec3 tri = glm::cross(dirs[i], dirs[i + 1]);
         float tl = glm::length(tri);
         if (tl < 1e-4f) continue;
-        // The edge's angle from its sine (tl) and cosine, in single precision.
-        float angle = std::atan2(tl, glm::dot(dirs[i], dirs[i + 1]));
+        // The edge's angle from its sine (tl) and cosine.
+        float angle = atan2NonNegativeY(tl, glm::dot(dirs[i], dirs[i + 1]));
         total += glm::dot(normal, tri) * (angle / tl);
     }
     return -total / (2.0f * 3.14159265358979323846f);

@@ -166,6 +166,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     std::vector<Ray> rays;
     std::vector<glm::vec3> colors, dirs;
     std::vector<uint8_t> occ;
+    std::vector<Transmission> trans;
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
     for (uint32_t li : lights) {
@@ -205,10 +206,12 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                 }
             continue;
         }
+        trans.resize(rays.size());
+        if (isSun) scene_.toSkyBatch(rays, l.skyShader, trans);
+        else scene_.transmissionBatch(rays, trans);
         for (size_t k = 0; k < idx.size(); ++k) {
-            Transmission t = isSun ? scene_.toSky(rays[k], l.skyShader) : scene_.transmission(rays[k]);
-            if (t.blocked()) continue;
-            out[idx[k]].color += colors[k] * t.color;
+            if (trans[k].blocked()) continue;
+            out[idx[k]].color += colors[k] * trans[k].color;
             out[idx[k]].dir += dirs[k];
         }
     }
