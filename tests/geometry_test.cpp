@@ -6,6 +6,11 @@
 #include "bsp/brush_winding.h"
 #include "bsp/patch_mesh.h"
 #include "common/fast_math.h"
+#include "form_factor.h"
+
+#include <cstring>
+#include <random>
+#include <glm/geometric.hpp>
 #include "support/test_support.h"
 
 using namespace q3;
@@ -87,4 +92,51 @@ TEST(FastMath, Atan2ForNonNegativeSinesMatchesLibm) {
     EXPECT_EQ(q3::atan2NonNegativeY(0, 1), 0.0f);
     EXPECT_NEAR(q3::atan2NonNegativeY(0, -1), 3.14159265f, 1e-6f);
     EXPECT_NEAR(q3::atan2NonNegativeY(1, 0), 1.5707963f, 1e-6f);
+}
+
+TEST(FormFactor, FourLaneVersionMatchesTheReferenceAndTheSquareFormula) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1, 1);
+    double worst = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        int n = 3 + trial % 6;
+        float radius = 8 + 120 * (u(rng) + 1);
+        glm::vec3 c(400 * u(rng), 400 * u(rng), 400 * u(rng));
+        std::vector<glm::vec3> w;
+        for (int k = 0; k < n; ++k) {  // a regular polygon in the z = c.z plane, normal +z
+            float a = 6.2831853f * float(k) / float(n);
+            w.push_back(c + radius * glm::vec3(std::cos(a), std::sin(a), 0));
+        }
+        glm::vec3 p(500 * u(rng), 500 * u(rng), 500 * u(rng));
+        glm::vec3 nrm = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 1e-3f));
+        float ref = q3::pointToPolygonFormFactorReference(p, nrm, w);
+        float fast = q3::pointToPolygonFormFactor(p, nrm, w);
+        // Both are single precision; far away the edge terms cancel, so allow
+        // a tiny absolute part (1e-7 of a hemisphere) besides 1e-4 relative.
+        worst = std::max(worst, double(std::fabs(fast - ref)) / (1e-4 * std::fabs(ref) + 1e-7));
+    }
+    EXPECT_LT(worst, 1.0);
+    // The four-lane batch gives exactly the single-element bits.
+    std::vector<glm::vec3> quad = {{0, 0, 0}, {64, 0, 0}, {64, 64, 0}, {0, 64, 0}}, pts, nrms;
+    for (int i = 0; i < 1001; ++i) {
+        pts.push_back({300 * u(rng), 300 * u(rng), 300 * u(rng)});
+        nrms.push_back(glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 1e-3f)));
+    }
+    pts[7] = quad[2];  // on a corner: 0
+    std::vector<float> batch(pts.size());
+    q3::pointToPolygonFormFactors(pts, nrms, quad, batch);
+    for (size_t i = 0; i < pts.size(); ++i) {
+        float one = q3::pointToPolygonFormFactor(pts[i], nrms[i], quad);
+        EXPECT_EQ(std::memcmp(&one, &batch[i], sizeof(float)), 0) << i;
+    }
+    EXPECT_EQ(batch[7], 0.0f);
+    // A 128-unit square 239 units above the element, facing it: the
+    // rectangle formula gives (4/pi) X/sqrt(1+X^2) atan(X/sqrt(1+X^2)), X = 64/239.
+    std::vector<glm::vec3> sq = {{-64, -64, 239}, {-64, 64, 239}, {64, 64, 239}, {64, -64, 239}};
+    double X = 64.0 / 239.0, r = X / std::sqrt(1 + X * X);
+    double want = 4.0 / 3.14159265358979 * r * std::atan(r);
+    float got = q3::pointToPolygonFormFactor({0, 0, 0}, {0, 0, 1}, sq);
+    float gotRef = q3::pointToPolygonFormFactorReference({0, 0, 0}, {0, 0, 1}, sq);
+    EXPECT_NEAR(std::fabs(got), want, 1e-5 * want);
+    EXPECT_FLOAT_EQ(got, gotRef);
 }

@@ -136,7 +136,7 @@ TEST_P(SampleMaps, LitMapLoadsInTheDedicatedServer) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, SampleMaps, ::testing::ValuesIn(q3test::sampleMapNames()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 TEST(SampleTextures, TheGeneratorReproducesTheCommittedImages) {
     q3test::TempDir t;

@@ -3,37 +3,10 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "common/fast_math.h"
+#include "form_factor.h"
 #include "light_sources.h"
 
 namespace q3 {
-
-float pointToPolygonFormFactor(const glm::vec3& point, const glm::vec3& normal, const std::vector<glm::vec3>& w) {
-    // Lambert's polygon formula: F = (1/2pi) sum of edge angle times the
-    // cosine between n and the edge's plane normal. Windings are stored with
-    // their right-hand normal along the light's facing; seen from the front
-    // the edge normals then point away from n, hence the minus sign.
-    size_t n = w.size();
-    if (n < 3 || n > 64) return 0;
-    glm::vec3 dirs[65];
-    for (size_t i = 0; i < n; ++i) {
-        glm::vec3 d = w[i] - point;
-        float l = glm::length(d);
-        if (l < 1e-6f) return 0;
-        dirs[i] = d / l;
-    }
-    dirs[n] = dirs[0];
-    float total = 0;
-    for (size_t i = 0; i < n; ++i) {
-        glm::vec3 tri = glm::cross(dirs[i], dirs[i + 1]);
-        float tl = glm::length(tri);
-        if (tl < 1e-4f) continue;
-        // The edge's angle from its sine (tl) and cosine.
-        float angle = atan2NonNegativeY(tl, glm::dot(dirs[i], dirs[i + 1]));
-        total += glm::dot(normal, tri) * (angle / tl);
-    }
-    return -total / (2.0f * 3.14159265358979323846f);
-}
 
 void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag,
                     const LightOptions& opt, LightCounts* counts) {

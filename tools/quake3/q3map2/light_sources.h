@@ -101,8 +101,4 @@ glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images);
 void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag,
                     const LightOptions& opt, LightCounts* counts);
 
-// Form factor from a differential area (point, normal n) to a polygon:
-// projected solid angle / pi, so a polygon covering the hemisphere gives 1.
-float pointToPolygonFormFactor(const glm::vec3& point, const glm::vec3& normal, const std::vector<glm::vec3>& w);
-
 }  // namespace q3

@@ -1,5 +1,7 @@
 #include "light_ydnar.h"
 
+#include "form_factor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -54,6 +56,58 @@ std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::
     return out;
 }
 
+bool Illuminator::areaReach(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& pushed,
+                            glm::vec3& dir) const {
+    if (!f.twoSided && glm::dot(l.origin - s.origin, s.normal) < 0) return false;
+    if (!tree_.clusterVisible(s.cluster, l.cluster)) return false;
+    glm::vec3 toLight = l.origin - s.origin;
+    float dist = glm::length(toLight);
+    if (dist >= l.envelope || dist <= 0) return false;
+    dir = toLight / dist;
+    float d = glm::dot(s.origin, l.normal) - l.planeDist;
+    if (d < 3.0f) {
+        if (!l.twoSided && d < -1.0f) return false;
+        if (d > -3.0f && glm::dot(s.normal, l.normal) > 0.9f) return false;  // coplanar with the emitter
+    }
+    pushed = (d > -8.0f && d < 8.0f) ? s.origin + l.normal * (8.0f - d) : s.origin;
+    if (l.fast && l.area > 0) {
+        // The form factor never exceeds area / (pi d^2) for the nearest
+        // possible distance d, so this skips only contributions that the
+        // fast cut-off would drop anyway.
+        float dmin = glm::length(l.origin - pushed) - l.radius;
+        if (dmin > 1.0f && l.add * l.area / (3.14159265f * dmin * dmin) <= l.falloffTolerance) return false;
+    }
+    return true;
+}
+
+bool Illuminator::areaFinish(const Light& l, const SurfaceSample& s, const SampleFlags& f, float factor,
+                             const glm::vec3& dir, glm::vec3& color, glm::vec3& dirOut, Ray& ray) const {
+    glm::vec3 target = l.origin;
+    if (factor <= 0) {
+        if ((f.twoSided || l.twoSided) && factor < 0) {
+            factor = -factor;
+            target = l.origin - l.normal * 2.0f;
+        } else {
+            return false;
+        }
+    }
+    return finishContribution(l, s, factor * l.add, dir, target, color, dirOut, ray);
+}
+
+bool Illuminator::finishContribution(const Light& l, const SurfaceSample& s, float add, const glm::vec3& dir,
+                                     const glm::vec3& target, glm::vec3& color, glm::vec3& dirOut, Ray& ray) const {
+    if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
+    color = l.color * add;
+    dirOut = dir * (add * gray(l.color));
+    glm::vec3 seg = target - s.origin;
+    float len = glm::length(seg);
+    ray.origin = s.origin;
+    ray.dir = len > 0 ? seg / len : dir;
+    ray.tmin = 0;
+    ray.tmax = len;
+    return true;
+}
+
 bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& color,
                                glm::vec3& dirOut, Ray& ray) const {
     float add = 0;
@@ -82,38 +136,22 @@ bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const Sam
     glm::vec3 target = l.origin;
 
     if (l.type == LightType::Area) {
+        if (!opt_.faster) {
+            glm::vec3 pushed, adir;
+            if (!areaReach(l, s, f, pushed, adir)) return false;
+            return areaFinish(l, s, f, pointToPolygonFormFactor(pushed, s.normal, l.winding), adir, color, dirOut, ray);
+        }
         float d = glm::dot(s.origin, l.normal) - l.planeDist;
         if (d < 3.0f) {
             if (!l.twoSided && d < -1.0f) return false;
             if (d > -3.0f && glm::dot(s.normal, l.normal) > 0.9f) return false;  // coplanar with the emitter
         }
-        glm::vec3 pushed = (d > -8.0f && d < 8.0f) ? s.origin + l.normal * (8.0f - d) : s.origin;
-        if (l.fast && !opt_.faster && l.area > 0) {
-            // The form factor never exceeds area / (pi d^2) for the nearest
-            // possible distance d, so this skips only contributions that the
-            // fast cut-off below would drop anyway.
-            float dmin = glm::length(l.origin - pushed) - l.radius;
-            if (dmin > 1.0f && l.add * l.area / (3.14159265f * dmin * dmin) <= l.falloffTolerance) return false;
-        }
-        if (opt_.faster) {
-            float angle = glm::dot(s.normal, dir);
-            if (f.twoSided && angle < 0) angle = -angle;
-            angle *= -glm::dot(l.normal, dir);
-            if (angle < 0 && twoSided) angle = -angle;
-            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
-            add = l.photons / (dd * dd) * angle;
-        } else {
-            float factor = pointToPolygonFormFactor(pushed, s.normal, l.winding);
-            if (factor <= 0) {
-                if (twoSided && factor < 0) {
-                    factor = -factor;
-                    target = l.origin - l.normal * 2.0f;
-                } else {
-                    return false;
-                }
-            }
-            add = factor * l.add;
-        }
+        float angle = glm::dot(s.normal, dir);
+        if (f.twoSided && angle < 0) angle = -angle;
+        angle *= -glm::dot(l.normal, dir);
+        if (angle < 0 && twoSided) angle = -angle;
+        float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+        add = l.photons / (dd * dd) * angle;
     } else {
         float angle = 1.0f;
         if (l.attenAngle) {
@@ -148,16 +186,7 @@ bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const Sam
             }
         }
     }
-    if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
-    color = l.color * add;
-    dirOut = dir * (add * gray(l.color));
-    glm::vec3 seg = target - s.origin;
-    float len = glm::length(seg);
-    ray.origin = s.origin;
-    ray.dir = len > 0 ? seg / len : dir;
-    ray.tmin = 0;
-    ray.tmax = len;
-    return true;
+    return finishContribution(l, s, add, dir, target, color, dirOut, ray);
 }
 
 void Illuminator::illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
@@ -167,6 +196,9 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     std::vector<glm::vec3> colors, dirs;
     std::vector<uint8_t> occ;
     std::vector<Transmission> trans;
+    std::vector<uint32_t> cand;
+    std::vector<glm::vec3> points, normals, toLight;
+    std::vector<float> factors;
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
     for (uint32_t li : lights) {
@@ -175,16 +207,44 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
         rays.clear();
         colors.clear();
         dirs.clear();
-        for (uint32_t i = 0; i < samples.size(); ++i) {
-            const SurfaceSample& s = samples[i];
-            if (s.cluster < 0) continue;
-            glm::vec3 c, d;
-            Ray r;
-            if (!contribution(l, s, flags, c, d, r)) continue;
-            idx.push_back(i);
-            rays.push_back(r);
-            colors.push_back(c);
-            dirs.push_back(d);
+        if (l.type == LightType::Area && !opt_.faster) {
+            // Form factors in batches: reach, then all factors, then finish.
+            cand.clear();
+            points.clear();
+            normals.clear();
+            toLight.clear();
+            for (uint32_t i = 0; i < samples.size(); ++i) {
+                const SurfaceSample& s = samples[i];
+                glm::vec3 pushed, dir;
+                if (s.cluster < 0 || !areaReach(l, s, flags, pushed, dir)) continue;
+                cand.push_back(i);
+                points.push_back(pushed);
+                normals.push_back(s.normal);
+                toLight.push_back(dir);
+            }
+            factors.resize(cand.size());
+            pointToPolygonFormFactors(points, normals, l.winding, factors);
+            for (size_t k = 0; k < cand.size(); ++k) {
+                glm::vec3 c, d;
+                Ray r;
+                if (!areaFinish(l, samples[cand[k]], flags, factors[k], toLight[k], c, d, r)) continue;
+                idx.push_back(cand[k]);
+                rays.push_back(r);
+                colors.push_back(c);
+                dirs.push_back(d);
+            }
+        } else {
+            for (uint32_t i = 0; i < samples.size(); ++i) {
+                const SurfaceSample& s = samples[i];
+                if (s.cluster < 0) continue;
+                glm::vec3 c, d;
+                Ray r;
+                if (!contribution(l, s, flags, c, d, r)) continue;
+                idx.push_back(i);
+                rays.push_back(r);
+                colors.push_back(c);
+                dirs.push_back(d);
+            }
         }
         if (idx.empty()) continue;
         bool isSun = l.type == LightType::Sun;
@@ -238,7 +298,13 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vecto
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lightList,
                                      std::vector<PointContribution>& out) const {
     out.clear();
-    uint64_t traced = 0;
+    struct Pending {
+        glm::vec3 color, dir;
+        Ray ray;
+        int skyShader;
+        bool sun;
+    };
+    std::vector<Pending> pending;
     for (uint32_t li : lightList) {
         const Light& l = lights_[li];
         if (!l.grid) continue;
@@ -252,10 +318,7 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std:
             dir = l.normal;
             ray.dir = dir;
             ray.tmax = kWorldEnvelope;
-            ++traced;
-            Transmission t = opt_.notrace ? Transmission{} : scene_.toSky(ray, l.skyShader);
-            if (!opt_.notrace && t.blocked()) continue;
-            out.push_back({l.color * add * t.color, dir});
+            pending.push_back({l.color * add, dir, ray, l.skyShader, true});
             continue;
         }
         if (!tree_.clusterVisible(cluster, l.cluster)) continue;
@@ -307,19 +370,29 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std:
             }
         }
         if (add <= 0 || (l.fast && add <= l.falloffTolerance)) continue;
-        glm::vec3 color = l.color * add;
-        if (!opt_.notrace) {
-            glm::vec3 seg = target - p;
-            ray.tmax = glm::length(seg);
-            ray.dir = ray.tmax > 0 ? seg / ray.tmax : dir;
-            ++traced;
-            Transmission t = scene_.transmission(ray);
-            if (t.blocked()) continue;
-            color *= t.color;
-        }
-        out.push_back({color, dir});
+        glm::vec3 seg = target - p;
+        ray.tmax = glm::length(seg);
+        ray.dir = ray.tmax > 0 ? seg / ray.tmax : dir;
+        pending.push_back({l.color * add, dir, ray, -1, false});
     }
-    rays_.fetch_add(traced, std::memory_order_relaxed);
+    // Shadows: one batch for the point's non-sun lights, sky queries for
+    // suns; contributions keep the order of the light list.
+    if (opt_.notrace) {
+        for (const Pending& c : pending) out.push_back({c.color, c.dir});
+        return;
+    }
+    std::vector<Ray> rays;
+    for (const Pending& c : pending)
+        if (!c.sun) rays.push_back(c.ray);
+    std::vector<Transmission> trans(rays.size());
+    scene_.transmissionBatch(rays, trans);
+    size_t k = 0;
+    for (const Pending& c : pending) {
+        Transmission t = c.sun ? scene_.toSky(c.ray, c.skyShader) : trans[k++];
+        if (t.blocked()) continue;
+        out.push_back({c.color * t.color, c.dir});
+    }
+    rays_.fetch_add(pending.size(), std::memory_order_relaxed);
 }
 
 }  // namespace q3

@@ -70,6 +70,17 @@ private:
     // when the light cannot reach the sample at all.
     bool contribution(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& color, glm::vec3& dir,
                       Ray& ray) const;
+    // The parts of contribution() for an area light (without -faster), so
+    // form factors can be computed in batches between them: reach() decides
+    // whether the light can matter and where the form factor is taken;
+    // finish() turns the factor into light and the shadow ray.
+    bool areaReach(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& pushed,
+                   glm::vec3& dir) const;
+    bool areaFinish(const Light& l, const SurfaceSample& s, const SampleFlags& f, float factor, const glm::vec3& dir,
+                    glm::vec3& color, glm::vec3& dirOut, Ray& ray) const;
+    // The tail every light type shares: cut-off, colour, direction, ray.
+    bool finishContribution(const Light& l, const SurfaceSample& s, float add, const glm::vec3& dir,
+                            const glm::vec3& target, glm::vec3& color, glm::vec3& dirOut, Ray& ray) const;
     const TraceScene& scene_;
     const BspTree& tree_;
     const std::vector<Light>& lights_;
