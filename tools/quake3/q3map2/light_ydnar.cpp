@@ -58,25 +58,28 @@ std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::
 
 bool Illuminator::areaReach(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& pushed,
                             glm::vec3& dir) const {
-    if (!f.twoSided && glm::dot(l.origin - s.origin, s.normal) < 0) return false;
-    if (!tree_.clusterVisible(s.cluster, l.cluster)) return false;
-    glm::vec3 toLight = l.origin - s.origin;
-    float dist = glm::length(toLight);
-    if (dist >= l.envelope || dist <= 0) return false;
-    dir = toLight / dist;
+    // Cheapest rejections first: behind the emitter's plane, behind the
+    // sample, not in its PVS, beyond the envelope (squared distances).
     float d = glm::dot(s.origin, l.normal) - l.planeDist;
     if (d < 3.0f) {
         if (!l.twoSided && d < -1.0f) return false;
         if (d > -3.0f && glm::dot(s.normal, l.normal) > 0.9f) return false;  // coplanar with the emitter
     }
+    glm::vec3 toLight = l.origin - s.origin;
+    if (!f.twoSided && glm::dot(toLight, s.normal) < 0) return false;
+    if (!tree_.clusterVisible(s.cluster, l.cluster)) return false;
+    float dist2 = glm::dot(toLight, toLight);
+    if (dist2 <= 0 || dist2 >= l.envelope * l.envelope) return false;
     pushed = (d > -8.0f && d < 8.0f) ? s.origin + l.normal * (8.0f - d) : s.origin;
     if (l.fast && l.area > 0) {
         // The form factor never exceeds area / (pi d^2) for the nearest
         // possible distance d, so this skips only contributions that the
         // fast cut-off would drop anyway.
-        float dmin = glm::length(l.origin - pushed) - l.radius;
+        glm::vec3 fromPushed = l.origin - pushed;
+        float dmin = std::sqrt(glm::dot(fromPushed, fromPushed)) - l.radius;
         if (dmin > 1.0f && l.add * l.area / (3.14159265f * dmin * dmin) <= l.falloffTolerance) return false;
     }
+    dir = toLight / std::sqrt(dist2);
     return true;
 }
 
@@ -287,112 +290,6 @@ std::vector<std::vector<uint32_t>> Illuminator::gridLightsByCluster(int clusterC
             if (l.type == LightType::Sun || tree_.clusterVisible(int(c), l.cluster)) out[c].push_back(i);
         }
     return out;
-}
-
-void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
-    std::vector<uint32_t> all;
-    for (uint32_t i = 0; i < lights_.size(); ++i) all.push_back(i);
-    pointContributions(p, cluster, all, out);
-}
-
-void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lightList,
-                                     std::vector<PointContribution>& out) const {
-    out.clear();
-    struct Pending {
-        glm::vec3 color, dir;
-        Ray ray;
-        int skyShader;
-        bool sun;
-    };
-    std::vector<Pending> pending;
-    for (uint32_t li : lightList) {
-        const Light& l = lights_[li];
-        if (!l.grid) continue;
-        float add = 0;
-        Ray ray;
-        ray.origin = p;
-        glm::vec3 dir;
-        if (l.type == LightType::Sun) {
-            add = l.photons;
-            if (add <= 0) continue;
-            dir = l.normal;
-            ray.dir = dir;
-            ray.tmax = kWorldEnvelope;
-            pending.push_back({l.color * add, dir, ray, l.skyShader, true});
-            continue;
-        }
-        if (!tree_.clusterVisible(cluster, l.cluster)) continue;
-        if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) continue;
-        glm::vec3 toLight = l.origin - p;
-        float dist = glm::length(toLight);
-        if (dist > l.envelope || dist <= 0) continue;
-        dir = toLight / dist;
-        glm::vec3 target = l.origin;
-        if (l.type == LightType::Area) {
-            if (opt_.faster) {
-                float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
-                add = l.photons / (dd * dd);
-            } else {
-                float d = glm::dot(p, l.normal) - l.planeDist;
-                if (!l.twoSided && d < -1.0f) continue;
-                glm::vec3 pushed = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
-                float factor = pointToPolygonFormFactor(pushed, dir, l.winding);
-                if (factor == 0) continue;
-                if (factor < 0) {
-                    if (!l.twoSided) continue;
-                    factor = -factor;
-                }
-                add = factor * l.add;
-            }
-        } else {
-            if (l.attenLinear) {
-                float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
-                add = std::max(0.0f, l.photons * kLinearScale - dd * l.fade);
-                if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
-            } else if (l.sourceFalloff) {
-                add = l.photons * distanceFalloff(l, dist);
-            } else {
-                float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
-                add = l.photons / (dd * dd);
-                if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
-            }
-            if (l.type == LightType::Spot) {
-                if (l.sourceCone) {
-                    add *= sourceConeFactor(l, glm::dot(-dir, l.normal));
-                } else {
-                    float distByNormal = glm::dot(p - l.origin, l.normal);
-                    if (distByNormal < 0) continue;
-                    float radiusAtDist = l.radiusByDist * distByNormal;
-                    float sampleRadius = glm::length(p - (l.origin + l.normal * distByNormal));
-                    if (sampleRadius >= radiusAtDist) continue;
-                    if (sampleRadius > radiusAtDist - 32.0f) add *= (radiusAtDist - sampleRadius) / 32.0f;
-                }
-            }
-        }
-        if (add <= 0 || (l.fast && add <= l.falloffTolerance)) continue;
-        glm::vec3 seg = target - p;
-        ray.tmax = glm::length(seg);
-        ray.dir = ray.tmax > 0 ? seg / ray.tmax : dir;
-        pending.push_back({l.color * add, dir, ray, -1, false});
-    }
-    // Shadows: one batch for the point's non-sun lights, sky queries for
-    // suns; contributions keep the order of the light list.
-    if (opt_.notrace) {
-        for (const Pending& c : pending) out.push_back({c.color, c.dir});
-        return;
-    }
-    std::vector<Ray> rays;
-    for (const Pending& c : pending)
-        if (!c.sun) rays.push_back(c.ray);
-    std::vector<Transmission> trans(rays.size());
-    scene_.transmissionBatch(rays, trans);
-    size_t k = 0;
-    for (const Pending& c : pending) {
-        Transmission t = c.sun ? scene_.toSky(c.ray, c.skyShader) : trans[k++];
-        if (t.blocked()) continue;
-        out.push_back({c.color * t.color, c.dir});
-    }
-    rays_.fetch_add(pending.size(), std::memory_order_relaxed);
 }
 
 }  // namespace q3

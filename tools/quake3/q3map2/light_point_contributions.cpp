@@ -1,0 +1,206 @@
+// Light reaching a point with no surface (light grid cells): every light's
+// contribution with its direction, the shadow rays traced in batches.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+
+#include "form_factor.h"
+#include "light_ydnar.h"
+
+namespace q3 {
+
+Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& p, int cluster, const float* factorIn,
+                                               PointPending& pend, glm::vec3& pushed) const {
+    if (!l.grid) return PointStep::Reject;
+    float add = 0;
+    pend = PointPending{};
+    pend.ray.origin = p;
+    if (l.type == LightType::Sun) {
+        add = l.photons;
+        if (add <= 0) return PointStep::Reject;
+        pend.dir = l.normal;
+        pend.ray.dir = l.normal;
+        pend.ray.tmax = kWorldEnvelope;
+        pend.color = l.color * add;
+        pend.skyShader = l.skyShader;
+        pend.sun = true;
+        return PointStep::Accept;
+    }
+    if (!tree_.clusterVisible(cluster, l.cluster)) return PointStep::Reject;
+    if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) return PointStep::Reject;
+    glm::vec3 toLight = l.origin - p;
+    float dist = glm::length(toLight);
+    if (dist > l.envelope || dist <= 0) return PointStep::Reject;
+    glm::vec3 dir = toLight / dist;
+    pend.dir = dir;
+    glm::vec3 target = l.origin;
+    if (l.type == LightType::Area) {
+        if (opt_.faster) {
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = l.photons / (dd * dd);
+        } else {
+            float d = glm::dot(p, l.normal) - l.planeDist;
+            if (!l.twoSided && d < -1.0f) return PointStep::Reject;
+            if (!factorIn) {
+                pushed = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
+                return PointStep::NeedsFactor;
+            }
+            float factor = *factorIn;
+            if (factor == 0) return PointStep::Reject;
+            if (factor < 0) {
+                if (!l.twoSided) return PointStep::Reject;
+                factor = -factor;
+            }
+            add = factor * l.add;
+        }
+    } else {
+        if (l.attenLinear) {
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = std::max(0.0f, l.photons * kLinearScale - dd * l.fade);
+            if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
+        } else if (l.sourceFalloff) {
+            add = l.photons * distanceFalloff(l, dist);
+        } else {
+            float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
+            add = l.photons / (dd * dd);
+            if (l.fadeEnd > 0) add *= fadeFactor(dist, l.fadeStart, l.fadeEnd);
+        }
+        if (l.type == LightType::Spot) {
+            if (l.sourceCone) {
+                add *= sourceConeFactor(l, glm::dot(-dir, l.normal));
+            } else {
+                float distByNormal = glm::dot(p - l.origin, l.normal);
+                if (distByNormal < 0) return PointStep::Reject;
+                float radiusAtDist = l.radiusByDist * distByNormal;
+                float sampleRadius = glm::length(p - (l.origin + l.normal * distByNormal));
+                if (sampleRadius >= radiusAtDist) return PointStep::Reject;
+                if (sampleRadius > radiusAtDist - 32.0f) add *= (radiusAtDist - sampleRadius) / 32.0f;
+            }
+        }
+    }
+    if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return PointStep::Reject;
+    glm::vec3 seg = target - p;
+    pend.ray.tmax = glm::length(seg);
+    pend.ray.dir = pend.ray.tmax > 0 ? seg / pend.ray.tmax : dir;
+    pend.color = l.color * add;
+    return PointStep::Accept;
+}
+
+void Illuminator::tracePending(std::vector<PointPending>& pending, std::vector<Transmission>& trans) const {
+    trans.assign(pending.size(), Transmission{});
+    if (opt_.notrace) return;
+    std::vector<Ray> rays;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < pending.size(); ++i)
+        if (!pending[i].sun) {
+            rays.push_back(pending[i].ray);
+            which.push_back(i);
+        }
+    std::vector<Transmission> t(rays.size());
+    scene_.transmissionBatch(rays, t);
+    for (size_t k = 0; k < which.size(); ++k) trans[which[k]] = t[k];
+    for (size_t i = 0; i < pending.size(); ++i)
+        if (pending[i].sun) trans[i] = scene_.toSky(pending[i].ray, pending[i].skyShader);
+    rays_.fetch_add(pending.size(), std::memory_order_relaxed);
+}
+
+void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
+    std::vector<uint32_t> all;
+    for (uint32_t i = 0; i < lights_.size(); ++i) all.push_back(i);
+    pointContributions(p, cluster, all, out);
+}
+
+void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lightList,
+                                     std::vector<PointContribution>& out) const {
+    out.clear();
+    std::vector<PointPending> pending;
+    for (uint32_t li : lightList) {
+        const Light& l = lights_[li];
+        PointPending pend;
+        glm::vec3 pushed;
+        PointStep step = pointLight(l, p, cluster, nullptr, pend, pushed);
+        if (step == PointStep::NeedsFactor) {
+            float f = pointToPolygonFormFactor(pushed, pend.dir, l.winding);
+            step = pointLight(l, p, cluster, &f, pend, pushed);
+        }
+        if (step == PointStep::Accept) pending.push_back(pend);
+    }
+    std::vector<Transmission> trans;
+    tracePending(pending, trans);
+    for (size_t i = 0; i < pending.size(); ++i)
+        if (!trans[i].blocked()) out.push_back({pending[i].color * trans[i].color, pending[i].dir});
+}
+
+void Illuminator::pointContributionsBatch(std::span<const glm::vec3> points, std::span<const int> clusters,
+                                          const std::vector<std::vector<uint32_t>>& lightLists,
+                                          std::vector<std::vector<PointContribution>>& out) const {
+    const size_t n = points.size();
+    out.assign(n, {});
+    // Which lights each point considers: its cluster's list (or all).
+    std::vector<int> distinct(clusters.begin(), clusters.end());
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    std::vector<std::vector<uint8_t>> member(distinct.size(), std::vector<uint8_t>(lights_.size(), 0));
+    std::vector<uint8_t> any(lights_.size(), 0);
+    for (size_t c = 0; c < distinct.size(); ++c) {
+        int cl = distinct[c];
+        if (cl >= 0 && size_t(cl) < lightLists.size()) {
+            for (uint32_t li : lightLists[size_t(cl)]) member[c][li] = any[li] = 1;
+        } else {
+            std::fill(member[c].begin(), member[c].end(), 1);
+            std::fill(any.begin(), any.end(), 1);
+        }
+    }
+    std::vector<size_t> slot(n);
+    for (size_t i = 0; i < n; ++i)
+        slot[i] = size_t(std::lower_bound(distinct.begin(), distinct.end(), clusters[i]) - distinct.begin());
+
+    // Lights in order, so each point's contributions keep the light order.
+    std::vector<std::vector<PointPending>> pending(n);
+    std::vector<size_t> waiting;
+    std::vector<glm::vec3> at, towards;
+    std::vector<float> factors;
+    for (uint32_t li = 0; li < lights_.size(); ++li) {
+        if (!any[li]) continue;
+        const Light& l = lights_[li];
+        waiting.clear();
+        at.clear();
+        towards.clear();
+        for (size_t i = 0; i < n; ++i) {
+            if (!member[slot[i]][li]) continue;
+            PointPending pend;
+            glm::vec3 pushed;
+            PointStep step = pointLight(l, points[i], clusters[i], nullptr, pend, pushed);
+            if (step == PointStep::Accept) pending[i].push_back(pend);
+            if (step != PointStep::NeedsFactor) continue;
+            waiting.push_back(i);
+            at.push_back(pushed);
+            towards.push_back(pend.dir);
+        }
+        if (waiting.empty()) continue;
+        factors.resize(waiting.size());
+        pointToPolygonFormFactors(at, towards, l.winding, factors);
+        for (size_t k = 0; k < waiting.size(); ++k) {
+            size_t i = waiting[k];
+            PointPending pend;
+            glm::vec3 pushed;
+            if (pointLight(l, points[i], clusters[i], &factors[k], pend, pushed) == PointStep::Accept)
+                pending[i].push_back(pend);
+        }
+    }
+    // Every shadow ray of the batch at once.
+    std::vector<PointPending> all;
+    for (const auto& v : pending) all.insert(all.end(), v.begin(), v.end());
+    std::vector<Transmission> trans;
+    tracePending(all, trans);
+    size_t k = 0;
+    for (size_t i = 0; i < n; ++i)
+        for (const PointPending& pend : pending[i]) {
+            const Transmission& t = trans[k++];
+            if (!t.blocked()) out[i].push_back({pend.color * t.color, pend.dir});
+        }
+}
+
+}  // namespace q3
