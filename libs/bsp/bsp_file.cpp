@@ -229,8 +229,13 @@ Bsp parseBsp(const std::vector<uint8_t>& bytes, const std::string& name, bool va
 Bsp readBspFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw BspError(format("%s: cannot open for reading", path.string().c_str()));
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw BspError(format("%s: read error", path.string().c_str()));
+    in.seekg(0, std::ios::end);
+    std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if (size < 0) throw BspError(format("%s: read error", path.string().c_str()));
+    std::vector<uint8_t> bytes(static_cast<size_t>(size));
+    if (size > 0) in.read(reinterpret_cast<char*>(bytes.data()), size);
+    if (in.bad() || in.gcount() != size) throw BspError(format("%s: read error", path.string().c_str()));
     return parseBsp(bytes, path.string());
 }
 
@@ -243,7 +248,10 @@ std::vector<uint8_t> serializeBsp(const Bsp& bsp) {
     for (int i = 0; unchanged && i < kBspLumpCount; ++i)
         unchanged = int64_t(data[size_t(i)].size()) == L.length[size_t(i)];
 
+    size_t total = kHeaderSize + L.headerGap.size();
+    for (int i = 0; i < kBspLumpCount; ++i) total += data[size_t(i)].size() + L.gapAfter[size_t(i)].size() + 3;
     std::vector<uint8_t> out(kHeaderSize, 0);
+    out.reserve(total);
     std::memcpy(out.data(), "IBSP", 4);
     putInt(out, 4, bsp.version);
     std::array<int32_t, kBspLumpCount> offsets{};

@@ -204,6 +204,33 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     std::vector<float> factors;
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
+    // Bounds of each run of kBlock consecutive samples, so a light that can
+    // reach none of a run (beyond its envelope, or the run wholly behind an
+    // emitter) skips it in one test. Only samples the per-sample tests
+    // would reject are skipped.
+    constexpr uint32_t kBlock = 64;
+    const size_t blockCount = (samples.size() + kBlock - 1) / kBlock;
+    std::vector<glm::vec3> blockMins(blockCount, glm::vec3(1e30f)), blockMaxs(blockCount, glm::vec3(-1e30f));
+    for (size_t i = 0; i < samples.size(); ++i) {
+        if (samples[i].cluster < 0) continue;
+        blockMins[i / kBlock] = glm::min(blockMins[i / kBlock], samples[i].origin);
+        blockMaxs[i / kBlock] = glm::max(blockMaxs[i / kBlock], samples[i].origin);
+    }
+    auto blockMayReach = [&](const Light& l, size_t b) {
+        const glm::vec3 &mn = blockMins[b], &mx = blockMaxs[b];
+        if (mn.x > mx.x) return false;  // no lit sample in the run
+        if (l.type == LightType::Sun) return true;
+        if (l.envelope < kWorldEnvelope) {
+            glm::vec3 nearest = glm::clamp(l.origin, mn, mx);
+            glm::vec3 d = l.origin - nearest;
+            if (glm::dot(d, d) >= l.envelope * l.envelope) return false;
+        }
+        if (l.type == LightType::Area && !l.twoSided) {
+            glm::vec3 far(l.normal.x > 0 ? mx.x : mn.x, l.normal.y > 0 ? mx.y : mn.y, l.normal.z > 0 ? mx.z : mn.z);
+            if (glm::dot(far, l.normal) - l.planeDist < -1.0f) return false;
+        }
+        return true;
+    };
     for (uint32_t li : lights) {
         const Light& l = lights_[li];
         idx.clear();
@@ -217,6 +244,10 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             normals.clear();
             toLight.clear();
             for (uint32_t i = 0; i < samples.size(); ++i) {
+                if (i % kBlock == 0 && !blockMayReach(l, i / kBlock)) {
+                    i += kBlock - 1;
+                    continue;
+                }
                 const SurfaceSample& s = samples[i];
                 glm::vec3 pushed, dir;
                 if (s.cluster < 0 || !areaReach(l, s, flags, pushed, dir)) continue;
@@ -238,6 +269,10 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             }
         } else {
             for (uint32_t i = 0; i < samples.size(); ++i) {
+                if (i % kBlock == 0 && !blockMayReach(l, i / kBlock)) {
+                    i += kBlock - 1;
+                    continue;
+                }
                 const SurfaceSample& s = samples[i];
                 if (s.cluster < 0) continue;
                 glm::vec3 c, d;
