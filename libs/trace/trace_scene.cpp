@@ -46,10 +46,14 @@ void TraceScene::closestHitBatch(std::span<const Ray> rays, TraceSet set, std::s
 }
 
 float TraceScene::walkSpecial(const Ray& ray, Transmission& out, bool stopAtSky, int skyShader) const {
+    return walkSpecialFrom(ray, closestHit(ray, TraceSet::Special), out, stopAtSky, skyShader);
+}
+
+float TraceScene::walkSpecialFrom(const Ray& ray, Hit h, Transmission& out, bool stopAtSky, int skyShader) const {
     const TraceGeometry& g = *geometry_;
     Ray r = ray;
     for (int step = 0; step < 64; ++step) {
-        Hit h = closestHit(r, TraceSet::Special);
+        if (step > 0) h = closestHit(r, TraceSet::Special);
         if (!h.hit) return -1;
         const TraceTriangle& tri = g.triangles[h.triangle];
         const TraceMaterial& m = g.materials[tri.material];
@@ -79,6 +83,13 @@ float TraceScene::walkSpecial(const Ray& ray, Transmission& out, bool stopAtSky,
         if (r.tmin >= r.tmax) return -1;
     }
     return -1;
+}
+
+void TraceScene::walkSpecialBatch(std::span<const Ray> rays, std::span<Transmission> out, bool stopAtSky,
+                                  int skyShader, std::span<float> tSky) const {
+    std::vector<Hit> first(rays.size());
+    closestHitBatch(rays, TraceSet::Special, first);
+    for (size_t i = 0; i < rays.size(); ++i) tSky[i] = walkSpecialFrom(rays[i], first[i], out[i], stopAtSky, skyShader);
 }
 
 Transmission TraceScene::transmission(const Ray& ray) const {
@@ -111,27 +122,38 @@ Transmission TraceScene::toSky(const Ray& ray, int skyShader) const {
 void TraceScene::transmissionBatch(std::span<const Ray> rays, std::span<Transmission> out) const {
     std::vector<uint8_t> occ(rays.size());
     occludedBatch(rays, occ);
+    std::vector<Ray> open;
+    std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {
         out[i] = Transmission{};
         if (occ[i]) out[i].color = glm::vec3(0);
-        else if (hasSpecial()) walkSpecial(rays[i], out[i], false, -1);
+        else if (hasSpecial()) {
+            open.push_back(rays[i]);
+            which.push_back(i);
+        }
     }
+    if (open.empty()) return;
+    std::vector<Transmission> t(open.size());
+    std::vector<float> unused(open.size());
+    walkSpecialBatch(open, t, false, -1, unused);
+    for (size_t k = 0; k < which.size(); ++k) out[which[k]] = t[k];
 }
 
 void TraceScene::toSkyBatch(std::span<const Ray> rays, int skyShader, std::span<Transmission> out) const {
     // Sky first (the special set is small), then one opaque batch up to it.
+    std::vector<float> tSky(rays.size(), -1.0f);
+    for (size_t i = 0; i < rays.size(); ++i) out[i] = Transmission{};
+    if (hasSpecial()) walkSpecialBatch(rays, out, true, skyShader, tSky);
     std::vector<Ray> clipped;
     std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {
-        out[i] = Transmission{};
-        float tSky = hasSpecial() ? walkSpecial(rays[i], out[i], true, skyShader) : -1;
-        if (tSky < 0) {
+        if (tSky[i] < 0) {
             out[i].color = glm::vec3(0);
             out[i].reachedSky = false;
             continue;
         }
         Ray r = rays[i];
-        r.tmax = tSky;
+        r.tmax = tSky[i];
         clipped.push_back(r);
         which.push_back(i);
     }

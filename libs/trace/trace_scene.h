@@ -56,6 +56,11 @@ private:
     // Walks special-set hits along the ray up to `limit`, multiplying colour.
     // Returns the distance of the first sky hit (or -1), filling `out`.
     float walkSpecial(const Ray& ray, Transmission& out, bool stopAtSky, int skyShader) const;
+    // The same walk given the ray's first special hit already found.
+    float walkSpecialFrom(const Ray& ray, Hit first, Transmission& out, bool stopAtSky, int skyShader) const;
+    // Walks many rays, their first hits found in one batch; tSky as above.
+    void walkSpecialBatch(std::span<const Ray> rays, std::span<Transmission> out, bool stopAtSky, int skyShader,
+                          std::span<float> tSky) const;
 };
 
 enum class TraceBackendKind { Embree, Native };
