@@ -66,15 +66,8 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     Progress progress(log, "light grid", out.size());
     const int bx = grid.bounds[0], by = grid.bounds[1];
     const std::vector<std::vector<uint32_t>> byCluster = illum.gridLightsByCluster(tree.clusterCount());
-    constexpr size_t kBlock = 64;  // points lit together (bounds the batch's memory)
-    pool.parallelFor(out.size(), kBlock, [&](size_t chunkBegin, size_t chunkEnd, unsigned) {
-      for (size_t begin = chunkBegin; begin < chunkEnd; begin += kBlock) {
-        size_t end = std::min(chunkEnd, begin + kBlock);
-        // Where each point of the block is lit from (nudged out of solid
-        // as q3map2 does), then all their light at once.
-        std::vector<glm::vec3> origins;
-        std::vector<int> clusters;
-        std::vector<size_t> nums;
+    pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned) {
+        std::vector<Illuminator::PointContribution> contribs;
         for (size_t num = begin; num < end; ++num) {
             int z = int(num / size_t(bx * by)), rem = int(num % size_t(bx * by)), y = rem / bx, x = rem % bx;
             glm::vec3 origin = grid.mins + glm::vec3(float(x), float(y), float(z)) * grid.size;
@@ -94,21 +87,16 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 }
                 if (cluster < 0) continue;
             }
-            origins.push_back(origin);
-            clusters.push_back(cluster);
-            nums.push_back(num);
-        }
-        std::vector<std::vector<Illuminator::PointContribution>> contribs;
-        illum.pointContributionsBatch(origins, clusters, byCluster, contribs);
-        for (size_t k = 0; k < nums.size(); ++k) {
-            GridSample& g = out[nums[k]];
+            if (size_t(cluster) < byCluster.size()) illum.pointContributions(origin, cluster, byCluster[size_t(cluster)], contribs);
+            else illum.pointContributions(origin, cluster, contribs);
+            GridSample& g = out[num];
             g.valid = true;
             glm::vec3 dirSum(0);
-            for (const auto& c : contribs[k]) dirSum += c.dir * glm::length(c.color);
+            for (const auto& c : contribs) dirSum += c.dir * glm::length(c.color);
             float l = glm::length(dirSum);
             glm::vec3 mainDir = l > 0 ? dirSum / l : glm::vec3(0, 0, 1);
             g.ambient = ambient;
-            for (const auto& c : contribs[k]) {
+            for (const auto& c : contribs) {
                 float d = glm::dot(c.dir, mainDir);
                 d = std::max(0.0f, opt.gridAmbientDirectionality + d * (opt.gridDirectionality - opt.gridAmbientDirectionality));
                 g.directed += c.color * d;
@@ -118,7 +106,6 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             g.dir = mainDir;
         }
         progress.advance(end - begin);
-      }
     });
     return out;
 }

@@ -1,5 +1,5 @@
 // Light reaching a point with no surface (light grid cells): every light's
-// contribution with its direction, the shadow rays traced in batches.
+// contribution with its direction, the point's shadow rays in one batch.
 #include <algorithm>
 #include <cmath>
 
@@ -131,76 +131,6 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std:
     tracePending(pending, trans);
     for (size_t i = 0; i < pending.size(); ++i)
         if (!trans[i].blocked()) out.push_back({pending[i].color * trans[i].color, pending[i].dir});
-}
-
-void Illuminator::pointContributionsBatch(std::span<const glm::vec3> points, std::span<const int> clusters,
-                                          const std::vector<std::vector<uint32_t>>& lightLists,
-                                          std::vector<std::vector<PointContribution>>& out) const {
-    const size_t n = points.size();
-    out.assign(n, {});
-    // Which lights each point considers: its cluster's list (or all).
-    std::vector<int> distinct(clusters.begin(), clusters.end());
-    std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    std::vector<std::vector<uint8_t>> member(distinct.size(), std::vector<uint8_t>(lights_.size(), 0));
-    std::vector<uint8_t> any(lights_.size(), 0);
-    for (size_t c = 0; c < distinct.size(); ++c) {
-        int cl = distinct[c];
-        if (cl >= 0 && size_t(cl) < lightLists.size()) {
-            for (uint32_t li : lightLists[size_t(cl)]) member[c][li] = any[li] = 1;
-        } else {
-            std::fill(member[c].begin(), member[c].end(), 1);
-            std::fill(any.begin(), any.end(), 1);
-        }
-    }
-    std::vector<size_t> slot(n);
-    for (size_t i = 0; i < n; ++i)
-        slot[i] = size_t(std::lower_bound(distinct.begin(), distinct.end(), clusters[i]) - distinct.begin());
-
-    // Lights in order, so each point's contributions keep the light order.
-    std::vector<std::vector<PointPending>> pending(n);
-    std::vector<size_t> waiting;
-    std::vector<glm::vec3> at, towards;
-    std::vector<float> factors;
-    for (uint32_t li = 0; li < lights_.size(); ++li) {
-        if (!any[li]) continue;
-        const Light& l = lights_[li];
-        waiting.clear();
-        at.clear();
-        towards.clear();
-        for (size_t i = 0; i < n; ++i) {
-            if (!member[slot[i]][li]) continue;
-            PointPending pend;
-            glm::vec3 pushed;
-            PointStep step = pointLight(l, points[i], clusters[i], nullptr, pend, pushed);
-            if (step == PointStep::Accept) pending[i].push_back(pend);
-            if (step != PointStep::NeedsFactor) continue;
-            waiting.push_back(i);
-            at.push_back(pushed);
-            towards.push_back(pend.dir);
-        }
-        if (waiting.empty()) continue;
-        factors.resize(waiting.size());
-        pointToPolygonFormFactors(at, towards, l.winding, factors);
-        for (size_t k = 0; k < waiting.size(); ++k) {
-            size_t i = waiting[k];
-            PointPending pend;
-            glm::vec3 pushed;
-            if (pointLight(l, points[i], clusters[i], &factors[k], pend, pushed) == PointStep::Accept)
-                pending[i].push_back(pend);
-        }
-    }
-    // Every shadow ray of the batch at once.
-    std::vector<PointPending> all;
-    for (const auto& v : pending) all.insert(all.end(), v.begin(), v.end());
-    std::vector<Transmission> trans;
-    tracePending(all, trans);
-    size_t k = 0;
-    for (size_t i = 0; i < n; ++i)
-        for (const PointPending& pend : pending[i]) {
-            const Transmission& t = trans[k++];
-            if (!t.blocked()) out[i].push_back({pend.color * t.color, pend.dir});
-        }
 }
 
 }  // namespace q3

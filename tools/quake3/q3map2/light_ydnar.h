@@ -59,13 +59,6 @@ public:
     // The same over a precomputed list of lights (those the cluster can see).
     void pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lights,
                             std::vector<PointContribution>& out) const;
-    // Many points at once, each with its cluster's light list (`lightLists`
-    // indexed by cluster; clusters beyond it see every light): form factors
-    // four points at a time per light, shadow rays in one batch. Each
-    // point's contributions come out as pointContributions() gives them.
-    void pointContributionsBatch(std::span<const glm::vec3> points, std::span<const int> clusters,
-                                 const std::vector<std::vector<uint32_t>>& lightLists,
-                                 std::vector<std::vector<PointContribution>>& out) const;
     // Per PVS cluster, the grid lights it can see (suns always), in light order.
     std::vector<std::vector<uint32_t>> gridLightsByCluster(int clusterCount) const;
 
@@ -88,7 +81,7 @@ private:
     // One light at one grid point. Without `factor`, an area light that
     // needs a form factor stops at NeedsFactor with the point it is taken at
     // (`pushed`) and the direction to the light (pend.dir); called again with
-    // the factor it finishes.
+    // the factor it finishes (so callers may compute factors in batches).
     struct PointPending {
         glm::vec3 color{0}, dir{0};
         Ray ray;
