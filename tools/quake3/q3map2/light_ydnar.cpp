@@ -3,6 +3,7 @@
 #include "form_factor.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
@@ -192,8 +193,20 @@ bool Illuminator::contribution(const Light& l, const SurfaceSample& s, const Sam
     return finishContribution(l, s, add, dir, target, color, dirOut, ray);
 }
 
+SampleBlocks::SampleBlocks(std::span<const SurfaceSample> samples) {
+    size_t count = (samples.size() + kSize - 1) / kSize;
+    mins.assign(count, glm::vec3(1e30f));
+    maxs.assign(count, glm::vec3(-1e30f));
+    for (size_t i = 0; i < samples.size(); ++i) {
+        if (samples[i].cluster < 0) continue;
+        mins[i / kSize] = glm::min(mins[i / kSize], samples[i].origin);
+        maxs[i / kSize] = glm::max(maxs[i / kSize], samples[i].origin);
+    }
+}
+
 void Illuminator::illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
-                             const std::vector<uint32_t>& lights, std::span<SampleLight> out) const {
+                             const std::vector<uint32_t>& lights, std::span<SampleLight> out,
+                             const SampleBlocks* blocks, std::vector<uint32_t>* touched) const {
     std::vector<uint32_t> idx;
     std::vector<Ray> rays;
     std::vector<glm::vec3> colors, dirs;
@@ -204,18 +217,11 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     std::vector<float> factors;
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
-    // Bounds of each run of kBlock consecutive samples, so a light that can
-    // reach none of a run (beyond its envelope, or the run wholly behind an
-    // emitter) skips it in one test. Only samples the per-sample tests
-    // would reject are skipped.
-    constexpr uint32_t kBlock = 64;
-    const size_t blockCount = (samples.size() + kBlock - 1) / kBlock;
-    std::vector<glm::vec3> blockMins(blockCount, glm::vec3(1e30f)), blockMaxs(blockCount, glm::vec3(-1e30f));
-    for (size_t i = 0; i < samples.size(); ++i) {
-        if (samples[i].cluster < 0) continue;
-        blockMins[i / kBlock] = glm::min(blockMins[i / kBlock], samples[i].origin);
-        blockMaxs[i / kBlock] = glm::max(blockMaxs[i / kBlock], samples[i].origin);
-    }
+    std::optional<SampleBlocks> ownBlocks;
+    if (!blocks) blocks = &ownBlocks.emplace(samples);
+    constexpr uint32_t kBlock = SampleBlocks::kSize;
+    const std::vector<glm::vec3>& blockMins = blocks->mins;
+    const std::vector<glm::vec3>& blockMaxs = blocks->maxs;
     auto blockMayReach = [&](const Light& l, size_t b) {
         const glm::vec3 &mn = blockMins[b], &mx = blockMaxs[b];
         if (mn.x > mx.x) return false;  // no lit sample in the run
@@ -290,6 +296,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             for (size_t k = 0; k < idx.size(); ++k) {
                 out[idx[k]].color += colors[k];
                 out[idx[k]].dir += dirs[k];
+                if (touched) touched->push_back(idx[k]);
             }
             continue;
         }
@@ -301,6 +308,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                 if (!occ[k]) {
                     out[idx[k]].color += colors[k];
                     out[idx[k]].dir += dirs[k];
+                    if (touched) touched->push_back(idx[k]);
                 }
             continue;
         }
@@ -311,6 +319,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             if (trans[k].blocked()) continue;
             out[idx[k]].color += colors[k] * trans[k].color;
             out[idx[k]].dir += dirs[k];
+            if (touched) touched->push_back(idx[k]);
         }
     }
     rays_.fetch_add(traced, std::memory_order_relaxed);

@@ -37,6 +37,16 @@ struct SampleFlags {
     bool forceSunlight = false;
 };
 
+// Bounds of each run of SampleBlocks::kSize consecutive samples, so a light
+// that can reach none of a run (beyond its envelope, or the run wholly
+// behind an emitter) skips it in one test. Computed once per sample set when
+// it is lit light by light.
+struct SampleBlocks {
+    static constexpr uint32_t kSize = 64;
+    std::vector<glm::vec3> mins, maxs;
+    explicit SampleBlocks(std::span<const SurfaceSample> samples);
+};
+
 class Illuminator {
 public:
     Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights, const LightOptions& opt);
@@ -47,8 +57,10 @@ public:
 
     // Adds every candidate light's contribution to out[i] for samples[i].
     // Lights are taken in index order, so results do not depend on threads.
+    // `touched` (optional) receives the indices that got light, in order.
     void illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
-                    const std::vector<uint32_t>& lights, std::span<SampleLight> out) const;
+                    const std::vector<uint32_t>& lights, std::span<SampleLight> out,
+                    const SampleBlocks* blocks = nullptr, std::vector<uint32_t>* touched = nullptr) const;
 
     // Contributions of every grid light to a point in space (no surface
     // normal), each with its direction; for the light grid.

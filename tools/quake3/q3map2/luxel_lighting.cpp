@@ -1,5 +1,7 @@
 #include "luxel_lighting.h"
 
+#include "adaptive_samples.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -71,31 +73,33 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         if (raw.samples[i].cluster >= 0) mapped.push_back(i);
     if (opt.superSample > 1) {
         superSample(raw, ctx, lights, mapped, opt.superSample, lit, opt.dark);
+        // With -super as well, luxels that differ from a neighbour are
+        // sampled again on a finer grid (all lights).
+        if (opt.samples > 1 && !lights.empty()) {
+            const float threshold = 4.0f;
+            std::vector<size_t> redo;
+            for (size_t i : mapped) {
+                int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+                bool differs = false;
+                for (int d = 0; d < 4 && !differs; ++d) {
+                    int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
+                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                    if (raw.samples[j].cluster < 0) continue;
+                    differs = maxDiff(lit[i].color, lit[j].color) > threshold;
+                }
+                if (differs) redo.push_back(i);
+            }
+            if (!redo.empty()) {
+                std::vector<SampleLight> refined = lit;
+                superSample(raw, ctx, lights, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
+                lit.swap(refined);
+            }
+        }
+    } else if (opt.samples > 1) {
+        illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, lights, opt.samples, lit);
     } else {
         ctx.illum.illuminate(raw.samples, raw.flags, lights, lit);
-    }
-
-    // Adaptive supersampling where a luxel disagrees with a neighbour.
-    if (opt.samples > 1 && !lights.empty()) {
-        const float threshold = 4.0f;
-        std::vector<size_t> redo;
-        for (size_t i : mapped) {
-            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
-            bool differs = false;
-            for (int d = 0; d < 4 && !differs; ++d) {
-                int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
-                if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
-                size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
-                if (raw.samples[j].cluster < 0) continue;
-                differs = maxDiff(lit[i].color, lit[j].color) > threshold;
-            }
-            if (differs) redo.push_back(i);
-        }
-        if (!redo.empty()) {
-            std::vector<SampleLight> refined = lit;
-            superSample(raw, ctx, lights, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
-            lit.swap(refined);
-        }
     }
 
     // Ambient, minlight, dirt.

@@ -1,0 +1,179 @@
+#include "adaptive_samples.h"
+
+#include <algorithm>
+
+namespace q3 {
+
+namespace {
+
+constexpr float kStampThreshold = 4.0f;  // light per channel a stamp needs to be refined
+
+bool lit(const SampleLight& s) { return s.color.x + s.color.y + s.color.z > 0.0f; }
+
+// Whether four values (some unmapped) are worth refining: enough light, and
+// neither all lit nor all dark.
+bool partlyLit(const SampleLight* v, const bool* mapped) {
+    glm::vec3 total(0);
+    int m = 0, l = 0;
+    for (int b = 0; b < 4; ++b) {
+        if (!mapped[b]) continue;
+        ++m;
+        total += v[b].color;
+        l += lit(v[b]);
+    }
+    if (total.x <= kStampThreshold && total.y <= kStampThreshold && total.z <= kStampThreshold) return false;
+    return l != 0 && l != m;
+}
+
+// One refinement level of one luxel: four sub-samples and their light.
+struct Level {
+    SampleLight value[4];
+    bool mapped[4] = {false, false, false, false};
+    bool deeper = false;  // the next level was taken
+};
+
+}  // namespace
+
+void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
+                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out) {
+    const size_t n = raw.luxelCount();
+    const int w = raw.width, h = raw.height;
+    std::vector<SampleLight> one(n);
+    std::vector<uint8_t> marked(n);
+    std::vector<uint32_t> single(1);
+    const SampleBlocks blocks(raw.samples);
+    std::vector<uint8_t> litFlag(n, 0);
+    std::vector<uint32_t> touched;
+    std::vector<size_t> refinedAdded;  // refined luxels, which the light may not have reached
+    static const float kDirs[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
+    auto mappedAt = [&](size_t i) { return raw.samples[i].cluster >= 0; };
+    for (uint32_t li : lights) {
+        single[0] = li;
+        // Only the luxels the previous light reached need clearing.
+        for (uint32_t i : touched) {
+            one[i] = SampleLight{};
+            litFlag[i] = 0;
+        }
+        touched.clear();
+        illum.illuminate(raw.samples, raw.flags, single, one, &blocks, &touched);
+        bool any = false;
+        for (uint32_t i : touched) {
+            litFlag[i] = lit(one[i]);
+            any |= litFlag[i] != 0;
+        }
+        if (any && samples > 1) {
+            // Luxels of partly lit stamps.
+            std::fill(marked.begin(), marked.end(), 0);
+            std::vector<size_t> todo;
+            for (int y = 0; y + 1 < h; ++y)
+                for (int x = 0; x + 1 < w; ++x) {
+                    size_t idx[4] = {size_t(y) * size_t(w) + size_t(x), size_t(y) * size_t(w) + size_t(x + 1),
+                                     size_t(y + 1) * size_t(w) + size_t(x), size_t(y + 1) * size_t(w) + size_t(x + 1)};
+                    // Quick test first: a stamp needs a lit and an unlit mapped luxel.
+                    int litCount = litFlag[idx[0]] + litFlag[idx[1]] + litFlag[idx[2]] + litFlag[idx[3]];
+                    if (litCount == 0) continue;
+                    int mappedCount = 0;
+                    for (size_t i : idx) mappedCount += mappedAt(i);
+                    if (litCount == mappedCount) continue;
+                    SampleLight v[4];
+                    bool m[4];
+                    for (int b = 0; b < 4; ++b) {
+                        m[b] = mappedAt(idx[b]);
+                        v[b] = one[idx[b]];
+                    }
+                    if (!partlyLit(v, m)) continue;
+                    for (size_t i : idx)
+                        if (mappedAt(i) && !marked[i]) {
+                            marked[i] = 1;
+                            todo.push_back(i);
+                        }
+                }
+            std::sort(todo.begin(), todo.end());
+            // Levels: positions a quarter luxel off centre, then an eighth, ...
+            // (each level's four points are shared by the level above's four).
+            int maxLevels = samples - 1;
+            std::vector<std::vector<Level>> levels(size_t(maxLevels), std::vector<Level>(todo.size()));
+            std::vector<size_t> active(todo.size());
+            for (size_t k = 0; k < todo.size(); ++k) active[k] = k;
+            float bias = 0.25f;
+            for (int level = 0; level < maxLevels && !active.empty(); ++level, bias *= 0.5f) {
+                std::vector<SurfaceSample> subs;
+                std::vector<std::pair<size_t, int>> owner;
+                for (size_t k : active) {
+                    size_t i = todo[k];
+                    float fx = float(i % size_t(w)), fy = float(i / size_t(w));
+                    for (int b = 0; b < 4; ++b) {
+                        SurfaceSample s;
+                        if (!subSample(raw, bsp, tree, int(i), fx + bias * kDirs[b][0], fy + bias * kDirs[b][1], s) ||
+                            s.cluster < 0)
+                            continue;
+                        levels[size_t(level)][k].mapped[b] = true;
+                        subs.push_back(s);
+                        owner.emplace_back(k, b);
+                    }
+                }
+                std::vector<SampleLight> subLight(subs.size());
+                illum.illuminate(subs, raw.flags, single, subLight);
+                for (size_t j = 0; j < subs.size(); ++j)
+                    levels[size_t(level)][owner[j].first].value[owner[j].second] = subLight[j];
+                // Go finer where this level's stamp is itself partly lit.
+                std::vector<size_t> next;
+                if (level + 1 < maxLevels)
+                    for (size_t k : active) {
+                        Level& L = levels[size_t(level)][k];
+                        if (partlyLit(L.value, L.mapped)) {
+                            L.deeper = true;
+                            next.push_back(k);
+                        }
+                    }
+                active.swap(next);
+            }
+            // Averages, deepest level first: each mapped sample of a level
+            // that went finer averages with the finer level's mapped samples.
+            auto levelSum = [&](const Level& L, SampleLight& sum) {
+                int count = 0;
+                sum = SampleLight{};
+                for (int b = 0; b < 4; ++b) {
+                    if (!L.mapped[b]) continue;
+                    sum.color += L.value[b].color;
+                    sum.dir += L.value[b].dir;
+                    ++count;
+                }
+                return count;
+            };
+            for (size_t k = 0; k < todo.size(); ++k) {
+                int deepest = 0;
+                while (deepest + 1 < maxLevels && levels[size_t(deepest)][k].deeper) ++deepest;
+                for (int level = deepest; level >= 1; --level) {
+                    SampleLight sum;
+                    int count = levelSum(levels[size_t(level)][k], sum);
+                    Level& up = levels[size_t(level - 1)][k];
+                    for (int b = 0; b < 4; ++b) {
+                        if (!up.mapped[b]) continue;
+                        up.value[b].color = (up.value[b].color + sum.color) / float(1 + count);
+                        up.value[b].dir = (up.value[b].dir + sum.dir) / float(1 + count);
+                    }
+                }
+                SampleLight sum;
+                int count = levelSum(levels[0][k], sum);
+                SampleLight& v = one[todo[k]];
+                refinedAdded.push_back(todo[k]);
+                v.color = (v.color + sum.color) / float(1 + count);
+                v.dir = (v.dir + sum.dir) / float(1 + count);
+            }
+        }
+        // Refined luxels were all reached (they are lit or next to lit ones
+        // in a stamp the light reached), so the reached list covers them
+        // once the refined ones are added.
+        for (size_t k : refinedAdded) touched.push_back(uint32_t(k));
+        std::sort(touched.begin(), touched.end());
+        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+        for (uint32_t i : touched) {
+            out[i].color += one[i].color;
+            out[i].dir += one[i].dir;
+        }
+        refinedAdded.clear();
+    }
+}
+
+}  // namespace q3
