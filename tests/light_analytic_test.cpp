@@ -301,3 +301,44 @@ TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
     std::vector<Vec3f> sharp = smoothNormals(b, s);
     for (size_t i = 0; i < b.drawVerts.size(); ++i) EXPECT_FLOAT_EQ(sharp[i].z, b.drawVerts[i].normal.z);
 }
+
+TEST(LightAnalytic, AdaptiveSamplesRefineOnlyShadowEdges) {
+    // The sun-through-a-hole room of the test above, with and without
+    // -samples 2: luxels away from the hole's shadow edges keep their value
+    // exactly; luxels on an edge (a 2x2 stamp the sun lights partly) become
+    // an average of five samples, strictly between dark and lit.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.mins = {-768, -768, 0};
+    m.maxs = {768, 768, 512};
+    m.ceilingShader = "textures/test/sky";
+    const float z0 = 400, z1 = 416;
+    m.solids.push_back({{-768, -768, z0}, {-64, 768, z1}});
+    m.solids.push_back({{64, -768, z0}, {768, 768, z1}});
+    m.solids.push_back({{-64, -768, z0}, {64, -64, z1}});
+    m.solids.push_back({{-64, 64, z0}, {64, 768, z1}});
+    std::filesystem::path bsp = m.write(t.path(), "sun");
+    LitMap plain = lightMap(bsp, "");
+    LitMap adaptive = lightMap(bsp, "-samples 2");
+    const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
+    int edge = 0, between = 0, far = 0;
+    for (float x = -400; x <= 0; x += 4) {
+        auto a = probeLuxel(plain.run, plain.run.bsp, {x, 0, 0}, {0, 0, 1});
+        auto b = probeLuxel(adaptive.run, adaptive.run.bsp, {x, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(a && b);
+        ASSERT_EQ(a->index, b->index);
+        float xs = a->origin.x + (z0 - a->origin.z) / std::tan(glm::radians(60.0f));
+        float margin = std::fabs(std::fabs(xs) - 64);
+        if (margin > 40) {  // more than two luxels from an edge
+            EXPECT_EQ(a->value.x, b->value.x) << "x=" << a->origin.x;
+            ++far;
+        } else if (b->value.x != a->value.x) {
+            ++edge;
+            between += b->value.x > 0.02f * sunAdd && b->value.x < 0.98f * sunAdd;
+        }
+    }
+    EXPECT_GT(far, 20);
+    EXPECT_GE(edge, 2);
+    EXPECT_GE(between, 2);
+}
