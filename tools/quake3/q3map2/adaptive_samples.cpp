@@ -42,6 +42,7 @@ void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& t
     std::vector<uint8_t> marked(n);
     std::vector<uint32_t> single(1);
     const SampleBlocks blocks(raw.samples);
+    IlluminateScratch scratch;
     std::vector<uint8_t> litFlag(n, 0);
     std::vector<uint32_t> touched;
     std::vector<size_t> refinedAdded;  // refined luxels, which the light may not have reached
@@ -55,7 +56,7 @@ void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& t
             litFlag[i] = 0;
         }
         touched.clear();
-        illum.illuminate(raw.samples, raw.flags, single, one, &blocks, &touched);
+        illum.illuminate(raw.samples, raw.flags, single, one, &blocks, &touched, &scratch);
         bool any = false;
         for (uint32_t i : touched) {
             litFlag[i] = lit(one[i]);
@@ -113,7 +114,7 @@ void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& t
                     }
                 }
                 std::vector<SampleLight> subLight(subs.size());
-                illum.illuminate(subs, raw.flags, single, subLight);
+                illum.illuminate(subs, raw.flags, single, subLight, nullptr, nullptr, &scratch);
                 for (size_t j = 0; j < subs.size(); ++j)
                     levels[size_t(level)][owner[j].first].value[owner[j].second] = subLight[j];
                 // Go finer where this level's stamp is itself partly lit.

@@ -206,15 +206,11 @@ SampleBlocks::SampleBlocks(std::span<const SurfaceSample> samples) {
 
 void Illuminator::illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
                              const std::vector<uint32_t>& lights, std::span<SampleLight> out,
-                             const SampleBlocks* blocks, std::vector<uint32_t>* touched) const {
-    std::vector<uint32_t> idx;
-    std::vector<Ray> rays;
-    std::vector<glm::vec3> colors, dirs;
-    std::vector<uint8_t> occ;
-    std::vector<Transmission> trans;
-    std::vector<uint32_t> cand;
-    std::vector<glm::vec3> points, normals, toLight;
-    std::vector<float> factors;
+                             const SampleBlocks* blocks, std::vector<uint32_t>* touched,
+                             IlluminateScratch* scratch) const {
+    std::optional<IlluminateScratch> ownScratch;
+    if (!scratch) scratch = &ownScratch.emplace();
+    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors] = *scratch;
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
     std::optional<SampleBlocks> ownBlocks;

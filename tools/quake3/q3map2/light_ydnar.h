@@ -47,6 +47,19 @@ struct SampleBlocks {
     explicit SampleBlocks(std::span<const SurfaceSample> samples);
 };
 
+// Working buffers of Illuminator::illuminate, kept by a caller that lights
+// the same samples many times so they are not allocated on every call.
+struct IlluminateScratch {
+    std::vector<uint32_t> idx;
+    std::vector<Ray> rays;
+    std::vector<glm::vec3> colors, dirs;
+    std::vector<uint8_t> occ;
+    std::vector<Transmission> trans;
+    std::vector<uint32_t> cand;
+    std::vector<glm::vec3> points, normals, toLight;
+    std::vector<float> factors;
+};
+
 class Illuminator {
 public:
     Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights, const LightOptions& opt);
@@ -60,7 +73,8 @@ public:
     // `touched` (optional) receives the indices that got light, in order.
     void illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
                     const std::vector<uint32_t>& lights, std::span<SampleLight> out,
-                    const SampleBlocks* blocks = nullptr, std::vector<uint32_t>* touched = nullptr) const;
+                    const SampleBlocks* blocks = nullptr, std::vector<uint32_t>* touched = nullptr,
+                    IlluminateScratch* scratch = nullptr) const;
 
     // Contributions of every grid light to a point in space (no surface
     // normal), each with its direction; for the light grid.
