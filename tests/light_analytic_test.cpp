@@ -172,21 +172,29 @@ TEST(LightAnalytic, SpotConeEdges) {
     EXPECT_GT(firstDark, 72.0f);
 }
 
+// A sky-lit room with a roof slab (z0 .. z0 + 16) that has a 128-unit
+// square hole over the origin.
+BoxMap sunHoleRoom(float z0) {
+    BoxMap m;
+    m.mins = {-768, -768, 0};
+    m.maxs = {768, 768, 512};
+    m.ceilingShader = "textures/test/sky";
+    const float z1 = z0 + 16;
+    m.solids.push_back({{-768, -768, z0}, {-64, 768, z1}});
+    m.solids.push_back({{64, -768, z0}, {768, 768, z1}});
+    m.solids.push_back({{-64, -768, z0}, {64, -64, z1}});
+    m.solids.push_back({{-64, 64, z0}, {64, 768, z1}});
+    return m;
+}
+
 TEST(LightAnalytic, SunThroughAHoleCastsTheRightShadowEdges) {
     // Sky ceiling, a roof slab under it with a 128-unit hole, a sun at 60
     // degrees elevation along +x: the floor is lit where a ray towards the sun
     // passes the hole, x in (-64 - 230.4, 64 - 230.4) at y = 0.
     TempDir t;
     writeShaders(t.path(), kShaders);
-    BoxMap m;
-    m.mins = {-768, -768, 0};
-    m.maxs = {768, 768, 512};
-    m.ceilingShader = "textures/test/sky";
-    const float z0 = 400, z1 = 416;
-    m.solids.push_back({{-768, -768, z0}, {-64, 768, z1}});
-    m.solids.push_back({{64, -768, z0}, {768, 768, z1}});
-    m.solids.push_back({{-64, -768, z0}, {64, -64, z1}});
-    m.solids.push_back({{-64, 64, z0}, {64, 768, z1}});
+    const float z0 = 400;
+    BoxMap m = sunHoleRoom(z0);
     LitMap lit = lightMap(m.write(t.path(), "sun"), "");
     const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
     float shift = (z0 - 1) / std::tan(glm::radians(60.0f));
@@ -309,15 +317,8 @@ TEST(LightAnalytic, AdaptiveSamplesRefineOnlyShadowEdges) {
     // an average of five samples, strictly between dark and lit.
     TempDir t;
     writeShaders(t.path(), kShaders);
-    BoxMap m;
-    m.mins = {-768, -768, 0};
-    m.maxs = {768, 768, 512};
-    m.ceilingShader = "textures/test/sky";
-    const float z0 = 400, z1 = 416;
-    m.solids.push_back({{-768, -768, z0}, {-64, 768, z1}});
-    m.solids.push_back({{64, -768, z0}, {768, 768, z1}});
-    m.solids.push_back({{-64, -768, z0}, {64, -64, z1}});
-    m.solids.push_back({{-64, 64, z0}, {64, 768, z1}});
+    const float z0 = 400;
+    BoxMap m = sunHoleRoom(z0);
     std::filesystem::path bsp = m.write(t.path(), "sun");
     LitMap plain = lightMap(bsp, "");
     LitMap adaptive = lightMap(bsp, "-samples 2");
