@@ -39,7 +39,8 @@ void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& t
     const size_t n = raw.luxelCount();
     const int w = raw.width, h = raw.height;
     std::vector<SampleLight> one(n);
-    std::vector<uint8_t> marked(n);
+    std::vector<uint32_t> marked(n, 0), stampSeen(n, 0);
+    uint32_t generation = 0;
     std::vector<uint32_t> single(1);
     const SampleBlocks blocks(raw.samples);
     IlluminateScratch scratch;
@@ -63,32 +64,39 @@ void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& t
             any |= litFlag[i] != 0;
         }
         if (any && samples > 1) {
-            // Luxels of partly lit stamps.
-            std::fill(marked.begin(), marked.end(), 0);
+            // Luxels of partly lit stamps. A stamp needs a lit luxel, so only
+            // the (up to four) stamps around each lit luxel are looked at;
+            // generation counters stand in for clearing the marks.
+            ++generation;
             std::vector<size_t> todo;
-            for (int y = 0; y + 1 < h; ++y)
-                for (int x = 0; x + 1 < w; ++x) {
-                    size_t idx[4] = {size_t(y) * size_t(w) + size_t(x), size_t(y) * size_t(w) + size_t(x + 1),
-                                     size_t(y + 1) * size_t(w) + size_t(x), size_t(y + 1) * size_t(w) + size_t(x + 1)};
-                    // Quick test first: a stamp needs a lit and an unlit mapped luxel.
-                    int litCount = litFlag[idx[0]] + litFlag[idx[1]] + litFlag[idx[2]] + litFlag[idx[3]];
-                    if (litCount == 0) continue;
-                    int mappedCount = 0;
-                    for (size_t i : idx) mappedCount += mappedAt(i);
-                    if (litCount == mappedCount) continue;
-                    SampleLight v[4];
-                    bool m[4];
-                    for (int b = 0; b < 4; ++b) {
-                        m[b] = mappedAt(idx[b]);
-                        v[b] = one[idx[b]];
-                    }
-                    if (!partlyLit(v, m)) continue;
-                    for (size_t i : idx)
-                        if (mappedAt(i) && !marked[i]) {
-                            marked[i] = 1;
-                            todo.push_back(i);
+            for (uint32_t lit0 : touched) {
+                if (!litFlag[lit0]) continue;
+                int lx = int(lit0 % size_t(w)), ly = int(lit0 / size_t(w));
+                for (int y = ly - 1; y <= ly; ++y)
+                    for (int x = lx - 1; x <= lx; ++x) {
+                        if (x < 0 || y < 0 || x + 1 >= w || y + 1 >= h) continue;
+                        size_t stamp = size_t(y) * size_t(w) + size_t(x);
+                        if (stampSeen[stamp] == generation) continue;
+                        stampSeen[stamp] = generation;
+                        size_t idx[4] = {stamp, stamp + 1, stamp + size_t(w), stamp + size_t(w) + 1};
+                        int litCount = litFlag[idx[0]] + litFlag[idx[1]] + litFlag[idx[2]] + litFlag[idx[3]];
+                        int mappedCount = 0;
+                        for (size_t i : idx) mappedCount += mappedAt(i);
+                        if (litCount == mappedCount) continue;
+                        SampleLight v[4];
+                        bool m[4];
+                        for (int b = 0; b < 4; ++b) {
+                            m[b] = mappedAt(idx[b]);
+                            v[b] = one[idx[b]];
                         }
-                }
+                        if (!partlyLit(v, m)) continue;
+                        for (size_t i : idx)
+                            if (mappedAt(i) && marked[i] != generation) {
+                                marked[i] = generation;
+                                todo.push_back(i);
+                            }
+                    }
+            }
             std::sort(todo.begin(), todo.end());
             // Levels: positions a quarter luxel off centre, then an eighth, ...
             // (each level's four points are shared by the level above's four).
