@@ -202,6 +202,13 @@ TEST(BspStage, ALeakKeepsEveryFaceAndIsReported) {
     EXPECT_TRUE(c->log.contains("leak"));
 }
 
+TEST(BspStage, WithoutPointEntitiesEveryFaceIsKept) {
+    std::string text = "{\n\"classname\" \"worldspawn\"\n" + boxBrush({-256, -256, -16}, {256, 256, 0}, "test/floor") + "}\n";
+    auto c = compile(text);
+    EXPECT_EQ(c->result.bsp.surfaces.size(), 6u);
+    EXPECT_TRUE(c->log.contains("no point entities"));
+}
+
 TEST(BspStage, BrushEntitiesBecomeInlineModelsAndLightsStayInTheMap) {
     std::string ents = "{\n\"classname\" \"func_door\"\n" + boxBrush({0, 0, 0}, {32, 32, 32}, "test/door") +
                        "}\n{\n\"classname\" \"func_group\"\n" + boxBrush({100, 100, 0}, {132, 132, 32}, "test/grp") +

@@ -121,9 +121,11 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
     // above them) are the outer skin of the map and are dropped.
     size_t ndir = 0;
     const glm::dvec3* dirs = escapeDirections(ndir);
+    size_t pointEntities = 0;
     for (size_t ei = 1; ei < bm.map.entities.size() && !stats.leaked; ++ei) {
         const MapEntity& e = bm.map.entities[ei];
         if (!e.brushes.empty() || !e.patches.empty() || !e.has("origin")) continue;
+        ++pointEntities;
         auto v = splitWhitespace(e.value("origin"));
         if (v.size() != 3) continue;
         glm::dvec3 o(parseNumber(v[0]).value_or(0), parseNumber(v[1]).value_or(0), parseNumber(v[2]).value_or(0));
@@ -136,6 +138,12 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
                                    ei, e.classname().c_str(), e.value("origin").c_str()));
                 break;
             }
+    }
+    if (!stats.leaked && pointEntities == 0) {
+        // Nothing to tell inside from outside by: keep every face.
+        stats.leaked = true;
+        log.warning("no point entities (player start, lights, ...): cannot tell the inside of the map from the "
+                    "outside; faces on the outside are kept");
     }
     if (stats.leaked) return out;
     std::vector<FacePiece> kept;
