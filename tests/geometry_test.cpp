@@ -76,22 +76,16 @@ TEST(PatchMesh, FlatPatchStaysFlatAndCurvedPatchFollowsTheCurve) {
     EXPECT_TRUE(tessellatePatch(ctrl, 2, 3).verts.empty());
 }
 
-TEST(FastMath, Atan2ForNonNegativeSinesMatchesLibm) {
+TEST(FastMath, AtanPolynomialMatchesLibmOnTheUnitInterval) {
     double worst = 0;
-    for (int i = 0; i <= 20000; ++i) {
-        double a = 3.14159265358979 * i / 20000.0;
-        for (double r : {1e-6, 0.5, 1.0, 1e4}) {
-            float y = float(r * std::sin(a)), x = float(r * std::cos(a));
-            if (y < 0) y = 0;
-            double want = std::atan2(double(y), double(x));
-            double got = q3::atan2NonNegativeY(y, x);
-            if (want > 1e-30) worst = std::max(worst, std::fabs(got - want) / want);
-        }
+    for (int i = 1; i <= 100000; ++i) {
+        float t = float(i) / 100000.0f;
+        double want = std::atan(double(t));
+        double got = double(q3::atanUnitPolynomial(t * t)) * double(t);
+        worst = std::max(worst, std::fabs(got - want) / want);
     }
     EXPECT_LT(worst, 1e-6);
-    EXPECT_EQ(q3::atan2NonNegativeY(0, 1), 0.0f);
-    EXPECT_NEAR(q3::atan2NonNegativeY(0, -1), 3.14159265f, 1e-6f);
-    EXPECT_NEAR(q3::atan2NonNegativeY(1, 0), 1.5707963f, 1e-6f);
+    EXPECT_FLOAT_EQ(q3::atanUnitPolynomial(0), 0.9999998977538572f);
 }
 
 TEST(FormFactor, FourLaneVersionMatchesTheReferenceAndTheSquareFormula) {

@@ -95,7 +95,7 @@ private:
             MapBrush b;
             b.line = line;
             do {
-                b.sides.push_back(side(t));
+                b.sides.push_back(side());
                 t = need("'}' closing the brush");
             } while (t == "(");
             if (t != "}") fail("expected '(' or '}' in a brush, found \"" + t + "\"");
@@ -110,9 +110,9 @@ private:
         }
     }
 
-    MapBrushSide side(const std::string& first) {
+    // A brush side; the "(" of its first point was read by the caller.
+    MapBrushSide side() {
         MapBrushSide s;
-        (void)first;  // the "(" of the first point was read by the caller
         for (int i = 0; i < 3; ++i) {
             if (i > 0) expect("(");
             for (int k = 0; k < 3; ++k) s.points[size_t(i)][k] = number("plane point");

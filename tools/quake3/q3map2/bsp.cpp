@@ -81,7 +81,7 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     SurfaceOptions sopt;
     sopt.sampleSize = opt.sampleSize;
     buildFaceSurfaces(bm, faces, sopt);
-    buildPatchSurfaces(bm, resolve, sopt, log);
+    buildPatchSurfaces(bm, resolve, sopt);
     buildModelSurfaces(bm, resolve, vfs, sopt, log);
 
     // Models: the world, then each entity with brushes or patches.

@@ -54,8 +54,6 @@ glm::dvec3 PlaneSet::normal(int i) const {
     return {p.normal.x, p.normal.y, p.normal.z};
 }
 
-bool brushInEntity(const BuildBrush& b, int e) { return b.entity == e; }
-
 void buildBrushes(BuildMap& bm, const ShaderResolver& shaders, const std::string& source, Log& log) {
     for (size_t ei = 0; ei < bm.map.entities.size(); ++ei) {
         const MapEntity& ent = bm.map.entities[ei];

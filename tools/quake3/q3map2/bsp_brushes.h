@@ -18,7 +18,4 @@ using ShaderResolver = std::function<int(const std::string& name)>;
 // naming the file line.
 void buildBrushes(BuildMap& bm, const ShaderResolver& shaders, const std::string& source, Log& log);
 
-// Brushes of entity `e` that hide faces and fill tree leafs.
-bool brushInEntity(const BuildBrush& b, int e);
-
 }  // namespace q3

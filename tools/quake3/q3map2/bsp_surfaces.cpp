@@ -76,8 +76,7 @@ void buildFaceSurfaces(BuildMap& bm, const std::vector<FacePiece>& faces, const 
     }
 }
 
-void buildPatchSurfaces(BuildMap& bm, const ShaderResolver& shaders, const SurfaceOptions& opt, Log& log) {
-    (void)log;
+void buildPatchSurfaces(BuildMap& bm, const ShaderResolver& shaders, const SurfaceOptions& opt) {
     for (size_t ei = 0; ei < bm.map.entities.size(); ++ei) {
         for (const MapPatch& mp : bm.map.entities[ei].patches) {
             BuildSurface s;

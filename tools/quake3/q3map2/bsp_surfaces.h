@@ -19,7 +19,7 @@ struct SurfaceOptions {
 // Appends to BuildMap::surfaces. Models that cannot be read are warned
 // about (file and reason) and skipped.
 void buildFaceSurfaces(BuildMap& bm, const std::vector<FacePiece>& faces, const SurfaceOptions& opt);
-void buildPatchSurfaces(BuildMap& bm, const ShaderResolver& shaders, const SurfaceOptions& opt, Log& log);
+void buildPatchSurfaces(BuildMap& bm, const ShaderResolver& shaders, const SurfaceOptions& opt);
 void buildModelSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Vfs& vfs, const SurfaceOptions& opt,
                         Log& log);
 

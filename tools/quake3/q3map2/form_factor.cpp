@@ -5,6 +5,8 @@
 #include <emmintrin.h>
 #include <glm/geometric.hpp>
 
+#include "common/fast_math.h"
+
 namespace q3 {
 
 namespace {
@@ -13,19 +15,12 @@ constexpr float kInvTwoPi = 1.0f / (2.0f * 3.14159265358979323846f);
 constexpr size_t kMaxCorners = 64;
 constexpr float kHalfPi = 1.57079632679490f, kPi = 3.14159265358979f;
 
-// atan(t)/t in u = t^2 on [0, 1]: least-squares degree-7 fit (relative error
-// of atan below 2e-7), evaluated by Estrin's scheme (three multiply-adds
-// deep instead of Horner's eight).
-constexpr float kC0 = 0.9999998977538572f, kC1 = -0.3333195972432487f, kC2 = 0.19969235394801396f,
-                kC3 = -0.1401658504209499f, kC4 = 0.09906096896083233f, kC5 = -0.05936710078938691f,
-                kC6 = 0.024166189522326874f, kC7 = -0.004668773307658887f;
-
 // One edge term: both the edge angle atan2(|a x b|, a . b) and the edge
 // plane's unit normal (a x b) / |a x b| are unchanged by scaling a and b, so
 // corner directions need no normalising: one square root and one division
 // (shared by the angle's ratio and 1 / |a x b|). Returns 0 for edges whose
 // sine is below 1e-4. The lane version below repeats these operations in the
-// same order, so both give the same bits.
+// same order (as atanUnitPolynomial's), so both give the same bits.
 inline float edgeTerm(float ax, float ay, float az, float bx, float by, float bz, const glm::vec3& n) {
     float cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
     float c2 = (cx * cx + cy * cy) + cz * cz;
@@ -37,9 +32,7 @@ inline float edgeTerm(float ax, float ay, float az, float bx, float by, float bz
     float num = steep ? absCos : sine, den = steep ? sine : absCos;
     float inv = 1.0f / (den * sine);
     float t = (num * sine) * inv;
-    float u = t * t, u2 = u * u, u4 = u2 * u2;
-    float poly = ((kC0 + kC1 * u) + (kC2 + kC3 * u) * u2) + ((kC4 + kC5 * u) + (kC6 + kC7 * u) * u2) * u4;
-    float angle = poly * t;
+    float angle = atanUnitPolynomial(t * t) * t;
     angle = steep ? kHalfPi - angle : angle;
     angle = cosine < 0.0f ? kPi - angle : angle;
     float ndot = (n.x * cx + n.y * cy) + n.z * cz;
@@ -111,10 +104,10 @@ void pointToPolygonFormFactors(std::span<const glm::vec3> points, std::span<cons
             __m128 inv = _mm_div_ps(one, select(ok, _mm_mul_ps(den, sine), one));
             __m128 t = _mm_mul_ps(_mm_mul_ps(num, sine), inv);
             __m128 u = _mm_mul_ps(t, t), u2 = _mm_mul_ps(u, u), u4 = _mm_mul_ps(u2, u2);
-            __m128 p01 = _mm_add_ps(_mm_set1_ps(kC0), _mm_mul_ps(_mm_set1_ps(kC1), u));
-            __m128 p23 = _mm_add_ps(_mm_set1_ps(kC2), _mm_mul_ps(_mm_set1_ps(kC3), u));
-            __m128 p45 = _mm_add_ps(_mm_set1_ps(kC4), _mm_mul_ps(_mm_set1_ps(kC5), u));
-            __m128 p67 = _mm_add_ps(_mm_set1_ps(kC6), _mm_mul_ps(_mm_set1_ps(kC7), u));
+            __m128 p01 = _mm_add_ps(_mm_set1_ps(kAtanCoefficients[0]), _mm_mul_ps(_mm_set1_ps(kAtanCoefficients[1]), u));
+            __m128 p23 = _mm_add_ps(_mm_set1_ps(kAtanCoefficients[2]), _mm_mul_ps(_mm_set1_ps(kAtanCoefficients[3]), u));
+            __m128 p45 = _mm_add_ps(_mm_set1_ps(kAtanCoefficients[4]), _mm_mul_ps(_mm_set1_ps(kAtanCoefficients[5]), u));
+            __m128 p67 = _mm_add_ps(_mm_set1_ps(kAtanCoefficients[6]), _mm_mul_ps(_mm_set1_ps(kAtanCoefficients[7]), u));
             __m128 poly = _mm_add_ps(_mm_add_ps(p01, _mm_mul_ps(p23, u2)), _mm_mul_ps(_mm_add_ps(p45, _mm_mul_ps(p67, u2)), u4));
             __m128 angle = _mm_mul_ps(poly, t);
             angle = select(steep, _mm_sub_ps(_mm_set1_ps(kHalfPi), angle), angle);
