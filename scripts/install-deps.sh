@@ -3,7 +3,7 @@
 # Idempotent: when everything is present it only runs dpkg-query and exits.
 set -euo pipefail
 
-BUILD_PKGS=(cmake g++ make pkg-config libglm-dev libopenexr-dev openexr libembree-dev
+BUILD_PKGS=(cmake g++ make pkg-config libglm-dev libopenexr-dev openexr libembree-dev libjemalloc-dev
             libminizip-dev zlib1g-dev libstb-dev libgtest-dev time unzip)
 # The real-world corpus: OpenArena maps, shaders and textures, and the
 # dedicated server used to check that relit maps still load.

@@ -13,4 +13,8 @@ target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(q3map2 main.cpp)
 target_link_libraries(q3map2 PRIVATE q3light)
+if(Q3L_WITH_JEMALLOC)
+  target_sources(q3map2 PRIVATE allocator_settings.cpp)
+  target_link_libraries(q3map2 PRIVATE PkgConfig::JEMALLOC)
+endif()
 set_target_properties(q3map2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -450,7 +450,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
             progress.advance(layout.raws[i].luxelCount());
         }, 1);
     } else {
-        for (size_t i = 0; i < layout.raws.size(); ++i) stores[i].resize(layout.raws[i].width, layout.raws[i].height);
+        for (size_t i = 0; i < layout.raws.size(); ++i) stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
     }
     endStage("luxels");
 

@@ -13,16 +13,20 @@ namespace q3 {
 struct LuxelStore {
     int width = 0, height = 0;
     std::vector<glm::vec3> light;  // flat (non-directional) value
-    std::vector<glm::vec3> dir;    // brightness-weighted direction sum
+    std::vector<glm::vec3> dir;    // brightness-weighted direction sum; empty unless directional
     std::array<std::vector<glm::vec3>, 3> basis;  // RNM basis values; empty unless bumped
 
-    void resize(int w, int h, bool bumped = false) {
+    // `directional`: keep the light direction (-deluxe needs it; nothing
+    // else does, and it is a third of the store's memory).
+    void resize(int w, int h, bool directional, bool bumped = false) {
         width = w;
         height = h;
-        light.assign(size_t(w) * size_t(h), glm::vec3(0));
-        dir.assign(size_t(w) * size_t(h), glm::vec3(0));
-        for (auto& b : basis) b.assign(bumped ? size_t(w) * size_t(h) : 0, glm::vec3(0));
+        const size_t n = size_t(w) * size_t(h);
+        light.assign(n, glm::vec3(0));
+        dir.assign(directional ? n : 0, glm::vec3(0));
+        for (auto& b : basis) b.assign(bumped ? n : 0, glm::vec3(0));
     }
+    bool directional() const { return !dir.empty(); }
     bool bumped() const { return !basis[0].empty(); }
 };
 

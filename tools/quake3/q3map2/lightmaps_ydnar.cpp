@@ -424,12 +424,16 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     struct Encoded {
         int w, h;
         std::vector<uint8_t> rgb, dir;
-        std::vector<float> hdr, hdrDir;  // linear, 1.0 = byte 255
+        std::vector<float> hdrDir;  // with -deluxe and -hdr: unit directions
         int page = -1, x = 0, y = 0;
         int sameAs = -1;
         bool uniform = false;
     };
     std::vector<Encoded> enc(layout.raws.size());
+    // The linear value of encoded texel i (1.0 = byte 255), read from the
+    // store rather than kept: a collapsed lightmap's one texel is luxel 0.
+    auto hdrScale = [&](size_t r) { return layout.raws[r].brightness * opt.brightness; };
+    auto hdrAt = [&](size_t r, size_t i, int c) { return stores[r].light[i][c] * hdrScale(r) / 255.0f; };
     auto encode = [&](size_t r, unsigned) {
         const RawLightmap& raw = layout.raws[r];
         const LuxelStore& st = stores[r];
@@ -437,21 +441,20 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
         e.w = raw.width;
         e.h = raw.height;
         e.rgb.resize(raw.luxelCount() * 3);
-        float scale = raw.brightness * opt.brightness;
-        e.hdr.resize(raw.luxelCount() * 3);
+        float scale = hdrScale(r);
         for (size_t i = 0; i < raw.luxelCount(); ++i) {
             auto b = colorToBytes(st.light[i], scale, cc);
             std::memcpy(&e.rgb[i * 3], b.data(), 3);
-            for (int c = 0; c < 3; ++c) e.hdr[i * 3 + size_t(c)] = st.light[i][c] * scale / 255.0f;
         }
         if (opt.deluxe) {
             e.dir.resize(raw.luxelCount() * 3);
-            e.hdrDir.resize(raw.luxelCount() * 3);
+            if (opt.hdr) e.hdrDir.resize(raw.luxelCount() * 3);
             for (size_t i = 0; i < raw.luxelCount(); ++i) {
                 glm::vec3 d = st.dir[i];
                 float l = glm::length(d);
                 d = l > 1e-8f ? d / l : raw.samples[i].normal;
-                for (int c = 0; c < 3; ++c) e.hdrDir[i * 3 + size_t(c)] = d[c];
+                if (opt.hdr)
+                    for (int c = 0; c < 3; ++c) e.hdrDir[i * 3 + size_t(c)] = d[c];
                 for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));
             }
         }
@@ -460,15 +463,14 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
             // a saturated (above 255) lightmap keeps its HDR detail; the
             // decision does not depend on -hdr, so neither does lump 14.
             bool uniform = true;
-            for (size_t i = 1; i < raw.luxelCount() && uniform; ++i)
-                uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0 &&
-                          std::fabs(e.hdr[i * 3] - e.hdr[0]) * 255 <= 1 && std::fabs(e.hdr[i * 3 + 1] - e.hdr[1]) * 255 <= 1 &&
-                          std::fabs(e.hdr[i * 3 + 2] - e.hdr[2]) * 255 <= 1;
+            for (size_t i = 1; i < raw.luxelCount() && uniform; ++i) {
+                uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0;
+                for (int c = 0; c < 3 && uniform; ++c) uniform = std::fabs(hdrAt(r, i, c) - hdrAt(r, 0, c)) * 255 <= 1;
+            }
             if (uniform && raw.luxelCount() > 1) {
                 e.uniform = true;
                 e.w = e.h = 1;
                 e.rgb.resize(3);
-                e.hdr.resize(3);
             }
         }
     };
@@ -483,10 +485,10 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
             std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
             auto [it, fresh] = seen.emplace(std::move(key), int(r));
             if (!fresh) {
-                const Encoded& first = enc[size_t(it->second)];
+                const size_t first = size_t(it->second), texels = size_t(enc[r].w) * size_t(enc[r].h);
                 bool close = true;
-                for (size_t i = 0; i < first.hdr.size() && close; ++i)
-                    close = std::fabs(first.hdr[i] - enc[r].hdr[i]) * 255 <= 1;
+                for (size_t i = 0; i < texels && close; ++i)
+                    for (int c = 0; c < 3 && close; ++c) close = std::fabs(hdrAt(first, i, c) - hdrAt(r, i, c)) * 255 <= 1;
                 if (close) {
                     enc[r].sameAs = it->second;
                     ++out.shared;
@@ -523,8 +525,9 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
                 std::memcpy(&out.deluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
                             &e.dir[size_t(y * e.w) * 3], size_t(e.w) * 3);
             if (opt.hdr) {
-                std::memcpy(&out.hdrPages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
-                            &e.hdr[size_t(y * e.w) * 3], size_t(e.w) * 3 * sizeof(float));
+                float* row = &out.hdrPages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3];
+                for (int x = 0; x < e.w; ++x)
+                    for (int c = 0; c < 3; ++c) row[x * 3 + c] = hdrAt(r, size_t(y * e.w + x), c);
                 if (opt.deluxe)
                     std::memcpy(&out.hdrDeluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
                                 &e.hdrDir[size_t(y * e.w) * 3], size_t(e.w) * 3 * sizeof(float));

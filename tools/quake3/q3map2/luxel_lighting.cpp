@@ -61,7 +61,8 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
 
 void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const LuxelLightingContext& ctx) {
     const LightOptions& opt = ctx.opt;
-    store.resize(raw.width, raw.height);
+    store.resize(raw.width, raw.height, opt.deluxe);
+    const bool directional = opt.deluxe;
     const size_t n = raw.luxelCount();
     std::vector<uint32_t> lights;
     if (!raw.clusters.empty() && !raw.collisionOnly)
@@ -117,7 +118,7 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
         c = glm::max(c, ctx.minLight);
         store.light[i] = c;
-        store.dir[i] = lit[i].dir;
+        if (directional) store.dir[i] = lit[i].dir;
     }
 
     // -filter: a 3x3 tent over mapped luxels.
@@ -150,7 +151,7 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
             forEachNeighbour(raw.width, raw.height, i, [&](size_t j, int, int) {
                 if (!valid[j]) return;
                 sum += store.light[j];
-                dsum += store.dir[j];
+                if (directional) dsum += store.dir[j];
                 ++count;
             });
             if (count) {
@@ -162,7 +163,7 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         if (filled.empty()) break;
         for (size_t k = 0; k < filled.size(); ++k) {
             store.light[filled[k]] = values[k];
-            store.dir[filled[k]] = dirs[k];
+            if (directional) store.dir[filled[k]] = dirs[k];
             valid[filled[k]] = 1;
         }
     }
