@@ -1,6 +1,7 @@
 #include "light_dirt.h"
 
 #include "luxel_neighbours.h"
+#include "sample_cone.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,35 +33,27 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
     static const std::vector<glm::vec3> ordered = coneDirections(kAngleSteps, kElevationSteps, kConeDegrees);
     std::vector<float> out(samples.size(), 1.0f);
     const float depth = opt.dirtDepth > 0 ? opt.dirtDepth : 128.0f;
-    const float cone = kConeDegrees * 3.14159265358979323846f / 180.0f;
+    const float coneRadians = kConeDegrees * 3.14159265358979323846f / 180.0f;
+    SampleCone cone;
+    std::vector<glm::vec3> randomDirs;
     for (size_t i = 0; i < samples.size(); ++i) {
         const SurfaceSample& s = samples[i];
         if (s.cluster < 0) continue;
-        glm::vec3 n = s.normal;
-        glm::vec3 rt, up;
-        tangentFrame(n, rt, up);
-        float gather = 0;
-        int count = 0;
-        uint64_t state = mix(seed ^ (uint64_t(i) * 0x100000001b3ull));
-        auto traceDir = [&](const glm::vec3& d) {
-            Ray r;
-            r.origin = s.origin;
-            r.dir = d;
-            r.tmax = depth;
-            Hit h = scene.closestHit(r, TraceSet::Opaque);
-            if (h.hit) gather += 1.0f - h.t / depth;
-            ++count;
-        };
-        for (size_t k = 0; k < ordered.size(); ++k) {
-            glm::vec3 t = ordered[k];
-            if (opt.dirtMode == 1) {
-                float a = unit(state) * 6.28318530718f, e = unit(state) * cone;
+        std::span<const glm::vec3> local = ordered;
+        if (opt.dirtMode == 1) {
+            uint64_t state = mix(seed ^ (uint64_t(i) * 0x100000001b3ull));
+            randomDirs.resize(ordered.size());
+            for (glm::vec3& t : randomDirs) {
+                float a = unit(state) * 6.28318530718f, e = unit(state) * coneRadians;
                 t = {std::sin(e) * std::cos(a), std::sin(e) * std::sin(a), std::cos(e)};
             }
-            traceDir(glm::normalize(rt * t.x + up * t.y + n * t.z));
+            local = randomDirs;
         }
-        traceDir(n);
-        float dirt = count ? gather / float(count) : 0;
+        std::span<const Hit> hits = cone.trace(scene, s, local, true, depth);
+        float gather = 0;
+        for (const Hit& h : hits)
+            if (h.hit) gather += 1.0f - h.t / depth;
+        float dirt = gather / float(hits.size());
         dirt = std::pow(std::max(0.0f, dirt), opt.dirtGain > 0 ? opt.dirtGain : 1.0f) * opt.dirtScale;
         out[i] = 1.0f - std::clamp(dirt, 0.0f, 1.0f);
     }

@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "common/strings.h"
-#include "luxel_neighbours.h"
+#include "sample_cone.h"
 
 namespace q3 {
 
@@ -32,21 +32,13 @@ std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& sa
                                             const Floodlight& f) {
     static const std::vector<glm::vec3> dirs = coneDirections(16, 4, 88.0f);
     std::vector<glm::vec3> out(samples.size(), glm::vec3(0));
+    SampleCone cone;
     for (size_t i = 0; i < samples.size(); ++i) {
         const SurfaceSample& s = samples[i];
         if (s.cluster < 0) continue;
-        glm::vec3 n = s.normal;
-        glm::vec3 rt, up;
-        tangentFrame(n, rt, up);
         float gather = 0;
-        for (const glm::vec3& d : dirs) {
-            Ray r;
-            r.origin = s.origin;
-            r.dir = glm::normalize(rt * d.x + up * d.y + n * d.z);
-            r.tmax = f.distance;
-            Hit h = scene.closestHit(r, TraceSet::Opaque);
+        for (const Hit& h : cone.trace(scene, s, dirs, false, f.distance))
             gather += h.hit ? std::min(1.0f, h.t / f.distance) : 1.0f;
-        }
         out[i] = f.color * (f.intensity * std::min(1.0f, gather / float(dirs.size())));
     }
     return out;
