@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -12,6 +13,7 @@
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
 #include <stb/stb_image_write.h>
+#include "light_filter.h"
 #include "light_phong.h"
 
 using namespace q3;
@@ -342,4 +344,135 @@ TEST(LightAnalytic, AdaptiveSamplesRefineOnlyShadowEdges) {
     EXPECT_GT(far, 20);
     EXPECT_GE(edge, 2);
     EXPECT_GE(between, 2);
+}
+
+namespace {
+
+// A one-row raw lightmap of `w` mapped luxels (for the filter's maths).
+RawLightmap rowLightmap(int w, int h = 1) {
+    RawLightmap raw;
+    raw.width = w;
+    raw.height = h;
+    raw.samples.assign(size_t(w) * size_t(h), SurfaceSample{});
+    for (SurfaceSample& s : raw.samples) s.cluster = 0;
+    return raw;
+}
+
+}  // namespace
+
+TEST(LightFilter, BoxWithHalfWeightBorderOnAStep) {
+    // A step from 0 to 1 between columns 4 and 5 of a 10x3 lightmap. With
+    // radius 1 the column weights are 1/2, 1, 1/2 (rows cancel): column 4
+    // becomes 0.5/2 = 0.25 and column 5 1.5/2 = 0.75. With radius 2 the
+    // weights are 1/2, 1, 1, 1, 1/2 (sum 4): columns 3..6 become 0.5/4,
+    // 1.5/4, 2.5/4, 3.5/4. Luxels away from the step keep their value.
+    for (int radius : {1, 2}) {
+        RawLightmap raw = rowLightmap(10, 3);
+        std::vector<SampleLight> v(raw.luxelCount());
+        for (int y = 0; y < 3; ++y)
+            for (int x = 5; x < 10; ++x) v[size_t(y * 10 + x)].color = glm::vec3(1);
+        filterLight(raw, radius, v);
+        std::map<int, float> expected = radius == 1 ? std::map<int, float>{{3, 0}, {4, 0.25f}, {5, 0.75f}, {6, 1}}
+                                                    : std::map<int, float>{{2, 0}, {3, 0.125f}, {4, 0.375f},
+                                                                           {5, 0.625f}, {6, 0.875f}, {7, 1}};
+        for (auto [x, want] : expected)
+            for (int y = 0; y < 3; ++y)
+                EXPECT_NEAR(v[size_t(y * 10 + x)].color.x, want, 1e-6f) << "radius " << radius << " x " << x << " y " << y;
+    }
+}
+
+TEST(LightFilter, UnmappedNeighboursDoNotCount) {
+    // Luxel 0 and 2 mapped, luxel 1 (between them) not: radius 1 averages
+    // luxel 0 (weight 1) and nothing else, so values stay; the unmapped one
+    // is left alone.
+    RawLightmap raw = rowLightmap(3);
+    raw.samples[1].cluster = -1;
+    std::vector<SampleLight> v(3);
+    v[0].color = glm::vec3(2);
+    v[1].color = glm::vec3(7);
+    v[2].color = glm::vec3(4);
+    filterLight(raw, 1, v);
+    EXPECT_FLOAT_EQ(v[0].color.x, 2);
+    EXPECT_FLOAT_EQ(v[1].color.x, 7);
+    EXPECT_FLOAT_EQ(v[2].color.x, 4);
+}
+
+TEST(LightFilter, RadiusFromLightShaderAndOption) {
+    RawLightmap raw = rowLightmap(4);
+    raw.sampleSize = 16;
+    Light l;
+    LightOptions opt;
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 0);
+    opt.filter = true;
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 1);
+    l.filterRadius = 70;  // 70 / 16 = 4.4 luxels
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 4);
+    opt.filter = false;
+    l.filterRadius = 8;  // under a luxel, still filtered
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 1);
+    ShaderInfo si;
+    si.lightmapFilterRadius = 40;  // the larger of the two wins
+    raw.shader = &si;
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 2);
+}
+
+TEST(LightFilter, FilterRadiusKeyBlursThatLightOnly) {
+    // A room with a block on the floor and two lights: one with
+    // _filterradius 64 (4 luxels of 16 units), one without. Each light's
+    // luxels equal, for the filtered one, the box filter of its unfiltered
+    // light, and the lightmap is their sum. -samples leaves the filtered
+    // light unrefined (q3map2: filtering replaces supersampling).
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.solids.push_back({{-32, -32, 0}, {32, 32, 96}});
+    const std::string a = "{\n\"classname\" \"light\"\n\"origin\" \"-160 0 160\"\n\"light\" \"200\"\n";
+    const std::string b = "{\n\"classname\" \"light\"\n\"origin\" \"160 64 200\"\n\"light\" \"150\"\n}\n";
+    auto lit = [&](const std::string& entities, const std::string& name, const std::string& options) {
+        BoxMap mm = m;
+        mm.entities = entities;
+        return lightMap(mm.write(t.path(), name), options);
+    };
+    LitMap onlyA = lit(a + "}\n", "a", "");
+    LitMap onlyAFiltered = lit(a + "\"_filterradius\" \"64\"\n}\n", "af", "-samples 3");
+    LitMap onlyB = lit(b, "b", "");
+    LitMap both = lit(a + "\"_filterradius\" \"64\"\n}\n" + b, "ab", "");
+    const auto& layout = onlyA.run.layout;
+    ASSERT_EQ(layout.raws.size(), both.run.layout.raws.size());
+    size_t checked = 0, blurred = 0;
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        const RawLightmap& raw = layout.raws[r];
+        std::vector<SampleLight> v(raw.luxelCount());
+        for (size_t i = 0; i < v.size(); ++i) v[i].color = onlyA.run.stores[r].light[i];
+        filterLight(raw, 4, v);
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (raw.samples[i].cluster < 0) continue;
+            const float want = v[i].color.x;
+            EXPECT_NEAR(onlyAFiltered.run.stores[r].light[i].x, want, 1e-3f + 1e-5f * want) << "raw " << r << " luxel " << i;
+            const float sum = want + onlyB.run.stores[r].light[i].x;
+            EXPECT_NEAR(both.run.stores[r].light[i].x, sum, 1e-3f + 1e-5f * sum) << "raw " << r << " luxel " << i;
+            blurred += std::fabs(want - onlyA.run.stores[r].light[i].x) > 0.05f * (1 + want);
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 500u);
+    EXPECT_GT(blurred, 200u);  // 2521 of 4641: the block's shadow edges and the room's corners moved
+}
+
+TEST(LightFilter, FilterOptionReplacesAdaptiveSamples) {
+    // With -filter every light is filtered, so -samples adds nothing.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    std::filesystem::path bsp = sunHoleRoom(400).write(t.path(), "sun");
+    LitMap a = lightMap(bsp, "-filter");
+    LitMap b = lightMap(bsp, "-filter -samples 3");
+    LitMap c = lightMap(bsp, "");
+    ASSERT_EQ(a.run.stores.size(), b.run.stores.size());
+    size_t differ = 0;
+    for (size_t r = 0; r < a.run.stores.size(); ++r) {
+        EXPECT_EQ(a.run.stores[r].light, b.run.stores[r].light) << "raw " << r;
+        for (size_t i = 0; i < a.run.stores[r].light.size(); ++i)
+            differ += a.run.stores[r].light[i] != c.run.stores[r].light[i];
+    }
+    EXPECT_GT(differ, 10u);  // and -filter does change the shadow edges
 }

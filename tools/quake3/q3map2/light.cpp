@@ -240,6 +240,7 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
             if (!(spawnflags & 32)) l.color = normalizeColor(l.color);
         }
         l.extraDist = float(e.number("_extradist").value_or(opt.extraDist));
+        l.filterRadius = std::max(0.0f, firstNumber(e, {"_filterradius", "_filteradius", "_filter_radius"}, 0));
         l.photons = intensity;
         l.type = LightType::Point;
         l.falloffTolerance = kFalloffTolerance / float(samples);

@@ -36,6 +36,7 @@ struct Light {
     float angleScale = 0;
     float radiusByDist = 0;     // spot cone
     float extraDist = 0;
+    float filterRadius = 0;     // world units; lightmaps blur this light's light over it (_filterradius)
     float falloffTolerance = kFalloffTolerance;
     float envelope = kWorldEnvelope;
     float planeDist = 0;        // area: dot(origin, normal)

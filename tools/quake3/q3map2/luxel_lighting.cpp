@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 
 #include "light_dirt.h"
+#include "light_filter.h"
 #include "light_floodlight.h"
 #include "luxel_neighbours.h"
 
@@ -68,39 +69,71 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
     if (!raw.clusters.empty() && !raw.collisionOnly)
         lights = ctx.illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
 
-    std::vector<SampleLight> lit(n);
     std::vector<size_t> mapped;
     for (size_t i = 0; i < n; ++i)
         if (raw.samples[i].cluster >= 0) mapped.push_back(i);
-    if (opt.superSample > 1) {
-        superSample(raw, ctx, lights, mapped, opt.superSample, lit, opt.dark);
-        // With -super as well, luxels that differ from a neighbour are
-        // sampled again on a finer grid (all lights).
-        if (opt.samples > 1 && !lights.empty()) {
-            const float threshold = 4.0f;
-            std::vector<size_t> redo;
-            for (size_t i : mapped) {
-                int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
-                bool differs = false;
-                for (int d = 0; d < 4 && !differs; ++d) {
-                    int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
-                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
-                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
-                    if (raw.samples[j].cluster < 0) continue;
-                    differs = maxDiff(lit[i].color, lit[j].color) > threshold;
+
+    // Lights of one filter radius, lit together into `out`: refined by
+    // -samples only when unfiltered, then filtered (light_filter.h).
+    auto lightGroup = [&](const std::vector<uint32_t>& group, int radius, std::vector<SampleLight>& out) {
+        const bool refine = opt.samples > 1 && radius == 0;
+        if (opt.superSample > 1) {
+            superSample(raw, ctx, group, mapped, opt.superSample, out, opt.dark);
+            // With -super as well, luxels that differ from a neighbour are
+            // sampled again on a finer grid (all lights of the group).
+            if (refine && !group.empty()) {
+                const float threshold = 4.0f;
+                std::vector<size_t> redo;
+                for (size_t i : mapped) {
+                    int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+                    bool differs = false;
+                    for (int d = 0; d < 4 && !differs; ++d) {
+                        int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
+                        if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                        size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                        if (raw.samples[j].cluster < 0) continue;
+                        differs = maxDiff(out[i].color, out[j].color) > threshold;
+                    }
+                    if (differs) redo.push_back(i);
                 }
-                if (differs) redo.push_back(i);
+                if (!redo.empty()) {
+                    std::vector<SampleLight> refined = out;
+                    superSample(raw, ctx, group, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
+                    out.swap(refined);
+                }
             }
-            if (!redo.empty()) {
-                std::vector<SampleLight> refined = lit;
-                superSample(raw, ctx, lights, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
-                lit.swap(refined);
+        } else if (refine) {
+            illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, group, opt.samples, out);
+        } else {
+            ctx.illum.illuminate(raw.samples, raw.flags, group, out);
+        }
+        filterLight(raw, radius, out);
+    };
+    std::vector<SampleLight> lit(n);
+    {
+        // Group the lights by filter radius (light order kept within a group).
+        std::vector<std::pair<int, std::vector<uint32_t>>> groups;
+        for (uint32_t li : lights) {
+            int r = luxelFilterRadius(raw, ctx.illum.lights()[li], opt);
+            auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == r; });
+            if (g == groups.end()) groups.push_back({r, {li}});
+            else g->second.push_back(li);
+        }
+        std::sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        if (groups.size() <= 1) {
+            // One group (the usual case): lit in place.
+            lightGroup(lights, groups.empty() ? 0 : groups.front().first, lit);
+        } else {
+            std::vector<SampleLight> part(n);
+            for (const auto& [radius, group] : groups) {
+                std::fill(part.begin(), part.end(), SampleLight{});
+                lightGroup(group, radius, part);
+                for (size_t i : mapped) {
+                    lit[i].color += part[i].color;
+                    lit[i].dir += part[i].dir;
+                }
             }
         }
-    } else if (opt.samples > 1) {
-        illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, lights, opt.samples, lit);
-    } else {
-        ctx.illum.illuminate(raw.samples, raw.flags, lights, lit);
     }
 
     // Ambient, minlight, dirt.
@@ -121,23 +154,8 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         if (directional) store.dir[i] = lit[i].dir;
     }
 
-    // -filter: a 3x3 tent over mapped luxels.
     std::vector<uint8_t> valid(n, 0);
     for (size_t i : mapped) valid[i] = 1;
-    if (opt.filter) {
-        std::vector<glm::vec3> src = store.light;
-        for (size_t i : mapped) {
-            glm::vec3 sum(0);
-            float w = 0;
-            forEachNeighbour(raw.width, raw.height, i, [&](size_t j, int dx, int dy) {
-                if (!valid[j]) return;
-                float k = float((dx == 0 ? 2 : 1) * (dy == 0 ? 2 : 1));
-                sum += src[j] * k;
-                w += k;
-            });
-            store.light[i] = sum / w;
-        }
-    }
 
     // Unmapped luxels take the average of mapped neighbours so the engine's
     // bilinear filter never pulls black into a surface edge.

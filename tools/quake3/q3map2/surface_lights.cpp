@@ -148,6 +148,7 @@ void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, 
     for (const glm::vec3& p : w) l.radius = std::max(l.radius, glm::length(p - l.origin));
     l.twoSided = src.twoSided;
     l.emitterSurface = src.surface;
+    l.filterRadius = std::max(0.0f, src.si->lightFilterRadius.value_or(0.0f));
     out.push_back(l);
     if (src.backsplashFraction > 0 && !src.si->has(ParmSky)) {
         Light s = l;
@@ -218,6 +219,7 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
             l.origin = (mins + maxs) * 0.5f;
             l.photons = si.surfaceLight * kPointScale * opt.pointScale * opt.scale;
             l.color = shaderLightColor(si, *in.images);
+            l.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
             out.push_back(l);
             continue;
         }
