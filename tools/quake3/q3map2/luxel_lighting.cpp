@@ -158,7 +158,9 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
     for (size_t i : mapped) valid[i] = 1;
 
     // Unmapped luxels take the average of mapped neighbours so the engine's
-    // bilinear filter never pulls black into a surface edge.
+    // bilinear filter never pulls black into a surface edge. With -dark
+    // ("dark lightmap seams", as q3map2) the average also counts the ambient
+    // light twice, so seams darken towards ambient; minlight still holds.
     for (int pass = 0; pass < 4; ++pass) {
         std::vector<size_t> filled;
         std::vector<glm::vec3> values, dirs;
@@ -174,7 +176,8 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
             });
             if (count) {
                 filled.push_back(i);
-                values.push_back(sum / float(count));
+                if (opt.dark) values.push_back(glm::max((sum + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight));
+                else values.push_back(sum / float(count));
                 dirs.push_back(dsum);
             }
         }
