@@ -476,3 +476,48 @@ TEST(LightFilter, FilterOptionReplacesAdaptiveSamples) {
     }
     EXPECT_GT(differ, 10u);  // and -filter does change the shadow edges
 }
+
+TEST(LightFeatures, DarkSeamsCountTheAmbientTwice) {
+    // A floating triangle has luxels beyond its long edge that map to
+    // nothing. Next to mapped ones they take the mapped neighbours' mean;
+    // with -dark the ambient counts twice more: (sum + 2 a) / (count + 2).
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.worldspawnKeys = "\"_ambient\" \"10\"\n";
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"400\"\n}\n";
+    m.polygons.push_back({{{-100, -100, 64}, {100, -100, 64}, {-100, 100, 64}}, {0, 0, 1}, "textures/test/wall"});
+    std::filesystem::path bsp = m.write(t.path(), "tri");
+    LitMap plain = lightMap(bsp, "");
+    LitMap dark = lightMap(bsp, "-dark");
+    size_t seams = 0;
+    for (size_t r = 0; r < plain.run.layout.raws.size(); ++r) {
+        const RawLightmap& raw = plain.run.layout.raws[r];
+        const auto& a = plain.run.stores[r].light;
+        const auto& b = dark.run.stores[r].light;
+        for (size_t i = 0; i < raw.luxelCount(); ++i) {
+            if (raw.samples[i].cluster >= 0) {
+                EXPECT_EQ(a[i], b[i]);  // mapped luxels do not change
+                continue;
+            }
+            glm::vec3 sum(0);
+            int count = 0;
+            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                    size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                    if (raw.samples[j].cluster < 0) continue;
+                    sum += a[j];
+                    ++count;
+                }
+            if (count == 0) continue;  // filled in a later pass
+            EXPECT_NEAR(a[i].x, sum.x / float(count), 1e-3f);
+            EXPECT_NEAR(b[i].x, (sum.x + 20.0f) / float(count + 2), 1e-3f);
+            EXPECT_LT(b[i].x, a[i].x);  // the lit neighbours are brighter than the ambient
+            ++seams;
+        }
+    }
+    EXPECT_GT(seams, 5u);
+}
