@@ -68,6 +68,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     const std::vector<std::vector<uint32_t>> byCluster = illum.gridLightsByCluster(tree.clusterCount());
     pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned) {
         std::vector<Illuminator::PointContribution> contribs;
+        Illuminator::PointScratch scratch;
         for (size_t num = begin; num < end; ++num) {
             int z = int(num / size_t(bx * by)), rem = int(num % size_t(bx * by)), y = rem / bx, x = rem % bx;
             glm::vec3 origin = grid.mins + glm::vec3(float(x), float(y), float(z)) * grid.size;
@@ -87,7 +88,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 }
                 if (cluster < 0) continue;
             }
-            if (size_t(cluster) < byCluster.size()) illum.pointContributions(origin, cluster, byCluster[size_t(cluster)], contribs);
+            if (size_t(cluster) < byCluster.size()) illum.pointContributions(origin, cluster, byCluster[size_t(cluster)], contribs, &scratch);
             else illum.pointContributions(origin, cluster, contribs);
             GridSample& g = out[num];
             g.valid = true;

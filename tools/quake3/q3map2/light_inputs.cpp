@@ -31,9 +31,14 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     in.images = std::make_unique<ImageCache>(*in.vfs);
     ShaderUsage usage = analyzeShaderUsage(in.bsp, in.shaders, *in.vfs);
     for (const ShaderUse& su : usage.shaders) {
-        if (!su.hasScript && su.imagePath.empty())
-            log.warning(format("shader %s (%d surfaces): no script and no image found; lit as plain grey",
-                               su.name.c_str(), su.surfaceCount));
+        // A shader only brush sides use (q3map2's "noshader", textures/NULL)
+        // is never lit or drawn, so its missing image is no news.
+        if (!su.hasScript && su.imagePath.empty()) {
+            std::string msg = format("shader %s (%d surfaces): no script and no image found; lit as plain grey",
+                                     su.name.c_str(), su.surfaceCount);
+            if (su.surfaceCount > 0) log.warning(msg);
+            else log.verbose(msg);
+        }
         in.surfaceShaders.push_back(in.shaders.resolve(su.name));
     }
     return in;

@@ -88,22 +88,22 @@ Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& 
     return PointStep::Accept;
 }
 
-void Illuminator::tracePending(std::vector<PointPending>& pending, std::vector<Transmission>& trans) const {
-    trans.assign(pending.size(), Transmission{});
+void Illuminator::tracePending(PointScratch& sc) const {
+    sc.trans.assign(sc.pending.size(), Transmission{});
     if (opt_.notrace) return;
-    std::vector<Ray> rays;
-    std::vector<size_t> which;
-    for (size_t i = 0; i < pending.size(); ++i)
-        if (!pending[i].sun) {
-            rays.push_back(pending[i].ray);
-            which.push_back(i);
+    sc.rays.clear();
+    sc.which.clear();
+    for (size_t i = 0; i < sc.pending.size(); ++i)
+        if (!sc.pending[i].sun) {
+            sc.rays.push_back(sc.pending[i].ray);
+            sc.which.push_back(i);
         }
-    std::vector<Transmission> t(rays.size());
-    scene_.transmissionBatch(rays, t);
-    for (size_t k = 0; k < which.size(); ++k) trans[which[k]] = t[k];
-    for (size_t i = 0; i < pending.size(); ++i)
-        if (pending[i].sun) trans[i] = scene_.toSky(pending[i].ray, pending[i].skyShader);
-    rays_.fetch_add(pending.size(), std::memory_order_relaxed);
+    sc.traced.assign(sc.rays.size(), Transmission{});
+    scene_.transmissionBatch(sc.rays, sc.traced);
+    for (size_t k = 0; k < sc.which.size(); ++k) sc.trans[sc.which[k]] = sc.traced[k];
+    for (size_t i = 0; i < sc.pending.size(); ++i)
+        if (sc.pending[i].sun) sc.trans[i] = scene_.toSky(sc.pending[i].ray, sc.pending[i].skyShader);
+    rays_.fetch_add(sc.pending.size(), std::memory_order_relaxed);
 }
 
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
@@ -113,9 +113,11 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vecto
 }
 
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lightList,
-                                     std::vector<PointContribution>& out) const {
+                                     std::vector<PointContribution>& out, PointScratch* scratch) const {
+    PointScratch local;
+    PointScratch& sc = scratch ? *scratch : local;
     out.clear();
-    std::vector<PointPending> pending;
+    sc.pending.clear();
     for (uint32_t li : lightList) {
         const Light& l = lights_[li];
         PointPending pend;
@@ -125,12 +127,11 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std:
             float f = pointToPolygonFormFactor(pushed, pend.dir, l.winding);
             step = pointLight(l, p, cluster, &f, pend, pushed);
         }
-        if (step == PointStep::Accept) pending.push_back(pend);
+        if (step == PointStep::Accept) sc.pending.push_back(pend);
     }
-    std::vector<Transmission> trans;
-    tracePending(pending, trans);
-    for (size_t i = 0; i < pending.size(); ++i)
-        if (!trans[i].blocked()) out.push_back({pending[i].color * trans[i].color, pending[i].dir});
+    tracePending(sc);
+    for (size_t i = 0; i < sc.pending.size(); ++i)
+        if (!sc.trans[i].blocked()) out.push_back({sc.pending[i].color * sc.trans[i].color, sc.pending[i].dir});
 }
 
 }  // namespace q3

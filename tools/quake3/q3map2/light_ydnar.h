@@ -82,9 +82,11 @@ public:
         glm::vec3 color, dir;
     };
     void pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const;
+    // Buffers a worker reuses from point to point (defined below).
+    struct PointScratch;
     // The same over a precomputed list of lights (those the cluster can see).
     void pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lights,
-                            std::vector<PointContribution>& out) const;
+                            std::vector<PointContribution>& out, PointScratch* scratch = nullptr) const;
     // Per PVS cluster, the grid lights it can see (suns always), in light order.
     std::vector<std::vector<uint32_t>> gridLightsByCluster(int clusterCount) const;
 
@@ -117,7 +119,18 @@ private:
     enum class PointStep { Reject, Accept, NeedsFactor };
     PointStep pointLight(const Light& l, const glm::vec3& p, int cluster, const float* factor, PointPending& pend,
                          glm::vec3& pushed) const;
-    void tracePending(std::vector<PointPending>& pending, std::vector<Transmission>& trans) const;
+    // Shadow tests of one point's pending lights into scratch.trans.
+    void tracePending(PointScratch& scratch) const;
+
+public:
+    struct PointScratch {
+        std::vector<PointPending> pending;
+        std::vector<Transmission> trans, traced;
+        std::vector<Ray> rays;
+        std::vector<size_t> which;
+    };
+
+private:
     // The tail every light type shares: cut-off, colour, direction, ray.
     bool finishContribution(const Light& l, const SurfaceSample& s, float add, const glm::vec3& dir,
                             const glm::vec3& target, glm::vec3& color, glm::vec3& dirOut, Ray& ray) const;
