@@ -67,15 +67,17 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     const int bx = grid.bounds[0], by = grid.bounds[1];
     const std::vector<std::vector<uint32_t>> byCluster = illum.gridLightsByCluster(tree.clusterCount());
     pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned) {
-        std::vector<Illuminator::PointContribution> contribs;
         Illuminator::PointScratch scratch;
+        std::vector<glm::vec3> origins(end - begin);
+        std::vector<int> clusters(end - begin, -1);
+        // Where each point samples: its cell corner, or a nearby point out of
+        // solid, further out each time, as q3map2 does.
         for (size_t num = begin; num < end; ++num) {
             int z = int(num / size_t(bx * by)), rem = int(num % size_t(bx * by)), y = rem / bx, x = rem % bx;
             glm::vec3 origin = grid.mins + glm::vec3(float(x), float(y), float(z)) * grid.size;
             float p[3] = {origin.x, origin.y, origin.z};
             int cluster = tree.clusterForPoint(p, 0.125f);
             if (cluster < 0) {
-                // Try nearby points, further out each time, as q3map2 does.
                 glm::vec3 base = origin;
                 int tries = 0;
                 for (float step = 0.005f; step <= 1.0f && cluster < 0; step += 0.005f, ++tries) {
@@ -86,10 +88,11 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                     float q[3] = {origin.x, origin.y, origin.z};
                     cluster = tree.clusterForPoint(q, 0.125f);
                 }
-                if (cluster < 0) continue;
             }
-            if (size_t(cluster) < byCluster.size()) illum.pointContributions(origin, cluster, byCluster[size_t(cluster)], contribs, &scratch);
-            else illum.pointContributions(origin, cluster, contribs);
+            origins[num - begin] = origin;
+            clusters[num - begin] = cluster;
+        }
+        auto finish = [&](size_t num, const std::vector<Illuminator::PointContribution>& contribs) {
             GridSample& g = out[num];
             g.valid = true;
             glm::vec3 dirSum(0);
@@ -105,6 +108,28 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             }
             g.ambient = glm::max(g.ambient, minGridLight);
             g.dir = mainDir;
+        };
+        // Runs of up to four points in one cluster share the light list and
+        // take their area-light form factors together.
+        std::vector<Illuminator::PointContribution> contribs[4];
+        for (size_t i = 0; i < origins.size();) {
+            const int cluster = clusters[i];
+            if (cluster < 0) {
+                ++i;
+                continue;
+            }
+            if (size_t(cluster) >= byCluster.size()) {
+                illum.pointContributions(origins[i], cluster, contribs[0]);
+                finish(begin + i, contribs[0]);
+                ++i;
+                continue;
+            }
+            size_t run = 1;
+            while (run < 4 && i + run < origins.size() && clusters[i + run] == cluster) ++run;
+            illum.pointContributions4({&origins[i], run}, {&clusters[i], run}, byCluster[size_t(cluster)],
+                                      {contribs, run}, scratch);
+            for (size_t k = 0; k < run; ++k) finish(begin + i + k, contribs[k]);
+            i += run;
         }
         progress.advance(end - begin);
     });

@@ -134,4 +134,44 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std:
         if (!sc.trans[i].blocked()) out.push_back({sc.pending[i].color * sc.trans[i].color, sc.pending[i].dir});
 }
 
+void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::span<const int> clusters,
+                                      const std::vector<uint32_t>& lightList,
+                                      std::span<std::vector<PointContribution>> out, PointScratch& sc) const {
+    const size_t n = std::min<size_t>(points.size(), 4);
+    for (size_t k = 0; k < n; ++k) sc.pendingOf[k].clear();
+    PointPending pend[4];
+    glm::vec3 pushed[4], facPoints[4], facDirs[4];
+    float factors[4];
+    size_t facOwner[4];
+    for (uint32_t li : lightList) {
+        const Light& l = lights_[li];
+        size_t needing = 0;
+        for (size_t k = 0; k < n; ++k) {
+            PointStep step = pointLight(l, points[k], clusters[k], nullptr, pend[k], pushed[k]);
+            if (step == PointStep::Accept) sc.pendingOf[k].push_back(pend[k]);
+            else if (step == PointStep::NeedsFactor) {
+                facPoints[needing] = pushed[k];
+                facDirs[needing] = pend[k].dir;
+                facOwner[needing++] = k;
+            }
+        }
+        if (needing == 0) continue;
+        if (needing == 1) factors[0] = pointToPolygonFormFactor(facPoints[0], facDirs[0], l.winding);
+        else pointToPolygonFormFactors({facPoints, needing}, {facDirs, needing}, l.winding, {factors, needing});
+        for (size_t j = 0; j < needing; ++j) {
+            size_t k = facOwner[j];
+            if (pointLight(l, points[k], clusters[k], &factors[j], pend[k], pushed[k]) == PointStep::Accept)
+                sc.pendingOf[k].push_back(pend[k]);
+        }
+    }
+    for (size_t k = 0; k < n; ++k) {
+        out[k].clear();
+        sc.pending.swap(sc.pendingOf[k]);
+        tracePending(sc);
+        for (size_t i = 0; i < sc.pending.size(); ++i)
+            if (!sc.trans[i].blocked()) out[k].push_back({sc.pending[i].color * sc.trans[i].color, sc.pending[i].dir});
+        sc.pending.swap(sc.pendingOf[k]);
+    }
+}
+
 }  // namespace q3

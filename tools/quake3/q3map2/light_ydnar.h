@@ -87,6 +87,12 @@ public:
     // The same over a precomputed list of lights (those the cluster can see).
     void pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lights,
                             std::vector<PointContribution>& out, PointScratch* scratch = nullptr) const;
+    // The same for up to four points that share a light list, with their
+    // area-light form factors taken four at a time; each point's result is
+    // exactly what pointContributions gives it alone.
+    void pointContributions4(std::span<const glm::vec3> points, std::span<const int> clusters,
+                             const std::vector<uint32_t>& lights, std::span<std::vector<PointContribution>> out,
+                             PointScratch& scratch) const;
     // Per PVS cluster, the grid lights it can see (suns always), in light order.
     std::vector<std::vector<uint32_t>> gridLightsByCluster(int clusterCount) const;
 
@@ -125,6 +131,7 @@ private:
 public:
     struct PointScratch {
         std::vector<PointPending> pending;
+        std::vector<PointPending> pendingOf[4];  // pointContributions4, per point
         std::vector<Transmission> trans, traced;
         std::vector<Ray> rays;
         std::vector<size_t> which;
