@@ -11,8 +11,8 @@
 
 namespace q3 {
 
-Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& p, int cluster, const float* factorIn,
-                                               PointPending& pend, glm::vec3& pushed) const {
+Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& p, int cluster, PointPending& pend,
+                                               glm::vec3& pushed) const {
     if (!l.grid) return PointStep::Reject;
     float add = 0;
     pend = PointPending{};
@@ -35,7 +35,6 @@ Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& 
     if (dist > l.envelope || dist <= 0) return PointStep::Reject;
     glm::vec3 dir = toLight / dist;
     pend.dir = dir;
-    glm::vec3 target = l.origin;
     if (l.type == LightType::Area) {
         if (opt_.faster) {
             float dd = std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
@@ -43,17 +42,8 @@ Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& 
         } else {
             float d = glm::dot(p, l.normal) - l.planeDist;
             if (!l.twoSided && d < -1.0f) return PointStep::Reject;
-            if (!factorIn) {
-                pushed = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
-                return PointStep::NeedsFactor;
-            }
-            float factor = *factorIn;
-            if (factor == 0) return PointStep::Reject;
-            if (factor < 0) {
-                if (!l.twoSided) return PointStep::Reject;
-                factor = -factor;
-            }
-            add = factor * l.add;
+            pushed = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
+            return PointStep::NeedsFactor;
         }
     } else {
         if (l.attenLinear) {
@@ -80,10 +70,24 @@ Illuminator::PointStep Illuminator::pointLight(const Light& l, const glm::vec3& 
             }
         }
     }
+    return finishPoint(l, p, add, pend);
+}
+
+Illuminator::PointStep Illuminator::pointAreaFinish(const Light& l, const glm::vec3& p, float factor,
+                                                    PointPending& pend) const {
+    if (factor == 0) return PointStep::Reject;
+    if (factor < 0) {
+        if (!l.twoSided) return PointStep::Reject;
+        factor = -factor;
+    }
+    return finishPoint(l, p, factor * l.add, pend);
+}
+
+Illuminator::PointStep Illuminator::finishPoint(const Light& l, const glm::vec3& p, float add, PointPending& pend) const {
     if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return PointStep::Reject;
-    glm::vec3 seg = target - p;
+    glm::vec3 seg = l.origin - p;
     pend.ray.tmax = glm::length(seg);
-    pend.ray.dir = pend.ray.tmax > 0 ? seg / pend.ray.tmax : dir;
+    pend.ray.dir = pend.ray.tmax > 0 ? seg / pend.ray.tmax : pend.dir;
     pend.color = l.color * add;
     return PointStep::Accept;
 }
@@ -122,11 +126,8 @@ void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std:
         const Light& l = lights_[li];
         PointPending pend;
         glm::vec3 pushed;
-        PointStep step = pointLight(l, p, cluster, nullptr, pend, pushed);
-        if (step == PointStep::NeedsFactor) {
-            float f = pointToPolygonFormFactor(pushed, pend.dir, l.winding);
-            step = pointLight(l, p, cluster, &f, pend, pushed);
-        }
+        PointStep step = pointLight(l, p, cluster, pend, pushed);
+        if (step == PointStep::NeedsFactor) step = pointAreaFinish(l, p, pointToPolygonFormFactor(pushed, pend.dir, l.winding), pend);
         if (step == PointStep::Accept) sc.pending.push_back(pend);
     }
     tracePending(sc);
@@ -147,7 +148,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         const Light& l = lights_[li];
         size_t needing = 0;
         for (size_t k = 0; k < n; ++k) {
-            PointStep step = pointLight(l, points[k], clusters[k], nullptr, pend[k], pushed[k]);
+            PointStep step = pointLight(l, points[k], clusters[k], pend[k], pushed[k]);
             if (step == PointStep::Accept) sc.pendingOf[k].push_back(pend[k]);
             else if (step == PointStep::NeedsFactor) {
                 facPoints[needing] = pushed[k];
@@ -160,7 +161,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         else pointToPolygonFormFactors({facPoints, needing}, {facDirs, needing}, l.winding, {factors, needing});
         for (size_t j = 0; j < needing; ++j) {
             size_t k = facOwner[j];
-            if (pointLight(l, points[k], clusters[k], &factors[j], pend[k], pushed[k]) == PointStep::Accept)
+            if (pointAreaFinish(l, points[k], factors[j], pend[k]) == PointStep::Accept)
                 sc.pendingOf[k].push_back(pend[k]);
         }
     }

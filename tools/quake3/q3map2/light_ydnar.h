@@ -112,10 +112,11 @@ private:
                    glm::vec3& dir) const;
     bool areaFinish(const Light& l, const SurfaceSample& s, const SampleFlags& f, float factor, const glm::vec3& dir,
                     glm::vec3& color, glm::vec3& dirOut, Ray& ray) const;
-    // One light at one grid point. Without `factor`, an area light that
-    // needs a form factor stops at NeedsFactor with the point it is taken at
-    // (`pushed`) and the direction to the light (pend.dir); called again with
-    // the factor it finishes (so callers may compute factors in batches).
+    // One light at one grid point: Accept with the pending contribution and
+    // shadow ray, Reject, or for an area light NeedsFactor with the point the
+    // form factor is taken at (`pushed`) and the direction to the light
+    // (pend.dir); pointAreaFinish() then takes the factor (so callers may
+    // compute factors in batches).
     struct PointPending {
         glm::vec3 color{0}, dir{0};
         Ray ray;
@@ -123,8 +124,10 @@ private:
         bool sun = false;
     };
     enum class PointStep { Reject, Accept, NeedsFactor };
-    PointStep pointLight(const Light& l, const glm::vec3& p, int cluster, const float* factor, PointPending& pend,
-                         glm::vec3& pushed) const;
+    PointStep pointLight(const Light& l, const glm::vec3& p, int cluster, PointPending& pend, glm::vec3& pushed) const;
+    PointStep pointAreaFinish(const Light& l, const glm::vec3& p, float factor, PointPending& pend) const;
+    // The cut-off, colour and shadow ray every light type shares.
+    PointStep finishPoint(const Light& l, const glm::vec3& p, float add, PointPending& pend) const;
     // Shadow tests of one point's pending lights into scratch.trans.
     void tracePending(PointScratch& scratch) const;
 
