@@ -137,3 +137,22 @@ TEST(Vfs, ForbiddenPatternsLeaveArchivesAndDirectoriesOut) {
     ASSERT_EQ(cl.common.game.forbidden.size(), 1u);
     EXPECT_EQ(cl.common.game.forbidden[0], "pak?.pk3");
 }
+
+TEST(VfsConfig, MissingBasePathAndGameDirectoriesAreWarnedAbout) {
+    // A mistyped -fs_basepath would otherwise light the map with no shaders
+    // (surface lights lost) and only per-shader warnings.
+    TempDir t;
+    q3test::writeFile(t / "base/baseq3/scripts/a.shader", std::string("textures/a/b\n{\n}\n"));
+    CaptureLog log;
+    GameSettings gs;
+    gs.basePaths = {t / "nonexistent"};
+    VfsConfig c = makeVfsConfig(gs, "/elsewhere/m.bsp", log);
+    EXPECT_TRUE(log.contains("nonexistent: no such directory"));
+    Vfs::mount(c, log);
+    EXPECT_TRUE(log.contains("game directory baseq3 is under none of the base paths"));
+    CaptureLog good;
+    gs.basePaths = {t / "base"};
+    Vfs vfs = Vfs::mount(makeVfsConfig(gs, "/elsewhere/m.bsp", good), good);
+    EXPECT_EQ(good.count(LogLevel::Warning), 0u);
+    EXPECT_TRUE(vfs.exists("scripts/a.shader"));
+}

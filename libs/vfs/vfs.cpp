@@ -127,8 +127,19 @@ Vfs Vfs::mount(const VfsConfig& config, Log& log) {
     Vfs vfs;
     vfs.impl_->forbidden = config.forbidden;
     for (const fs::path& pak : config.pakPaths) vfs.impl_->mountGameDir(pak, log);
-    for (const std::string& game : config.gameDirs)
-        for (const fs::path& base : config.basePaths) vfs.impl_->mountGameDir(base / game, log);
+    for (const std::string& game : config.gameDirs) {
+        bool found = false;
+        for (const fs::path& base : config.basePaths) {
+            std::error_code ec;
+            found |= fs::is_directory(base / game, ec);
+            vfs.impl_->mountGameDir(base / game, log);
+        }
+        if (!found && !config.basePaths.empty()) {
+            std::string bases;
+            for (const fs::path& base : config.basePaths) bases += (bases.empty() ? "" : ", ") + base.string();
+            log.warning(format("game directory %s is under none of the base paths (%s)", game.c_str(), bases.c_str()));
+        }
+    }
     return vfs;
 }
 
@@ -205,6 +216,12 @@ std::optional<std::string> baseGameFor(const std::string& game) {
 VfsConfig makeVfsConfig(const GameSettings& s, const fs::path& mapPath, Log& log) {
     VfsConfig cfg;
     cfg.basePaths = s.basePaths;
+    for (const fs::path& b : s.basePaths) {
+        std::error_code ec;
+        if (!fs::is_directory(b, ec))
+            log.warning(format("-fs_basepath %s: no such directory (shaders and textures under it are not found)",
+                               b.string().c_str()));
+    }
     cfg.pakPaths = s.pakPaths;
     cfg.forbidden = s.forbidden;
     std::string guessedGameDir;
