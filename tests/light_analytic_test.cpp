@@ -521,3 +521,46 @@ TEST(LightFeatures, DarkSeamsCountTheAmbientTwice) {
     }
     EXPECT_GT(seams, 5u);
 }
+
+TEST(LightmapLayout, CoplanarSurfacesShareALightmapOnlyWhenTheyTouch) {
+    // Three quads on one plane with one shader: A and C share an edge, B is
+    // far from both. A and C get one raw lightmap; B its own (q3map2 merges
+    // surfaces whose bounds touch, so far-apart ones do not waste a mostly
+    // empty rectangle).
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    auto quad = [&](float x0, float x1) {
+        m.quads.push_back({{{x0, -32, 64}, {x1, -32, 64}, {x1, 32, 64}, {x0, 32, 64}}, "textures/test/wall"});
+    };
+    quad(-200, -150);  // A
+    quad(150, 200);    // B
+    quad(-150, -100);  // C
+    LitMap lit = lightMap(m.write(t.path(), "quads"), "");
+    const Bsp& bsp = lit.run.bsp;
+    auto rawAt = [&](float x) {
+        for (size_t r = 0; r < lit.run.layout.raws.size(); ++r)
+            for (uint32_t si : lit.run.layout.raws[r].surfaces) {
+                const BspSurface& s = bsp.surfaces[si];
+                float minX = 1e9f, maxX = -1e9f, z = 0;
+                for (int v = 0; v < s.numVerts; ++v) {
+                    const Vec3f& p = bsp.drawVerts[size_t(s.firstVert + v)].xyz;
+                    minX = std::min(minX, p.x);
+                    maxX = std::max(maxX, p.x);
+                    z = p.z;
+                }
+                if (z == 64 && minX < x && x < maxX) return int(r);
+            }
+        return -1;
+    };
+    int a = rawAt(-175), b = rawAt(175), c = rawAt(-125);
+    ASSERT_GE(a, 0);
+    ASSERT_GE(b, 0);
+    ASSERT_GE(c, 0);
+    EXPECT_EQ(a, c);
+    EXPECT_NE(a, b);
+    EXPECT_EQ(lit.run.layout.raws[size_t(a)].surfaces.size(), 2u);
+    EXPECT_EQ(lit.run.layout.raws[size_t(b)].surfaces.size(), 1u);
+    // B's lightmap covers B alone: 50 x 64 units at 16 per luxel.
+    EXPECT_LE(lit.run.layout.raws[size_t(b)].width, 6);
+}

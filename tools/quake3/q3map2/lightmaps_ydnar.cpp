@@ -45,6 +45,10 @@ struct Extent {
         minT = std::min(minT, e.minT);
         maxT = std::max(maxT, e.maxT);
     }
+    // Whether the two rectangles overlap or touch.
+    bool touches(const Extent& e) const {
+        return e.minS <= maxS && e.maxS >= minS && e.minT <= maxT && e.maxT >= minT;
+    }
     // Luxels needed at sample size ss: centres from floor(min) to floor(max) + 1.
     int width(double ss) const { return int(std::floor(maxS / ss) - std::floor(minS / ss)) + 2; }
     int height(double ss) const { return int(std::floor(maxT / ss) - std::floor(minT / ss)) + 2; }
@@ -117,41 +121,48 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
     for (auto& [key, members] : groups) {
         int axis = std::get<2>(key), sAxis, tAxis;
         projectionAxes(axis, sAxis, tAxis);
-        std::vector<RawLightmap> open;
-        std::vector<Extent> extents;
-        for (uint32_t si : members) {
-            Extent e = surfaceExtent(b, b.surfaces[si], sAxis, tAxis);
-            int ss = settings[si].sampleSize;
-            bool placed = false;
-            for (size_t k = 0; k < open.size() && !placed; ++k) {
-                if (open[k].sampleSize != ss) continue;
-                Extent merged = extents[k];
-                merged.add(e);
-                if (merged.width(ss) <= maxSize && merged.height(ss) <= maxSize) {
-                    open[k].surfaces.push_back(si);
-                    extents[k] = merged;
-                    placed = true;
-                }
-            }
-            if (placed) continue;
+        // As q3map2 does: a raw lightmap starts at the first surface not yet
+        // placed and takes every later one whose bounds touch its own while
+        // the union fits, passing over the rest again until none joins, so
+        // surfaces far apart on one plane do not share a mostly empty
+        // rectangle.
+        std::vector<Extent> ext(members.size());
+        for (size_t m = 0; m < members.size(); ++m) ext[m] = surfaceExtent(b, b.surfaces[members[m]], sAxis, tAxis);
+        std::vector<uint8_t> placed(members.size(), 0);
+        for (size_t m = 0; m < members.size(); ++m) {
+            if (placed[m]) continue;
+            placed[m] = 1;
+            const uint32_t si = members[m];
+            const int ss = settings[si].sampleSize;
             RawLightmap raw;
             raw.axis = axis;
             raw.sAxis = sAxis;
             raw.tAxis = tAxis;
             raw.sampleSize = ss;
-            if (growToFit(raw.sampleSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); })) {
+            Extent extent = ext[m];
+            if (growToFit(raw.sampleSize, [&](int s2) { return std::make_pair(extent.width(s2), extent.height(s2)); })) {
                 ++layout.grownSurfaces;
                 if (opt.debugSampleSize || layout.grownSurfaces <= 3)
                     log.verbose(format("surface %u is too large for sample size %d and lightmap size %d: using %d", si,
                                        ss, maxSize, raw.sampleSize));
             }
             raw.surfaces.push_back(si);
-            open.push_back(std::move(raw));
-            extents.push_back(e);
-        }
-        for (size_t k = 0; k < open.size(); ++k) {
-            finishRaw(open[k], extents[k]);
-            layout.raws.push_back(std::move(open[k]));
+            // A surface that had to grow keeps its lightmap to itself.
+            for (bool added = raw.sampleSize == ss; added;) {
+                added = false;
+                for (size_t k = m + 1; k < members.size(); ++k) {
+                    if (placed[k] || settings[members[k]].sampleSize != ss || !extent.touches(ext[k])) continue;
+                    Extent merged = extent;
+                    merged.add(ext[k]);
+                    if (merged.width(ss) > maxSize || merged.height(ss) > maxSize) continue;
+                    extent = merged;
+                    raw.surfaces.push_back(members[k]);
+                    placed[k] = 1;
+                    added = true;
+                }
+            }
+            finishRaw(raw, extent);
+            layout.raws.push_back(std::move(raw));
         }
     }
 
