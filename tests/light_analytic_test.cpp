@@ -13,6 +13,7 @@
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
 #include <stb/stb_image_write.h>
+#include "light_dirt.h"
 #include "light_filter.h"
 #include "light_phong.h"
 
@@ -563,4 +564,18 @@ TEST(LightmapLayout, CoplanarSurfacesShareALightmapOnlyWhenTheyTouch) {
     EXPECT_EQ(lit.run.layout.raws[size_t(b)].surfaces.size(), 1u);
     // B's lightmap covers B alone: 50 x 64 units at 16 per luxel.
     EXPECT_LE(lit.run.layout.raws[size_t(b)].width, 6);
+}
+
+TEST(LightFeatures, DirtFilterRunsInPlaceAndSkipsFullyOccludedNeighbours) {
+    // A row of three mapped luxels with dirt factors 1, 0, 0.2. Luxel 0
+    // ignores its fully occluded neighbour: 1. Luxel 1 counts itself and
+    // both neighbours: (0 + 1 + 0.2) / 3 = 0.4. Luxel 2 sees luxel 1 already
+    // filtered: (0.2 + 0.4) / 2 = 0.3.
+    std::vector<SurfaceSample> samples(3);
+    for (SurfaceSample& s : samples) s.cluster = 0;
+    std::vector<float> dirt = {1.0f, 0.0f, 0.2f};
+    filterDirt(dirt, 3, 1, samples);
+    EXPECT_FLOAT_EQ(dirt[0], 1.0f);
+    EXPECT_FLOAT_EQ(dirt[1], 0.4f);
+    EXPECT_FLOAT_EQ(dirt[2], 0.3f);
 }

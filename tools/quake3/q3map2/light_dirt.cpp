@@ -61,17 +61,19 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
 }
 
 void filterDirt(std::vector<float>& dirt, int width, int height, const std::vector<SurfaceSample>& samples) {
-    std::vector<float> src = dirt;
+    // In place and in raster order, as q3map2 does: a luxel averages itself
+    // with its mapped neighbours that are not fully occluded (factor above
+    // 0), earlier ones already filtered.
     for (size_t i = 0; i < dirt.size(); ++i) {
         if (samples[i].cluster < 0) continue;
-        float sum = 0;
-        int n = 0;
+        float sum = dirt[i];
+        int n = 1;
         forEachNeighbour(width, height, i, [&](size_t j, int, int) {
-            if (samples[j].cluster < 0) return;
-            sum += src[j];
+            if (j == i || samples[j].cluster < 0 || dirt[j] <= 0.0f) return;
+            sum += dirt[j];
             ++n;
         });
-        dirt[i] = n ? sum / float(n) : src[i];
+        dirt[i] = sum / float(n);
     }
 }
 

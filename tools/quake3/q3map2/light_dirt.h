@@ -15,7 +15,8 @@ namespace q3 {
 std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
                                   const LightOptions& opt, uint64_t seed);
 
-// 3x3 average over valid neighbours, in place.
+// 3x3 average in place, raster order, over the mapped neighbours whose
+// factor is above 0 (the luxel itself always counts), as q3map2 filters dirt.
 void filterDirt(std::vector<float>& dirt, int width, int height, const std::vector<SurfaceSample>& samples);
 
 }  // namespace q3
