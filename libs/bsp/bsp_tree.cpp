@@ -4,22 +4,72 @@
 
 namespace q3 {
 
+namespace {
+
+template <typename P>
+auto planeOf(const Bsp& bsp, int planeNum) {
+    P out{0, 0, 0, 0};
+    if (planeNum >= 0 && size_t(planeNum) < bsp.planes.size()) {
+        const BspPlane& pl = bsp.planes[size_t(planeNum)];
+        out.nx = pl.normal.x;
+        out.ny = pl.normal.y;
+        out.nz = pl.normal.z;
+        out.dist = pl.dist;
+    }
+    return out;
+}
+
+}  // namespace
+
 BspTree::BspTree(const Bsp& bsp) : bsp_(bsp) {
     if (bsp.visibility.size() > 8) {
         std::memcpy(&numClusters_, bsp.visibility.data(), 4);
         std::memcpy(&bytesPerCluster_, bsp.visibility.data() + 4, 4);
     }
+    nodes_.reserve(bsp.nodes.size());
+    for (const BspNode& n : bsp.nodes) {
+        Plane pl = planeOf<Plane>(bsp, n.planeNum);
+        nodes_.push_back({pl.nx, pl.ny, pl.nz, pl.dist, {n.children[0], n.children[1]}});
+    }
+    leafBrushStart_.assign(bsp.leafs.size() + 1, 0);
+}
+
+void BspTree::setOpaqueBrushes(const std::vector<bool>& opaque) {
+    brushStart_.assign(1, 0);
+    planes_.clear();
+    for (size_t b = 0; b < bsp_.brushes.size(); ++b) {
+        const BspBrush& br = bsp_.brushes[b];
+        if (b < opaque.size() && opaque[b])
+            for (int s = 0; s < br.numSides; ++s) {
+                size_t side = size_t(br.firstSide + s);
+                planes_.push_back(side < bsp_.brushSides.size() ? planeOf<Plane>(bsp_, bsp_.brushSides[side].planeNum)
+                                                                : Plane{0, 0, 0, 0});
+            }
+        brushStart_.push_back(uint32_t(planes_.size()));
+    }
+    leafBrushes_.clear();
+    leafBrushStart_.assign(bsp_.leafs.size() + 1, 0);
+    for (size_t l = 0; l < bsp_.leafs.size(); ++l) {
+        const BspLeaf& leaf = bsp_.leafs[l];
+        for (int i = 0; i < leaf.numLeafBrushes; ++i) {
+            int b = bsp_.leafBrushes[size_t(leaf.firstLeafBrush + i)];
+            // Brushes with no sides never contain a point; neither do others.
+            if (b < 0 || size_t(b) >= opaque.size() || !opaque[size_t(b)] || brushStart_[size_t(b) + 1] == brushStart_[size_t(b)])
+                continue;
+            leafBrushes_.push_back(uint32_t(b));
+        }
+        leafBrushStart_[l + 1] = uint32_t(leafBrushes_.size());
+    }
 }
 
 int BspTree::leafForPoint(const float p[3]) const {
-    if (bsp_.nodes.empty()) return bsp_.leafs.empty() ? -1 : 0;
+    if (nodes_.empty()) return bsp_.leafs.empty() ? -1 : 0;
     int node = 0;
     // Points exactly on a plane go to the front, as the engine does; the
     // iteration bound protects against cyclic trees in damaged files.
-    for (size_t guard = 0; node >= 0 && guard < bsp_.nodes.size() + 1; ++guard) {
-        const BspNode& n = bsp_.nodes[size_t(node)];
-        const BspPlane& pl = bsp_.planes[size_t(n.planeNum)];
-        float d = pl.normal.x * p[0] + pl.normal.y * p[1] + pl.normal.z * p[2] - pl.dist;
+    for (size_t guard = 0; node >= 0 && guard < nodes_.size() + 1; ++guard) {
+        const Node& n = nodes_[size_t(node)];
+        float d = n.nx * p[0] + n.ny * p[1] + n.nz * p[2] - n.dist;
         node = d >= 0 ? n.children[0] : n.children[1];
     }
     if (node >= 0) return -1;
@@ -31,18 +81,14 @@ int BspTree::clusterForPoint(const float p[3], float epsilon) const {
     if (leaf < 0) return -1;
     const BspLeaf& l = bsp_.leafs[size_t(leaf)];
     if (l.cluster < 0) return -1;
-    if (!opaque_.empty()) {
-        for (int i = 0; i < l.numLeafBrushes; ++i) {
-            int b = bsp_.leafBrushes[size_t(l.firstLeafBrush + i)];
-            if (size_t(b) >= opaque_.size() || !opaque_[size_t(b)]) continue;
-            const BspBrush& br = bsp_.brushes[size_t(b)];
-            bool inside = br.numSides > 0;
-            for (int s = 0; s < br.numSides && inside; ++s) {
-                const BspPlane& pl = bsp_.planes[size_t(bsp_.brushSides[size_t(br.firstSide + s)].planeNum)];
-                if (pl.normal.x * p[0] + pl.normal.y * p[1] + pl.normal.z * p[2] - pl.dist > epsilon) inside = false;
-            }
-            if (inside) return -1;
+    for (uint32_t i = leafBrushStart_[size_t(leaf)]; i < leafBrushStart_[size_t(leaf) + 1]; ++i) {
+        const uint32_t b = leafBrushes_[i];
+        bool inside = true;
+        for (uint32_t k = brushStart_[b]; k < brushStart_[b + 1] && inside; ++k) {
+            const Plane& pl = planes_[k];
+            if (pl.nx * p[0] + pl.ny * p[1] + pl.nz * p[2] - pl.dist > epsilon) inside = false;
         }
+        if (inside) return -1;
     }
     return l.cluster;
 }

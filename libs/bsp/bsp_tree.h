@@ -21,11 +21,25 @@ public:
     int clusterCount() const { return numClusters_; }
 
     // Marks which brushes block light (solid contents, no translucent side).
-    void setOpaqueBrushes(std::vector<bool> opaque) { opaque_ = std::move(opaque); }
+    void setOpaqueBrushes(const std::vector<bool>& opaque);
 
 private:
+    // The tree and the opaque brushes packed for point queries (the same
+    // planes and arithmetic as the lumps, without the index hops).
+    struct Node {
+        float nx, ny, nz, dist;
+        int32_t children[2];
+    };
+    struct Plane {
+        float nx, ny, nz, dist;
+    };
     const Bsp& bsp_;
-    std::vector<bool> opaque_;
+    std::vector<Node> nodes_;
+    // Per leaf, its opaque brushes: leafBrushStart_[leaf] .. [leaf + 1] in
+    // leafBrushes_, each an index into brushStart_ (planes brushStart_[b] ..
+    // brushStart_[b + 1] of planes_).
+    std::vector<uint32_t> leafBrushStart_, leafBrushes_, brushStart_;
+    std::vector<Plane> planes_;
     int numClusters_ = 0, bytesPerCluster_ = 0;
 };
 
