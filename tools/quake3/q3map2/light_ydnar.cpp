@@ -231,6 +231,14 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             glm::vec3 far(l.normal.x > 0 ? mx.x : mn.x, l.normal.y > 0 ? mx.y : mn.y, l.normal.z > 0 ? mx.z : mn.z);
             if (glm::dot(far, l.normal) - l.planeDist < -1.0f) return false;
         }
+        if (l.type == LightType::Area && l.fast && l.area > 0 && !opt_.faster) {
+            // areaReach's form-factor bound for the whole run: a sample's
+            // pushed point lies within 16 units of the sample, so no sample
+            // of the run is nearer the emitter than this.
+            glm::vec3 d = l.origin - glm::clamp(l.origin, mn, mx);
+            float dmin = std::sqrt(glm::dot(d, d)) - 16.0f - l.radius;
+            if (dmin > 1.0f && l.add * l.area / (3.14159265f * dmin * dmin) <= l.falloffTolerance) return false;
+        }
         return true;
     };
     for (uint32_t li : lights) {
