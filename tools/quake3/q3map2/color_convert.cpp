@@ -39,7 +39,11 @@ glm::vec3 convertColor(const glm::vec3& color, float scale, const ColorConversio
         s = glm::vec3(gray) * (1 - cc.saturation) + s * cc.saturation;
     }
     float invGamma = 1.0f / cc.gamma;
-    for (int i = 0; i < 3; ++i) s[i] = s[i] < 0 ? 0 : std::pow(s[i] / 255.0f, invGamma) * 255.0f;
+    // pow(v, 1) is v exactly, so gamma 1 skips the call and keeps the bytes.
+    if (invGamma == 1.0f)
+        for (int i = 0; i < 3; ++i) s[i] = s[i] < 0 ? 0 : (s[i] / 255.0f) * 255.0f;
+    else
+        for (int i = 0; i < 3; ++i) s[i] = s[i] < 0 ? 0 : std::pow(s[i] / 255.0f, invGamma) * 255.0f;
     float m = maxComponent(s);
     if (cc.exposure == 0) {
         if (m > cc.maxLight) s *= cc.maxLight / m;
