@@ -83,7 +83,7 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
     std::string newBaseline =
         "# Lighting statistics of OpenArena maps relit by tests/corpus_regression_test.cpp\n"
         "# (lightingStats in libs/bsp/lightmap_metrics.h). map key value.\n";
-    const fs::path server = "/usr/games/openarena-server";
+    const fs::path& server = q3test::openArenaServer();
     for (const Case& c : cases) {
         SCOPED_TRACE(c.map);
         q3test::TempDir t;
@@ -117,7 +117,9 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
         ASSERT_EQ(relitEnts.size(), ents.size());
         for (size_t i = 0; i < ents.size(); ++i)
             for (const auto& kv : ents[i].pairs)
-                if (!iequals(kv.first, "gridsize")) EXPECT_EQ(relitEnts[i].value(kv.first), kv.second) << kv.first;
+                if (!iequals(kv.first, "gridsize")) {
+                    EXPECT_EQ(relitEnts[i].value(kv.first), kv.second) << kv.first;
+                }
         // Drawverts keep position, texture st and normal; surfaces all but
         // their lightmap fields.
         ASSERT_EQ(original.drawVerts.size(), relit.drawVerts.size());
@@ -153,9 +155,7 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
             std::printf("openarena-server not installed: load check skipped\n");
             continue;
         }
-        auto s = q3test::runCommand({"/usr/bin/timeout", "60", server.string(), "+set", "fs_homepath",
-                                     t.path().string(), "+set", "sv_pure", "0", "+set", "bot_enable", "0", "+map",
-                                     c.map, "+wait", "50", "+quit"});
+        auto s = q3test::runDedicatedServer(t.path(), c.map, 50);
         EXPECT_EQ(s.exitCode, 0) << s.output;
         EXPECT_NE(s.output.find(std::string("Server: ") + c.map), std::string::npos) << s.output;
         EXPECT_NE(s.output.find("ShutdownGame"), std::string::npos) << s.output;

@@ -13,15 +13,13 @@ using namespace q3;
 
 TEST(EngineLoadCorpus, DedicatedServerLoadsARelitMap) {
     SKIP_WITHOUT_CORPUS();
-    const std::filesystem::path server = "/usr/games/openarena-server";
+    const std::filesystem::path& server = q3test::openArenaServer();
     if (!std::filesystem::exists(server)) GTEST_SKIP() << "openarena-server is not installed";
     q3test::TempDir t;
     auto bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
     q3test::LitMap lit = q3test::lightMap(bsp, "-fast -patchshadows", 2, q3test::openArenaBasePath());
     q3test::writeFile(bsp, serializeBsp(lit.run.bsp));
-    auto r = q3test::runCommand({"/usr/bin/timeout", "60", server.string(), "+set", "fs_homepath", t.path().string(),
-                                 "+set", "sv_pure", "0", "+set", "bot_enable", "0", "+map", "oa_ctf2", "+wait", "100",
-                                 "+quit"});
+    auto r = q3test::runDedicatedServer(t.path(), "oa_ctf2", 100);
     std::printf("%s\n", r.output.substr(r.output.size() > 1500 ? r.output.size() - 1500 : 0).c_str());
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_NE(r.output.find("Server: oa_ctf2"), std::string::npos);

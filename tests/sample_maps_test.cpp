@@ -116,7 +116,7 @@ TEST_P(SampleMaps, NamedLuxelsMatchAnalyticValuesAndBaselines) {
 }
 
 TEST_P(SampleMaps, LitMapLoadsInTheDedicatedServer) {
-    const fs::path server = "/usr/games/openarena-server";
+    const fs::path& server = q3test::openArenaServer();
     if (!fs::exists(server))
         GTEST_SKIP() << "openarena-server is not installed (scripts/install-deps.sh installs it)";
     const std::string name = GetParam();
@@ -125,9 +125,7 @@ TEST_P(SampleMaps, LitMapLoadsInTheDedicatedServer) {
     q3test::TempDir home;
     fs::create_directories(home.path() / "baseoa" / "maps");
     q3test::writeFile(home.path() / "baseoa" / "maps" / (name + ".bsp"), serializeBsp(lit.run.bsp));
-    auto r = q3test::runCommand({"/usr/bin/timeout", "60", server.string(), "+set", "fs_homepath",
-                                 home.path().string(), "+set", "sv_pure", "0", "+set", "bot_enable", "0", "+set",
-                                 "developer", "1", "+map", name, "+wait", "50", "+quit"});
+    auto r = q3test::runDedicatedServer(home.path(), name, 50, {"+set", "developer", "1"});
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("Server: " + name), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("ShutdownGame"), std::string::npos) << r.output;

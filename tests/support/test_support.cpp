@@ -1,3 +1,4 @@
+#include <atomic>
 #include "support/test_support.h"
 
 #include <sys/wait.h>
@@ -201,6 +202,24 @@ fs::path extractCorpusMapFrom(const std::string& pk3, const std::string& name, c
 }
 
 fs::path q3map2Binary() { return Q3MAP2_BINARY; }
+
+const std::filesystem::path& openArenaServer() {
+    static const std::filesystem::path server = "/usr/games/openarena-server";
+    return server;
+}
+
+RunResult runDedicatedServer(const std::filesystem::path& homePath, const std::string& map, int frames,
+                             const std::vector<std::string>& extra) {
+    static std::atomic<int> runs{0};
+    const int port = 30000 + int(getpid() % 1000) * 16 + (runs++ % 16);
+    std::vector<std::string> argv = {"/usr/bin/timeout", "60", openArenaServer().string(), "+set", "net_port",
+                                     std::to_string(port), "+set", "fs_homepath", homePath.string(), "+set", "sv_pure",
+                                     "0", "+set", "bot_enable", "0"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    for (const std::string& a : {std::string("+map"), map, std::string("+wait"), std::to_string(frames), std::string("+quit")})
+        argv.push_back(a);
+    return runCommand(argv);
+}
 
 RunResult runCommand(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env) {
     int pipefd[2];

@@ -61,6 +61,14 @@ struct RunResult {
 };
 RunResult runCommand(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env = {});
 
+// Debian's OpenArena dedicated server (ioquake3), and a run of it that loads
+// <homePath>/baseoa/maps/<map>.bsp, waits `frames` frames and quits. Each
+// run listens on its own UDP port, so servers started by tests running in
+// parallel do not collide ("bind: Address already in use").
+const std::filesystem::path& openArenaServer();
+RunResult runDedicatedServer(const std::filesystem::path& homePath, const std::string& map, int frames,
+                             const std::vector<std::string>& extra = {});
+
 }  // namespace q3test
 
 #define SKIP_WITHOUT_CORPUS()                                                                \
