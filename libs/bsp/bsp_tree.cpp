@@ -6,9 +6,13 @@ namespace q3 {
 
 namespace {
 
-template <typename P>
-auto planeOf(const Bsp& bsp, int planeNum) {
-    P out{0, 0, 0, 0};
+struct PackedPlane {
+    float nx, ny, nz, dist;
+};
+
+// A plane of the lump, or all zero for a bad index.
+PackedPlane planeOf(const Bsp& bsp, int planeNum) {
+    PackedPlane out{0, 0, 0, 0};
     if (planeNum >= 0 && size_t(planeNum) < bsp.planes.size()) {
         const BspPlane& pl = bsp.planes[size_t(planeNum)];
         out.nx = pl.normal.x;
@@ -28,7 +32,7 @@ BspTree::BspTree(const Bsp& bsp) : bsp_(bsp) {
     }
     nodes_.reserve(bsp.nodes.size());
     for (const BspNode& n : bsp.nodes) {
-        Plane pl = planeOf<Plane>(bsp, n.planeNum);
+        PackedPlane pl = planeOf(bsp, n.planeNum);
         nodes_.push_back({pl.nx, pl.ny, pl.nz, pl.dist, {n.children[0], n.children[1]}});
     }
     leafBrushStart_.assign(bsp.leafs.size() + 1, 0);
@@ -42,8 +46,9 @@ void BspTree::setOpaqueBrushes(const std::vector<bool>& opaque) {
         if (b < opaque.size() && opaque[b])
             for (int s = 0; s < br.numSides; ++s) {
                 size_t side = size_t(br.firstSide + s);
-                planes_.push_back(side < bsp_.brushSides.size() ? planeOf<Plane>(bsp_, bsp_.brushSides[side].planeNum)
-                                                                : Plane{0, 0, 0, 0});
+                PackedPlane pl = side < bsp_.brushSides.size() ? planeOf(bsp_, bsp_.brushSides[side].planeNum)
+                                                               : PackedPlane{0, 0, 0, 0};
+                planes_.push_back({pl.nx, pl.ny, pl.nz, pl.dist});
             }
         brushStart_.push_back(uint32_t(planes_.size()));
     }
@@ -53,7 +58,7 @@ void BspTree::setOpaqueBrushes(const std::vector<bool>& opaque) {
         const BspLeaf& leaf = bsp_.leafs[l];
         for (int i = 0; i < leaf.numLeafBrushes; ++i) {
             int b = bsp_.leafBrushes[size_t(leaf.firstLeafBrush + i)];
-            // Brushes with no sides never contain a point; neither do others.
+            // Only opaque brushes with sides can contain a point.
             if (b < 0 || size_t(b) >= opaque.size() || !opaque[size_t(b)] || brushStart_[size_t(b) + 1] == brushStart_[size_t(b)])
                 continue;
             leafBrushes_.push_back(uint32_t(b));

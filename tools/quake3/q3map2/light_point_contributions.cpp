@@ -111,28 +111,10 @@ void Illuminator::tracePending(PointScratch& sc) const {
 }
 
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
-    std::vector<uint32_t> all;
-    for (uint32_t i = 0; i < lights_.size(); ++i) all.push_back(i);
-    pointContributions(p, cluster, all, out);
-}
-
-void Illuminator::pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lightList,
-                                     std::vector<PointContribution>& out, PointScratch* scratch) const {
-    PointScratch local;
-    PointScratch& sc = scratch ? *scratch : local;
-    out.clear();
-    sc.pending.clear();
-    for (uint32_t li : lightList) {
-        const Light& l = lights_[li];
-        PointPending pend;
-        glm::vec3 pushed;
-        PointStep step = pointLight(l, p, cluster, pend, pushed);
-        if (step == PointStep::NeedsFactor) step = pointAreaFinish(l, p, pointToPolygonFormFactor(pushed, pend.dir, l.winding), pend);
-        if (step == PointStep::Accept) sc.pending.push_back(pend);
-    }
-    tracePending(sc);
-    for (size_t i = 0; i < sc.pending.size(); ++i)
-        if (!sc.trans[i].blocked()) out.push_back({sc.pending[i].color * sc.trans[i].color, sc.pending[i].dir});
+    std::vector<uint32_t> all(lights_.size());
+    for (uint32_t i = 0; i < lights_.size(); ++i) all[i] = i;
+    PointScratch scratch;
+    pointContributions4({&p, 1}, {&cluster, 1}, all, {&out, 1}, scratch);
 }
 
 void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::span<const int> clusters,

@@ -84,12 +84,9 @@ public:
     void pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const;
     // Buffers a worker reuses from point to point (defined below).
     struct PointScratch;
-    // The same over a precomputed list of lights (those the cluster can see).
-    void pointContributions(const glm::vec3& p, int cluster, const std::vector<uint32_t>& lights,
-                            std::vector<PointContribution>& out, PointScratch* scratch = nullptr) const;
-    // The same for up to four points that share a light list, with their
-    // area-light form factors taken four at a time; each point's result is
-    // exactly what pointContributions gives it alone.
+    // The same for up to four points over a light list they share (the
+    // lights their cluster can see), with the area-light form factors taken
+    // four at a time; each point's result does not depend on the others.
     void pointContributions4(std::span<const glm::vec3> points, std::span<const int> clusters,
                              const std::vector<uint32_t>& lights, std::span<std::vector<PointContribution>> out,
                              PointScratch& scratch) const;

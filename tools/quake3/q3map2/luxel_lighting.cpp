@@ -63,7 +63,7 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
 void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const LuxelLightingContext& ctx) {
     const LightOptions& opt = ctx.opt;
     store.resize(raw.width, raw.height, opt.deluxe);
-    const bool directional = opt.deluxe;
+    const bool directional = store.directional();
     const size_t n = raw.luxelCount();
     std::vector<uint32_t> lights;
     if (!raw.clusters.empty() && !raw.collisionOnly)
