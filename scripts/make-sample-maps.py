@@ -174,9 +174,14 @@ def main(outdir):
         [("classname", "light"), ("origin", "0 0 224"), ("light", "100")],
         player((-192, -64, 32))])
 
-    maps["trisoup_room"] = ("A crate model (misc_model, OBJ triangle soup) lit from one side.", [],
+    maps["trisoup_room"] = ("Two crate models (misc_model, OBJ) lit from one side: a lightmapped one\n"
+                            "// (spawnflags 4, as q3map2 forces a model into lightmapped meta surfaces) and a\n"
+                            "// half-size vertex-lit triangle soup (q3map2's default for models).", [],
                             room((-192, -192, 0), (192, 192, 256), W, F), [
-        [("classname", "misc_model"), ("origin", "0 0 0"), ("model", "models/samples/crate.obj")],
+        [("classname", "misc_model"), ("origin", "0 0 0"), ("model", "models/samples/crate.obj"),
+         ("spawnflags", "4")],
+        [("classname", "misc_model"), ("origin", "-100 -120 0"), ("model", "models/samples/crate.obj"),
+         ("modelscale", "0.5")],
         [("classname", "light"), ("origin", "100 0 192"), ("light", "200")],
         player((-160, 160, 32))])
 

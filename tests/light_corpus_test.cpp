@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <set>
 
 #include "bsp/bsp_file.h"
 #include "bsp/lightmap_metrics.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
+#include "surface_settings.h"
 
 using namespace q3;
 
@@ -95,4 +97,51 @@ TEST(LightCorpus, ThreadCountDoesNotChangeTheOutput) {
     q3test::LitMap one = q3test::lightMap(bsp, "-fast -samples 2 -dirty", 1, q3test::openArenaBasePath());
     q3test::LitMap two = q3test::lightMap(bsp, "-fast -samples 2 -dirty", 2, q3test::openArenaBasePath());
     EXPECT_TRUE(serializeBsp(one.run.bsp) == serializeBsp(two.run.bsp));
+}
+
+// The lighting kind of every surface (lightmap, vertex, none) is decided as
+// q3map2's light stage decides it, from the surface type and the shader, not
+// from the BSP's own marks. Every shipped map was lit by q3map2 (or id's
+// q3map, which wrote -1 where q3map2 writes -3), so its marks are the
+// reference. The few surfaces that disagree have shaders that OpenArena's
+// data defines differently from what the map was compiled with: they are
+// listed, and any other disagreement fails.
+TEST(LightCorpus, LightingKindsMatchTheShippedMarks) {
+    SKIP_WITHOUT_CORPUS();
+    const std::map<std::string, int> expected = {
+        // Shipped lightmapped; today's shader says surfaceparm nolightmap.
+        {"oa_ctf2old textures/sfx/xflame3", 14},
+        {"q3dm6ish textures/skies/xtoxicsky_q3ctf3", 20},
+        // Shipped vertex lit; today's shader has no surfaceparm that asks for it.
+        {"slimefac textures/cosmo_sfx/decal2", 4},
+    };
+    q3test::TempDir t;
+    std::set<std::string> seen;
+    size_t maps = 0, surfaces = 0;
+    std::map<std::string, int> disagree;
+    for (const q3test::CorpusEntry& e : q3test::corpusBspEntries()) {
+        std::string name = std::filesystem::path(e.entry).stem().string();
+        if (!seen.insert(name).second) continue;
+        std::filesystem::path bsp = q3test::extractCorpusMap(name, t.path());
+        CaptureLog log;
+        CommonOptions common;
+        common.game.basePaths = {q3test::openArenaBasePath()};
+        common.game.fsGames = {"baseoa"};
+        LightInputs in = loadLightInputs(bsp, common, log);
+        std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, LightOptions{}, log);
+        for (size_t i = 0; i < ss.size(); ++i) {
+            const BspSurface& s = in.bsp.surfaces[i];
+            if (s.surfaceType == SurfaceFlare) continue;
+            bool shippedLightmap = s.lightmapNum >= 0;
+            if (shippedLightmap == (ss[i].lighting == SurfaceLighting::Lightmap)) continue;
+            disagree[name + " " + ss[i].shader->name]++;
+        }
+        ++maps;
+        surfaces += ss.size();
+    }
+    for (auto& [k, n] : disagree) std::printf("%5d surfaces: %s\n", n, k.c_str());
+    std::printf("%zu maps, %zu surfaces\n", maps, surfaces);
+    EXPECT_GT(maps, 60u);
+    EXPECT_GT(surfaces, 100000u);
+    EXPECT_EQ(disagree, expected);
 }

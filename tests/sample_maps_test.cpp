@@ -10,6 +10,8 @@
 #include <map>
 
 #include "bsp/bsp_file.h"
+#include "bsp/srf_file.h"
+#include <glm/geometric.hpp>
 #include "common/strings.h"
 #include "support/light_probe.h"
 #include "support/sample_maps.h"
@@ -88,7 +90,51 @@ TEST_P(SampleMaps, CompilesToASoundBsp) {
     }
     // Light entities stay in the .map (q3map2's rule without _keepLights).
     EXPECT_EQ(bsp.entityText().find("\"classname\" \"light\""), std::string::npos);
-    EXPECT_TRUE(fs::exists(*mapsDir_ / (name + ".srf")));
+
+    // Unlit, as q3map2's BSP stage leaves a map: every surface -3, no lightmaps.
+    EXPECT_TRUE(bsp.lightmaps.empty());
+    for (size_t i = 0; i < bsp.surfaces.size(); ++i) EXPECT_EQ(bsp.surfaces[i].lightmapNum, kLightmapByVertex) << i;
+
+    // The .srf carries what q3map2's light stage reads for each surface: its
+    // shader; for lightmapped ones a sample size and the signed major axis of
+    // the plane (or, for curved patches, an axis or none); for vertex-lit ones
+    // neither.
+    q3::CaptureLog log;
+    auto srf = readSrfFile(*mapsDir_ / (name + ".srf"), log);
+    ASSERT_TRUE(srf.has_value());
+    EXPECT_EQ(log.count(q3::LogLevel::Warning), 0u);
+    ASSERT_EQ(srf->surfaces.size(), bsp.surfaces.size());
+    EXPECT_EQ(srf->defaults.sampleSize, 16);
+    size_t lightmapped = 0;
+    for (size_t i = 0; i < bsp.surfaces.size(); ++i) {
+        const BspSurface& s = bsp.surfaces[i];
+        const SurfaceExtra& e = srf->surfaces[i];
+        EXPECT_EQ(e.shader, std::string(bsp.shaders[size_t(s.shaderNum)].name)) << i;
+        const bool vertexLit = s.surfaceType == SurfaceTriangles ||
+                               (bsp.shaders[size_t(s.shaderNum)].surfaceFlags & (flags::SurfNoLightmap | flags::SurfPointLight));
+        glm::vec3 axis(e.lightmapAxis.x, e.lightmapAxis.y, e.lightmapAxis.z);
+        if (vertexLit) {
+            EXPECT_EQ(e.sampleSize, 0) << i;
+            EXPECT_EQ(glm::length(axis), 0.0f) << i;
+            continue;
+        }
+        ++lightmapped;
+        EXPECT_GT(e.sampleSize, 0) << i;
+        glm::vec3 n(s.lightmapVecs[2].x, s.lightmapVecs[2].y, s.lightmapVecs[2].z);
+        if (s.surfaceType == SurfacePatch && glm::length(n) == 0) {
+            EXPECT_TRUE(glm::length(axis) == 0 || std::fabs(glm::length(axis) - 1) < 1e-6f) << i;
+            continue;
+        }
+        // A signed unit axis, the one nearest the plane normal.
+        ASSERT_NEAR(glm::length(axis), 1.0f, 1e-6f) << i;
+        int a = std::fabs(axis.x) == 1 ? 0 : std::fabs(axis.y) == 1 ? 1 : 2;
+        ASSERT_EQ(std::fabs(axis[a]), 1.0f) << i;
+        if (glm::length(n) > 0) {
+            EXPECT_GT(axis[a] * n[a], 0) << i;
+            for (int k = 0; k < 3; ++k) EXPECT_GE(std::fabs(n[a]) + 1e-4f, std::fabs(n[k])) << i;
+        }
+    }
+    EXPECT_GT(lightmapped, 0u);
 }
 
 TEST_P(SampleMaps, NamedLuxelsMatchAnalyticValuesAndBaselines) {

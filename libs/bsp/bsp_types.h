@@ -42,6 +42,7 @@ enum SurfaceType : int32_t {
     SurfacePatch = 2,
     SurfaceTriangles = 3,
     SurfaceFlare = 4,
+    SurfaceFoliage = 5,  // Wolfenstein: ET's foliage; never in a Quake 3 BSP
 };
 
 // Quake 3 content and surface flags (the game's surfaceflags.h values).

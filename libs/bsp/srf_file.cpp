@@ -90,7 +90,13 @@ std::string formatSrf(const SurfaceExtras& extras, const std::string& comment) {
     std::string out = "// " + comment + "\n\n";
     auto vec = [](const Vec3f& v) { return format("( %g %g %g )", v.x, v.y, v.z); };
     auto block = [&](const std::string& name, const SurfaceExtra& e, const SurfaceExtra* base) {
-        out += name + "\n{\n";
+        out += name;
+        if (e.type >= 0) {
+            static const char* const kinds[] = {"bad", "planar", "patch", "triangles", "flare", "foliage"};
+            out += format(" // %s V: %d I: %d%s", e.type <= 5 ? kinds[e.type] : "unknown", e.vertexCount, e.indexCount,
+                          e.planar ? " planar" : "");
+        }
+        out += "\n{\n";
         if (!e.shader.empty()) out += "\tshader " + e.shader + "\n";
         auto differs = [&](auto SurfaceExtra::*m) { return !base || !(e.*m == base->*m); };
         auto vdiffers = [&](Vec3f SurfaceExtra::*m) {

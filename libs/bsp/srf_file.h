@@ -22,6 +22,12 @@ struct SurfaceExtra {
     Vec3f ambientColor{0, 0, 0}; // zero: use the global ambient
     float longestCurve = 0;
     Vec3f lightmapAxis{0, 0, 0}; // zero: derive from the plane
+    // Written as a comment after the surface number (as q3map2 does), never
+    // read back: the surface type, its vertex and index counts, and whether
+    // it is planar. type -1: no comment.
+    int type = -1;
+    int vertexCount = 0, indexCount = 0;
+    bool planar = false;
 };
 
 struct SurfaceExtras {

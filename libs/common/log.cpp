@@ -8,10 +8,10 @@ void Log::write(LogLevel level, std::string_view msg) {
     std::lock_guard lock(mutex_);
     switch (level) {
     case LogLevel::Verbose:
-        if (verbose_ && out_) std::fprintf(out_, "%.*s\n", int(msg.size()), msg.data());
+        if (verbose_ && out_) std::fprintf(out_, "%.*s\n", int(msg.size()), msg.data()), std::fflush(out_);
         break;
     case LogLevel::Info:
-        if (out_) std::fprintf(out_, "%.*s\n", int(msg.size()), msg.data());
+        if (out_) std::fprintf(out_, "%.*s\n", int(msg.size()), msg.data()), std::fflush(out_);
         break;
     case LogLevel::Warning:
         ++warnings_;

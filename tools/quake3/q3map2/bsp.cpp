@@ -31,8 +31,50 @@ void boundsOf(const BuildSurface& s, glm::dvec3& mins, glm::dvec3& maxs) {
     }
 }
 
-bool vertexLit(const BuildShader& sh) {
-    return (sh.flags.surface & (flags::SurfNoLightmap | flags::SurfPointLight | flags::SurfSky)) != 0;
+// q3map2's rule for which surfaces get a lightmap: planar faces and patches
+// whose shader does not ask for vertex light (nolightmap, pointlight).
+bool lightmapped(const BuildSurface& s, const BuildShader& sh) {
+    if (s.type != SurfacePlanar && s.type != SurfacePatch) return false;
+    return !sh.info.has(ParmNoLightmap) && !sh.info.has(ParmPointLight);
+}
+
+// The lightmap projection axis q3map2's BSP stage records for a plane: the
+// signed unit axis nearest the normal, ties going to z, then x, then y.
+glm::dvec3 planeLightmapAxis(const glm::dvec3& n) {
+    glm::dvec3 a = glm::abs(n);
+    if (glm::length(n) == 0) return glm::dvec3(0);
+    const double e = 0.0001;
+    if (a.z > a.x - e && a.z > a.y - e) return {0, 0, n.z > 0 ? 1 : -1};
+    if (a.x > a.y - e && a.x > a.z - e) return {n.x > 0 ? 1 : -1, 0, 0};
+    return {0, n.y > 0 ? 1 : -1, 0};
+}
+
+// A curved patch's axis: the first of -z, +z, -x, +x, -y, +y that every
+// control vertex normal is within about 75 degrees of, else none (the light
+// stage then maps the patch by its own rows and columns).
+glm::dvec3 patchLightmapAxis(const BuildSurface& s) {
+    static const glm::dvec3 axes[6] = {{0, 0, -1}, {0, 0, 1}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}};
+    for (const glm::dvec3& a : axes) {
+        bool all = true;
+        for (const BspDrawVert& v : s.verts)
+            if (v.normal.x * a.x + v.normal.y * a.y + v.normal.z * a.z < 0.25) all = false;
+        if (all) return a;
+    }
+    return glm::dvec3(0);
+}
+
+// A patch whose control points all lie on one plane (within q3map2's 0.1
+// units): its normal, else zero.
+glm::dvec3 flatPatchNormal(const BuildSurface& s) {
+    for (const BspDrawVert& v : s.verts) {
+        glm::dvec3 n(v.normal.x, v.normal.y, v.normal.z);
+        if (glm::length(n) == 0) continue;
+        double d = glm::dot(n, glm::dvec3(v.xyz.x, v.xyz.y, v.xyz.z));
+        for (const BspDrawVert& w : s.verts)
+            if (std::fabs(glm::dot(n, glm::dvec3(w.xyz.x, w.xyz.y, w.xyz.z)) - d) > 0.1) return glm::dvec3(0);
+        return n;
+    }
+    return glm::dvec3(0);
 }
 
 // The shader lump entry a brush's contents are read from: a side whose
@@ -165,12 +207,14 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
         o.numVerts = int32_t(s.verts.size());
         o.firstIndex = int32_t(out.drawIndexes.size());
         o.numIndexes = int32_t(s.indexes.size());
-        o.lightmapNum = vertexLit(sh) ? kLightmapByVertex : 0;
+        // As q3map2's BSP stage: every surface waits for the light stage.
+        o.lightmapNum = kLightmapByVertex;
         if (s.type == SurfacePatch) {
             glm::dvec3 mins(1e30), maxs(-1e30);
             boundsOf(s, mins, maxs);
             o.lightmapVecs[0] = v3(mins);
             o.lightmapVecs[1] = v3(maxs);
+            o.lightmapVecs[2] = v3(flatPatchNormal(s));
             o.patchWidth = s.patchWidth;
             o.patchHeight = s.patchHeight;
         } else if (s.type == SurfacePlanar) {
@@ -180,14 +224,36 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
         out.drawIndexes.insert(out.drawIndexes.end(), s.indexes.begin(), s.indexes.end());
         out.surfaces.push_back(o);
 
+        // The .srf as q3map2's BSP stage fills it: vertex-lit surfaces have
+        // no sample size or axis; lightmapped ones the shader's axis, else
+        // the plane's, else (curved patches) the axis all normals face.
         SurfaceExtra se = extras.defaults;
         se.shader = sh.name;
         se.entity = s.entity;
         se.castShadows = s.castShadows;
         se.receiveShadows = s.receiveShadows;
-        se.sampleSize = s.sampleSize > 0 ? s.sampleSize : extras.defaults.sampleSize;
         se.longestCurve = s.longestCurve;
-        se.lightmapAxis = v3(s.lightmapAxis);
+        if (lightmapped(s, sh)) {
+            se.sampleSize = s.sampleSize > 0 ? s.sampleSize : extras.defaults.sampleSize;
+            glm::dvec3 axis = s.lightmapAxis;
+            if (sh.info.lightmapAxis) {
+                const auto& a = *sh.info.lightmapAxis;
+                axis = glm::dvec3(a[0], a[1], a[2]);
+            } else if (glm::length(axis) == 0 && s.type == SurfacePlanar) {
+                axis = planeLightmapAxis(s.planeNormal);
+            } else if (glm::length(axis) == 0 && s.type == SurfacePatch) {
+                glm::dvec3 flat = flatPatchNormal(s);
+                axis = glm::length(flat) > 0 ? planeLightmapAxis(flat) : patchLightmapAxis(s);
+            }
+            se.lightmapAxis = v3(axis);
+        } else {
+            se.sampleSize = 0;
+            se.lightmapAxis = {0, 0, 0};
+        }
+        se.type = s.type;
+        se.vertexCount = int(s.verts.size());
+        se.indexCount = int(s.indexes.size());
+        se.planar = s.type == SurfacePlanar && glm::length(s.planeNormal) > 0;
         extras.surfaces.push_back(se);
     }
     // Models.

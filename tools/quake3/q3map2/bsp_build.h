@@ -84,6 +84,7 @@ struct BuildSurface {
     int castShadows = 1, receiveShadows = 1;
     float longestCurve = 0;
     glm::dvec3 lightmapAxis{0};  // zero: the light stage picks it from the plane
+    bool fromModel = false;      // a misc_model's triangles (filtered into leafs on both sides of a plane)
 };
 
 struct BuildMap {

@@ -209,11 +209,32 @@ void buildModelSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Vfs& 
                 }
             }
             const MapEntity& me = bm.map.entities[ei];
+            // As in q3map2: a model is a vertex-lit triangle soup unless its
+            // spawnflags have bit 4 or its shader q3map_forceMeta; then each
+            // facing group gets a lightmap like a brush face (planar when all
+            // its triangles share one plane).
+            int spawnflags = int(parseNumber(me.value("spawnflags")).value_or(0));
+            bool forceMeta = (spawnflags & 4) || bm.shaders[size_t(shaderIndex)].info.keys.count("q3map_forcemeta");
             for (BuildSurface& s : groups) {
                 if (s.indexes.empty()) continue;
                 s.shader = shaderIndex;
                 s.entity = 0;
-                s.type = SurfaceTriangles;
+                s.type = forceMeta ? SurfacePlanar : SurfaceTriangles;
+                s.fromModel = true;
+                if (forceMeta) {
+                    const Vec3f& a = s.verts[0].xyz;
+                    glm::dvec3 p0(a.x, a.y, a.z), n(0);
+                    for (size_t t = 0; t + 2 < s.verts.size() && glm::length(n) == 0; t += 3) {
+                        const Vec3f &b = s.verts[t + 1].xyz, &c = s.verts[t + 2].xyz, &d = s.verts[t].xyz;
+                        glm::dvec3 pd(d.x, d.y, d.z);
+                        glm::dvec3 cr = glm::cross(glm::dvec3(c.x, c.y, c.z) - pd, glm::dvec3(b.x, b.y, b.z) - pd);
+                        if (glm::length(cr) > 1e-9) n = glm::normalize(cr);
+                    }
+                    bool flat = glm::length(n) > 0;
+                    for (const BspDrawVert& v : s.verts)
+                        if (std::fabs(glm::dot(n, glm::dvec3(v.xyz.x, v.xyz.y, v.xyz.z) - p0)) > 0.1) flat = false;
+                    if (flat) s.planeNormal = n;
+                }
                 surfaceSettings(bm, s, opt, true);
                 // Shadow keys of the misc_model itself (it is part of the world).
                 s.castShadows = int(entityNumber(me, {"_castShadows", "_cs"}).value_or(1));

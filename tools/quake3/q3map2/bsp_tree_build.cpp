@@ -245,7 +245,7 @@ BuiltTree buildTree(BuildMap& bm, const glm::dvec3& minsIn, const glm::dvec3& ma
         std::vector<glm::dvec3> pts;
         for (const BspDrawVert& v : s.verts) pts.emplace_back(v.xyz.x, v.xyz.y, v.xyz.z);
         hit.clear();
-        filterPoints(bm, out, 0, pts, s.type == SurfacePlanar ? s.planeNormal : glm::dvec3(0), hit);
+        filterPoints(bm, out, 0, pts, s.type == SurfacePlanar && !s.fromModel ? s.planeNormal : glm::dvec3(0), hit);
         for (int l : hit) out.leafs[size_t(l)].surfaces.push_back(int(i));
     }
     for (TreeLeaf& l : out.leafs) {

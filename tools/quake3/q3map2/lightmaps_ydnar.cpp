@@ -545,7 +545,9 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
             }
         }
     }
-    // Drawvert lightmap coordinates and surface page numbers.
+    // Drawvert lightmap coordinates and surface page numbers; every surface
+    // without a lightmap is marked vertex lit, as q3map2 marks it.
+    for (BspSurface& s : bsp.surfaces) s.lightmapNum = kLightmapByVertex;
     for (size_t r = 0; r < layout.raws.size(); ++r) {
         const RawLightmap& raw = layout.raws[r];
         const Encoded& e = enc[enc[r].sameAs >= 0 ? size_t(enc[r].sameAs) : r];

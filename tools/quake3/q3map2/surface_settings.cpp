@@ -15,6 +15,13 @@ int dominantAxis(const glm::vec3& n) {
     return 0;
 }
 
+SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noLightmaps) {
+    if (s.surfaceType == SurfaceFlare || s.surfaceType == SurfaceBad) return SurfaceLighting::None;
+    if (s.surfaceType == SurfaceTriangles || s.surfaceType == SurfaceFoliage) return SurfaceLighting::Vertex;
+    if (si.has(ParmNoLightmap) || si.has(ParmPointLight) || noLightmaps) return SurfaceLighting::Vertex;
+    return SurfaceLighting::Lightmap;
+}
+
 namespace {
 
 std::optional<double> firstNumber(const Entity& e, std::initializer_list<const char*> keys) {
@@ -76,14 +83,7 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
         const Entity* ent = size_t(ss.entity) < in.entities.size() ? &in.entities[size_t(ss.entity)] : nullptr;
         const SurfaceExtra* extra = in.haveSrf && i < in.extras.surfaces.size() ? &in.extras.surfaces[i] : nullptr;
 
-        // Lighting kind: keep the BSP stage's decision where it made one.
-        if (s.surfaceType == SurfaceFlare || s.surfaceType == SurfaceBad) ss.lighting = SurfaceLighting::None;
-        else if (si.has(ParmSky)) ss.lighting = SurfaceLighting::None;
-        else if (si.has(ParmNoLightmap) || si.has(ParmPointLight)) ss.lighting = SurfaceLighting::Vertex;
-        else if (s.lightmapNum >= 0) ss.lighting = SurfaceLighting::Lightmap;
-        else if (s.lightmapNum == kLightmapByVertex) ss.lighting = SurfaceLighting::Vertex;
-        else if (s.surfaceType == SurfaceTriangles) ss.lighting = SurfaceLighting::Vertex;
-        else ss.lighting = si.has(ParmNoDraw) ? SurfaceLighting::None : SurfaceLighting::Lightmap;
+        ss.lighting = lightingKind(s, si, opt.noLightmaps);
 
         ss.collisionOnly = (b.shaders[size_t(s.shaderNum)].surfaceFlags & flags::SurfNoDraw) != 0 &&
                            ss.lighting == SurfaceLighting::Lightmap;

@@ -31,6 +31,13 @@ struct SurfaceSettings {
     bool collisionOnly = false;
 };
 
+// How a surface is lit, as q3map2's light stage decides it (the incoming
+// lightmapNum is not read: a BSP no light stage has seen marks every surface
+// -3): flares get nothing; triangle soups and foliage, surfaces whose shader
+// has surfaceparm nolightmap or pointlight, and every surface under -nolm are
+// vertex lit; planar faces and patches get lightmaps.
+SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noLightmaps);
+
 // Sample size: shader q3map_lightmapSampleSize, else the .srf, else the
 // entity's _lightmapsamplesize/_samplesize/_ss, else -samplesize; without a
 // .srf times the entity's _lightmapscale/_ls; then times -samplescale and no
