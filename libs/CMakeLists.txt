@@ -5,6 +5,10 @@ add_library(q3common STATIC
 target_include_directories(q3common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3common PUBLIC Threads::Threads)
 
+add_library(q3net STATIC net/radiant_feedback.cpp)
+target_include_directories(q3net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(q3net PUBLIC glm::glm)
+
 add_library(q3bsp STATIC
   bsp/bsp_file.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
   bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/winding.cpp bsp/bsp_tree.cpp bsp/lightmap_metrics.cpp)

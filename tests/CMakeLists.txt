@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The editor's XML library, to read the -connect stream as the editor does.
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 
 # Core helpers (files, pk3s, the corpus) need only the BSP library, so the
 # sanitizer build of the reader tests stays small; the light helpers build
@@ -63,3 +65,5 @@ add_dependencies(corpus_regression_test q3map2)
 add_dependencies(sample_maps_test make_sample_textures)
 target_compile_definitions(sample_maps_test PRIVATE MAKE_SAMPLE_TEXTURES_BINARY="$<TARGET_FILE:make_sample_textures>")
 q3_test(unlit_bsp_test LABEL unit SOURCES unlit_bsp_test.cpp)
+q3_test(feedback_stream_test LABEL unit SOURCES feedback_stream_test.cpp LIBS q3net PkgConfig::LIBXML2)
+add_dependencies(feedback_stream_test q3map2)

@@ -42,8 +42,8 @@ TEST(CommandLine, CommonOptionsAfterTheStageAndInfoFiles) {
     CommandLine cl = parseCommandLine(split("-light -threads 4 -connect 127.0.0.1:39000 -super 2 m.map"));
     EXPECT_EQ(cl.common.threads, 4);
     EXPECT_EQ(cl.stageArgs, (std::vector<std::string>{"-super", "2"}));
-    ASSERT_EQ(cl.notes.size(), 1u);
-    EXPECT_NE(cl.notes[0].find("-connect"), std::string::npos);
+    EXPECT_TRUE(cl.notes.empty());
+    EXPECT_EQ(cl.common.connect, "127.0.0.1:39000");
     cl = parseCommandLine(split("-info a.bsp b.bsp"));
     EXPECT_EQ(cl.stage, Stage::Info);
     EXPECT_EQ(cl.files.size(), 2u);
@@ -88,13 +88,26 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
     EXPECT_TRUE(log.contains("option -bounce is not supported yet"));
 }
 
-TEST(LightOptions, UnknownOptionsAndBadValuesAreErrors) {
+TEST(LightOptions, UnknownOptionsWarnAndBadValuesAreErrors) {
     CaptureLog log;
-    LightParseResult r = parseLightOptions(split("-supr 4 -samples x -gamma"), log);
-    ASSERT_EQ(r.errors.size(), 3u);
-    EXPECT_EQ(r.errors[0], "unknown light option \"-supr\" (did you mean -super?)");
-    EXPECT_EQ(r.errors[1], "option -samples: \"x\" is not a number");
-    EXPECT_EQ(r.errors[2], "option -gamma needs 1 argument");
+    LightParseResult r = parseLightOptions(split("-supr 4 -dirt -fast -samples x -gamma"), log);
+    // As in q3map2, an unknown option (and its numeric value) is skipped with a
+    // warning, so a replayed command line (am_underworks2 records -dirt) runs.
+    EXPECT_TRUE(log.contains("unknown light option \"-supr\" ignored (did you mean -super?)"));
+    EXPECT_TRUE(log.contains("unknown light option \"-dirt\" ignored (did you mean -dirty?)"));
+    EXPECT_EQ(r.options.unknown, (std::vector<std::string>{"-supr", "-dirt"}));
+    EXPECT_EQ(r.options.superSample, 1);
+    EXPECT_TRUE(r.options.fast);
+    ASSERT_EQ(r.errors.size(), 2u);
+    EXPECT_EQ(r.errors[0], "option -samples: \"x\" is not a number");
+    EXPECT_EQ(r.errors[1], "option -gamma needs 1 argument");
+}
+
+TEST(LightOptions, AStrayWordIsASecondMapNotAnOption) {
+    CaptureLog log;
+    LightParseResult r = parseLightOptions(split("-fast x.bsp"), log);
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0], "\"x.bsp\" is not a light option: -light takes one map, the last argument");
 }
 
 TEST(Binary, UpstreamStagesRunQ3map2Upstream) {
@@ -123,8 +136,9 @@ TEST(Binary, BadInputGivesAClearMessageAndLeavesTheFileAlone) {
     EXPECT_EQ(q3test::readFile(t / "cut.bsp"), bytes);
 
     r = q3test::runCommand({q3test::q3map2Binary().string(), "-light", "-nosuchoption", (t / "cut.bsp").string()});
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.output.find("unknown light option \"-nosuchoption\""), std::string::npos) << r.output;
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("WARNING: unknown light option \"-nosuchoption\" ignored"), std::string::npos) << r.output;
+    EXPECT_EQ(q3test::readFile(t / "cut.bsp"), bytes);
 }
 
 TEST(Binary, HelpListsLightOptions) {

@@ -6,8 +6,14 @@ namespace q3 {
 
 void Log::write(LogLevel level, std::string_view msg) {
     std::lock_guard lock(mutex_);
+    if (forward_) {
+        if (level == LogLevel::Warning) forward_(level, "WARNING: " + std::string(msg));
+        else if (level == LogLevel::Error) forward_(level, "ERROR: " + std::string(msg));
+        else if (level == LogLevel::Info || verbose_) forward_(level, msg);
+    }
     switch (level) {
     case LogLevel::Verbose:
+        // Flushed per line: a build window reading a pipe shows progress as it comes.
         if (verbose_ && out_) std::fprintf(out_, "%.*s\n", int(msg.size()), msg.data()), std::fflush(out_);
         break;
     case LogLevel::Info:

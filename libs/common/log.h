@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -33,6 +34,14 @@ public:
     // For progress lines that overwrite themselves on a terminal.
     std::FILE* stream() const { return out_; }
 
+    // Every message that reaches the console is also handed to `f` (an
+    // editor's compile monitor, say), with its level and console text.
+    using Forward = std::function<void(LogLevel, std::string_view)>;
+    void setForward(Forward f) {
+        std::lock_guard lock(mutex_);
+        forward_ = std::move(f);
+    }
+
 protected:
     virtual void write(LogLevel level, std::string_view msg);
 
@@ -43,6 +52,7 @@ private:
     size_t warnings_ = 0;
     std::mutex mutex_;
     std::vector<std::string> onceKeys_;
+    Forward forward_;
 };
 
 // A log that keeps every message, for tests.

@@ -8,7 +8,7 @@ add_library(q3light STATIC
   bsp.cpp bsp_options.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp
   bsp_tree_build.cpp)
 target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3light PUBLIC q3bsp q3map q3shaders q3image q3trace q3threads q3hdr)
+target_link_libraries(q3light PUBLIC q3bsp q3map q3shaders q3image q3trace q3threads q3hdr q3net)
 target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(q3map2 main.cpp)

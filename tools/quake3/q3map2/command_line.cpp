@@ -104,10 +104,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             else if (n == "-fs_pakpath") cl.common.game.pakPaths.emplace_back(v);
             else if (n == "-fs_forbiddenpath") cl.common.game.forbidden.push_back(v);
             else if (n == "-fs_nohomepath") noHome = true;
-            else if (n == "-connect") {
-                cl.common.connect = v;
-                cl.notes.push_back("-connect " + v + ": the Radiant XML protocol is not spoken; output goes to the console");
-            } else if (n == "-force") cl.common.force = true;
+            else if (n == "-connect") cl.common.connect = v;
+            else if (n == "-force") cl.common.force = true;
             else if (n == "-subdivisions") {
                 auto s = parseNumber(v);
                 if (!s || *s <= 0) cl.errors.push_back(format("-subdivisions: \"%s\" is not a positive number", v.c_str()));
@@ -169,7 +167,7 @@ std::string mainHelp() {
            "  -fs_basegame <dir>        base game directory (default from -game)\n"
            "  -fs_homepath <path>       home directory, searched before base paths\n"
            "  -fs_pakpath <path>        extra directory of pk3 files (lowest priority)\n"
-           "  -connect <address>        accepted; Radiant's XML protocol is not spoken\n"
+           "  -connect <host:port>      also stream the output to an editor's compile monitor\n"
            "  -force                    accepted\n"
            "  -subdivisions <F>         patch tessellation quality multiplier\n";
 }

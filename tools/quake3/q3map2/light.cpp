@@ -491,7 +491,6 @@ int lightMain(const CommandLine& cl, Log& log) {
     for (const std::string& e : parsed.errors) log.error(e);
     if (!parsed.errors.empty()) return 2;
     const LightOptions& opt = parsed.options;
-    if (opt.bounce > 0) log.warning("-bounce is not supported yet (radiosity comes with -radiosity later); no bounce light");
 
     auto t0 = std::chrono::steady_clock::now();
     LightInputs in;

@@ -195,10 +195,18 @@ LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& lo
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         const OptionSpec* spec = findSpec(arg);
+        if (arg.empty() || arg[0] != '-') {
+            r.errors.push_back(format("\"%s\" is not a light option: -light takes one map, the last argument",
+                                      arg.c_str()));
+            continue;
+        }
         if (!spec) {
+            // As q3map2 does: an option this stage does not know is named and
+            // skipped, so replayed command lines still run.
             std::string near = nearestOption(arg);
-            r.errors.push_back(format("unknown light option \"%s\"%s", arg.c_str(),
-                                      near.empty() ? "" : format(" (did you mean %s?)", near.c_str()).c_str()));
+            log.warning(format("unknown light option \"%s\" ignored%s", arg.c_str(),
+                               near.empty() ? "" : format(" (did you mean %s?)", near.c_str()).c_str()));
+            r.options.unknown.push_back(arg);
             // Its values belong to it; do not report each as another unknown option.
             while (i + 1 < args.size() && parseNumber(args[i + 1])) ++i;
             continue;

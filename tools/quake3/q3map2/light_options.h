@@ -68,13 +68,16 @@ struct LightOptions {
     TraceBackend trace = TraceBackend::Embree;
     // Everything the user gave that this build accepts but does not act on.
     std::vector<std::string> notSupported;
+    // Options the stage does not know (warned about and skipped).
+    std::vector<std::string> unknown;
 };
 
 enum class OptionStatus { Implemented, NotSupportedYet, Ignored };
 
 // Parses the arguments between -light and the map name. Unknown options are
-// an error (returned as a message); known but unimplemented ones are listed in
-// LightOptions::notSupported and warned about by name.
+// warned about (with the nearest known name) and skipped, as q3map2 does;
+// known but unimplemented ones are listed in LightOptions::notSupported and
+// warned about by name. Bad values and stray words are errors.
 struct LightParseResult {
     LightOptions options;
     std::vector<std::string> errors;

@@ -12,6 +12,7 @@
 #include "light.h"
 #include "light_options.h"
 #include "upstream.h"
+#include "net/radiant_feedback.h"
 
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
@@ -22,6 +23,30 @@ int main(int argc, char** argv) {
         const char* upstream = std::getenv("Q3MAP2_UPSTREAM");
         bool ownBsp = cl.stage == q3::Stage::Upstream && cl.stageName == "-bsp" && (!upstream || !*upstream);
         if (cl.stage == q3::Stage::Upstream && !ownBsp) return q3::runUpstream(cl.stageName, args, log);
+        // -connect: the editor's compile monitor gets every line the console does.
+        std::unique_ptr<q3::RadiantFeedback> monitor;
+        if (!cl.common.connect.empty()) {
+            std::string why;
+            monitor = q3::RadiantFeedback::connect(cl.common.connect, why);
+            if (monitor) {
+                log.setForward([m = monitor.get()](q3::LogLevel level, std::string_view text) {
+                    m->message(level == q3::LogLevel::Error ? 3 : level == q3::LogLevel::Warning ? 2 : 1, text);
+                });
+                log.info("Connected to " + cl.common.connect);
+            } else {
+                log.warning("-connect: " + why + "; the output goes to the console only");
+            }
+        }
+        struct Disconnect {
+            q3::Log& log;
+            std::unique_ptr<q3::RadiantFeedback>& m;
+            ~Disconnect() {
+                if (!m) return;
+                log.info("Disconnecting");
+                log.setForward(nullptr);
+                m.reset();
+            }
+        } disconnect{log, monitor};
         for (const std::string& e : cl.errors) log.error(e);
         if (!cl.errors.empty()) return 2;
         for (const std::string& n : cl.notes) log.info("note: " + n);
