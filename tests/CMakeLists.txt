@@ -67,3 +67,6 @@ target_compile_definitions(sample_maps_test PRIVATE MAKE_SAMPLE_TEXTURES_BINARY=
 q3_test(unlit_bsp_test LABEL unit SOURCES unlit_bsp_test.cpp)
 q3_test(feedback_stream_test LABEL unit SOURCES feedback_stream_test.cpp LIBS q3net PkgConfig::LIBXML2)
 add_dependencies(feedback_stream_test q3map2)
+q3_test(mapper_experience_test LABEL unit SOURCES mapper_experience_test.cpp)
+add_dependencies(mapper_experience_test q3map2)
+add_dependencies(engine_load_test q3map2)

@@ -227,6 +227,10 @@ Bsp parseBsp(const std::vector<uint8_t>& bytes, const std::string& name, bool va
 }
 
 Bsp readBspFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw BspError(format("%s: is a folder, not a BSP file", path.string().c_str()));
+    if (!std::filesystem::exists(path, ec)) throw BspError(format("%s: no such BSP file", path.string().c_str()));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw BspError(format("%s: cannot open for reading", path.string().c_str()));
     in.seekg(0, std::ios::end);

@@ -26,12 +26,22 @@ struct WriteFaults {
     static WriteFaults fromEnvironment();
 };
 
+// Checks, before any work is done, that `dest` can be written the way
+// AtomicFileSet writes it: its folder (the nearest existing one, for a file
+// in a folder still to be made) takes new files, and an existing file is not
+// read-only unless `replaceReadOnly`. Symbolic links are followed. Throws
+// WriteError naming the file and the reason.
+void checkWritable(const std::filesystem::path& dest, bool replaceReadOnly = false);
+
 void writeFileAtomic(const std::filesystem::path& dest, const std::vector<uint8_t>& bytes,
                      const WriteFaults& faults = {});
 
 // Several files that must change together (a BSP and its sidecars): each is
 // written to a temporary, and only when all succeeded are they renamed in
-// turn. When any write fails, no destination is touched.
+// turn. When any write fails, no destination is touched. A destination that
+// is a symbolic link is written through it (the link stays, its target is
+// replaced), and a replaced file keeps its permission bits and, where the
+// process may set them, its owner and group. Missing folders are made.
 class AtomicFileSet {
 public:
     explicit AtomicFileSet(WriteFaults faults = {}) : faults_(faults) {}

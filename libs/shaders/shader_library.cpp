@@ -34,7 +34,7 @@ ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log) {
         }
         std::string text(bytes->begin(), bytes->end());
         lib.files_.push_back(f);
-        lib.add(parseShaderScript(text, f, log));
+        lib.add(parseShaderScript(text, f, log, vfs.origin(f)));
     }
     return lib;
 }

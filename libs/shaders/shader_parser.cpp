@@ -28,14 +28,14 @@ const ParmName kParms[] = {
 
 class Parser {
 public:
-    Parser(const std::string& text, const std::string& file, Log& log)
-        : tok_(text), file_(file), log_(log) {}
+    Parser(const std::string& text, const std::string& file, const std::string& where, Log& log)
+        : tok_(text), file_(file), where_(where.empty() ? file : where), log_(log) {}
 
     std::vector<ShaderInfo> run();
 
 private:
     void warn(const std::string& msg) {
-        log_.warning(format("%s:%d: %s", file_.c_str(), tok_.line(), msg.c_str()));
+        log_.warning(format("%s:%d: %s", where_.c_str(), tok_.line(), msg.c_str()));
     }
     // Reads the rest of the line as arguments.
     std::vector<std::string> args() {
@@ -59,6 +59,7 @@ private:
 
     Tokenizer tok_;
     const std::string& file_;
+    std::string where_;
     Log& log_;
 };
 
@@ -274,8 +275,9 @@ std::string ShaderInfo::normalMapPath() const {
     return {};
 }
 
-std::vector<ShaderInfo> parseShaderScript(const std::string& text, const std::string& file, Log& log) {
-    Parser p(text, file, log);
+std::vector<ShaderInfo> parseShaderScript(const std::string& text, const std::string& file, Log& log,
+                                          const std::string& where) {
+    Parser p(text, file, where, log);
     return p.run();
 }
 

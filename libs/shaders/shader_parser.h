@@ -11,6 +11,9 @@ namespace q3 {
 
 // Malformed text produces warnings with `file` and the line; the parser
 // resynchronises at the next shader and never throws.
-std::vector<ShaderInfo> parseShaderScript(const std::string& text, const std::string& file, Log& log);
+// `file` is the game path stored with each shader; `where`, when given, is
+// how warnings name the file ("/path/pak0.pk3:scripts/x.shader").
+std::vector<ShaderInfo> parseShaderScript(const std::string& text, const std::string& file, Log& log,
+                                          const std::string& where = {});
 
 }  // namespace q3

@@ -9,7 +9,7 @@ namespace {
 
 const char* const kUpstreamStages[] = {
     "-bsp",    "-vis",    "-analyze", "-scale",   "-shift",    "-convert", "-export", "-import",
-    "-exportents", "-fixaas", "-minimap", "-pk3", "-repack", "-json", "-mergebsp", "-navmesh",
+    "-exportents", "-minimap", "-pk3", "-repack", "-json", "-mergebsp", "-navmesh",
     "-onlyents", "-fakemap", "-bspinfo"};
 
 // Options that may precede or follow the stage switch: name and argument count.
@@ -32,6 +32,22 @@ const CommonSpec* commonSpec(const std::string& a) {
 }
 
 }  // namespace
+
+std::string nearestCommonOption(const std::string& arg) {
+    std::string best;
+    size_t bestD = 3;
+    auto consider = [&](const char* name) {
+        size_t d = editDistance(toLower(arg), name);
+        if (d < bestD) {
+            bestD = d;
+            best = name;
+        }
+    };
+    for (const CommonSpec& c : kCommon) consider(c.name);
+    for (const char* s : kUpstreamStages) consider(s);
+    for (const char* s : {"-light", "-info", "-help", "-fixaas", "-version"}) consider(s);
+    return best;
+}
 
 bool isUpstreamStage(const std::string& arg) {
     for (const char* s : kUpstreamStages)
@@ -59,6 +75,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             if (iequals(a, "-help") || iequals(a, "--help") || iequals(a, "-h")) {
                 cl.stage = Stage::Help;
                 cl.stageName = "-help";
+                continue;
+            }
+            if (iequals(a, "-fixaas")) {
+                cl.stage = Stage::FixAas;
+                cl.stageName = "-fixaas";
                 continue;
             }
             if (iequals(a, "-version") || iequals(a, "--version")) {
@@ -94,7 +115,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                 auto t = parseInteger(v);
                 if (!t || *t < 0 || *t > 1024) cl.errors.push_back(format("-threads: \"%s\" is not a thread count", v.c_str()));
                 else cl.common.threads = int(*t);
-            } else if (n == "-game") cl.common.game.game = v;
+            } else if (n == "-game") {
+                cl.common.game.game = v;
+                if (!baseGameFor(v))
+                    cl.errors.push_back(format("-game %s: not a game this q3map2 knows (quake3, oa, quakelive, "
+                                               "tremulous, wolf, et, xonotic, nexuiz, unvanquished, reaction)",
+                                               v.c_str()));
+            }
             else if (n == "-fs_basepath") cl.common.game.basePaths.emplace_back(v);
             else if (n == "-fs_game") cl.common.game.fsGames.push_back(v);
             else if (n == "-fs_basegame") cl.common.game.baseGame = v;
@@ -116,7 +143,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             continue;
         }
         if (cl.stage == Stage::None && !a.empty() && a[0] == '-') {
-            cl.errors.push_back(format("unknown option \"%s\" before the stage switch (try -help)", a.c_str()));
+            std::string near = nearestCommonOption(a);
+            cl.errors.push_back(format("unknown option \"%s\" before the stage switch%s (try -help)", a.c_str(),
+                                       near.empty() ? "" : format("; did you mean %s?", near.c_str()).c_str()));
             continue;
         }
         if (cl.stage == Stage::None) {
@@ -151,7 +180,8 @@ std::string mainHelp() {
     return "Usage: q3map2 [common options] -light [light options] <map.bsp|map.map>\n"
            "       q3map2 [common options] -bsp [bsp options] <map.map>\n"
            "       q3map2 [common options] -info <map.bsp> [more.bsp ...]\n"
-           "       q3map2 -help [light|bsp|info]\n"
+           "       q3map2 -fixaas <map.bsp>   (bot .aas files beside it take its new checksum)\n"
+           "       q3map2 -help [light|bsp]\n"
            "\n"
            "This q3map2 implements the light stage, -info, and a simple -bsp for small\n"
            "maps (no vis, fog, meta surfaces; see -help bsp). Other stages (-vis,\n"
@@ -168,7 +198,7 @@ std::string mainHelp() {
            "  -fs_homepath <path>       home directory, searched before base paths\n"
            "  -fs_pakpath <path>        extra directory of pk3 files (lowest priority)\n"
            "  -connect <host:port>      also stream the output to an editor's compile monitor\n"
-           "  -force                    accepted\n"
+           "  -force                    light even when the game's files seem missing; replace a read-only BSP\n"
            "  -subdivisions <F>         patch tessellation quality multiplier\n";
 }
 

@@ -8,7 +8,7 @@
 
 namespace q3 {
 
-enum class Stage { None, Light, Info, Help, Version, Upstream };
+enum class Stage { None, Light, Info, Help, Version, FixAas, Upstream };
 
 struct CommonOptions {
     bool verbose = false;
@@ -35,6 +35,9 @@ bool isUpstreamStage(const std::string& arg);
 CommandLine parseCommandLine(const std::vector<std::string>& args);
 
 std::string mainHelp();
+
+// The common option or stage name nearest to a mistyped one ("" when none is close).
+std::string nearestCommonOption(const std::string& arg);
 
 // The options a map was built with, from the "_q3map2_cmdline" worldspawn
 // key q3map2 records ("-meta; -vis; -light -fast -bounce 8 ..."): the words

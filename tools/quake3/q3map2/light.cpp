@@ -10,6 +10,9 @@
 #include <random>
 
 #include "bsp/bsp_file.h"
+#include <fstream>
+#include <iterator>
+#include "fixaas.h"
 #include "common/progress.h"
 #include "common/safe_file.h"
 #include "common/strings.h"
@@ -505,6 +508,17 @@ int lightMain(const CommandLine& cl, Log& log) {
         log.warning(format("%s: %zu tolerated quirks, first: %s", in.paths.bsp.string().c_str(), check.warningCount,
                            check.warnings.front().c_str()));
     double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Every output must be writable before the lighting starts, not after.
+    try {
+        checkWritable(in.paths.bsp, cl.common.force);
+        std::filesystem::path sidecars = in.paths.bsp.parent_path() / in.paths.name;
+        if (opt.hdr) checkWritable(sidecars / "lightmaps.rgbe");
+        if (opt.external || opt.lightmapSize != 128)
+            checkWritable((opt.lightmapDir.empty() ? sidecars : std::filesystem::path(opt.lightmapDir)) / "lm_0000.tga");
+    } catch (const std::exception& e) {
+        log.error(e.what());
+        return 1;
+    }
 
     ThreadPool pool(unsigned(std::max(0, cl.common.threads)));
     log.info(format("%s: %zu surfaces, %zu shaders, %u threads", in.paths.bsp.string().c_str(), in.bsp.surfaces.size(),
@@ -529,7 +543,23 @@ int lightMain(const CommandLine& cl, Log& log) {
                     in.paths.bsp.string().c_str(), run.stored.pages.size(), 100.0 * run.stored.packingRatio(),
                     run.stored.collapsedUniform, run.stored.shared, run.external() ? ", external" : ""));
     log.info(run.summary.text());
+    noteStaleAas(in.paths.bsp, log);
     return 0;
+}
+
+void noteStaleAas(const std::filesystem::path& bsp, Log& log) {
+    std::vector<std::filesystem::path> aas = aasFilesFor(bsp);
+    if (aas.empty()) return;
+    std::ifstream f(bsp, std::ios::binary);
+    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), {});
+    for (const std::filesystem::path& a : aas) {
+        std::ifstream g(a, std::ios::binary);
+        std::vector<uint8_t> head((std::istreambuf_iterator<char>(g)), {});
+        if (!aasMatches(head, bytes))
+            log.info(format("note: %s was made for the BSP before this relight, and bots refuse it (\"aas file is out "
+                            "of date\"): run q3map2 -fixaas %s",
+                            a.string().c_str(), bsp.string().c_str()));
+    }
 }
 
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt) {
@@ -537,7 +567,6 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOp
     if (run.external()) {
         std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
                                                             : std::filesystem::path(opt.lightmapDir);
-        std::filesystem::create_directories(dir);
         int index = 0;
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {
             files.add(dir / format("lm_%04d.tga", index++),
@@ -548,7 +577,6 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOp
         }
     }
     if (opt.hdr) {
-        std::filesystem::create_directories(in.paths.bsp.parent_path() / in.paths.name);
         for (const auto& [name, bytes] : hdrSidecars(run, opt)) files.add(in.paths.bsp.parent_path() / in.paths.name / name, bytes);
     }
     files.add(in.paths.bsp, serializeBsp(run.bsp));

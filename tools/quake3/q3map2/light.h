@@ -44,4 +44,8 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
 
 int lightMain(const CommandLine& cl, Log& log);
 
+// After a relight: a note for each bot .aas beside the BSP that no longer
+// matches it (q3map2 -fixaas brings it up to date).
+void noteStaleAas(const std::filesystem::path& bsp, Log& log);
+
 }  // namespace q3

@@ -3,6 +3,7 @@
 #include "bsp/bsp_file.h"
 #include "common/strings.h"
 #include "shader_usage.h"
+#include <filesystem>
 
 namespace q3 {
 
@@ -10,6 +11,8 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     LightInputs in;
     in.paths = mapPathsFor(mapArg);
     std::error_code ec;
+    if (std::filesystem::is_directory(in.paths.bsp, ec))
+        throw std::runtime_error(format("%s: is a folder, not a BSP file", in.paths.bsp.string().c_str()));
     if (!std::filesystem::is_regular_file(in.paths.bsp, ec))
         throw std::runtime_error(format("%s: no such BSP file%s", in.paths.bsp.string().c_str(),
                                         iequals(mapArg.extension().string(), ".map")
@@ -22,11 +25,18 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
         in.extras = std::move(*srf);
         in.haveSrf = true;
     } else {
-        log.warning(format("%s not found: surface sample sizes and lightmap axes are derived from shaders, "
-                           "entity keys and planes",
-                           in.paths.srf.string().c_str()));
+        // The normal case for a BSP that did not come with its build folder.
+        log.info(format("note: no %s beside the BSP: surface sample sizes and lightmap axes come from shaders, "
+                        "entity keys and planes",
+                        in.paths.srf.filename().string().c_str()));
     }
-    in.vfs = std::make_unique<Vfs>(Vfs::mount(makeVfsConfig(common.game, in.paths.bsp, log), log));
+    if (in.lights.lightCount == 0 && in.lights.lightSource.rfind("the BSP", 0) == 0)
+        log.info(format("note: 0 light entities: the BSP has none (q3map2's BSP stage strips them unless worldspawn "
+                        "has \"_keepLights\" \"1\") and there is no %s beside it, so only shaders (surface lights, "
+                        "suns, sky light) light the map. Put the map's source %s next to the BSP to use its lights.",
+                        in.paths.map.filename().string().c_str(), in.paths.map.filename().string().c_str()));
+    VfsConfig vfsConfig = makeVfsConfig(common.game, in.paths.bsp, log);
+    in.vfs = std::make_unique<Vfs>(Vfs::mount(vfsConfig, log));
     in.shaders = ShaderLibrary::load(*in.vfs, log);
     in.images = std::make_unique<ImageCache>(*in.vfs);
     ShaderUsage usage = analyzeShaderUsage(in.bsp, in.shaders, *in.vfs);
@@ -41,7 +51,32 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
         }
         in.surfaceShaders.push_back(in.shaders.resolve(su.name));
     }
+    checkGameFilesFound(usage, in.shaders.files().size(), vfsConfig, *in.vfs, common.force);
     return in;
+}
+
+void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,
+                         bool force) {
+    size_t drawn = 0, unresolved = 0;
+    for (const ShaderUse& su : usage.shaders) {
+        if (!su.needsImage) continue;
+        drawn += size_t(su.surfaceCount);
+        if (!su.hasScript && su.imagePath.empty()) unresolved += size_t(su.surfaceCount);
+    }
+    bool noScripts = scriptFiles == 0 && unresolved > 0;
+    bool mostMissing = drawn > 0 && unresolved * 2 > drawn;
+    if (force || (!noScripts && !mostMissing)) return;
+    std::string searched;
+    for (const std::string& g : config.gameDirs)
+        for (const std::filesystem::path& b : config.basePaths)
+            searched += "\n  " + (b / g).string() + (std::filesystem::is_directory(b / g) ? "" : " (no such folder)");
+    if (searched.empty()) searched = "\n  (no base path: give -fs_basepath)";
+    throw std::runtime_error(format(
+        "%zu of %zu drawn surfaces use shaders with neither a script nor an image (%zu shader scripts and %zu files "
+        "found in all): the game's files were not found, and lighting now would replace the map's light with grey "
+        "surfaces and no surface lights. Searched:%s\nGive -fs_basepath <the engine's folder> and -fs_game <mod> as "
+        "the game runs the map, or -force to light it anyway.",
+        unresolved, drawn, scriptFiles, vfs.fileCount(), searched.c_str()));
 }
 
 }  // namespace q3

@@ -32,6 +32,16 @@ struct LightInputs {
 
 // Throws BspError (bad BSP) or std::runtime_error (missing file); warns once
 // for a missing .srf and for each shader with neither script nor image.
+// Throws, before anything is lit, when the game's files were evidently not
+// found (`force`, -force, goes on).
 LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOptions& common, Log& log);
+
+struct ShaderUsage;
+// The game's files were not found when shader scripts are missing altogether
+// while some shader needs one, or when most drawn surfaces use shaders with
+// neither a script nor an image. Throws std::runtime_error naming every
+// folder searched, unless `force`.
+void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,
+                         bool force);
 
 }  // namespace q3

@@ -8,6 +8,7 @@
 #include "common/strings.h"
 #include "bsp.h"
 #include "bsp_options.h"
+#include "fixaas.h"
 #include "info.h"
 #include "light.h"
 #include "light_options.h"
@@ -54,12 +55,20 @@ int main(int argc, char** argv) {
         case q3::Stage::Light: return q3::lightMain(cl, log);
         case q3::Stage::Upstream: return q3::bspMain(cl, log);
         case q3::Stage::Info: return q3::infoMain(cl, log);
+        case q3::Stage::FixAas: return q3::fixAasMain(cl, log);
         case q3::Stage::Version: log.info("q3map2 (q3light) " Q3LIGHT_VERSION); return 0;
-        case q3::Stage::Help:
-            if (!cl.stageArgs.empty() && q3::iequals(cl.stageArgs[0], "light")) log.info(q3::lightOptionsHelp());
-            else if (!cl.stageArgs.empty() && q3::iequals(cl.stageArgs[0], "bsp")) log.info(q3::bspOptionsHelp());
-            else log.info(q3::mainHelp());
+        case q3::Stage::Help: {
+            std::string topic = cl.stageArgs.empty() ? "" : q3::toLower(cl.stageArgs[0]);
+            if (!topic.empty() && topic[0] == '-') topic.erase(0, 1);
+            if (topic == "light") log.info(q3::lightOptionsHelp());
+            else if (topic == "bsp" || topic == "meta") log.info(q3::bspOptionsHelp());
+            else if (topic.empty()) log.info(q3::mainHelp());
+            else {
+                log.error("-help " + cl.stageArgs[0] + ": no such topic (q3map2 -help light, -help bsp, or -help)");
+                return 2;
+            }
             return 0;
+        }
         case q3::Stage::None:
         default: log.info(q3::mainHelp()); return 2;
         }

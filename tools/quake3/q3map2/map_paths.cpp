@@ -16,6 +16,9 @@ MapPaths mapPathsFor(const std::filesystem::path& given) {
     p.srf = base;
     p.srf += ".srf";
     p.name = base.filename().string();
+    // A folder given by mistake stays itself, so the reader says what it is.
+    std::error_code ec;
+    if (std::filesystem::is_directory(given, ec)) p.bsp = given;
     return p;
 }
 

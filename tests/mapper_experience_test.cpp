@@ -1,0 +1,205 @@
+// What a mapper meets running the binary: messages for mistakes, the game's
+// files not found, maps whose lights were stripped, the output file kept as
+// it was (mode, owner, symbolic links, read-only), and bot files brought up
+// to date with -fixaas.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "bsp/bsp_file.h"
+#include "common/md4.h"
+#include "fixaas.h"
+#include "support/box_map.h"
+#include "support/test_support.h"
+
+using namespace q3test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kShaders = "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
+
+std::string hex(const std::array<uint8_t, 16>& d) {
+    std::string s;
+    char b[3];
+    for (uint8_t v : d) {
+        std::snprintf(b, sizeof b, "%02x", v);
+        s += b;
+    }
+    return s;
+}
+
+RunResult q3map2(std::vector<std::string> args) {
+    args.insert(args.begin(), q3map2Binary().string());
+    return runCommand(args);
+}
+
+// A lit-able room in <dir>/baseq3/maps/room.bsp with its shader script.
+fs::path room(const TempDir& t, bool withLight = true) {
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    if (withLight) m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n\"light\" \"300\"\n}\n";
+    return m.write(t.path(), "room");
+}
+
+bool mentions(const RunResult& r, const std::string& s) { return r.output.find(s) != std::string::npos; }
+
+}  // namespace
+
+TEST(Messages, MistakesOnTheCommandLine) {
+    TempDir t;
+    RunResult r = q3map2({"-info", t.path().string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(mentions(r, "is a folder, not a BSP file")) << r.output;
+    r = q3map2({"-light", "-fast", "x.bsp", "y.bsp"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(mentions(r, "\"x.bsp\" is not a light option: -light takes one map")) << r.output;
+    r = q3map2({"-help", "foo"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(mentions(r, "-help foo: no such topic")) << r.output;
+    r = q3map2({"-game", "q4", "-light", "x.bsp"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(mentions(r, "-game q4: not a game this q3map2 knows")) << r.output;
+    r = q3map2({"-fs_basepth", "/x", "-light", "x.bsp"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(mentions(r, "did you mean -fs_basepath?")) << r.output;
+    r = q3map2({"-help", "light"});
+    EXPECT_EQ(r.exitCode, 0);
+}
+
+TEST(Messages, GameFilesNotFoundStopsBeforeLighting) {
+    TempDir t;
+    BoxMap m;
+    fs::path bsp = m.write(t.path(), "room");  // shaders named, no scripts or images anywhere
+    std::vector<uint8_t> before = readFile(bsp);
+    RunResult r = q3map2({"-fs_basepath", (t / "nowhere").string(), "-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_TRUE(mentions(r, "the game's files were not found")) << r.output;
+    EXPECT_TRUE(mentions(r, (t / "nowhere" / "baseq3").string() + " (no such folder)")) << r.output;
+    EXPECT_TRUE(mentions(r, "-force")) << r.output;
+    EXPECT_FALSE(mentions(r, "illuminating")) << "it stops before lighting";
+    EXPECT_EQ(readFile(bsp), before);
+    r = q3map2({"-force", "-fs_basepath", (t / "nowhere").string(), "-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
+TEST(Messages, StrippedLightsAndAMissingSrfAreNotedOnce) {
+    TempDir t;
+    fs::path bsp = room(t, false);
+    RunResult r = q3map2({"-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(mentions(r, "note: 0 light entities")) << r.output;
+    EXPECT_TRUE(mentions(r, "Put the map's source room.map next to the BSP")) << r.output;
+    EXPECT_TRUE(mentions(r, "note: no room.srf beside the BSP")) << r.output;
+    EXPECT_FALSE(mentions(r, "WARNING")) << r.output;
+    // With the .map beside it, its lights are used and nothing is said.
+    writeFile(t / "baseq3/maps/room.map",
+              "{\n\"classname\" \"worldspawn\"\n}\n{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n}\n");
+    r = q3map2({"-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_FALSE(mentions(r, "0 light entities")) << r.output;
+}
+
+TEST(Messages, ShaderScriptWarningsNameTheirArchive) {
+    TempDir t;
+    fs::path bsp = room(t);
+    writePk3(t / "baseq3/zz_extra.pk3", {{"scripts/broken.shader", "textures/x/y\n{\n\tq3map_surfacelight abc\n}\n"}});
+    RunResult r = q3map2({"-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(mentions(r, "zz_extra.pk3:scripts/broken.shader:3")) << r.output;
+}
+
+TEST(OutputFile, ModeOwnerAndSymbolicLinksAreKept) {
+    TempDir t;
+    fs::path bsp = room(t);
+    ::chmod(bsp.c_str(), 0600);
+    RunResult r = q3map2({"-light", "-fast", bsp.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    struct stat st {};
+    ASSERT_EQ(::stat(bsp.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 07777, 0600u);
+    EXPECT_EQ(st.st_uid, ::getuid());
+
+    // A link to a BSP elsewhere: the link stays, its target is relit.
+    fs::path target = t / "store" / "real.bsp";
+    fs::create_directories(target.parent_path());
+    fs::remove(bsp);
+    q3::Bsp unlit = BoxMap().build();
+    unlit.lightmaps.clear();
+    writeFile(target, q3::serializeBsp(unlit));
+    fs::create_symlink(target, bsp);
+    std::vector<uint8_t> before = readFile(target);
+    r = q3map2({"-light", "-fast", bsp.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::is_symlink(bsp));
+    EXPECT_EQ(fs::read_symlink(bsp), target);
+    EXPECT_NE(readFile(target), before);
+    EXPECT_FALSE(q3::readBspFile(target).lightmaps.empty());
+    EXPECT_TRUE(fs::is_regular_file(target));
+}
+
+TEST(OutputFile, ReadOnlyFilesAndFoldersAreRefusedBeforeLighting) {
+    TempDir t;
+    fs::path bsp = room(t);
+    std::vector<uint8_t> before = readFile(bsp);
+    ::chmod(bsp.c_str(), 0444);
+    RunResult r = q3map2({"-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(mentions(r, "is read-only: not replaced")) << r.output;
+    EXPECT_FALSE(mentions(r, "illuminating"));
+    EXPECT_EQ(readFile(bsp), before);
+    r = q3map2({"-force", "-light", "-fast", bsp.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    struct stat st {};
+    ::stat(bsp.c_str(), &st);
+    EXPECT_EQ(st.st_mode & 07777, 0444u);
+
+    // A folder that takes no new files (root writes into any folder, so this
+    // part holds only for other users).
+    if (::geteuid() == 0) return;
+    ::chmod(bsp.c_str(), 0644);
+    ::chmod(bsp.parent_path().c_str(), 0555);
+    r = q3map2({"-light", "-fast", "-hdr", bsp.string()});
+    ::chmod(bsp.parent_path().c_str(), 0755);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(mentions(r, "does not take new files")) << r.output;
+    EXPECT_FALSE(mentions(r, "illuminating"));
+    EXPECT_FALSE(mentions(r, "filesystem error")) << r.output;
+}
+
+TEST(FixAas, Md4MatchesTheRfcVectors) {
+    auto h = [](const std::string& s) { return hex(q3::md4(reinterpret_cast<const uint8_t*>(s.data()), s.size())); };
+    EXPECT_EQ(h(""), "31d6cfe0d16ae931b73c59d7e0c089c0");
+    EXPECT_EQ(h("a"), "bde52cb31de33e46245e05fbdbd6fb24");
+    EXPECT_EQ(h("abc"), "a448017aaf21d8525fc10ae87aa6729d");
+    EXPECT_EQ(h("message digest"), "d9130a8164549fe818874806e1c7014b");
+    EXPECT_EQ(h("12345678901234567890123456789012345678901234567890123456789012345678901234567890"),
+              "e33b4ddc9c38f2199c3e7b164fcc0536");
+}
+
+TEST(FixAas, ARelitMapsBotFileIsNotedAndFixed) {
+    TempDir t;
+    fs::path bsp = room(t);
+    // A bot file made for the BSP as it is now.
+    std::vector<uint8_t> aas = {'E', 'A', 'A', 'S', 5, 0, 0, 0, 0, 0, 0, 0, 1, 2, 3, 4};
+    aas = q3::withBspChecksum(aas, readFile(bsp));
+    fs::path aasPath = t / "baseq3/maps/room.aas";
+    writeFile(aasPath, aas);
+    EXPECT_TRUE(q3::aasMatches(readFile(aasPath), readFile(bsp)));
+    RunResult r = q3map2({"-light", "-fast", bsp.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(mentions(r, "room.aas was made for the BSP before this relight")) << r.output;
+    EXPECT_TRUE(mentions(r, "run q3map2 -fixaas")) << r.output;
+    EXPECT_FALSE(q3::aasMatches(readFile(aasPath), readFile(bsp)));
+    r = q3map2({"-fixaas", bsp.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    std::vector<uint8_t> fixed = readFile(aasPath);
+    EXPECT_TRUE(q3::aasMatches(fixed, readFile(bsp)));
+    EXPECT_EQ(fixed.size(), aas.size());
+    EXPECT_TRUE(std::equal(fixed.begin() + 12, fixed.end(), aas.begin() + 12)) << "only the checksum changes";
+    // Stored scrambled as the bot library reads it: byte i XOR i * 119.
+    std::vector<uint8_t> b = readFile(bsp);
+    uint32_t c = q3::blockChecksum(b.data(), b.size());
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(fixed[size_t(8 + i)], uint8_t(uint8_t(c >> (8 * i)) ^ uint8_t(i * 119)));
+}
