@@ -6,134 +6,18 @@
 // line with the right level, and the geometry elements.
 #include <gtest/gtest.h>
 
-#include <libxml/parser.h>
-#include <libxml/tree.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <thread>
-
 #include "net/radiant_feedback.h"
+#include "support/feedback_listener.h"
 #include "support/box_map.h"
 #include "support/test_support.h"
 
 using namespace q3test;
 
 namespace {
-
-// Accepts one connection and keeps every packet until the peer closes it.
-class Listener {
-public:
-    Listener() {
-        fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-        sockaddr_in a{};
-        a.sin_family = AF_INET;
-        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        a.sin_port = 0;
-        EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-        EXPECT_EQ(::listen(fd_, 1), 0);
-        socklen_t len = sizeof a;
-        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
-        port_ = ntohs(a.sin_port);
-        thread_ = std::thread([this] { run(); });
-    }
-    ~Listener() {
-        if (thread_.joinable()) thread_.join();
-        ::close(fd_);
-    }
-    std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
-    // Waits for the peer to close, then returns the packets.
-    const std::vector<std::string>& packets() {
-        if (thread_.joinable()) thread_.join();
-        return packets_;
-    }
-    bool framingOk() const { return framingOk_; }
-
-private:
-    void run() {
-        int c = ::accept(fd_, nullptr, nullptr);
-        if (c < 0) return;
-        std::string buf;
-        char chunk[4096];
-        for (ssize_t n; (n = ::recv(c, chunk, sizeof chunk, 0)) > 0;) buf.append(chunk, size_t(n));
-        ::close(c);
-        size_t pos = 0;
-        while (pos + 4 <= buf.size()) {
-            uint32_t len = 0;
-            for (int b = 0; b < 4; ++b) len |= uint32_t(uint8_t(buf[pos + size_t(b)])) << (8 * b);
-            if (len == 0 || len > 1020 || pos + 4 + len > buf.size()) {
-                framingOk_ = false;
-                break;
-            }
-            packets_.push_back(buf.substr(pos + 4, len));
-            pos += 4 + len;
-        }
-        if (pos != buf.size()) framingOk_ = false;
-    }
-    int fd_ = -1;
-    uint16_t port_ = 0;
-    std::thread thread_;
-    std::vector<std::string> packets_;
-    bool framingOk_ = true;
-};
-
-struct Element {
-    std::string name;
-    int level = 0;
-    std::string text;      // own text, children's text left out
-    std::string children;  // "point:x y z;winding:...;"
-};
-
-// Parses the packets as the editor does (push parser, one chunk per packet,
-// never terminated by the stream itself), then closes the root to check the
-// whole is well formed, and lists the root's child elements.
-std::vector<Element> parseStream(const std::vector<std::string>& packets, bool& wellFormed, std::string& root,
-                                 std::string& version) {
-    std::vector<Element> out;
-    EXPECT_FALSE(packets.empty());
-    if (packets.empty()) return out;
-    xmlParserCtxtPtr ctx =
-        xmlCreatePushParserCtxt(nullptr, nullptr, packets[0].data(), int(packets[0].size()), "feedback");
-    for (size_t i = 1; i < packets.size(); ++i) {
-        EXPECT_EQ(packets[i].find('\0'), std::string::npos);
-        xmlParseChunk(ctx, packets[i].data(), int(packets[i].size()), 0);
-    }
-    const std::string end = "</q3map_feedback>";
-    xmlParseChunk(ctx, end.data(), int(end.size()), 1);
-    wellFormed = ctx->wellFormed != 0;
-    xmlDocPtr doc = ctx->myDoc;
-    xmlFreeParserCtxt(ctx);
-    if (!doc) return out;
-    xmlNodePtr r = xmlDocGetRootElement(doc);
-    root = reinterpret_cast<const char*>(r->name);
-    if (xmlChar* v = xmlGetProp(r, BAD_CAST "version")) {
-        version = reinterpret_cast<const char*>(v);
-        xmlFree(v);
-    }
-    for (xmlNodePtr n = r->children; n; n = n->next) {
-        if (n->type != XML_ELEMENT_NODE) continue;
-        Element e;
-        e.name = reinterpret_cast<const char*>(n->name);
-        if (xmlChar* l = xmlGetProp(n, BAD_CAST "level")) {
-            e.level = std::atoi(reinterpret_cast<const char*>(l));
-            xmlFree(l);
-        }
-        for (xmlNodePtr c = n->children; c; c = c->next) {
-            if (c->type == XML_TEXT_NODE) {
-                e.text += reinterpret_cast<const char*>(c->content);
-            } else if (c->type == XML_ELEMENT_NODE) {
-                xmlChar* t = xmlNodeGetContent(c);
-                e.children += std::string(reinterpret_cast<const char*>(c->name)) + ":" +
-                              reinterpret_cast<const char*>(t) + ";";
-                xmlFree(t);
-            }
-        }
-        out.push_back(e);
-    }
-    xmlFreeDoc(doc);
-    return out;
-}
 
 const char* kShaders = "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
 
@@ -145,7 +29,7 @@ TEST(FeedbackStream, ALightRunStreamsItsConsoleToTheEditor) {
     BoxMap m;
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n\"light\" \"300\"\n}\n";
     std::filesystem::path bsp = m.write(t.path(), "room");
-    Listener editor;
+    FeedbackListener editor;
     // The build menu's form: -v -connect <address> -game ... -fs_basepath ... <stage> "<map>".
     RunResult r = runCommand({q3map2Binary().string(), "-v", "-connect", editor.address(), "-game", "quake3",
                               "-fs_basepath", t.path().string(), "-light", "-fast", "-nosuchoption", bsp.string()});
@@ -154,14 +38,13 @@ TEST(FeedbackStream, ALightRunStreamsItsConsoleToTheEditor) {
     EXPECT_TRUE(editor.framingOk());
     ASSERT_GT(packets.size(), 5u);
     EXPECT_EQ(packets[0], "<?xml version=\"1.0\"?><q3map_feedback version=\"1\">");
-    bool wellFormed = false;
-    std::string root, version;
-    std::vector<Element> els = parseStream(packets, wellFormed, root, version);
-    EXPECT_TRUE(wellFormed);
-    EXPECT_EQ(root, "q3map_feedback");
-    EXPECT_EQ(version, "1");
+    FeedbackDocument doc = parseFeedback(packets);
+    const std::vector<FeedbackElement>& els = doc.elements;
+    EXPECT_TRUE(doc.wellFormed);
+    EXPECT_EQ(doc.root, "q3map_feedback");
+    EXPECT_EQ(doc.version, "1");
     std::string normal, warnings;
-    for (const Element& e : els) {
+    for (const FeedbackElement& e : els) {
         EXPECT_EQ(e.name, "message");
         if (e.level == 1) normal += e.text;
         else if (e.level == 2) warnings += e.text;
@@ -177,22 +60,21 @@ TEST(FeedbackStream, ALightRunStreamsItsConsoleToTheEditor) {
 
 TEST(FeedbackStream, AFailedStageEndsWithAnErrorMessage) {
     TempDir t;
-    Listener editor;
+    FeedbackListener editor;
     RunResult r = runCommand({q3map2Binary().string(), "-connect", editor.address(), "-light",
                               (t / "missing.bsp").string()});
     EXPECT_NE(r.exitCode, 0);
-    bool wellFormed = false;
-    std::string root, version;
-    std::vector<Element> els = parseStream(editor.packets(), wellFormed, root, version);
-    EXPECT_TRUE(wellFormed);
+    FeedbackDocument doc = parseFeedback(editor.packets());
+    const std::vector<FeedbackElement>& els = doc.elements;
+    EXPECT_TRUE(doc.wellFormed);
     bool error = false;
-    for (const Element& e : els)
+    for (const FeedbackElement& e : els)
         if (e.level == 3 && e.text.find("missing.bsp") != std::string::npos) error = true;
     EXPECT_TRUE(error) << "an error message at level 3 names the file";
 }
 
 TEST(FeedbackStream, GeometryAndEscaping) {
-    Listener editor;
+    FeedbackListener editor;
     {
         std::string why;
         auto f = q3::RadiantFeedback::connect(editor.address(), why);
@@ -204,10 +86,9 @@ TEST(FeedbackStream, GeometryAndEscaping) {
         f->polyline({{0, 0, 0}, {0, 0, 64}});
         f->message(1, std::string(3000, 'x'));  // longer than one packet
     }
-    bool wellFormed = false;
-    std::string root, version;
-    std::vector<Element> els = parseStream(editor.packets(), wellFormed, root, version);
-    EXPECT_TRUE(wellFormed);
+    FeedbackDocument doc = parseFeedback(editor.packets());
+    const std::vector<FeedbackElement>& els = doc.elements;
+    EXPECT_TRUE(doc.wellFormed);
     for (const std::string& p : editor.packets()) EXPECT_LE(p.size(), 1014u);
     ASSERT_EQ(els.size(), 6u);
     EXPECT_EQ(els[0].text, "a < b & c > d \"q\"  caf\xc3\xa9 bad? byte\n");

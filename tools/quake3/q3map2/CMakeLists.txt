@@ -18,3 +18,8 @@ if(Q3L_WITH_JEMALLOC)
   target_link_libraries(q3map2 PRIVATE PkgConfig::JEMALLOC)
 endif()
 set_target_properties(q3map2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# cmake --install build [--prefix /opt/q3light]: bin/q3map2 and the docs.
+include(GNUInstallDirs)
+install(TARGETS q3map2 RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

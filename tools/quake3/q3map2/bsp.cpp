@@ -318,6 +318,7 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
 
 int bspMain(const CommandLine& cl, Log& log) {
     BspParseResult parsed = parseBspOptions(cl.stageArgs);
+    for (const std::string& w : parsed.warnings) log.warning(w);
     for (const std::string& e : parsed.errors) log.error(e);
     if (!parsed.errors.empty()) return 2;
     for (const std::string& i : parsed.options.ignored)

@@ -37,6 +37,9 @@ const Spec kSpecs[] = {
     {"-celshader", 1, false, "cel shading shader"},
     {"-debugsurfaces", 0, false, "debug colours per surface"},
     {"-debugportals", 0, false, "debug portal surfaces"},
+    {"-noob", 0, false, "keep faces outside the map's hull visible to the optimiser (none are merged)"},
+    {"-fastmeta", 0, false, "faster meta surface merging (no meta surfaces are built)"},
+    {"-bspfile", 1, false, "write the BSP under another name (the map's own name is used)"},
 };
 
 const Spec* find(const std::string& a) {
@@ -59,8 +62,9 @@ BspParseResult parseBspOptions(const std::vector<std::string>& args) {
             size_t bestD = 4;
             for (const Spec& c : kSpecs)
                 if (size_t d = editDistance(a, c.name); d < bestD) bestD = d, best = c.name;
-            r.errors.push_back(format("unknown bsp option \"%s\"%s", a.c_str(),
-                                      best.empty() ? "" : format(" (did you mean %s?)", best.c_str()).c_str()));
+            // As q3map2 does: named and skipped, so menu lines from other tools run.
+            r.warnings.push_back(format("unknown bsp option \"%s\" ignored%s", a.c_str(),
+                                        best.empty() ? "" : format(" (did you mean %s?)", best.c_str()).c_str()));
             continue;
         }
         std::string v;

@@ -17,10 +17,11 @@ struct BspOptions {
 struct BspParseResult {
     BspOptions options;
     std::vector<std::string> errors;
+    std::vector<std::string> warnings;
 };
 
-// Recognises q3map2's -bsp options; unknown ones are errors with a
-// suggestion.
+// Recognises q3map2's -bsp options; unknown ones are warnings with a
+// suggestion, bad values errors.
 BspParseResult parseBspOptions(const std::vector<std::string>& args);
 
 bool isBspOption(const std::string& arg);
