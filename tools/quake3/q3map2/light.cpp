@@ -463,6 +463,9 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     endStage("vertexes");
     rays += illum.raysTraced();
 
+    // As q3map2: -external, and any page size but the engine's 128, keep the
+    // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
+    run.external_ = opt.external || opt.lightmapSize != kLightmapPageSize;
     run.stored = storeLightmaps(out, layout, stores, opt, cc, &pool);
     out.lightmaps.clear();
     if (!run.external())
@@ -473,7 +476,6 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
         }
     if (unparseEntities(entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(entities));
     endStage("store lightmaps");
-    run.external_ = opt.external || opt.lightmapSize != 128;
     summary.addCount("raw lightmaps", layout.raws.size());
     summary.addCount("luxels", luxels);
     summary.addCount("lightmap pages", run.stored.pages.size());
