@@ -295,9 +295,12 @@ TEST(BspCommandLine, BuildMenuFormsReachTheBspStage) {
     EXPECT_TRUE(p.errors.empty());
     EXPECT_EQ(p.options.sampleSize, 8);
     EXPECT_EQ(p.options.ignored.size(), 1u);  // -meta
-    BspParseResult bad = parseBspOptions({"-metta"});
+    // Unknown options are named and skipped, as q3map2 does.
+    BspParseResult bad = parseBspOptions({"-metta", "-samplesize", "x"});
+    ASSERT_EQ(bad.warnings.size(), 1u);
+    EXPECT_NE(bad.warnings[0].find("unknown bsp option \"-metta\" ignored (did you mean -meta?)"), std::string::npos);
     ASSERT_EQ(bad.errors.size(), 1u);
-    EXPECT_NE(bad.errors[0].find("did you mean -meta"), std::string::npos);
+    EXPECT_NE(bad.errors[0].find("-samplesize"), std::string::npos);
 }
 
 TEST(BspCommandLine, ABadMapFailsWithItsLineAndWritesNothing) {

@@ -30,7 +30,7 @@ Light parsed(const std::string& keys) {
     return l;
 }
 
-float denominator(const Light& l, float d) { return 1.0f / distanceFalloff(l, d); }
+float denominator(const Light& l, float d) { return 1.0f / sourceFalloff(l, d); }
 
 std::string light(const std::string& origin, const std::string& keys, const std::string& cls = "light") {
     return "{\n\"classname\" \"" + cls + "\"\n\"origin\" \"" + origin + "\"\n" + keys + "}\n";
@@ -73,9 +73,9 @@ TEST(Falloff, HardFalloffReachesZeroSmoothly) {
     Light l = parsed("\"_fifty_percent_distance\" \"200\"\n\"_zero_percent_distance\" \"600\"\n\"_hardfalloff\" \"1\"\n");
     EXPECT_FLOAT_EQ(l.fadeStart, 0.75f * 600 + 0.25f * 200);
     EXPECT_FLOAT_EQ(l.fadeEnd, 600);
-    EXPECT_FLOAT_EQ(distanceFalloff(l, 600), 0.0f);
-    EXPECT_FLOAT_EQ(distanceFalloff(l, 700), 0.0f);
-    EXPECT_NEAR(distanceFalloff(l, l.fadeStart), 1.0f / denominator(Light(parsed("\"_fifty_percent_distance\" \"200\"\n\"_zero_percent_distance\" \"600\"\n")), l.fadeStart), 1e-9f);
+    EXPECT_FLOAT_EQ(sourceFalloff(l, 600), 0.0f);
+    EXPECT_FLOAT_EQ(sourceFalloff(l, 700), 0.0f);
+    EXPECT_NEAR(sourceFalloff(l, l.fadeStart), 1.0f / denominator(Light(parsed("\"_fifty_percent_distance\" \"200\"\n\"_zero_percent_distance\" \"600\"\n")), l.fadeStart), 1e-9f);
     // Continuous, and flat at both ends of the fade.
     const float h = 0.01f;
     for (float e : {l.fadeStart, l.fadeEnd}) {
@@ -142,7 +142,7 @@ TEST(FalloffMap, HardFalloffLightIsZeroPastItsZeroDistance) {
         ASSERT_TRUE(p.has_value());
         glm::vec3 toL = glm::vec3(0, 0, 64) - p->origin;
         float d = glm::length(toL);
-        float expected = 100 * ratio * distanceFalloff(ref, d) * (toL.z / d);
+        float expected = 100 * ratio * sourceFalloff(ref, d) * (toL.z / d);
         EXPECT_NEAR(p->value.x, expected, 0.01f * expected + 1e-4f) << "d=" << d;
         if (d >= 400) {
             EXPECT_EQ(p->value.x, 0.0f) << "d=" << d;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/log.h"
+#include "light_model.h"
 #include "light_sources.h"
 #include "bsp/entities.h"
 
@@ -97,7 +98,11 @@ int main(int argc, char** argv) {
         const Curve& c = curves[ci];
         auto value = [&](float d) {
             if (c.q3linear) return std::max(0.0f, 300 * 7500 / 8000.0f - std::max(16.0f, d)) / (300 * 7500 / 8000.0f - 100);
-            return distanceFalloff(c.l, d) / distanceFalloff(c.l, 100);
+            if (!c.l.sourceFalloff) {
+                float dd = q3::q3Distance(c.l, d);
+                return 100.0f * 100.0f / (dd * dd);
+            }
+            return sourceFalloff(c.l, d) / sourceFalloff(c.l, 100);
         };
         float px = -1, py = -1;
         for (int x = L; x <= R; ++x) {

@@ -17,16 +17,10 @@ float fadeFactor(float d, float start, float end) {
     return 1.0f - t * t * t * (t * (6 * t - 15) + 10);
 }
 
-float distanceFalloff(const Light& l, float d) {
-    float f;
-    if (l.sourceFalloff) {
-        float dd = std::max(1.0f, d);
-        float denom = l.constantAttn + l.linearAttn * dd + l.quadraticAttn * dd * dd;
-        f = denom > 0 ? 1.0f / denom : 0.0f;
-    } else {
-        float dd = std::max(16.0f, std::sqrt(d * d + l.extraDist * l.extraDist));
-        f = 1.0f / (dd * dd);
-    }
+float sourceFalloff(const Light& l, float d) {
+    float dd = std::max(1.0f, d);
+    float denom = l.constantAttn + l.linearAttn * dd + l.quadraticAttn * dd * dd;
+    float f = denom > 0 ? 1.0f / denom : 0.0f;
     if (l.fadeEnd > 0) f *= fadeFactor(d, l.fadeStart, l.fadeEnd);
     return f;
 }

@@ -65,10 +65,11 @@ struct Light {
     float coneInnerCos = 1, coneOuterCos = 1, coneExponent = 0;
 };
 
-// Distance attenuation of a point or spot light at distance d, q3map2's
-// or Source's, including any fade: the factor the light's photons (or
-// Source intensity) are multiplied by before the angle term.
-float distanceFalloff(const Light& l, float d);
+// Source-style distance attenuation at distance d: 1 / (c + l d + q d^2)
+// with d at least 1, times the fade when one is set; the factor the light's
+// intensity is multiplied by before the angle term. (q3map2's own inverse
+// square is in the light model, kept in its operation order.)
+float sourceFalloff(const Light& l, float d);
 // Source spot cone factor for cos(angle from the axis): 1 inside the inner
 // cone, ((dot - cos outer) / (cos inner - cos outer))^exponent between,
 // 0 outside; times dot, as VRAD does.

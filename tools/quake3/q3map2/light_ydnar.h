@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "bsp/bsp_tree.h"
+#include "light_model.h"
 #include "light_options.h"
 #include "light_sources.h"
 #include "trace/trace_scene.h"
@@ -97,34 +98,13 @@ public:
     const std::vector<Light>& lights() const { return lights_; }
 
 private:
-    // Returns the unoccluded contribution and fills the shadow ray; false
-    // when the light cannot reach the sample at all.
-    bool contribution(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& color, glm::vec3& dir,
-                      Ray& ray) const;
-    // The parts of contribution() for an area light (without -faster), so
-    // form factors can be computed in batches between them: reach() decides
-    // whether the light can matter and where the form factor is taken;
-    // finish() turns the factor into light and the shadow ray.
-    bool areaReach(const Light& l, const SurfaceSample& s, const SampleFlags& f, glm::vec3& pushed,
-                   glm::vec3& dir) const;
-    bool areaFinish(const Light& l, const SurfaceSample& s, const SampleFlags& f, float factor, const glm::vec3& dir,
-                    glm::vec3& color, glm::vec3& dirOut, Ray& ray) const;
-    // One light at one grid point: Accept with the pending contribution and
-    // shadow ray, Reject, or for an area light NeedsFactor with the point the
-    // form factor is taken at (`pushed`) and the direction to the light
-    // (pend.dir); pointAreaFinish() then takes the factor (so callers may
-    // compute factors in batches).
+    // A grid point's pending light: what arrives and how to trace it.
     struct PointPending {
         glm::vec3 color{0}, dir{0};
         Ray ray;
         int skyShader = -1;
         bool sun = false;
     };
-    enum class PointStep { Reject, Accept, NeedsFactor };
-    PointStep pointLight(const Light& l, const glm::vec3& p, int cluster, PointPending& pend, glm::vec3& pushed) const;
-    PointStep pointAreaFinish(const Light& l, const glm::vec3& p, float factor, PointPending& pend) const;
-    // The cut-off, colour and shadow ray every light type shares.
-    PointStep finishPoint(const Light& l, const glm::vec3& p, float add, PointPending& pend) const;
     // Shadow tests of one point's pending lights into scratch.trans.
     void tracePending(PointScratch& scratch) const;
 
@@ -138,13 +118,11 @@ public:
     };
 
 private:
-    // The tail every light type shares: cut-off, colour, direction, ray.
-    bool finishContribution(const Light& l, const SurfaceSample& s, float add, const glm::vec3& dir,
-                            const glm::vec3& target, glm::vec3& color, glm::vec3& dirOut, Ray& ray) const;
     const TraceScene& scene_;
     const BspTree& tree_;
     const std::vector<Light>& lights_;
     const LightOptions& opt_;
+    LightModel model_;
     mutable std::atomic<uint64_t> rays_{0};
 };
 
