@@ -221,3 +221,51 @@ TEST(FalloffMap, MapsWithoutTheKeysAreByteIdenticalToBefore) {
     EXPECT_EQ(b.size(), 56968u);
     EXPECT_EQ(h, 0x782469098a5d2424ull);
 }
+
+// Jittered suns (light_environment SunSpreadAngle, a spot with _sun and
+// _deviance): the copies share the light and lie within the spread of the
+// main direction, spread over it rather than along one line.
+TEST(SunJitter, CopiesShareTheLightWithinTheSpread) {
+    CaptureLog log;
+    auto ents = parseEntities(
+        "{\n\"classname\" \"worldspawn\"\n}\n" +
+            light("0 0 0", "\"angles\" \"-60 45 0\"\n\"_light\" \"255 255 255 200\"\n\"SunSpreadAngle\" \"10\"\n"
+                           "\"_ambient\" \"0 0 0 0\"\n",
+                  "light_environment") +
+            light("0 0 0", "\"target\" \"t\"\n\"_sun\" \"1\"\n\"_samples\" \"8\"\n\"_deviance\" \"4\"\n\"light\" \"100\"\n") +
+            "{\n\"classname\" \"target_position\"\n\"targetname\" \"t\"\n\"origin\" \"0 0 -100\"\n}\n",
+        "t", log);
+    std::vector<Light> lights = createEntityLights(ents, LightOptions{}, log);
+    std::vector<Light> env, spot;
+    for (const Light& l : lights) {
+        ASSERT_EQ(l.type, LightType::Sun);
+        (l.normal.z > 0.9f ? spot : env).push_back(l);
+    }
+    ASSERT_EQ(env.size(), 16u);
+    ASSERT_EQ(spot.size(), 8u);
+    auto check = [](const std::vector<Light>& suns, glm::vec3 base, float halfAngleDeg, float total) {
+        SCOPED_TRACE(halfAngleDeg);
+        float sum = 0, farthest = 0;
+        glm::vec3 mean(0);
+        for (const Light& l : suns) {
+            sum += l.photons;
+            float a = glm::degrees(std::acos(std::clamp(glm::dot(l.normal, base), -1.0f, 1.0f)));
+            farthest = std::max(farthest, a);
+            mean += l.normal;
+        }
+        EXPECT_NEAR(sum, total, 1e-3f * total);
+        EXPECT_EQ(suns[0].normal, base);  // the first copy is the direction itself
+        // Offsets of azimuth and elevation up to the half angle each: at most
+        // sqrt(2) of it away, and more than a tenth of it on average.
+        EXPECT_LE(farthest, halfAngleDeg * 1.42f);
+        EXPECT_GT(farthest, halfAngleDeg * 0.3f);
+        EXPECT_GT(glm::dot(glm::normalize(mean), base), std::cos(glm::radians(halfAngleDeg)));
+    };
+    // The entity's angles: pitch -60 (Source: negative looks down, so the
+    // light shines from below here), yaw 45.
+    float pr = glm::radians(60.0f), yr = glm::radians(45.0f);
+    glm::vec3 toSun = -glm::vec3(std::cos(pr) * std::cos(yr), std::cos(pr) * std::sin(yr), std::sin(pr));
+    EXPECT_NEAR(glm::dot(env[0].normal, toSun), 1.0f, 1e-5f);
+    check(env, env[0].normal, 5.0f, 200.0f);
+    check(spot, glm::vec3(0, 0, 1), 4.0f, 8 * 100.0f / 8);
+}

@@ -115,18 +115,9 @@ void addEnvironmentLights(const Entity& e, size_t index, const LightOptions& opt
     float spread = float(e.number("SunSpreadAngle").value_or(0));
     int samples = spread > 0 ? 16 : 1;
     std::mt19937 rng(uint32_t(0x70000 + index));
-    std::uniform_real_distribution<float> U(-1, 1);
     float dev = glm::radians(spread) * 0.5f;
     for (int k = 0; k < samples; ++k) {
-        glm::vec3 d = toSun;
-        if (k > 0) {
-            float hd = std::sqrt(d.x * d.x + d.y * d.y), a = std::atan2(d.y, d.x), el = std::atan2(d.z, hd), da, de;
-            do {
-                da = U(rng) * dev;
-                de = U(rng) * dev;
-            } while (da * da + de * de > dev * dev);
-            d = {std::cos(a + da) * std::cos(el + de), std::sin(a + da) * std::cos(el + de), std::sin(el + de)};
-        }
+        glm::vec3 d = k > 0 ? jitteredDirection(toSun, dev, rng) : toSun;
         Light sun;
         sun.type = LightType::Sun;
         sun.normal = glm::normalize(d);
@@ -317,22 +308,10 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
                     sun.type = LightType::Sun;
                     sun.color = l.color;
                     std::mt19937 rng(uint32_t(0x50000 + ei));
-                    std::uniform_real_distribution<float> U(-1, 1);
                     float dev = deviance * 3.14159265358979323846f / 180.0f;
                     glm::vec3 base = -l.normal;
                     for (int k = 0; k < samples; ++k) {
-                        glm::vec3 dir = base;
-                        if (k > 0 && dev > 0) {
-                            float hd = std::sqrt(base.x * base.x + base.y * base.y);
-                            float a = std::atan2(base.y, base.x), el = std::atan2(base.z, hd), da, de;
-                            do {
-                                da = U(rng) * dev;
-                                de = U(rng) * dev;
-                            } while (da * da + de * de > dev * dev);
-                            a += da;
-                            el += de;
-                            dir = {std::cos(a) * std::cos(el), std::sin(a) * std::cos(el), std::sin(el)};
-                        }
+                        glm::vec3 dir = k > 0 && dev > 0 ? jitteredDirection(base, dev, rng) : base;
                         sun.normal = glm::normalize(dir);
                         sun.origin = sun.normal * kWorldEnvelope;
                         sun.photons = intensity * opt.skyScale * opt.scale;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -79,6 +80,10 @@ float fadeFactor(float d, float start, float end);
 // Reads the Source falloff keys of a light entity into l; returns false when
 // the entity has none of them (the light keeps q3map2's model).
 bool parseSourceFalloff(const Entity& e, Light& l, Log& log);
+
+// A direction within `deviance` radians of `direction` (uniform over the disk
+// of azimuth and elevation offsets), for the jittered copies of a sun.
+glm::vec3 jitteredDirection(const glm::vec3& direction, float deviance, std::mt19937& rng);
 
 struct LightCounts {
     size_t point = 0, spot = 0, area = 0, sun = 0, culled = 0;

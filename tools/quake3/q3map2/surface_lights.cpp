@@ -24,24 +24,30 @@ glm::vec3 sphericalDirection(float angle, float elevation) {
     return {std::cos(angle) * std::cos(elevation), std::sin(angle) * std::cos(elevation), std::sin(elevation)};
 }
 
+}  // namespace
+
+glm::vec3 jitteredDirection(const glm::vec3& direction, float deviance, std::mt19937& rng) {
+    std::uniform_real_distribution<float> U(-1, 1);
+    float d = std::sqrt(direction.x * direction.x + direction.y * direction.y);
+    float angle = std::atan2(direction.y, direction.x), elevation = std::atan2(direction.z, d);
+    float da, de;
+    do {
+        da = U(rng) * deviance;
+        de = U(rng) * deviance;
+    } while (da * da + de * de > deviance * deviance);
+    return sphericalDirection(angle + da, elevation + de);
+}
+
+namespace {
+
 // One sun, or `samples` jittered within `deviance` radians, each with an
 // equal share of the light. The jitter is seeded by the caller.
 void addSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec3& color, float photons, float deviance,
              int samples, int skyShader, std::mt19937& rng, float skyScale) {
     samples = std::max(1, samples);
-    std::uniform_real_distribution<float> U(-1, 1);
     for (int i = 0; i < samples; ++i) {
         glm::vec3 dir = direction;
-        if (i > 0 && deviance > 0) {
-            float d = std::sqrt(direction.x * direction.x + direction.y * direction.y);
-            float angle = std::atan2(direction.y, direction.x), elevation = std::atan2(direction.z, d);
-            float da, de;
-            do {
-                da = U(rng) * deviance;
-                de = U(rng) * deviance;
-            } while (da * da + de * de > deviance * deviance);
-            dir = sphericalDirection(angle + da, elevation + de);
-        }
+        if (i > 0 && deviance > 0) dir = jitteredDirection(direction, deviance, rng);
         Light l;
         l.type = LightType::Sun;
         l.normal = glm::normalize(dir);
