@@ -25,6 +25,7 @@
 #include "light_floodlight.h"
 #include "light_options.h"
 #include "light_trace.h"
+#include "light_finish.h"
 #include "light_vertex.h"
 #include "lightmaps_ydnar.h"
 #include "luxel_lighting.h"
@@ -329,26 +330,159 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
     return out;
 }
 
+namespace {
+
+// Worldspawn's ambient and minimum light (_ambient, _color, _minlight,
+// _minvertexlight, _mingridlight), as q3map2 reads them.
+struct WorldLight {
+    glm::vec3 ambient{0}, minLight{0}, minVertex{0}, minGrid{0};
+};
+
+WorldLight worldLight(const std::vector<Entity>& entities) {
+    WorldLight w;
+    const Entity* world = entities.empty() ? nullptr : &entities[0];
+    if (!world) return w;
+    glm::vec3 color = vecKey(*world, "_color", glm::vec3(0));
+    if (glm::length(color) == 0) color = glm::vec3(1);
+    w.ambient = color * firstNumber(*world, {"_ambient", "ambient"}, 0);
+    if (auto v = world->number("_minlight")) w.minLight = w.minVertex = w.minGrid = color * float(*v);
+    if (auto v = world->number("_minvertexlight")) w.minVertex = color * float(*v);
+    if (auto v = world->number("_mingridlight")) w.minGrid = color * float(*v);
+    return w;
+}
+
+// Times the stages of a run into its summary.
+class StageClock {
+public:
+    explicit StageClock(RunSummary& s) : summary_(s), start_(std::chrono::steady_clock::now()) {}
+    void end(const char* name) {
+        auto now = std::chrono::steady_clock::now();
+        summary_.addStage(name, std::chrono::duration<double>(now - start_).count());
+        start_ = now;
+    }
+
+private:
+    RunSummary& summary_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+// Surface settings, lightmap layout and the sample point of every luxel.
+void layoutPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, ThreadPool& pool, Log& log,
+                LightRun& run) {
+    run.settings = resolveSurfaceSettings(in, opt, log);
+    std::vector<Vec3f> shadingNormals = smoothNormals(in.bsp, run.settings);
+    run.layout = layoutLightmaps(in.bsp, run.settings, opt, log, &shadingNormals);
+    LightmapLayout& layout = run.layout;
+    if (layout.grownSurfaces)
+        log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
+                           "(-debugsamplesize lists them)",
+                           layout.grownSurfaces, opt.lightmapSize));
+    {
+        Progress progress(log, "mapping luxels", layout.raws.size());
+        pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
+            mapLuxels(layout.raws[i], in.bsp, tree);
+            progress.advance();
+        }, 4);
+    }
+    size_t luxels = 0, mapped = 0, solid = 0;
+    for (const RawLightmap& r : layout.raws) {
+        luxels += r.luxelCount();
+        for (size_t i = 0; i < r.luxelCount(); ++i) {
+            if (r.luxelTri[i] < 0) continue;
+            ++mapped;
+            solid += r.samples[i].cluster < 0;
+        }
+    }
+    log.info(format("%zu raw lightmaps, %zu luxels, %zu mapped, %zu in solid", layout.raws.size(), luxels, mapped,
+                    solid));
+    run.summary.addCount("raw lightmaps", layout.raws.size());
+    run.summary.addCount("luxels", luxels);
+}
+
+// Light from every light source on luxels and on vertex-lit vertices.
+void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
+                ThreadPool& pool, Log& log, LightRun& run) {
+    const LightmapLayout& layout = run.layout;
+    run.stores.resize(layout.raws.size());
+    size_t luxels = 0;
+    for (const RawLightmap& r : layout.raws) luxels += r.luxelCount();
+    if (!opt.noLightmaps) {
+        LuxelLightingContext ctx{in.bsp, tree, illum, opt};
+        Progress progress(log, "illuminating luxels", luxels);
+        pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
+            lightLuxelsDirect(layout.raws[i], run.stores[i], ctx);
+            progress.advance(layout.raws[i].luxelCount());
+        }, 1);
+    } else {
+        for (size_t i = 0; i < layout.raws.size(); ++i)
+            run.stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
+    }
+    run.vertexes.resize(in.bsp.drawVerts.size());
+    VertexLightStats stats;
+    lightVertexesDirect(in.bsp, run.settings, illum, tree, opt, pool, run.vertexes, &stats);
+    run.summary.addCount("vertexes lit", stats.litVertexes);
+}
+
+// Ambient, floodlight, dirt, minimum light and seams, once, after all light.
+void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldLight& world,
+                ThreadPool& pool, LightRun& run) {
+    std::optional<Floodlight> flood = floodlightSettings(in.entities, opt);
+    FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr};
+    pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
+        finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
+    }, 1);
+    finishVertexes(in.bsp, run.settings, run.layout, run.stores, run.vertexes, world.ambient, world.minVertex, opt);
+}
+
+// The light grid (lump 15) from its own copy of the lights, whose envelopes
+// follow -fastgrid rather than -fast. Returns the rays it traced.
+uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                  std::vector<Light> gridLights, const WorldLight& world, ThreadPool& pool, Log& log, LightRun& run) {
+    if (opt.noGrid || in.bsp.models.empty()) return 0;
+    GridLayout grid = layoutGrid(in.bsp, in.entities);
+    if (grid.sizeChanged && !run.entities.empty()) {
+        run.entities[0].set("gridsize",
+                            format("%.0f %.0f %.0f", double(grid.size.x), double(grid.size.y), double(grid.size.z)));
+        log.info(format("grid size grown to %s to stay under %zu points", run.entities[0].value("gridsize").c_str(),
+                        kMaxGridPoints));
+    }
+    setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt, nullptr);
+    Illuminator gridIllum(scene, tree, gridLights, opt);
+    run.grid = computeGrid(grid, gridIllum, tree, world.ambient, world.minGrid, opt, pool, log);
+    run.summary.addCount("grid points", run.grid.size());
+    return gridIllum.raysTraced();
+}
+
+// Bytes from the float stores: lightmap pages (lump 14 or external), vertex
+// colours, the grid lump, and the entity lump when it changed.
+void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, LightRun& run) {
+    ColorConversion cc = ColorConversion::fromOptions(opt);
+    Bsp& out = run.bsp;
+    // As q3map2: -external, and any page size but the engine's 128, keep the
+    // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
+    run.external_ = opt.external || opt.lightmapSize != kLightmapPageSize;
+    run.stored = storeLightmaps(out, run.layout, run.stores, opt, cc, &pool);
+    out.lightmaps.clear();
+    if (!run.external())
+        for (size_t p = 0; p < run.stored.pages.size(); ++p) {
+            out.lightmaps.insert(out.lightmaps.end(), run.stored.pages[p].begin(), run.stored.pages[p].end());
+            if (opt.deluxe)
+                out.lightmaps.insert(out.lightmaps.end(), run.stored.deluxePages[p].begin(), run.stored.deluxePages[p].end());
+        }
+    encodeVertexColors(out, run.settings, run.layout, run.vertexes, opt, cc);
+    if (!run.grid.empty() || (!opt.noGrid && !in.bsp.models.empty())) out.lightGrid = encodeGrid(run.grid, opt, cc);
+    if (unparseEntities(run.entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(run.entities));
+    run.summary.addCount("lightmap pages", run.stored.pages.size());
+}
+
+}  // namespace
+
+// The passes, in the order later passes rely on: layout; direct light on
+// luxels and vertexes; (bounce); finishing terms; grid; encoders.
 LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log) {
     LightRun run;
-    RunSummary& summary = run.summary;
-    auto stageStart = std::chrono::steady_clock::now();
-    auto endStage = [&](const char* name) {
-        auto now = std::chrono::steady_clock::now();
-        summary.addStage(name, std::chrono::duration<double>(now - stageStart).count());
-        stageStart = now;
-    };
-    // Worldspawn ambient and minimum light.
-    const Entity* world = in.entities.empty() ? nullptr : &in.entities[0];
-    glm::vec3 worldColor = world ? vecKey(*world, "_color", glm::vec3(0)) : glm::vec3(0);
-    if (glm::length(worldColor) == 0) worldColor = glm::vec3(1);
-    glm::vec3 ambient = worldColor * (world ? firstNumber(*world, {"_ambient", "ambient"}, 0) : 0.0f);
-    glm::vec3 minLight(0), minVertex(0), minGrid(0);
-    if (world) {
-        if (auto v = world->number("_minlight")) minLight = minVertex = minGrid = worldColor * float(*v);
-        if (auto v = world->number("_minvertexlight")) minVertex = worldColor * float(*v);
-        if (auto v = world->number("_mingridlight")) minGrid = worldColor * float(*v);
-    }
+    StageClock clock(run.summary);
+    const WorldLight world = worldLight(in.entities);
 
     BspTree tree(in.bsp);
     tree.setOpaqueBrushes(opaqueBrushes(in));
@@ -365,103 +499,31 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     log.info(format("lights: %zu point, %zu spot, %zu area, %zu sun/sky (entity lights from %s)", counts.point,
                     counts.spot, counts.area, counts.sun, in.lights.lightSource.c_str()));
     std::unique_ptr<TraceScene> scene = buildLightTraceScene(in, opt, log);
-    endStage("lights and trace scene");
-
-    ColorConversion cc = ColorConversion::fromOptions(opt);
+    const std::vector<Light> gridLights = lights;
+    clock.end("lights and trace scene");
     run.bsp = in.bsp;
     run.entities = in.entities;
-    Bsp& out = run.bsp;
-    std::vector<Entity>& entities = run.entities;
 
-    // Light grid.
-    uint64_t rays = 0;
-    if (!opt.noGrid && !in.bsp.models.empty()) {
-        GridLayout grid = layoutGrid(in.bsp, in.entities);
-        if (grid.sizeChanged && !entities.empty()) {
-            entities[0].set("gridsize", format("%.0f %.0f %.0f", double(grid.size.x), double(grid.size.y), double(grid.size.z)));
-            log.info(format("grid size grown to %s to stay under %zu points", entities[0].value("gridsize").c_str(),
-                            kMaxGridPoints));
-        }
-        std::vector<Light> gridLights = lights;
-        setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt, nullptr);
-        Illuminator gridIllum(*scene, tree, gridLights, opt);
-        run.grid = computeGrid(grid, gridIllum, tree, ambient, minGrid, opt, pool, log);
-        out.lightGrid = encodeGrid(run.grid, opt, cc);
-        rays += gridIllum.raysTraced();
-        summary.addCount("grid points", run.grid.size());
-        endStage("light grid");
-    }
+    layoutPass(in, opt, tree, pool, log, run);
+    clock.end("lightmap layout");
 
-    // Lightmaps.
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt, &counts);
     Illuminator illum(*scene, tree, lights, opt);
-    run.settings = resolveSurfaceSettings(in, opt, log);
-    const std::vector<SurfaceSettings>& settings = run.settings;
-    std::vector<Vec3f> shadingNormals = smoothNormals(in.bsp, settings);
-    run.layout = layoutLightmaps(in.bsp, settings, opt, log, &shadingNormals);
-    LightmapLayout& layout = run.layout;
-    if (layout.grownSurfaces)
-        log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
-                           "(-debugsamplesize lists them)",
-                           layout.grownSurfaces, opt.lightmapSize));
-    size_t luxels = 0, mappedLuxels = 0, solidLuxels = 0;
-    for (const RawLightmap& r : layout.raws) luxels += r.luxelCount();
-    {
-        Progress progress(log, "mapping luxels", layout.raws.size());
-        pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
-            mapLuxels(layout.raws[i], in.bsp, tree);
-            progress.advance();
-        }, 4);
-    }
-    for (const RawLightmap& r : layout.raws)
-        for (size_t i = 0; i < r.luxelCount(); ++i) {
-            if (r.luxelTri[i] < 0) continue;
-            ++mappedLuxels;
-            solidLuxels += r.samples[i].cluster < 0;
-        }
-    log.info(format("%zu raw lightmaps, %zu luxels, %zu mapped, %zu in solid", layout.raws.size(), luxels, mappedLuxels,
-                    solidLuxels));
-    endStage("lightmap layout");
-    std::vector<LuxelStore>& stores = run.stores;
-    stores.resize(layout.raws.size());
-    if (!opt.noLightmaps) {
-        std::optional<Floodlight> flood = floodlightSettings(in.entities, opt);
-        LuxelLightingContext ctx{in.bsp, tree, *scene, illum, opt, ambient, minLight, flood ? &*flood : nullptr};
-        Progress progress(log, "illuminating luxels", luxels);
-        pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
-            illuminateRawLightmap(layout.raws[i], i, stores[i], ctx);
-            progress.advance(layout.raws[i].luxelCount());
-        }, 1);
-    } else {
-        for (size_t i = 0; i < layout.raws.size(); ++i) stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
-    }
-    endStage("luxels");
+    directPass(in, opt, tree, illum, pool, log, run);
+    clock.end("direct light");
 
-    VertexLightStats vstats;
-    run.vertexLight = illuminateVertexes(out, settings, layout, stores, illum, tree, ambient, minVertex, opt, cc, pool, &vstats);
-    endStage("vertexes");
+    finishPass(in, opt, *scene, world, pool, run);
+    clock.end("finishing");
+
+    uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, pool, log, run);
+    clock.end("light grid");
+
+    encodePass(in, opt, pool, run);
+    clock.end("encode");
     rays += illum.raysTraced();
-
-    // As q3map2: -external, and any page size but the engine's 128, keep the
-    // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
-    run.external_ = opt.external || opt.lightmapSize != kLightmapPageSize;
-    run.stored = storeLightmaps(out, layout, stores, opt, cc, &pool);
-    out.lightmaps.clear();
-    if (!run.external())
-        for (size_t p = 0; p < run.stored.pages.size(); ++p) {
-            out.lightmaps.insert(out.lightmaps.end(), run.stored.pages[p].begin(), run.stored.pages[p].end());
-            if (opt.deluxe)
-                out.lightmaps.insert(out.lightmaps.end(), run.stored.deluxePages[p].begin(), run.stored.deluxePages[p].end());
-        }
-    if (unparseEntities(entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(entities));
-    endStage("store lightmaps");
-    summary.addCount("raw lightmaps", layout.raws.size());
-    summary.addCount("luxels", luxels);
-    summary.addCount("lightmap pages", run.stored.pages.size());
-    summary.addCount("vertexes lit", vstats.litVertexes);
-    summary.addCount("lights", lights.size());
-    summary.addCount("lights culled", counts.culled);
-    summary.addCount("rays traced", rays);
+    run.summary.addCount("lights", lights.size());
+    run.summary.addCount("lights culled", counts.culled);
+    run.summary.addCount("rays traced", rays);
     return run;
 }
 
@@ -590,8 +652,8 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
     }
     out.emplace_back("lightmaps.rgbe", encodeRgbeSet(rgbe));
     std::vector<float> verts;
-    verts.reserve(run.vertexLight.size() * 3);
-    for (const glm::vec3& v : run.vertexLight)
+    verts.reserve(run.vertexes.light.size() * 3);
+    for (const glm::vec3& v : run.vertexes.light)
         for (int c = 0; c < 3; ++c) verts.push_back(v[c] / 255.0f);
     out.emplace_back("vertexlight.q3lf", encodeFloatSidecar("VERT", 3, verts));
     std::vector<float> grid;

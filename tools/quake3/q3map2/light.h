@@ -25,7 +25,7 @@ struct LightRun {
     std::vector<LuxelStore> stores;
     StoredLightmaps stored;
     std::vector<GridSample> grid;
-    std::vector<glm::vec3> vertexLight;
+    VertexStore vertexes;
     RunSummary summary;
     bool external_ = false;
     bool external() const { return external_; }

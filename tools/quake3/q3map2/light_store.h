@@ -1,6 +1,13 @@
-// The float store: linear HDR light per luxel (on q3map2's 0..255 scale,
-// unclamped), the weighted light direction for deluxe maps, and room for
-// three radiosity-normal-mapping basis values per bumped luxel.
+// The float stores: light kept as linear light (q3map2's 0..255 scale,
+// unclamped) per luxel and per vertex, in the stages a light run fills them:
+//   direct    light from the light sources, with shadows, samples and filter
+//             (the direct pass);
+//   indirect  bounced light (a bounce pass; empty until one runs);
+//   light     direct + indirect with the finishing terms (ambient,
+//             floodlight, dirt, minimum light, and for lightmaps the seam
+//             fill of unmapped luxels), what the encoders turn into bytes
+//             and the HDR sidecars hold.
+// Light is turned into bytes only by the encoders, never inside a pass.
 #pragma once
 
 #include <array>
@@ -12,8 +19,10 @@ namespace q3 {
 
 struct LuxelStore {
     int width = 0, height = 0;
-    std::vector<glm::vec3> light;  // flat (non-directional) value
-    std::vector<glm::vec3> dir;    // brightness-weighted direction sum; empty unless directional
+    std::vector<glm::vec3> direct;
+    std::vector<glm::vec3> indirect;  // empty until a bounce pass fills it
+    std::vector<glm::vec3> light;
+    std::vector<glm::vec3> dir;       // brightness-weighted light direction sum; empty unless directional
     std::array<std::vector<glm::vec3>, 3> basis;  // RNM basis values; empty unless bumped
 
     // `directional`: keep the light direction (-deluxe needs it; nothing
@@ -22,12 +31,31 @@ struct LuxelStore {
         width = w;
         height = h;
         const size_t n = size_t(w) * size_t(h);
+        direct.assign(n, glm::vec3(0));
+        indirect.clear();
         light.assign(n, glm::vec3(0));
         dir.assign(directional ? n : 0, glm::vec3(0));
         for (auto& b : basis) b.assign(bumped ? n : 0, glm::vec3(0));
     }
+    size_t size() const { return direct.size(); }
     bool directional() const { return !dir.empty(); }
     bool bumped() const { return !basis[0].empty(); }
+    // Direct plus indirect light of luxel i, before the finishing terms.
+    glm::vec3 raw(size_t i) const { return indirect.empty() ? direct[i] : direct[i] + indirect[i]; }
+};
+
+// Per drawvert, the same stages for vertex light. Vertices of lightmapped
+// surfaces take `light` from their lightmap after it is finished.
+struct VertexStore {
+    std::vector<glm::vec3> direct;
+    std::vector<glm::vec3> indirect;
+    std::vector<glm::vec3> light;
+    void resize(size_t n) {
+        direct.assign(n, glm::vec3(0));
+        indirect.clear();
+        light.assign(n, glm::vec3(0));
+    }
+    glm::vec3 raw(size_t i) const { return indirect.empty() ? direct[i] : direct[i] + indirect[i]; }
 };
 
 }  // namespace q3

@@ -8,53 +8,19 @@
 
 namespace q3 {
 
-namespace {
-
-glm::vec3 sampleStore(const LuxelStore& st, glm::vec2 p) {
-    float fx = std::clamp(p.x, 0.0f, float(st.width - 1)), fy = std::clamp(p.y, 0.0f, float(st.height - 1));
-    int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, st.width - 1), y1 = std::min(y0 + 1, st.height - 1);
-    float tx = fx - float(x0), ty = fy - float(y0);
-    auto at = [&](int x, int y) { return st.light[size_t(y) * size_t(st.width) + size_t(x)]; };
-    return (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
+bool vertexLightWanted(const SurfaceSettings& ss) {
+    return ss.lighting != SurfaceLighting::None && !(ss.shader && ss.shader->noVertexLight);
 }
 
-}  // namespace
-
-std::vector<glm::vec3> illuminateVertexes(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
-                                          const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                                          const Illuminator& illum, const BspTree& tree, const glm::vec3& ambient,
-                                          const glm::vec3& minVertexLight, const LightOptions& opt,
-                                          const ColorConversion& cc, ThreadPool& pool, VertexLightStats* stats) {
-    std::vector<glm::vec3> light(bsp.drawVerts.size(), glm::vec3(0));
-    std::atomic<size_t> lit{0}, fromLightmap{0};
+void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
+                         const BspTree& tree, const LightOptions& opt, ThreadPool& pool, VertexStore& vertexes,
+                         VertexLightStats* stats) {
+    std::atomic<size_t> lit{0};
+    if (opt.noVertex) return;
     pool.forEach(bsp.surfaces.size(), [&](size_t si, unsigned) {
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];
-        if (ss.lighting == SurfaceLighting::None || (ss.shader && ss.shader->noVertexLight)) return;
-        float scale = (ss.shader ? ss.shader->vertexScale : 1.0f) * opt.vertexScale;
-        if (ss.lighting == SurfaceLighting::Lightmap) {
-            int r = layout.surfaceRaw[si];
-            if (r < 0) return;
-            for (int v = 0; v < s.numVerts; ++v) {
-                glm::vec3 c = sampleStore(stores[size_t(r)], layout.raws[size_t(r)].vertexLuxel(bsp, uint32_t(si), v));
-                light[size_t(s.firstVert + v)] = c;
-                BspDrawVert& dv = bsp.drawVerts[size_t(s.firstVert + v)];
-                auto b = colorToBytes(c, scale, cc);
-                dv.color[0] = b[0];
-                dv.color[1] = b[1];
-                dv.color[2] = b[2];
-            }
-            fromLightmap += size_t(s.numVerts);
-            return;
-        }
-        if (opt.noVertex) {
-            if (opt.constantVertexLight) {
-                uint8_t v = uint8_t(std::clamp(*opt.constantVertexLight * 255.0f, 0.0f, 255.0f));
-                for (int k = 0; k < s.numVerts; ++k)
-                    for (int c = 0; c < 3; ++c) bsp.drawVerts[size_t(s.firstVert + k)].color[c] = v;
-            }
-            return;
-        }
+        if (!vertexLightWanted(ss) || ss.lighting != SurfaceLighting::Vertex) return;
         std::vector<SurfaceSample> samples(size_t(s.numVerts));
         glm::vec3 mins(1e30f), maxs(-1e30f);
         std::vector<int> clusters;
@@ -86,22 +52,36 @@ std::vector<glm::vec3> illuminateVertexes(Bsp& bsp, const std::vector<SurfaceSet
             flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
             illum.illuminate(samples, flags, illum.candidates(mins, maxs, clusters), out);
         }
+        for (int k = 0; k < s.numVerts; ++k) vertexes.direct[size_t(s.firstVert + k)] = out[size_t(k)].color;
+        lit += size_t(s.numVerts);
+    }, 16);
+    if (stats) stats->litVertexes = lit;
+}
+
+void encodeVertexColors(Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                        const VertexStore& vertexes, const LightOptions& opt, const ColorConversion& cc) {
+    for (size_t si = 0; si < bsp.surfaces.size(); ++si) {
+        const BspSurface& s = bsp.surfaces[si];
+        const SurfaceSettings& ss = settings[si];
+        if (!vertexLightWanted(ss)) continue;
+        if (ss.lighting == SurfaceLighting::Lightmap && layout.surfaceRaw[si] < 0) continue;
+        if (ss.lighting == SurfaceLighting::Vertex && opt.noVertex) {
+            if (opt.constantVertexLight) {
+                uint8_t v = uint8_t(std::clamp(*opt.constantVertexLight * 255.0f, 0.0f, 255.0f));
+                for (int k = 0; k < s.numVerts; ++k)
+                    for (int c = 0; c < 3; ++c) bsp.drawVerts[size_t(s.firstVert + k)].color[c] = v;
+            }
+            continue;
+        }
+        float scale = (ss.shader ? ss.shader->vertexScale : 1.0f) * opt.vertexScale;
         for (int k = 0; k < s.numVerts; ++k) {
-            glm::vec3 c = glm::max(out[size_t(k)].color + ambient, minVertexLight);
-            light[size_t(s.firstVert + k)] = c;
-            auto b = colorToBytes(c, scale, cc);
+            auto b = colorToBytes(vertexes.light[size_t(s.firstVert + k)], scale, cc);
             BspDrawVert& dv = bsp.drawVerts[size_t(s.firstVert + k)];
             dv.color[0] = b[0];
             dv.color[1] = b[1];
             dv.color[2] = b[2];
         }
-        lit += size_t(s.numVerts);
-    }, 16);
-    if (stats) {
-        stats->litVertexes = lit;
-        stats->lightmappedVertexes = fromLightmap;
     }
-    return light;
 }
 
 }  // namespace q3

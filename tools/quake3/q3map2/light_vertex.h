@@ -1,24 +1,34 @@
-// Vertex colours: computed at the vertices of vertex-lit surfaces, and
-// taken from the lightmap for lightmapped ones (as q3map2 does, for
-// renderers that fall back to vertex light).
+// Vertex light. The direct pass lights the vertices of vertex-lit surfaces
+// (each at one point pushed off the surface, as q3map2 does); lightmapped
+// surfaces' vertices take their lightmap's light in the finishing pass
+// (light_finish.h), for renderers that fall back to vertex light. The
+// encoder turns the finished light into the drawverts' colour bytes.
 #pragma once
 
 #include "color_convert.h"
+#include "light_store.h"
 #include "lightmaps_ydnar.h"
 #include "threads/thread_pool.h"
 
 namespace q3 {
 
 struct VertexLightStats {
-    size_t litVertexes = 0, lightmappedVertexes = 0;
+    size_t litVertexes = 0;
 };
 
-// Float vertex light per drawvert (0..255 scale), for HDR sidecars; the
-// BSP's vertex colours are written from it.
-std::vector<glm::vec3> illuminateVertexes(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
-                                          const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                                          const Illuminator& illum, const BspTree& tree, const glm::vec3& ambient,
-                                          const glm::vec3& minVertexLight, const LightOptions& opt,
-                                          const ColorConversion& cc, ThreadPool& pool, VertexLightStats* stats);
+// Whether a surface's vertex colours are written at all: not for surfaces
+// without light, nor for shaders with q3map_noVertexLight.
+bool vertexLightWanted(const SurfaceSettings& ss);
+
+// Direct light at the vertices of vertex-lit surfaces, into vertexes.direct.
+void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
+                         const BspTree& tree, const LightOptions& opt, ThreadPool& pool, VertexStore& vertexes,
+                         VertexLightStats* stats);
+
+// Writes the drawverts' RGB bytes from vertexes.light (scaled by the
+// shader's q3map_vertexScale and -vertexscale); with -novertex, vertex-lit
+// surfaces keep their colours or get the given constant.
+void encodeVertexColors(Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                        const VertexStore& vertexes, const LightOptions& opt, const ColorConversion& cc);
 
 }  // namespace q3

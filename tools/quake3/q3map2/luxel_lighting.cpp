@@ -6,10 +6,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 
-#include "light_dirt.h"
 #include "light_filter.h"
-#include "light_floodlight.h"
-#include "luxel_neighbours.h"
 
 namespace q3 {
 
@@ -60,7 +57,7 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
 
 }  // namespace
 
-void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const LuxelLightingContext& ctx) {
+void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx) {
     const LightOptions& opt = ctx.opt;
     store.resize(raw.width, raw.height, opt.deluxe);
     const bool directional = store.directional();
@@ -136,60 +133,10 @@ void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& 
         }
     }
 
-    // Ambient, minlight, dirt.
-    std::vector<float> dirt;
-    if (opt.dirty && !(raw.shader && raw.shader->noDirty)) {
-        dirt = dirtForSamples(raw.samples, ctx.scene, opt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
-        filterDirt(dirt, raw.width, raw.height, raw.samples);
-    }
-    std::vector<glm::vec3> flood;
-    if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight);
     for (size_t i : mapped) {
-        glm::vec3 c = lit[i].color + ctx.ambient;
-        if (!flood.empty()) c += flood[i];
-        if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
-        if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
-        c = glm::max(c, ctx.minLight);
-        store.light[i] = c;
+        store.direct[i] = lit[i].color;
         if (directional) store.dir[i] = lit[i].dir;
     }
-
-    std::vector<uint8_t> valid(n, 0);
-    for (size_t i : mapped) valid[i] = 1;
-
-    // Unmapped luxels take the average of mapped neighbours so the engine's
-    // bilinear filter never pulls black into a surface edge. With -dark
-    // ("dark lightmap seams", as q3map2) the average also counts the ambient
-    // light twice, so seams darken towards ambient; minlight still holds.
-    for (int pass = 0; pass < 4; ++pass) {
-        std::vector<size_t> filled;
-        std::vector<glm::vec3> values, dirs;
-        for (size_t i = 0; i < n; ++i) {
-            if (valid[i]) continue;
-            glm::vec3 sum(0), dsum(0);
-            int count = 0;
-            forEachNeighbour(raw.width, raw.height, i, [&](size_t j, int, int) {
-                if (!valid[j]) return;
-                sum += store.light[j];
-                if (directional) dsum += store.dir[j];
-                ++count;
-            });
-            if (count) {
-                filled.push_back(i);
-                if (opt.dark) values.push_back(glm::max((sum + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight));
-                else values.push_back(sum / float(count));
-                dirs.push_back(dsum);
-            }
-        }
-        if (filled.empty()) break;
-        for (size_t k = 0; k < filled.size(); ++k) {
-            store.light[filled[k]] = values[k];
-            if (directional) store.dir[filled[k]] = dirs[k];
-            valid[filled[k]] = 1;
-        }
-    }
-    for (size_t i = 0; i < n; ++i)
-        if (!valid[i]) store.light[i] = glm::max(ctx.ambient, ctx.minLight);
 }
 
 }  // namespace q3

@@ -1,6 +1,8 @@
-// Lighting one raw lightmap into its float store: supersampling (-super),
-// adaptive supersampling (-samples), ambient and minlight, dirt, -filter,
-// and filling unmapped luxels from their neighbours.
+// The direct pass on one raw lightmap: the light of every light source that
+// reaches its luxels, into the store's `direct` (and `dir` with -deluxe):
+// plain samples, supersampling (-super), q3map2's adaptive refinement
+// (-samples) and the per-light filter (-filter, _filterradius). Ambient,
+// floodlight, dirt, minimum light and seams come later (light_finish.h).
 #pragma once
 
 #include "light_store.h"
@@ -11,14 +13,10 @@ namespace q3 {
 struct LuxelLightingContext {
     const Bsp& bsp;
     const BspTree& tree;
-    const TraceScene& scene;
     const Illuminator& illum;
     const LightOptions& opt;
-    glm::vec3 ambient{0};
-    glm::vec3 minLight{0};
-    const struct Floodlight* floodlight = nullptr;
 };
 
-void illuminateRawLightmap(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const LuxelLightingContext& ctx);
+void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx);
 
 }  // namespace q3

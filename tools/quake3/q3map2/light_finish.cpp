@@ -1,0 +1,109 @@
+#include "light_finish.h"
+
+#include <algorithm>
+#include <glm/common.hpp>
+
+#include "light_dirt.h"
+#include "light_floodlight.h"
+#include "luxel_neighbours.h"
+
+namespace q3 {
+
+namespace {
+
+// The store's finished light at luxel coordinates p, bilinear.
+glm::vec3 sampleFinished(const LuxelStore& st, glm::vec2 p) {
+    float fx = std::clamp(p.x, 0.0f, float(st.width - 1)), fy = std::clamp(p.y, 0.0f, float(st.height - 1));
+    int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, st.width - 1), y1 = std::min(y0 + 1, st.height - 1);
+    float tx = fx - float(x0), ty = fy - float(y0);
+    auto at = [&](int x, int y) { return st.light[size_t(y) * size_t(st.width) + size_t(x)]; };
+    return (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
+}
+
+// Unmapped luxels take the average of mapped neighbours so the engine's
+// bilinear filter never pulls black into a surface edge. With -dark ("dark
+// lightmap seams", as q3map2) the average also counts the ambient light
+// twice, so seams darken towards ambient; minlight still holds.
+void fillSeams(LuxelStore& store, std::vector<uint8_t>& valid, const FinishContext& ctx) {
+    const size_t n = store.size();
+    const bool directional = store.directional();
+    for (int pass = 0; pass < 4; ++pass) {
+        std::vector<size_t> filled;
+        std::vector<glm::vec3> values, dirs;
+        for (size_t i = 0; i < n; ++i) {
+            if (valid[i]) continue;
+            glm::vec3 sum(0), dsum(0);
+            int count = 0;
+            forEachNeighbour(store.width, store.height, i, [&](size_t j, int, int) {
+                if (!valid[j]) return;
+                sum += store.light[j];
+                if (directional) dsum += store.dir[j];
+                ++count;
+            });
+            if (count) {
+                filled.push_back(i);
+                if (ctx.opt.dark) values.push_back(glm::max((sum + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight));
+                else values.push_back(sum / float(count));
+                dirs.push_back(dsum);
+            }
+        }
+        if (filled.empty()) break;
+        for (size_t k = 0; k < filled.size(); ++k) {
+            store.light[filled[k]] = values[k];
+            if (directional) store.dir[filled[k]] = dirs[k];
+            valid[filled[k]] = 1;
+        }
+    }
+    for (size_t i = 0; i < n; ++i)
+        if (!valid[i]) store.light[i] = glm::max(ctx.ambient, ctx.minLight);
+}
+
+}  // namespace
+
+void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const FinishContext& ctx) {
+    const LightOptions& opt = ctx.opt;
+    const size_t n = raw.luxelCount();
+    std::vector<float> dirt;
+    if (opt.dirty && !(raw.shader && raw.shader->noDirty)) {
+        dirt = dirtForSamples(raw.samples, ctx.scene, opt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
+        filterDirt(dirt, raw.width, raw.height, raw.samples);
+    }
+    std::vector<glm::vec3> flood;
+    if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight);
+    std::vector<uint8_t> valid(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        if (raw.samples[i].cluster < 0) continue;
+        valid[i] = 1;
+        glm::vec3 c = store.raw(i) + ctx.ambient;
+        if (!flood.empty()) c += flood[i];
+        if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
+        if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
+        store.light[i] = glm::max(c, ctx.minLight);
+    }
+    fillSeams(store, valid, ctx);
+}
+
+void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                    const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
+                    const glm::vec3& minVertexLight, const LightOptions& opt) {
+    for (size_t si = 0; si < bsp.surfaces.size(); ++si) {
+        const BspSurface& s = bsp.surfaces[si];
+        const SurfaceSettings& ss = settings[si];
+        if (!vertexLightWanted(ss)) continue;
+        if (ss.lighting == SurfaceLighting::Lightmap) {
+            int r = layout.surfaceRaw[si];
+            if (r < 0) continue;
+            for (int v = 0; v < s.numVerts; ++v)
+                vertexes.light[size_t(s.firstVert + v)] =
+                    sampleFinished(stores[size_t(r)], layout.raws[size_t(r)].vertexLuxel(bsp, uint32_t(si), v));
+            continue;
+        }
+        if (opt.noVertex) continue;
+        for (int v = 0; v < s.numVerts; ++v) {
+            size_t k = size_t(s.firstVert + v);
+            vertexes.light[k] = glm::max(vertexes.raw(k) + ambient, minVertexLight);
+        }
+    }
+}
+
+}  // namespace q3

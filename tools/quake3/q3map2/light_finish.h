@@ -1,0 +1,38 @@
+// The finishing pass: what q3map2 adds to light that is not light from a
+// source, applied once after every light pass (direct, and bounce when it
+// runs), in this order, for each mapped luxel:
+//   c = direct + indirect + ambient (+ floodlight)
+//   c = c * dirt                      (-dirty; -dirtdebug stores 255 * dirt instead)
+//   c = max(c, minimum light)         (worldspawn _minlight)
+// then unmapped luxels next to mapped ones take their average (with -dark
+// the ambient counts twice in it and the minimum holds), in up to four
+// rings, and the rest ambient or the minimum. Vertex-lit vertices get
+// max(direct + indirect + ambient, _minvertexlight); vertices of lightmapped
+// surfaces take their lightmap's finished light.
+#pragma once
+
+#include "light_store.h"
+#include "light_vertex.h"
+#include "lightmaps_ydnar.h"
+
+namespace q3 {
+
+struct FinishContext {
+    const TraceScene& scene;  // dirt and floodlight rays
+    const LightOptions& opt;
+    glm::vec3 ambient{0};
+    glm::vec3 minLight{0};
+    const struct Floodlight* floodlight = nullptr;
+};
+
+// Fills store.light from store.direct/indirect (and completes store.dir on
+// unmapped luxels). `rawIndex` seeds -dirtmode 1's random rays.
+void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const FinishContext& ctx);
+
+// Fills vertex light: vertex-lit surfaces from their direct light, lightmapped
+// ones sampled from their finished lightmap.
+void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                    const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
+                    const glm::vec3& minVertexLight, const LightOptions& opt);
+
+}  // namespace q3
