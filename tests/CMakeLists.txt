@@ -77,3 +77,4 @@ q3_test(build_menu_test LABEL unit SOURCES build_menu_test.cpp LIBS q3testfeedba
 add_dependencies(build_menu_test q3map2)
 q3_test(light_output_test LABEL unit SOURCES light_output_test.cpp)
 add_dependencies(light_output_test q3map2)
+q3_test(light_core_test LABEL unit SOURCES light_core_test.cpp)

@@ -5,29 +5,18 @@
 #include <sstream>
 
 #include "common/log.h"
+#include "luxel_locator.h"
 
 namespace q3test {
 
 using namespace q3;
 
 std::optional<LuxelProbe> probeLuxel(const LightRun& run, const Bsp&, const glm::vec3& point, const glm::vec3& normal) {
-    std::optional<LuxelProbe> best;
-    float bestDist = 1e30f;
-    for (size_t r = 0; r < run.layout.raws.size(); ++r) {
-        const RawLightmap& raw = run.layout.raws[r];
-        const LuxelStore& st = run.stores[r];
-        for (size_t i = 0; i < raw.luxelCount(); ++i) {
-            const SurfaceSample& s = raw.samples[i];
-            if (raw.luxelTri[i] < 0 || s.cluster < 0) continue;
-            if (glm::dot(s.normal, normal) < 0.9f) continue;
-            float d = glm::length(s.origin - s.normal * raw.sampleOffset - point);
-            if (d < bestDist) {
-                bestDist = d;
-                best = LuxelProbe{st.light[i], s.origin, s.normal, r, i};
-            }
-        }
-    }
-    return best;
+    LuxelLocator locator(run.layout);
+    auto ref = locator.find(point, normal, 4096.0f);
+    if (!ref) return std::nullopt;
+    const SurfaceSample& s = run.layout.raws[ref->raw].samples[ref->luxel];
+    return LuxelProbe{run.stores[ref->raw].light[ref->luxel], s.origin, s.normal, ref->raw, ref->luxel};
 }
 
 LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options, unsigned threads,

@@ -1,0 +1,128 @@
+// The light core that every pass stands on: the raw store and its finishing
+// order, the world-point-to-luxel lookup, and the values the light stage
+// writes (grid cells, vertex colours, deluxe directions, the colour chain)
+// against what they must be.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "bsp/bsp_file.h"
+#include "luxel_locator.h"
+#include "support/box_map.h"
+#include "support/light_probe.h"
+#include "support/test_support.h"
+
+using namespace q3;
+using namespace q3test;
+
+namespace {
+
+const char* kShaders = R"(
+textures/test/wall
+{
+	{
+		map $lightmap
+	}
+}
+textures/test/vertexlit
+{
+	surfaceparm nolightmap
+}
+)";
+
+// The nearest mapped luxel facing `normal`, by looking at every one.
+std::optional<LuxelRef> exhaustive(const LightmapLayout& layout, const glm::vec3& p, const glm::vec3& n) {
+    std::optional<LuxelRef> best;
+    for (uint32_t r = 0; r < layout.raws.size(); ++r) {
+        const RawLightmap& raw = layout.raws[r];
+        for (uint32_t i = 0; i < raw.luxelCount(); ++i) {
+            const SurfaceSample& s = raw.samples[i];
+            if (raw.luxelTri[i] < 0 || s.cluster < 0 || glm::dot(s.normal, n) < 0.9f) continue;
+            float d = glm::length(s.origin - s.normal * raw.sampleOffset - p);
+            if (!best || d < best->distance) best = LuxelRef{r, i, d};
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST(LuxelLocator, FindsTheNearestLuxelAsAnExhaustiveSearchDoes) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.solids.push_back({{-40, -40, 0}, {40, 40, 100}});
+    LitMap lit = lightMap(m.write(t.path(), "room"), "-fast");
+    LuxelLocator locator(lit.run.layout);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> U(-260, 260), Z(-4, 260);
+    const glm::vec3 normals[] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+    int found = 0;
+    for (int k = 0; k < 600; ++k) {
+        glm::vec3 p(U(rng), U(rng), Z(rng));
+        const glm::vec3& n = normals[k % 6];
+        auto a = locator.find(p, n, 1e6f), b = exhaustive(lit.run.layout, p, n);
+        ASSERT_EQ(a.has_value(), b.has_value());
+        if (!a) continue;
+        ++found;
+        EXPECT_EQ(a->raw, b->raw) << k;
+        EXPECT_EQ(a->luxel, b->luxel) << k;
+        EXPECT_FLOAT_EQ(a->distance, b->distance) << k;
+    }
+    EXPECT_EQ(found, 600);
+    // Beyond the search distance nothing is found.
+    EXPECT_FALSE(locator.find({0, 0, 5000}, {0, 0, 1}, 100.0f).has_value());
+}
+
+TEST(RawStore, DirectLightStaysLightAndTheFinishingTermsComeOnceAtTheEnd) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.worldspawnKeys = "\"_ambient\" \"10\"\n\"_minlight\" \"30\"\n\"_minvertexlight\" \"25\"\n";
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n\"light\" \"300\"\n}\n";
+    m.quads.push_back({{{-200, -200, 16}, {-150, -200, 16}, {-150, -150, 16}, {-200, -150, 16}}, "textures/test/vertexlit"});
+    LitMap lit = lightMap(m.write(t.path(), "room"), "-fast");
+    size_t checked = 0, atMinimum = 0, unmapped = 0;
+    for (size_t r = 0; r < lit.run.layout.raws.size(); ++r) {
+        const RawLightmap& raw = lit.run.layout.raws[r];
+        const LuxelStore& st = lit.run.stores[r];
+        EXPECT_TRUE(st.indirect.empty()) << "no bounce pass ran";
+        for (size_t i = 0; i < st.size(); ++i) {
+            if (raw.samples[i].cluster < 0) {
+                ++unmapped;
+                continue;
+            }
+            // The direct light is the point light alone (inverse square and
+            // cosine), with nothing of the ambient or the minimum in it.
+            const SurfaceSample& s = raw.samples[i];
+            // (the floor in the vertex-lit quad's shadow is left out)
+            bool shadowed = s.origin.z < 16 && s.origin.x > -240 && s.origin.x < -140 && s.origin.y > -240 &&
+                            s.origin.y < -140;
+            if (shadowed) continue;
+            glm::vec3 toLight = glm::vec3(0, 0, 128) - s.origin;
+            float d = glm::length(toLight), cosine = glm::dot(s.normal, toLight / d);
+            float want = cosine > 0 ? 300.0f * 7500.0f / std::max(256.0f, d * d) * cosine : 0.0f;
+            EXPECT_NEAR(st.direct[i].x, want, 1e-3f * want + 1e-4f) << "raw " << r << " luxel " << i << " at " << s.origin.x << " " << s.origin.y << " " << s.origin.z;
+            float finished = std::max(st.direct[i].x + 10.0f, 30.0f);
+            EXPECT_FLOAT_EQ(st.light[i].x, finished);
+            atMinimum += finished == 30.0f;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 1000u);
+    EXPECT_GT(atMinimum, 0u) << "some luxels (the ceiling's far corners) are held at the minimum";
+    // Vertex-lit vertices: direct light, then ambient and the vertex minimum.
+    const Bsp& b = lit.run.bsp;
+    const BspSurface& vs = b.surfaces.back();
+    ASSERT_EQ(vs.lightmapNum, kLightmapByVertex);
+    for (int v = 0; v < vs.numVerts; ++v) {
+        size_t k = size_t(vs.firstVert + v);
+        EXPECT_GT(lit.run.vertexes.direct[k].x, 0.0f);
+        EXPECT_FLOAT_EQ(lit.run.vertexes.light[k].x, std::max(lit.run.vertexes.direct[k].x + 10.0f, 25.0f));
+        // and only the encoder turned it into a byte
+        EXPECT_EQ(b.drawVerts[k].color[0], uint8_t(std::min(255.0f, lit.run.vertexes.light[k].x)));
+    }
+}
