@@ -10,6 +10,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstring>
+
 #include "net/radiant_feedback.h"
 #include "support/feedback_listener.h"
 #include "support/box_map.h"
@@ -122,4 +125,48 @@ TEST(FeedbackStream, NoListenerIsAWarningAndTheRunGoesOn) {
                               "-fs_basepath", t.path().string(), "-light", "-fast", bsp.string()});
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("WARNING: -connect: cannot connect"), std::string::npos) << r.output;
+}
+
+// A leak found by the BSP stage reaches the editor as a path from the
+// entity that sees the void, out through the gap, drawn like a point file.
+TEST(FeedbackStream, ALeakIsSentAsAPathFromTheEntityOut) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    auto box = [](float x0, float y0, float z0, float x1, float y1, float z1) {
+        auto side = [](float nx, float ny, float nz, float d) {
+            // three points on the plane n.p = d, clockwise seen from outside
+            float ax = std::fabs(nz) < 0.9f ? 0 : 1, ay = 0, az = std::fabs(nz) < 0.9f ? 1 : 0;
+            float ux = ay * nz - az * ny, uy = az * nx - ax * nz, uz = ax * ny - ay * nx;
+            float vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
+            float px = nx * d, py = ny * d, pz = nz * d;
+            char buf[256];
+            std::snprintf(buf, sizeof buf, "( %g %g %g ) ( %g %g %g ) ( %g %g %g ) test/wall 0 0 0 0.5 0.5 0 0 0\n",
+                          px + ux * 64, py + uy * 64, pz + uz * 64, px, py, pz, px + vx * 64, py + vy * 64, pz + vz * 64);
+            return std::string(buf);
+        };
+        return "{\n" + side(-1, 0, 0, -x0) + side(1, 0, 0, x1) + side(0, -1, 0, -y0) + side(0, 1, 0, y1) +
+               side(0, 0, -1, -z0) + side(0, 0, 1, z1) + "}\n";
+    };
+    // A room with no ceiling.
+    std::string map = "{\n\"classname\" \"worldspawn\"\n" + box(-272, -272, -16, -256, 272, 272) +
+                      box(256, -272, -16, 272, 272, 272) + box(-256, -272, -16, 256, -256, 272) +
+                      box(-256, 256, -16, 256, 272, 272) + box(-256, -256, -16, 256, 256, 0) + "}\n" +
+                      "{\n\"classname\" \"info_player_deathmatch\"\n\"origin\" \"0 0 32\"\n}\n";
+    writeFile(t / "baseq3/maps/leak.map", map);
+    FeedbackListener editor;
+    RunResult r = runCommand({q3map2Binary().string(), "-connect", editor.address(), "-fs_basepath", t.path().string(),
+                              "-bsp", (t / "baseq3/maps/leak.map").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("map leaks: entity 1"), std::string::npos) << r.output;
+    FeedbackDocument doc = parseFeedback(editor.packets());
+    EXPECT_TRUE(doc.wellFormed);
+    const FeedbackElement* path = nullptr;
+    for (const FeedbackElement& e : doc.elements)
+        if (e.name == "polyline") path = &e;
+    ASSERT_NE(path, nullptr);
+    ASSERT_EQ(path->children.rfind("point:0 0 32;point:", 0), 0u) << path->children;
+    // The path's end is outside the room, above where the ceiling is missing.
+    float x = 0, y = 0, z = 0;
+    ASSERT_EQ(std::sscanf(path->children.c_str() + std::strlen("point:0 0 32;point:"), "%f %f %f", &x, &y, &z), 3);
+    EXPECT_GT(z, 272.0f);
 }

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <chrono>
 #include <unistd.h>
 
 #include "bsp/bsp_file.h"
@@ -202,4 +205,44 @@ TEST(FixAas, ARelitMapsBotFileIsNotedAndFixed) {
     std::vector<uint8_t> b = readFile(bsp);
     uint32_t c = q3::blockChecksum(b.data(), b.size());
     for (int i = 0; i < 4; ++i) EXPECT_EQ(fixed[size_t(8 + i)], uint8_t(uint8_t(c >> (8 * i)) ^ uint8_t(i * 119)));
+}
+
+// A build window reads the output through a pipe: each line must arrive as
+// it is printed, not all at the end. The run is held in its final write
+// (a test hook sleeps per chunk), and the earlier lines must already be
+// readable while it still runs.
+TEST(Messages, OutputThroughAPipeArrivesLineByLine) {
+    TempDir t;
+    fs::path bsp = room(t);
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    pid_t pid = ::fork();
+    if (pid == 0) {
+        ::dup2(fds[1], 1);
+        ::dup2(fds[1], 2);
+        ::close(fds[0]);
+        ::setenv("Q3MAP2_TEST_WRITE_DELAY_MS", "1500", 1);
+        std::string bin = q3map2Binary().string();
+        ::execl(bin.c_str(), bin.c_str(), "-light", "-fast", bsp.c_str(), (char*)nullptr);
+        ::_exit(127);
+    }
+    ::close(fds[1]);
+    std::string got;
+    char buf[256];
+    while (got.find("raw lightmaps") == std::string::npos) {
+        ssize_t n = ::read(fds[0], buf, sizeof buf);
+        if (n <= 0) break;
+        got.append(buf, size_t(n));
+    }
+    auto seen = std::chrono::steady_clock::now();
+    while (::read(fds[0], buf, sizeof buf) > 0) {
+    }
+    double beforeEnd = std::chrono::duration<double>(std::chrono::steady_clock::now() - seen).count();
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_NE(got.find("raw lightmaps"), std::string::npos) << got;
+    // The held write takes 1.5 s; a line buffered to the end comes with the rest.
+    EXPECT_GT(beforeEnd, 1.0) << "the lines came only when the process ended";
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 }

@@ -31,6 +31,12 @@ void Log::write(LogLevel level, std::string_view msg) {
     }
 }
 
+void Log::geometry(LogLevel level, std::string_view msg, const LogGeometry& g) {
+    write(level, msg);
+    std::lock_guard lock(mutex_);
+    if (geometryForward_) geometryForward_(level, msg, g);
+}
+
 void Log::warningOnce(const std::string& key, std::string_view msg) {
     {
         std::lock_guard lock(mutex_);

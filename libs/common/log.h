@@ -1,6 +1,7 @@
 // Diagnostics sink passed explicitly to every stage (no global logger).
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <functional>
 #include <mutex>
@@ -11,6 +12,14 @@
 namespace q3 {
 
 enum class LogLevel { Verbose, Info, Warning, Error };
+
+// A place in the map a message is about, for an editor to show: a point, a
+// polygon, a path (a leak), or an entity and brush to select.
+struct LogGeometry {
+    enum class Kind { Point, Winding, Path, Select } kind = Kind::Point;
+    std::vector<std::array<float, 3>> points;
+    int entity = -1, brush = -1;
+};
 
 class Log {
 public:
@@ -41,6 +50,14 @@ public:
         std::lock_guard lock(mutex_);
         forward_ = std::move(f);
     }
+    // Geometry for the editor: the console gets `msg` (at `level`), the
+    // forward receiver also the geometry.
+    using GeometryForward = std::function<void(LogLevel, std::string_view, const LogGeometry&)>;
+    void setGeometryForward(GeometryForward f) {
+        std::lock_guard lock(mutex_);
+        geometryForward_ = std::move(f);
+    }
+    void geometry(LogLevel level, std::string_view msg, const LogGeometry& g);
 
 protected:
     virtual void write(LogLevel level, std::string_view msg);
@@ -53,6 +70,7 @@ private:
     std::mutex mutex_;
     std::vector<std::string> onceKeys_;
     Forward forward_;
+    GeometryForward geometryForward_;
 };
 
 // A log that keeps every message, for tests.

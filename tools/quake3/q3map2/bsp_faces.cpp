@@ -133,9 +133,19 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
             if (rayEscapes(bm, o, dirs[k])) {
                 stats.leaked = true;
                 stats.leakEntity = int(ei);
-                log.warning(format("map leaks: entity %zu (%s at %s) sees the void; faces on the outside of the "
-                                   "map are kept",
-                                   ei, e.classname().c_str(), e.value("origin").c_str()));
+                // The leak path for the editor: the straight line from the
+                // entity out through the gap it sees the void by.
+                glm::dvec3 mins(1e30), maxs(-1e30);
+                for (const BuildBrush& b : bm.brushes) mins = glm::min(mins, b.mins), maxs = glm::max(maxs, b.maxs);
+                glm::dvec3 out = o + dirs[k] * (glm::length(maxs - mins) + 64.0);
+                LogGeometry path;
+                path.kind = LogGeometry::Kind::Path;
+                path.points = {{float(o.x), float(o.y), float(o.z)}, {float(out.x), float(out.y), float(out.z)}};
+                log.geometry(LogLevel::Warning,
+                             format("map leaks: entity %zu (%s at %s) sees the void; faces on the outside of the "
+                                    "map are kept",
+                                    ei, e.classname().c_str(), e.value("origin").c_str()),
+                             path);
                 break;
             }
     }

@@ -33,6 +33,20 @@ int main(int argc, char** argv) {
                 log.setForward([m = monitor.get()](q3::LogLevel level, std::string_view text) {
                     m->message(level == q3::LogLevel::Error ? 3 : level == q3::LogLevel::Warning ? 2 : 1, text);
                 });
+                log.setGeometryForward([m = monitor.get()](q3::LogLevel level, std::string_view text,
+                                                           const q3::LogGeometry& g) {
+                    int lv = level == q3::LogLevel::Error ? 3 : level == q3::LogLevel::Warning ? 2 : 1;
+                    std::vector<glm::vec3> pts;
+                    for (const auto& p : g.points) pts.emplace_back(p[0], p[1], p[2]);
+                    switch (g.kind) {
+                    case q3::LogGeometry::Kind::Point:
+                        if (!pts.empty()) m->point(text, pts.front(), lv);
+                        break;
+                    case q3::LogGeometry::Kind::Winding: m->winding(text, pts, lv); break;
+                    case q3::LogGeometry::Kind::Path: m->polyline(pts); break;
+                    case q3::LogGeometry::Kind::Select: m->select(text, g.entity, g.brush, lv); break;
+                    }
+                });
                 log.info("Connected to " + cl.common.connect);
             } else {
                 log.warning("-connect: " + why + "; the output goes to the console only");
@@ -45,6 +59,7 @@ int main(int argc, char** argv) {
                 if (!m) return;
                 log.info("Disconnecting");
                 log.setForward(nullptr);
+                log.setGeometryForward(nullptr);
                 m.reset();
             }
         } disconnect{log, monitor};
