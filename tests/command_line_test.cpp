@@ -76,16 +76,17 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
     CaptureLog log;
     LightParseResult r = parseLightOptions(split(all), log);
     EXPECT_TRUE(r.errors.empty()) << r.errors.front();
-    EXPECT_EQ(r.options.bounce, 2);
     EXPECT_EQ(r.options.samples, 3);
     EXPECT_EQ(r.options.superSample, 2);
     EXPECT_EQ(r.options.lightmapSize, 256);
-    EXPECT_TRUE(r.options.hdr && r.options.rnm && r.options.radiosity);
-    EXPECT_EQ(r.options.trace, TraceBackend::Native);
+    EXPECT_TRUE(r.options.hdr);
+    EXPECT_EQ(r.options.trace, TraceBackendKind::Native);
+    EXPECT_TRUE(r.options.unknown.empty()) << r.options.unknown.front();
     EXPECT_FLOAT_EQ(r.options.constantVertexLight.value_or(0), 0.5f);
     EXPECT_EQ(r.options.lightmapDir, "lm");
     // Unimplemented ones are named in a warning, never an error.
     EXPECT_TRUE(log.contains("option -bounce is not supported yet"));
+    EXPECT_TRUE(log.contains("option -rnm is not supported yet"));
 }
 
 TEST(LightOptions, UnknownOptionsWarnAndBadValuesAreErrors) {
@@ -145,7 +146,11 @@ TEST(Binary, HelpListsLightOptions) {
     auto r = q3test::runCommand({q3test::q3map2Binary().string(), "-help", "light"});
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_NE(r.output.find("-samples <N>"), std::string::npos);
-    EXPECT_NE(r.output.find("-trace <N>"), std::string::npos);
+    EXPECT_NE(r.output.find("-trace <word>"), std::string::npos);
+    EXPECT_NE(r.output.find("-samplesize <N>                    lightmap sample size of every surface (default 16 "
+                            "units per luxel)"),
+              std::string::npos)
+        << r.output;
 }
 
 TEST(CommandLine, RecordedStageOptionsComeFromTheLightPartOfTheCmdline) {
@@ -159,4 +164,20 @@ TEST(CommandLine, RecordedStageOptionsComeFromTheLightPartOfTheCmdline) {
     EXPECT_EQ(recordedStageOptions(cmd, "-vis").size(), 0u);
     EXPECT_TRUE(recordedStageOptions("-meta", "-light").empty());
     EXPECT_EQ(recordedStageOptions("-light -super 2", "-LIGHT"), (std::vector<std::string>{"-super", "2"}));
+}
+
+// docs/options.md is the settings table's own output, so the docs cannot
+// drift from what the parser accepts.
+TEST(LightOptions, DocsListEverySettingAsTheTableDeclaresIt) {
+    std::vector<uint8_t> doc = q3test::readFile(std::filesystem::path(Q3L_SOURCE_DIR) / "docs" / "options.md");
+    EXPECT_EQ(std::string(doc.begin(), doc.end()), lightOptionsMarkdown())
+        << "regenerate: build/bin/q3map2 -help light-markdown > docs/options.md";
+    // Every setting has help, a group, and somewhere to be set.
+    for (const Setting& s : lightSettings()) {
+        EXPECT_TRUE(*s.help && *s.group);
+        EXPECT_FALSE(s.options.empty() && s.worldKeys.empty() && s.entityKeys.empty() && s.shaderKeys.empty());
+        if (s.status == OptionStatus::Implemented && !s.options.empty() && s.options[0][0] == '-' &&
+            std::string(s.options[0]) != "-trace")
+            EXPECT_TRUE(s.apply) << s.options[0] << " is implemented but sets nothing";
+    }
 }

@@ -14,6 +14,7 @@
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "surface_settings.h"
+#include "world_settings.h"
 
 using namespace q3;
 
@@ -128,7 +129,7 @@ TEST(LightCorpus, LightingKindsMatchTheShippedMarks) {
         common.game.basePaths = {q3test::openArenaBasePath()};
         common.game.fsGames = {"baseoa"};
         LightInputs in = loadLightInputs(bsp, common, log);
-        std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, LightOptions{}, log);
+        std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, LightOptions{}, readWorldSettings(in.entities).sampleSize, log);
         for (size_t i = 0; i < ss.size(); ++i) {
             const BspSurface& s = in.bsp.surfaces[i];
             if (s.surfaceType == SurfaceFlare) continue;

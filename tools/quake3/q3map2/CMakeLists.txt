@@ -1,7 +1,7 @@
 # The light stage as a library (so tests can drive it in-process) and the
 # thin q3map2 executable.
 add_library(q3light STATIC
-  command_line.cpp light_options.cpp map_paths.cpp fixaas.cpp shader_usage.cpp info.cpp upstream.cpp
+  command_line.cpp light_options.cpp world_settings.cpp map_paths.cpp fixaas.cpp shader_usage.cpp info.cpp upstream.cpp
   light_inputs.cpp light_trace.cpp light.cpp color_convert.cpp surface_settings.cpp light_envelopes.cpp form_factor.cpp
   surface_lights.cpp light_model.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_grid.cpp light_point_contributions.cpp light_dirt.cpp luxel_lighting.cpp adaptive_samples.cpp
   light_vertex.cpp light_finish.cpp luxel_locator.cpp light_falloff.cpp light_phong.cpp light_floodlight.cpp sample_cone.cpp light_filter.cpp

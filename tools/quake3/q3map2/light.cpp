@@ -4,15 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <cstring>
-#include <random>
-
-#include "bsp/bsp_file.h"
 #include <fstream>
 #include <iterator>
-#include "fixaas.h"
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "bsp/bsp_file.h"
 #include "common/progress.h"
 #include "common/safe_file.h"
 #include "common/strings.h"
@@ -25,10 +25,12 @@
 #include "light_floodlight.h"
 #include "light_options.h"
 #include "light_trace.h"
+#include "fixaas.h"
 #include "light_finish.h"
 #include "light_vertex.h"
 #include "lightmaps_ydnar.h"
 #include "luxel_lighting.h"
+#include "world_settings.h"
 
 namespace q3 {
 
@@ -332,25 +334,6 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
 
 namespace {
 
-// Worldspawn's ambient and minimum light (_ambient, _color, _minlight,
-// _minvertexlight, _mingridlight), as q3map2 reads them.
-struct WorldLight {
-    glm::vec3 ambient{0}, minLight{0}, minVertex{0}, minGrid{0};
-};
-
-WorldLight worldLight(const std::vector<Entity>& entities) {
-    WorldLight w;
-    const Entity* world = entities.empty() ? nullptr : &entities[0];
-    if (!world) return w;
-    glm::vec3 color = vecKey(*world, "_color", glm::vec3(0));
-    if (glm::length(color) == 0) color = glm::vec3(1);
-    w.ambient = color * firstNumber(*world, {"_ambient", "ambient"}, 0);
-    if (auto v = world->number("_minlight")) w.minLight = w.minVertex = w.minGrid = color * float(*v);
-    if (auto v = world->number("_minvertexlight")) w.minVertex = color * float(*v);
-    if (auto v = world->number("_mingridlight")) w.minGrid = color * float(*v);
-    return w;
-}
-
 // Times the stages of a run into its summary.
 class StageClock {
 public:
@@ -367,9 +350,9 @@ private:
 };
 
 // Surface settings, lightmap layout and the sample point of every luxel.
-void layoutPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, ThreadPool& pool, Log& log,
-                LightRun& run) {
-    run.settings = resolveSurfaceSettings(in, opt, log);
+void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, const BspTree& tree,
+                ThreadPool& pool, Log& log, LightRun& run) {
+    run.settings = resolveSurfaceSettings(in, opt, world.sampleSize, log);
     std::vector<Vec3f> shadingNormals = smoothNormals(in.bsp, run.settings);
     run.layout = layoutLightmaps(in.bsp, run.settings, opt, log, &shadingNormals);
     LightmapLayout& layout = run.layout;
@@ -424,9 +407,9 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 }
 
 // Ambient, floodlight, dirt, minimum light and seams, once, after all light.
-void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldLight& world,
+void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldSettings& world,
                 ThreadPool& pool, LightRun& run) {
-    std::optional<Floodlight> flood = floodlightSettings(in.entities, opt);
+    std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight);
     FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr};
     pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
         finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
@@ -437,9 +420,9 @@ void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene
 // The light grid (lump 15) from its own copy of the lights, whose envelopes
 // follow -fastgrid rather than -fast. Returns the rays it traced.
 uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                  std::vector<Light> gridLights, const WorldLight& world, ThreadPool& pool, Log& log, LightRun& run) {
+                  std::vector<Light> gridLights, const WorldSettings& world, ThreadPool& pool, Log& log, LightRun& run) {
     if (opt.noGrid || in.bsp.models.empty()) return 0;
-    GridLayout grid = layoutGrid(in.bsp, in.entities);
+    GridLayout grid = layoutGrid(in.bsp, world.gridSize);
     if (grid.sizeChanged && !run.entities.empty()) {
         run.entities[0].set("gridsize",
                             format("%.0f %.0f %.0f", double(grid.size.x), double(grid.size.y), double(grid.size.z)));
@@ -482,7 +465,7 @@ void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool
 LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log) {
     LightRun run;
     StageClock clock(run.summary);
-    const WorldLight world = worldLight(in.entities);
+    const WorldSettings world = readWorldSettings(in.entities);
 
     BspTree tree(in.bsp);
     tree.setOpaqueBrushes(opaqueBrushes(in));
@@ -504,7 +487,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     run.bsp = in.bsp;
     run.entities = in.entities;
 
-    layoutPass(in, opt, tree, pool, log, run);
+    layoutPass(in, opt, world, tree, pool, log, run);
     clock.end("lightmap layout");
 
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt, &counts);

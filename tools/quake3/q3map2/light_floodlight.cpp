@@ -9,19 +9,17 @@
 
 namespace q3 {
 
-std::optional<Floodlight> floodlightSettings(const std::vector<Entity>& entities, const LightOptions& opt) {
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option) {
     Floodlight f;
-    bool enabled = opt.floodlight;
-    if (!entities.empty())
-        if (const std::string* v = entities[0].find("_floodlight")) {
-            auto parts = splitWhitespace(*v);
-            double n[5] = {0, 0, 0, 0, 0};
-            for (size_t i = 0; i < parts.size() && i < 5; ++i) n[i] = parseNumber(parts[i]).value_or(0);
-            if (n[0] > 0 || n[1] > 0 || n[2] > 0) f.color = {float(n[0]), float(n[1]), float(n[2])};
-            f.distance = n[3] >= 1 ? float(n[3]) : 1024.0f;
-            f.intensity = n[4] >= 1 ? float(n[4]) : 128.0f;
-            enabled = true;
-        }
+    bool enabled = option;
+    if (world.floodlight) {
+        double n[5] = {0, 0, 0, 0, 0};
+        for (size_t i = 0; i < world.floodlight->size() && i < 5; ++i) n[i] = (*world.floodlight)[i];
+        if (n[0] > 0 || n[1] > 0 || n[2] > 0) f.color = {float(n[0]), float(n[1]), float(n[2])};
+        f.distance = n[3] >= 1 ? float(n[3]) : 1024.0f;
+        f.intensity = n[4] >= 1 ? float(n[4]) : 128.0f;
+        enabled = true;
+    }
     if (!enabled) return std::nullopt;
     float m = std::max({f.color.x, f.color.y, f.color.z});
     if (m > 0) f.color /= m;

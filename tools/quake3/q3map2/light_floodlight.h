@@ -13,6 +13,7 @@
 #include "bsp/entities.h"
 #include "light_options.h"
 #include "light_ydnar.h"
+#include "world_settings.h"
 
 namespace q3 {
 
@@ -21,8 +22,8 @@ struct Floodlight {
     float distance = 1024, intensity = 128;
 };
 
-// From -floodlight or worldspawn "_floodlight" "r g b distance intensity".
-std::optional<Floodlight> floodlightSettings(const std::vector<Entity>& entities, const LightOptions& opt);
+// From -floodlight (`option`) or worldspawn "_floodlight" "r g b distance intensity".
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option);
 
 // The light floodlight adds to each sample (zero for unlit samples).
 std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,

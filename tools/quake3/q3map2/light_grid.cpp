@@ -10,10 +10,9 @@
 
 namespace q3 {
 
-GridLayout layoutGrid(const Bsp& bsp, const std::vector<Entity>& entities) {
+GridLayout layoutGrid(const Bsp& bsp, const glm::vec3& requestedSize) {
     GridLayout g;
-    if (!entities.empty())
-        if (auto v = entities[0].vector3("gridsize")) g.size = {float((*v)[0]), float((*v)[1]), float((*v)[2])};
+    g.size = requestedSize;
     glm::vec3 requested = g.size;
     for (int i = 0; i < 3; ++i) g.size[i] = std::max(8.0f, std::floor(g.size[i]));
     if (bsp.models.empty()) return g;

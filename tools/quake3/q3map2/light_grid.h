@@ -25,7 +25,7 @@ inline constexpr size_t kMaxGridPoints = 1048576;
 // Cell size from worldspawn "gridsize" (default 64 64 128, at least 8),
 // bounds from the world model, growing the size by 16 units an axis in turn
 // until the grid has at most kMaxGridPoints points.
-GridLayout layoutGrid(const Bsp& bsp, const std::vector<Entity>& entities);
+GridLayout layoutGrid(const Bsp& bsp, const glm::vec3& requestedSize);
 
 struct GridSample {
     glm::vec3 ambient{0}, directed{0}, dir{0, 0, 1};

@@ -11,14 +11,6 @@ namespace {
 using Args = std::vector<std::string>;
 using Apply = std::function<void(LightOptions&, const Args&)>;
 
-struct OptionSpec {
-    std::vector<const char*> names;
-    int args;  // fixed count; -1: one optional numeric argument
-    OptionStatus status;
-    const char* help;
-    Apply apply;
-};
-
 float f(const Args& a, size_t i) { return float(*parseNumber(a[i])); }
 int n(const Args& a, size_t i) { return int(*parseNumber(a[i])); }
 
@@ -30,155 +22,252 @@ int n(const Args& a, size_t i) { return int(*parseNumber(a[i])); }
 constexpr OptionStatus Impl = OptionStatus::Implemented;
 constexpr OptionStatus NotYet = OptionStatus::NotSupportedYet;
 constexpr OptionStatus Ignore = OptionStatus::Ignored;
+constexpr SettingKind Flag = SettingKind::Flag, Num = SettingKind::Number, Two = SettingKind::TwoNumbers,
+                      OptNum = SettingKind::OptionalNumber, Word = SettingKind::Word;
 
-// Every option of q3map2's light stage help, plus this build's own.
-const std::vector<OptionSpec>& specs() {
-    static const std::vector<OptionSpec> table = {
-        {{"-approx"}, 1, NotYet, "vertex light approximation tolerance", SET_FLOAT(approx)},
-        {{"-areascale", "-area"}, 1, Impl, "scale area lights", SET_FLOAT(areaScale)},
-        {{"-backsplash"}, 2, NotYet, "area light backsplash scale and distance", nullptr},
-        {{"-border"}, 0, NotYet, "red lightmap borders for debugging", nullptr},
-        {{"-bouncecolorratio"}, 1, NotYet, "texture colouring of bounced light", nullptr},
-        {{"-bouncegrid"}, 0, NotYet, "radiosity on the light grid", SET_TRUE(bounceGrid)},
-        {{"-bounceonly"}, 0, NotYet, "only compute radiosity", SET_TRUE(bounceOnly)},
-        {{"-bouncescale"}, 1, NotYet, "scale radiosity", SET_FLOAT(bounceScale)},
-        {{"-bounce"}, 1, NotYet, "number of radiosity bounces", SET_INT(bounce)},
-        {{"-brightness"}, 1, Impl, "lightmap brightness factor", SET_FLOAT(brightness)},
-        {{"-cheapgrid"}, 0, NotYet, "cheap light grid", nullptr},
-        {{"-cheap"}, 0, NotYet, "stop vertex light at white", nullptr},
-        {{"-compensate"}, 1, Impl, "lightmap compensate divisor", SET_FLOAT(compensate)},
-        {{"-contrast"}, 1, Impl, "lighting contrast -255..255", SET_FLOAT(contrast)},
-        {{"-cpma"}, 0, NotYet, "CPMA vertex lighting", nullptr},
-        {{"-custinfoparms"}, 0, NotYet, "read scripts/custinfoparms.txt", nullptr},
-        {{"-dark"}, 0, Impl, "darken lightmap seams", SET_TRUE(dark)},
-        {{"-debugaxis"}, 0, NotYet, "debug: colour by lightmap axis", nullptr},
-        {{"-debugcluster"}, 0, NotYet, "debug: colour by cluster", nullptr},
-        {{"-debugdeluxe"}, 0, NotYet, "debug: show deluxemaps", nullptr},
-        {{"-debugnormals"}, 0, NotYet, "debug: colour by normal", nullptr},
-        {{"-debugorigin"}, 0, NotYet, "debug: colour by luxel origin", nullptr},
-        {{"-debugsamplesize"}, 0, Impl, "print every sample size warning", SET_TRUE(debugSampleSize)},
-        {{"-debugsurfaces", "-debugsurface"}, 0, NotYet, "debug: colour by surface", nullptr},
-        {{"-debug"}, 0, NotYet, "debug: mark lightmaps by cluster", nullptr},
-        {{"-deluxemode"}, 1, NotYet, "0 world-space, 1 tangent-space deluxemaps", SET_INT(deluxeMode)},
-        {{"-deluxe", "-deluxemap"}, 0, Impl, "write deluxemaps", SET_TRUE(deluxe)},
-        {{"-dirtdebug", "-debugdirt"}, 0, Impl, "store dirt as the lightmap", SET_TRUE(dirtDebug)},
-        {{"-dirtdepth"}, 1, Impl, "dirt depth", SET_FLOAT(dirtDepth)},
-        {{"-dirtgain"}, 1, Impl, "dirt exponent", SET_FLOAT(dirtGain)},
-        {{"-dirtmode"}, 1, Impl, "0 ordered, 1 random dirt directions", SET_INT(dirtMode)},
-        {{"-dirtscale"}, 1, Impl, "dirt scale", SET_FLOAT(dirtScale)},
-        {{"-dirty"}, 0, Impl, "ambient occlusion (dirtmapping)", SET_TRUE(dirty)},
-        {{"-dump"}, 0, NotYet, "dump radiosity as prefabs", nullptr},
-        {{"-export"}, 0, NotYet, "export lightmaps when done", nullptr},
-        {{"-exposure"}, 1, Impl, "lightmap exposure", SET_FLOAT(exposure)},
-        {{"-external"}, 0, Impl, "external lightmaps", SET_TRUE(external)},
-        {{"-extlmhacksize"}, -1, NotYet, "external lightmap shader hack", nullptr},
-        {{"-extradist"}, 1, Impl, "extra light distance", SET_FLOAT(extraDist)},
-        {{"-extravisnudge"}, 0, NotYet, "nudge luxels to a better cluster", nullptr},
-        {{"-fastbounce"}, 0, NotYet, "-fast style radiosity", SET_TRUE(fastBounce)},
-        {{"-faster"}, 0, Impl, "faster falloff, implies -fast",
-         [](LightOptions& o, const Args&) { o.faster = o.fast = true; }},
-        {{"-fastgrid"}, 0, Impl, "-fast style light grid", SET_TRUE(fastGrid)},
-        {{"-fast"}, 0, Impl, "ignore tiny light contributions", SET_TRUE(fast)},
-        {{"-fill"}, 0, NotYet, "fill unused lightmap texels", nullptr},
-        {{"-fillpink"}, 0, NotYet, "fill unused lightmap texels pink", nullptr},
-        {{"-filter"}, 0, Impl, "filter every light over one luxel (no -samples refinement then)", SET_TRUE(filter)},
-        {{"-floodlight"}, 0, Impl, "floodlight", SET_TRUE(floodlight)},
-        {{"-gamma"}, 1, Impl, "lightmap gamma", SET_FLOAT(gamma)},
-        {{"-gridambientdirectionality"}, 1, Impl, "grid ambient directionality",
-         SET_FLOAT(gridAmbientDirectionality)},
-        {{"-gridambientscale"}, 1, Impl, "grid ambient scale", SET_FLOAT(gridAmbientScale)},
-        {{"-griddirectionality"}, 1, Impl, "grid directionality", SET_FLOAT(gridDirectionality)},
-        {{"-gridscale"}, 1, Impl, "grid scale", SET_FLOAT(gridScale)},
-        {{"-lightanglehl"}, 1, NotYet, "half-Lambert angle attenuation", nullptr},
-        {{"-lightmapdir"}, 1, Impl, "directory of external lightmaps",
-         [](LightOptions& o, const Args& a) { o.lightmapDir = a[0]; }},
-        {{"-lightmapsearchblocksize"}, 1, Ignore, "restricted lightmap search block size", nullptr},
-        {{"-lightmapsearchpower"}, 1, Ignore, "restricted lightmap search power", nullptr},
-        {{"-lightmapsize"}, 1, Impl, "lightmap page size (power of two)", SET_INT(lightmapSize)},
-        {{"-lomem"}, 0, Ignore, "low memory mode", nullptr},
-        {{"-lowquality"}, 0, NotYet, "low quality floodlight", SET_TRUE(lowQuality)},
-        {{"-minsamplesize"}, 1, Impl, "minimum sample size", SET_INT(minSampleSize)},
-        {{"-nobouncestore"}, 0, Ignore, "do not store files between bounces", nullptr},
-        {{"-nocollapse"}, 0, Impl, "do not share identical lightmaps", SET_TRUE(noCollapse)},
-        {{"-nodeluxe", "-nodeluxemap"}, 0, Impl, "no deluxemaps", SET_FALSE(deluxe)},
-        {{"-nofastpoint"}, 0, Impl, "no fast point lights", SET_TRUE(noFastPoint)},
-        {{"-nogrid"}, 0, Impl, "skip the light grid", SET_TRUE(noGrid)},
-        {{"-nolightmapsearch"}, 0, Ignore, "no packing search", nullptr},
-        {{"-nolm"}, 0, Impl, "skip lightmaps", SET_TRUE(noLightmaps)},
-        {{"-normalmap"}, 0, NotYet, "debug: colour by normal", nullptr},
-        {{"-nosRGB"}, 0, Impl, "linear colours, textures and lightmaps",
-         [](LightOptions& o, const Args&) { o.srgbLight = o.srgbTex = o.srgbColor = false; }},
-        {{"-nosRGBcolor"}, 0, NotYet, "linear light colours", SET_FALSE(srgbColor)},
-        {{"-nosRGBlight"}, 0, Impl, "linear lightmaps", SET_FALSE(srgbLight)},
-        {{"-nosRGBtex"}, 0, NotYet, "linear textures", SET_FALSE(srgbTex)},
-        {{"-nostyle", "-nostyles"}, 0, NotYet, "no light styles", SET_TRUE(noStyles)},
-        {{"-nosurf"}, 0, Ignore, "trace against BSP nodes only", nullptr},
-        {{"-notrace"}, 0, Impl, "no shadows", SET_TRUE(notrace)},
-        {{"-novertex"}, -1, Impl, "no vertex light, or a constant value",
-         [](LightOptions& o, const Args& a) {
-             o.noVertex = true;
-             if (!a.empty()) o.constantVertexLight = f(a, 0);
-         }},
-        {{"-onesky"}, 0, Impl, "every sky emits every sun", SET_TRUE(oneSky)},
-        {{"-patchshadows"}, 0, Impl, "patches cast shadows", SET_TRUE(patchShadows)},
-        {{"-pointscale", "-point"}, 1, Impl, "scale point and spot lights",
-         [](LightOptions& o, const Args& a) { o.pointScale = o.spotScale = f(a, 0); }},
-        {{"-q3"}, 0, NotYet, "inverse-square falloff by default", SET_FALSE(wolfLinear)},
-        {{"-randomsamples"}, 0, NotYet, "random lightmap sampling", SET_TRUE(randomSamples)},
-        {{"-rawlightmapsizelimit"}, 1, NotYet, "maximum raw lightmap resolution", nullptr},
-        {{"-samplescale"}, 1, Impl, "scale every sample size", SET_FLOAT(sampleScale)},
-        {{"-samplesize"}, 1, Impl, "default sample size", SET_INT(sampleSize)},
-        {{"-samplessearchboxsize"}, 1, NotYet, "adaptive supersampling search box",
-         SET_INT(samplesSearchBoxSize)},
-        {{"-samples"}, 1, Impl, "adaptive supersampling of unfiltered lights at their shadow edges", SET_INT(samples)},
-        {{"-saturation"}, 1, Impl, "lighting saturation", SET_FLOAT(saturation)},
-        {{"-scale"}, 1, Impl, "scale every light", SET_FLOAT(scale)},
-        {{"-shadeangle"}, 1, Impl, "phong shading angle",
-         [](LightOptions& o, const Args& a) {
-             o.shade = true;
-             o.shadeAngle = f(a, 0);
-         }},
-        {{"-shade"}, 0, Impl, "phong shading at the default angle", SET_TRUE(shade)},
-        {{"-skyscale", "-sky"}, 1, Impl, "scale sky and sun light", SET_FLOAT(skyScale)},
-        {{"-slowallocate"}, 0, Ignore, "old lightmap packing", nullptr},
-        {{"-sphericalscale", "-spherical"}, 1, Impl, "scale point lights", SET_FLOAT(pointScale)},
-        {{"-spotscale", "-spot"}, 1, Impl, "scale spot lights", SET_FLOAT(spotScale)},
-        {{"-sRGB"}, 0, Impl, "sRGB colours, textures and lightmaps",
-         [](LightOptions& o, const Args&) { o.srgbLight = o.srgbTex = o.srgbColor = true; }},
-        {{"-sRGBcolor"}, 0, NotYet, "sRGB light colours", SET_TRUE(srgbColor)},
-        {{"-sRGBlight"}, 0, Impl, "sRGB lightmaps", SET_TRUE(srgbLight)},
-        {{"-sRGBtex"}, 0, NotYet, "sRGB textures", SET_TRUE(srgbTex)},
-        {{"-style", "-styles"}, 0, NotYet, "light styles", SET_FALSE(noStyles)},
-        {{"-sunonly"}, 0, NotYet, "only sun light", nullptr},
-        {{"-super", "-supersample"}, 1, Impl, "ordered supersampling", SET_INT(superSample)},
-        {{"-thresh"}, 1, Ignore, "triangle subdivision threshold", nullptr},
-        {{"-trianglecheck"}, 0, Ignore, "luxel triangle check", nullptr},
-        {{"-trisoup"}, 0, Ignore, "brush faces as triangle soup", nullptr},
-        {{"-vertexscale"}, 1, Impl, "scale vertex light", SET_FLOAT(vertexScale)},
-        {{"-wolf"}, 0, Impl, "linear falloff by default", SET_TRUE(wolfLinear)},
-        // This build's own options.
-        {{"-hdr"}, 0, Impl, "write HDR lightmaps (OpenEXR, RGBE32) and HDR vertex/grid sidecars", SET_TRUE(hdr)},
-        {{"-ioq3hdr"}, 0, Impl, "with -hdr, also ioquake3 opengl2 lm_NNNN.hdr files",
-         [](LightOptions& o, const Args&) { o.hdr = o.ioq3Hdr = true; }},
-        {{"-rnm"}, 0, NotYet, "radiosity normal mapping", SET_TRUE(rnm)},
-        {{"-radiosity"}, 0, NotYet, "patch-based progressive radiosity", SET_TRUE(radiosity)},
-        {{"-trace"}, 1, Impl, "tracer: embree (default) or native", nullptr},
-    };
+// A setting under construction: S(...) then .world(), .entity(), .shader().
+struct S : Setting {
+    S(const char* group_, std::vector<const char*> opts, SettingKind k, const char* def, const char* unit_,
+      const char* help_, Apply a = nullptr, OptionStatus st = Impl) {
+        group = group_;
+        options = std::move(opts);
+        kind = k;
+        defaultText = def;
+        unit = unit_;
+        help = help_;
+        apply = std::move(a);
+        status = st;
+    }
+    S& world(std::vector<const char*> k) { return worldKeys = std::move(k), *this; }
+    S& entity(std::vector<const char*> k) { return entityKeys = std::move(k), *this; }
+    S& shader(std::vector<const char*> k) { return shaderKeys = std::move(k), *this; }
+};
+
+const char* const kScale = "Light scaling";
+const char* const kQuality = "Speed and quality";
+const char* const kSampling = "Lightmap sampling";
+const char* const kDirt = "Dirt and floodlight";
+const char* const kColour = "Colour of the output";
+const char* const kGrid = "Light grid and vertex light";
+const char* const kFiles = "Lightmaps and files";
+const char* const kBounce = "Bounced light";
+const char* const kWorld = "World light (keys only)";
+const char* const kDebug = "Debugging";
+const char* const kOwn = "This build";
+
+std::vector<Setting> buildTable() {
+    std::vector<Setting> t;
+    auto add = [&](const S& s) { t.push_back(s); };
+    // Light scaling.
+    add(S(kScale, {"-scale"}, Num, "1", "factor", "scale every light", SET_FLOAT(scale)));
+    add(S(kScale, {"-pointscale", "-point"}, Num, "1", "factor", "scale point and spot lights",
+          [](LightOptions& o, const Args& a) { o.pointScale = o.spotScale = f(a, 0); }));
+    add(S(kScale, {"-sphericalscale", "-spherical"}, Num, "1", "factor", "scale point lights", SET_FLOAT(pointScale)));
+    add(S(kScale, {"-spotscale", "-spot"}, Num, "1", "factor", "scale spot lights", SET_FLOAT(spotScale)));
+    add(S(kScale, {"-areascale", "-area"}, Num, "1", "factor", "scale area (surface) lights", SET_FLOAT(areaScale)));
+    add(S(kScale, {"-skyscale", "-sky"}, Num, "1", "factor", "scale sun and sky light", SET_FLOAT(skyScale)));
+    add(S(kScale, {"-extradist"}, Num, "0", "units", "extra distance added to every light's falloff",
+          SET_FLOAT(extraDist))
+            .entity({"_extradist"}));
+    add(S(kScale, {"-wolf"}, Flag, "off", "", "linear falloff for lights by default (Wolfenstein)", SET_TRUE(wolfLinear)));
+    add(S(kScale, {"-q3"}, Flag, "on", "", "inverse-square falloff by default", SET_FALSE(wolfLinear)));
+    add(S(kScale, {"-backsplash"}, Two, "1 -999", "factor, units",
+          "scale every area light's backsplash, and set its distance", nullptr, NotYet));
+    add(S(kScale, {}, Word, "5 23", "percent, units",
+          "an area light's backsplash: that part of its light again, from that far in front of it")
+            .shader({"q3map_backsplash"}));
+    add(S(kScale, {"-lightanglehl"}, Num, "0", "", "half-Lambert angle attenuation", nullptr, NotYet));
+    // Speed and quality.
+    add(S(kQuality, {"-fast"}, Flag, "off", "", "drop light contributions below each light's falloff tolerance",
+          SET_TRUE(fast)));
+    add(S(kQuality, {"-faster"}, Flag, "off", "", "area lights as points (no form factor); implies -fast",
+          [](LightOptions& o, const Args&) { o.faster = o.fast = true; }));
+    add(S(kQuality, {"-fastgrid"}, Flag, "off", "", "-fast for the light grid", SET_TRUE(fastGrid)));
+    add(S(kQuality, {"-nofastpoint"}, Flag, "off", "", "point lights are not culled by falloff", SET_TRUE(noFastPoint)));
+    add(S(kQuality, {"-notrace"}, Flag, "off", "", "no shadows", SET_TRUE(notrace)));
+    add(S(kQuality, {"-patchshadows"}, Flag, "off", "", "patches cast shadows", SET_TRUE(patchShadows))
+            .shader({"q3map_patchShadows"}));
+    add(S(kQuality, {"-onesky"}, Flag, "off", "", "every sky surface emits every sun", SET_TRUE(oneSky)));
+    add(S(kQuality, {"-cheap"}, Flag, "off", "", "stop vertex light at white", nullptr, NotYet));
+    add(S(kQuality, {"-cheapgrid"}, Flag, "off", "", "cheap light grid", nullptr, NotYet));
+    add(S(kQuality, {"-lomem"}, Flag, "off", "", "low memory mode", nullptr, Ignore));
+    add(S(kQuality, {"-nosurf"}, Flag, "off", "", "trace against BSP nodes only", nullptr, Ignore));
+    add(S(kQuality, {"-thresh"}, Num, "1", "", "triangle subdivision threshold", nullptr, Ignore));
+    add(S(kQuality, {"-trianglecheck"}, Flag, "off", "", "luxel triangle check", nullptr, Ignore));
+    add(S(kQuality, {"-trisoup"}, Flag, "off", "", "brush faces as triangle soup", nullptr, Ignore));
+    // Lightmap sampling.
+    add(S(kSampling, {"-samplesize"}, Num, "16", "units per luxel", "lightmap sample size of every surface",
+          SET_INT(sampleSize))
+            .world({"_lightmapsamplesize", "_samplesize", "_ss"})
+            .entity({"_lightmapsamplesize", "_samplesize", "_ss"})
+            .shader({"q3map_lightmapSampleSize"}));
+    add(S(kSampling, {"-samplescale"}, Num, "1", "factor", "scale every sample size", SET_FLOAT(sampleScale))
+            .entity({"_lightmapscale", "_ls"}));
+    add(S(kSampling, {"-minsamplesize"}, Num, "1", "units per luxel", "smallest sample size", SET_INT(minSampleSize)));
+    add(S(kSampling, {"-super", "-supersample"}, Num, "1", "samples per axis",
+          "ordered supersampling: N x N samples per luxel", SET_INT(superSample)));
+    add(S(kSampling, {"-samples"}, Num, "1", "levels",
+          "adaptive supersampling of unfiltered lights at their shadow edges", SET_INT(samples)));
+    add(S(kSampling, {"-filter"}, Flag, "off", "",
+          "filter every light over one luxel (no -samples refinement then); a light's radius is the larger of "
+          "its own and its lightmap shader's, in units", SET_TRUE(filter))
+            .entity({"_filterradius", "_filteradius", "_filter_radius"})
+            .shader({"q3map_lightmapFilterRadius"}));
+    add(S(kSampling, {"-dark"}, Flag, "off", "", "darken lightmap seams towards the ambient light", SET_TRUE(dark)));
+    add(S(kSampling, {"-shade"}, Flag, "off", "", "phong shading at 80 degrees", SET_TRUE(shade)));
+    add(S(kSampling, {"-shadeangle"}, Num, "0", "degrees", "phong shading angle",
+          [](LightOptions& o, const Args& a) {
+              o.shade = true;
+              o.shadeAngle = f(a, 0);
+          })
+            .shader({"q3map_shadeAngle"}));
+    add(S(kSampling, {"-samplessearchboxsize"}, Num, "1", "luxels", "adaptive supersampling search box", nullptr,
+          NotYet));
+    add(S(kSampling, {"-randomsamples"}, Flag, "off", "", "random lightmap sampling", nullptr, NotYet));
+    add(S(kSampling, {"-approx"}, Num, "0", "", "vertex light approximation tolerance", nullptr, NotYet));
+    add(S(kSampling, {"-extravisnudge"}, Flag, "off", "", "nudge luxels to a better cluster", nullptr, NotYet));
+    add(S(kSampling, {"-rawlightmapsizelimit"}, Num, "0", "luxels", "largest raw lightmap", nullptr, NotYet));
+    // Dirt and floodlight.
+    add(S(kDirt, {"-dirty"}, Flag, "off", "", "ambient occlusion (dirtmapping)", SET_TRUE(dirty))
+            .shader({"q3map_noDirty (off for one shader)"}));
+    add(S(kDirt, {"-dirtmode"}, Num, "0", "", "0 ordered, 1 random dirt directions", SET_INT(dirtMode)));
+    add(S(kDirt, {"-dirtdepth"}, Num, "128", "units", "how far dirt rays look", SET_FLOAT(dirtDepth)));
+    add(S(kDirt, {"-dirtscale"}, Num, "1", "factor", "dirt strength", SET_FLOAT(dirtScale)));
+    add(S(kDirt, {"-dirtgain"}, Num, "1", "exponent", "dirt exponent", SET_FLOAT(dirtGain)));
+    add(S(kDirt, {"-floodlight"}, Flag, "off", "",
+          "light that brightens open areas (worldspawn _floodlight: r g b distance intensity)", SET_TRUE(floodlight))
+            .world({"_floodlight"}));
+    add(S(kDirt, {"-lowquality"}, Flag, "off", "", "low quality floodlight", nullptr, NotYet));
+    // Colour of the output.
+    add(S(kColour, {"-gamma"}, Num, "1", "exponent", "lightmap gamma", SET_FLOAT(gamma)));
+    add(S(kColour, {"-compensate"}, Num, "1", "divisor", "lightmap compensate", SET_FLOAT(compensate)));
+    add(S(kColour, {"-exposure"}, Num, "0", "", "soft clamp: 255 (1 - exp(-v / exposure)); 0 clamps hard",
+          SET_FLOAT(exposure)));
+    add(S(kColour, {"-brightness"}, Num, "1", "factor", "lightmap brightness", SET_FLOAT(brightness))
+            .shader({"q3map_lightmapBrightness"}));
+    add(S(kColour, {"-contrast"}, Num, "0", "-255..255", "lighting contrast", SET_FLOAT(contrast)));
+    add(S(kColour, {"-saturation"}, Num, "1", "factor", "lighting saturation", SET_FLOAT(saturation)));
+    add(S(kColour, {"-sRGB"}, Flag, "off", "", "sRGB colours, textures and lightmaps", SET_TRUE(srgbLight)));
+    add(S(kColour, {"-nosRGB"}, Flag, "on", "", "linear colours, textures and lightmaps", SET_FALSE(srgbLight)));
+    add(S(kColour, {"-sRGBlight"}, Flag, "off", "", "sRGB lightmaps", SET_TRUE(srgbLight)));
+    add(S(kColour, {"-nosRGBlight"}, Flag, "on", "", "linear lightmaps", SET_FALSE(srgbLight)));
+    add(S(kColour, {"-sRGBcolor"}, Flag, "off", "", "sRGB light colours", nullptr, NotYet));
+    add(S(kColour, {"-nosRGBcolor"}, Flag, "on", "", "linear light colours", nullptr, NotYet));
+    add(S(kColour, {"-sRGBtex"}, Flag, "off", "", "sRGB textures", nullptr, NotYet));
+    add(S(kColour, {"-nosRGBtex"}, Flag, "on", "", "linear textures", nullptr, NotYet));
+    // Light grid and vertex light.
+    add(S(kGrid, {"-nogrid"}, Flag, "off", "", "skip the light grid (lump 15 is kept as it was)", SET_TRUE(noGrid)));
+    add(S(kGrid, {"-gridscale"}, Num, "1", "factor", "scale the grid's light", SET_FLOAT(gridScale)));
+    add(S(kGrid, {"-gridambientscale"}, Num, "1", "factor", "scale the grid's ambient light", SET_FLOAT(gridAmbientScale)));
+    add(S(kGrid, {"-griddirectionality"}, Num, "1", "0..1", "how much directed light the grid keeps",
+          SET_FLOAT(gridDirectionality)));
+    add(S(kGrid, {"-gridambientdirectionality"}, Num, "0", "0..1", "how much of the ambient is directed",
+          SET_FLOAT(gridAmbientDirectionality)));
+    add(S(kGrid, {"(gridsize)"}, Word, "64 64 128", "units", "grid cell size (grown to stay under 1,048,576 cells)")
+            .world({"gridsize"}));
+    add(S(kGrid, {"-vertexscale"}, Num, "1", "factor", "scale vertex light", SET_FLOAT(vertexScale))
+            .shader({"q3map_vertexScale"}));
+    add(S(kGrid, {"-novertex"}, OptNum, "off", "0..1", "no vertex light, or this constant on vertex-lit surfaces",
+          [](LightOptions& o, const Args& a) {
+              o.noVertex = true;
+              if (!a.empty()) o.constantVertexLight = f(a, 0);
+          })
+            .shader({"q3map_noVertexLight (keep the colours for one shader)"}));
+    // Lightmaps and files.
+    add(S(kFiles, {"-nolm"}, Flag, "off", "", "no lightmaps: every surface vertex lit", SET_TRUE(noLightmaps)));
+    add(S(kFiles, {"-lightmapsize"}, Num, "128", "luxels", "page size (power of two); any other than 128 writes "
+          "external pages", SET_INT(lightmapSize)));
+    add(S(kFiles, {"-external"}, Flag, "off", "", "lightmaps as maps/<map>/lm_NNNN.tga, lump 14 empty",
+          SET_TRUE(external)));
+    add(S(kFiles, {"-lightmapdir"}, Word, "maps/<map>", "folder", "where external lightmaps go",
+          [](LightOptions& o, const Args& a) { o.lightmapDir = a[0]; }));
+    add(S(kFiles, {"-deluxe", "-deluxemap"}, Flag, "off", "", "deluxe maps (light directions) after each page",
+          SET_TRUE(deluxe)));
+    add(S(kFiles, {"-nodeluxe", "-nodeluxemap"}, Flag, "on", "", "no deluxe maps", SET_FALSE(deluxe)));
+    add(S(kFiles, {"-deluxemode"}, Num, "0", "", "0 world-space, 1 tangent-space deluxe maps", nullptr, NotYet));
+    add(S(kFiles, {"-nocollapse"}, Flag, "off", "", "do not share identical lightmaps", SET_TRUE(noCollapse)));
+    add(S(kFiles, {"-style", "-styles"}, Flag, "on", "", "light styles", nullptr, NotYet));
+    add(S(kFiles, {"-nostyle", "-nostyles"}, Flag, "off", "", "no light styles", nullptr, NotYet));
+    add(S(kFiles, {"-extlmhacksize"}, OptNum, "off", "", "external lightmap shader hack", nullptr, NotYet));
+    add(S(kFiles, {"-export"}, Flag, "off", "", "export lightmaps when done", nullptr, NotYet));
+    add(S(kFiles, {"-fill"}, Flag, "off", "", "fill unused lightmap texels", nullptr, NotYet));
+    add(S(kFiles, {"-fillpink"}, Flag, "off", "", "fill unused lightmap texels pink", nullptr, NotYet));
+    add(S(kFiles, {"-lightmapsearchblocksize"}, Num, "0", "", "restricted lightmap search block size", nullptr, Ignore));
+    add(S(kFiles, {"-lightmapsearchpower"}, Num, "0", "", "restricted lightmap search power", nullptr, Ignore));
+    add(S(kFiles, {"-nolightmapsearch"}, Flag, "off", "", "no packing search", nullptr, Ignore));
+    add(S(kFiles, {"-slowallocate"}, Flag, "off", "", "old lightmap packing", nullptr, Ignore));
+    add(S(kFiles, {"-custinfoparms"}, Flag, "off", "", "read scripts/custinfoparms.txt", nullptr, NotYet));
+    add(S(kFiles, {"-cpma"}, Flag, "off", "", "CPMA vertex lighting", nullptr, NotYet));
+    // Bounced light.
+    add(S(kBounce, {"-bounce"}, Num, "0", "bounces", "radiosity bounces", nullptr, NotYet));
+    add(S(kBounce, {"-bouncescale"}, Num, "0.25", "factor", "scale bounced light", nullptr, NotYet)
+            .shader({"q3map_bounceScale"}));
+    add(S(kBounce, {"-bouncecolorratio"}, Num, "1", "0..1", "texture colouring of bounced light", nullptr, NotYet));
+    add(S(kBounce, {"-bouncegrid"}, Flag, "off", "", "bounced light in the light grid", nullptr, NotYet));
+    add(S(kBounce, {"-bounceonly"}, Flag, "off", "", "store only bounced light", nullptr, NotYet));
+    add(S(kBounce, {"-fastbounce"}, Flag, "off", "", "-fast for bounced light", nullptr, NotYet));
+    add(S(kBounce, {"-nobouncestore"}, Flag, "off", "", "do not store files between bounces", nullptr, Ignore));
+    add(S(kBounce, {"-dump"}, Flag, "off", "", "dump radiosity lights as prefabs", nullptr, NotYet));
+    // World light: keys only.
+    add(S(kWorld, {}, Word, "0", "light", "ambient light added everywhere (times _color)").world({"_ambient", "ambient"}));
+    add(S(kWorld, {}, Word, "1 1 1", "colour", "colour of _ambient and _minlight").world({"_color"}));
+    add(S(kWorld, {}, Word, "0", "light", "minimum light of luxels, vertexes and grid cells").world({"_minlight"}));
+    add(S(kWorld, {}, Word, "_minlight", "light", "minimum vertex light").world({"_minvertexlight"}));
+    add(S(kWorld, {}, Word, "_minlight", "light", "minimum grid light").world({"_mingridlight"}));
+    add(S(kWorld, {}, Word, "1", "", "cast shadows (brush entities and models; world always casts)")
+            .entity({"_castShadows", "_cs"}));
+    add(S(kWorld, {}, Word, "1", "", "receive shadows").entity({"_receiveShadows", "_rs"}));
+    // Debugging.
+    add(S(kDebug, {"-debugsamplesize"}, Flag, "off", "", "name every surface whose sample size grew",
+          SET_TRUE(debugSampleSize)));
+    add(S(kDebug, {"-dirtdebug", "-debugdirt"}, Flag, "off", "", "store dirt as the lightmap", SET_TRUE(dirtDebug)));
+    for (const char* d : {"-debug", "-debugaxis", "-debugcluster", "-debugdeluxe", "-debugnormals", "-debugorigin",
+                          "-normalmap", "-border"})
+        add(S(kDebug, {d}, Flag, "off", "", "debug colouring of the lightmaps", nullptr, NotYet));
+    add(S(kDebug, {"-debugsurfaces", "-debugsurface"}, Flag, "off", "", "debug colouring by surface", nullptr, NotYet));
+    add(S(kDebug, {"-sunonly"}, Flag, "off", "", "only sun light", nullptr, NotYet));
+    // This build's own.
+    add(S(kOwn, {"-hdr"}, Flag, "off", "",
+          "also write HDR lightmaps (OpenEXR, RGBE32) and HDR vertex and grid light (docs/formats.md)", SET_TRUE(hdr)));
+    add(S(kOwn, {"-ioq3hdr"}, Flag, "off", "", "with -hdr, also ioquake3 opengl2's maps/<map>/lm_NNNN.hdr",
+          [](LightOptions& o, const Args&) { o.hdr = o.ioq3Hdr = true; }));
+    add(S(kOwn, {"-trace"}, Word, "embree", "embree|native", "ray tracer: Embree, or this project's own BVH",
+          nullptr));
+    add(S(kOwn, {"-rnm"}, Flag, "off", "", "radiosity normal mapping", nullptr, NotYet));
+    add(S(kOwn, {"-radiosity"}, Flag, "off", "", "patch-based progressive radiosity", nullptr, NotYet));
+    return t;
+}
+
+}  // namespace
+
+const std::vector<Setting>& lightSettings() {
+    static const std::vector<Setting> table = buildTable();
     return table;
 }
 
-const OptionSpec* findSpec(const std::string& arg) {
-    for (const OptionSpec& s : specs())
-        for (const char* nm : s.names)
-            if (iequals(arg, nm)) return &s;
+namespace {
+
+int argCount(SettingKind k) {
+    switch (k) {
+    case SettingKind::Flag: return 0;
+    case SettingKind::TwoNumbers: return 2;
+    case SettingKind::OptionalNumber: return -1;
+    default: return 1;
+    }
+}
+
+const Setting* findSetting(const std::string& arg) {
+    for (const Setting& s : lightSettings())
+        for (const char* nm : s.options)
+            if (nm[0] == '-' && iequals(arg, nm)) return &s;
     return nullptr;
 }
 
 std::string nearestOption(const std::string& arg) {
     std::string best;
     size_t bestD = 4;
-    for (const OptionSpec& s : specs())
-        for (const char* nm : s.names) {
+    for (const Setting& s : lightSettings())
+        for (const char* nm : s.options) {
             size_t d = editDistance(arg, nm);
             if (d < bestD) {
                 bestD = d;
@@ -188,18 +277,38 @@ std::string nearestOption(const std::string& arg) {
     return best;
 }
 
+std::string joined(const std::vector<const char*>& v, const char* sep = ", ") {
+    std::string out;
+    for (const char* x : v) out += (out.empty() ? "" : sep) + std::string(x);
+    return out;
+}
+
+std::string argumentText(const Setting& s) {
+    switch (s.kind) {
+    case SettingKind::Number: return " <N>";
+    case SettingKind::TwoNumbers: return " <N N>";
+    case SettingKind::OptionalNumber: return " [N]";
+    case SettingKind::Word: return " <word>";
+    default: return "";
+    }
+}
+
+const char* statusText(OptionStatus st) {
+    return st == OptionStatus::NotSupportedYet ? "not supported yet" : st == OptionStatus::Ignored ? "accepted, no effect" : "";
+}
+
 }  // namespace
 
 LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& log) {
     LightParseResult r;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
-        const OptionSpec* spec = findSpec(arg);
         if (arg.empty() || arg[0] != '-') {
             r.errors.push_back(format("\"%s\" is not a light option: -light takes one map, the last argument",
                                       arg.c_str()));
             continue;
         }
+        const Setting* spec = findSetting(arg);
         if (!spec) {
             // As q3map2 does: an option this stage does not know is named and
             // skipped, so replayed command lines still run.
@@ -211,56 +320,105 @@ LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& lo
             while (i + 1 < args.size() && parseNumber(args[i + 1])) ++i;
             continue;
         }
+        const int count = argCount(spec->kind);
         Args values;
-        if (spec->args == -1) {
+        if (count == -1) {
             if (i + 1 < args.size() && parseNumber(args[i + 1])) values.push_back(args[++i]);
         } else {
-            for (int k = 0; k < spec->args; ++k) {
+            for (int k = 0; k < count; ++k) {
                 if (i + 1 >= args.size()) {
-                    r.errors.push_back(format("option %s needs %d argument%s", arg.c_str(), spec->args,
-                                              spec->args == 1 ? "" : "s"));
+                    r.errors.push_back(format("option %s needs %d argument%s", arg.c_str(), count, count == 1 ? "" : "s"));
                     break;
                 }
                 values.push_back(args[++i]);
             }
-            if (int(values.size()) != spec->args) continue;
+            if (int(values.size()) != count) continue;
         }
         if (iequals(arg, "-trace")) {
-            if (iequals(values[0], "embree")) r.options.trace = TraceBackend::Embree;
-            else if (iequals(values[0], "native") || iequals(values[0], "bvh")) r.options.trace = TraceBackend::Native;
+            if (iequals(values[0], "embree")) r.options.trace = TraceBackendKind::Embree;
+            else if (iequals(values[0], "native") || iequals(values[0], "bvh")) r.options.trace = TraceBackendKind::Native;
             else r.errors.push_back(format("-trace takes embree or native, not \"%s\"", values[0].c_str()));
             continue;
         }
-        bool numeric = true;
-        for (const std::string& v : values)
-            if (!parseNumber(v) && !iequals(arg, "-lightmapdir")) numeric = false;
-        if (!numeric) {
-            r.errors.push_back(format("option %s: \"%s\" is not a number", arg.c_str(), values[0].c_str()));
-            continue;
+        if (spec->kind != SettingKind::Word) {
+            bool numeric = true;
+            for (const std::string& v : values) numeric &= parseNumber(v).has_value();
+            if (!numeric) {
+                r.errors.push_back(format("option %s: \"%s\" is not a number", arg.c_str(), values[0].c_str()));
+                continue;
+            }
         }
         if (spec->apply) spec->apply(r.options, values);
-        if (spec->status == OptionStatus::NotSupportedYet) {
-            r.options.notSupported.push_back(arg);
+        if (spec->status == OptionStatus::NotSupportedYet)
             log.warning(format("option %s is not supported yet; ignored", arg.c_str()));
-        } else if (spec->status == OptionStatus::Ignored) {
-            log.info(format("option %s has no effect in this light stage (accepted for compatibility)",
-                            arg.c_str()));
-        }
+        else if (spec->status == OptionStatus::Ignored)
+            log.info(format("option %s has no effect in this light stage (accepted for compatibility)", arg.c_str()));
     }
     return r;
 }
 
 std::string lightOptionsHelp() {
     std::string s = "Light stage: q3map2 [common options] -light [options] <map.bsp|map.map>\n";
-    for (const OptionSpec& spec : specs()) {
-        std::string names;
-        for (const char* nm : spec.names) names += (names.empty() ? "" : ", ") + std::string(nm);
-        if (spec.args > 0) names += spec.args == 1 ? " <N>" : " <N N>";
-        if (spec.args < 0) names += " [N]";
-        const char* tag = spec.status == OptionStatus::NotSupportedYet ? " (not supported yet)"
-                          : spec.status == OptionStatus::Ignored       ? " (accepted, no effect)"
-                                                                       : "";
-        s += format("  %-34s %s%s\n", names.c_str(), spec.help, tag);
+    std::string group;
+    for (const Setting& st : lightSettings()) {
+        if (st.options.empty() || st.options[0][0] != '-') continue;
+        if (group != st.group) {
+            group = st.group;
+            s += "\n" + group + ":\n";
+        }
+        std::string names = joined(st.options) + argumentText(st);
+        std::string tail;
+        if (st.kind != SettingKind::Flag && *st.defaultText)
+            tail = format(" (default %s%s%s)", st.defaultText, *st.unit ? " " : "", st.unit);
+        if (st.status != OptionStatus::Implemented) tail += format(" [%s]", statusText(st.status));
+        s += format("  %-34s %s%s\n", names.c_str(), st.help, tail.c_str());
+    }
+    s += "\nWorldspawn, entity and shader keys that set the same things: docs/options.md.\n";
+    return s;
+}
+
+std::string lightOptionsMarkdown() {
+    std::string s =
+        "# Light stage settings\n\n"
+        "Every setting of `q3map2 -light`, with each place it may be given: the command line, a "
+        "worldspawn key, a key of another entity (a light, a brush entity, a `misc_model`), or a "
+        "shader directive. Where several apply, the most specific wins (a shader over an entity, an "
+        "entity over worldspawn, worldspawn over the command line) unless the setting's text says how "
+        "they combine. Settings marked \"not "
+        "supported yet\" are accepted with a warning and have no effect; \"accepted, no effect\" ones "
+        "are q3map2 options that do not apply to this light stage. `q3map2 -help light` prints the "
+        "command-line ones.\n\n"
+        "This file is generated from the settings table (`tools/quake3/q3map2/light_options.cpp`, "
+        "`q3map2 -help light-markdown`); a test keeps it equal to that output.\n";
+    std::string group;
+    for (const Setting& st : lightSettings()) {
+        if (group != st.group) {
+            group = st.group;
+            s += "\n## " + group + "\n\n| command line | keys | default | unit | what |\n| --- | --- | --- | --- | --- |\n";
+        }
+        std::string opts;
+        for (const char* o : st.options)
+            if (o[0] == '-') opts += std::string(opts.empty() ? "" : ", ") + "`" + o + "`";
+        if (!opts.empty()) opts += argumentText(st) == "" ? "" : " " + argumentText(st).substr(1);
+        std::string keys;
+        auto addKeys = [&](const std::vector<const char*>& v, const char* where) {
+            if (v.empty()) return;
+            std::string k;
+            for (const char* x : v) k += std::string(k.empty() ? "" : ", ") + "`" + x + "`";
+            keys += std::string(keys.empty() ? "" : "; ") + where + " " + k;
+        };
+        addKeys(st.worldKeys, "worldspawn");
+        addKeys(st.entityKeys, "entity");
+        addKeys(st.shaderKeys, "shader");
+        std::string what = st.help;
+        if (st.status != OptionStatus::Implemented) what += std::string(" (") + statusText(st.status) + ")";
+        auto cell = [](std::string v) {
+            for (size_t p = 0; (p = v.find('|', p)) != std::string::npos; p += 2) v.replace(p, 1, "\\|");
+            for (size_t p = 0; (p = v.find('<', p)) != std::string::npos; p += 4) v.replace(p, 1, "&lt;");
+            return v.empty() ? std::string("-") : v;
+        };
+        s += "| " + cell(opts) + " | " + cell(keys) + " | " + cell(st.defaultText) + " | " + cell(st.unit) + " | " +
+             cell(what) + " |\n";
     }
     return s;
 }

@@ -1,24 +1,28 @@
-// Options of the light stage, q3map2 names and defaults, parsed into one
-// struct that is handed down to every pass.
+// The light stage's settings, declared once (light_options.cpp): each with
+// its command-line spellings, the worldspawn, entity and shader keys that set
+// the same thing, its default, unit, group, help and whether this build acts
+// on it. The command-line parser, `-help light` and docs/options.md are all
+// generated from that one list. Parsed values land in LightOptions; a pass
+// takes only the part it reads.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/log.h"
+#include "trace/trace_scene.h"
 
 namespace q3 {
 
-enum class TraceBackend { Embree, Native };
-
 struct LightOptions {
     // Light scaling.
-    float pointScale = 1, spotScale = 1, areaScale = 1, skyScale = 1, bounceScale = 0.25f;
+    float pointScale = 1, spotScale = 1, areaScale = 1, skyScale = 1;
     float scale = 1;
     float extraDist = 0;
     bool wolfLinear = false;     // -wolf: linear falloff by default
-    bool fast = false, faster = false, fastGrid = false, fastBounce = false;
+    bool fast = false, faster = false, fastGrid = false;
     bool noFastPoint = false;
     bool oneSky = false;
     bool debugSampleSize = false;
@@ -28,25 +32,21 @@ struct LightOptions {
     int minSampleSize = 1;
     int superSample = 1;
     int samples = 1;
-    int samplesSearchBoxSize = 1;
-    bool randomSamples = false;
     bool filter = false;
     bool dark = false;
     bool patchShadows = false;
     bool notrace = false;
     bool shade = false;
     float shadeAngle = 0;
-    float approx = 0;
     // Dirt and floodlight.
     bool dirty = false;
     int dirtMode = 0;
     float dirtDepth = 128, dirtScale = 1, dirtGain = 1;
     bool dirtDebug = false;
     bool floodlight = false;
-    bool lowQuality = false;
     // Output conversion.
     float gamma = 1, compensate = 1, exposure = 0, brightness = 1, contrast = 0, saturation = 1;
-    bool srgbLight = false, srgbTex = false, srgbColor = false;
+    bool srgbLight = false;
     float vertexScale = 1;
     float gridScale = 1, gridAmbientScale = 1, gridDirectionality = 1, gridAmbientDirectionality = 0;
     // Layout and files.
@@ -55,36 +55,52 @@ struct LightOptions {
     std::string lightmapDir;
     bool noCollapse = false;
     bool deluxe = false;
-    int deluxeMode = 0;
     bool noGrid = false, noLightmaps = false, noVertex = false;
     std::optional<float> constantVertexLight;
-    bool noStyles = false;
-    // Bounce (radiosity), later work.
-    int bounce = 0;
-    bool bounceOnly = false, bounceGrid = false;
-    // Source-style features from the brief.
-    bool hdr = false, rnm = false, radiosity = false;
+    // This build's own.
+    bool hdr = false;
     bool ioq3Hdr = false;  // also write ioquake3's maps/<map>/lm_NNNN.hdr
-    TraceBackend trace = TraceBackend::Embree;
-    // Everything the user gave that this build accepts but does not act on.
-    std::vector<std::string> notSupported;
+    TraceBackendKind trace = TraceBackendKind::Embree;
     // Options the stage does not know (warned about and skipped).
     std::vector<std::string> unknown;
 };
 
 enum class OptionStatus { Implemented, NotSupportedYet, Ignored };
 
+// The value a setting takes: a switch, one or two numbers, an optional
+// number, or a word.
+enum class SettingKind { Flag, Number, TwoNumbers, OptionalNumber, Word };
+
+struct Setting {
+    std::vector<const char*> options;     // command-line spellings ("-samplesize"), first shown
+    std::vector<const char*> worldKeys;   // worldspawn keys ("_lightmapsamplesize", ...)
+    std::vector<const char*> entityKeys;  // keys of other entities (lights, brush models, misc_model)
+    std::vector<const char*> shaderKeys;  // shader directives ("q3map_lightmapSampleSize")
+    SettingKind kind = SettingKind::Flag;
+    const char* defaultText = "off";
+    const char* unit = "";
+    const char* group = "";
+    const char* help = "";
+    OptionStatus status = OptionStatus::Implemented;
+    std::function<void(LightOptions&, const std::vector<std::string>&)> apply;
+};
+
+// Every setting, in the order help and docs show them (grouped).
+const std::vector<Setting>& lightSettings();
+
 // Parses the arguments between -light and the map name. Unknown options are
 // warned about (with the nearest known name) and skipped, as q3map2 does;
-// known but unimplemented ones are listed in LightOptions::notSupported and
-// warned about by name. Bad values and stray words are errors.
+// known but unimplemented ones are warned about by name. Bad values and
+// stray words are errors.
 struct LightParseResult {
     LightOptions options;
     std::vector<std::string> errors;
 };
 LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& log);
 
-// One line per option for -help light.
+// `q3map2 -help light`: the command-line settings by group.
 std::string lightOptionsHelp();
+// docs/options.md: every setting with all its spellings.
+std::string lightOptionsMarkdown();
 
 }  // namespace q3

@@ -202,7 +202,7 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
 
 std::unique_ptr<TraceScene> buildLightTraceScene(const LightInputs& in, const LightOptions& opt, Log& log) {
     auto g = buildTraceGeometry(in, opt, nullptr, log);
-    TraceBackendKind kind = opt.trace == TraceBackend::Native ? TraceBackendKind::Native : TraceBackendKind::Embree;
+    TraceBackendKind kind = opt.trace;
     if (kind == TraceBackendKind::Embree && !embreeAvailable()) {
         log.warning("this build has no Embree; tracing with the native BVH");
         kind = TraceBackendKind::Native;

@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
             std::string topic = cl.stageArgs.empty() ? "" : q3::toLower(cl.stageArgs[0]);
             if (!topic.empty() && topic[0] == '-') topic.erase(0, 1);
             if (topic == "light") log.info(q3::lightOptionsHelp());
+            else if (topic == "light-markdown") std::fputs(q3::lightOptionsMarkdown().c_str(), stdout);
             else if (topic == "bsp" || topic == "meta") log.info(q3::bspOptionsHelp());
             else if (topic.empty()) log.info(q3::mainHelp());
             else {

@@ -60,7 +60,8 @@ glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
 
 }  // namespace
 
-std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt, Log& log) {
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt,
+                                                   double worldSampleSize, Log& log) {
     const Bsp& b = in.bsp;
     std::vector<SurfaceSettings> out(b.surfaces.size());
     // Model -> entity.
@@ -103,8 +104,7 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
         else if (extra && extra->sampleSize > 0) size = extra->sampleSize;
         else {
             if (ent) size = firstNumber(*ent, {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
-            if (size <= 0 && !in.entities.empty())
-                size = firstNumber(in.entities[0], {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
+            if (size <= 0) size = worldSampleSize;
             if (size <= 0) size = opt.sampleSize;
             if (ent) {
                 double scale = firstNumber(*ent, {"_lightmapscale", "_ls"}).value_or(0);

@@ -43,7 +43,9 @@ SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noL
 // .srf times the entity's _lightmapscale/_ls; then times -samplescale and no
 // smaller than -minsamplesize. Axis: q3map_lightmapAxis, else the .srf's,
 // else the dominant axis of the surface normal.
-std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt, Log& log);
+// `worldSampleSize`: worldspawn's sample size key (WorldSettings), 0 when absent.
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt,
+                                                   double worldSampleSize, Log& log);
 
 // 0, 1 or 2: the largest component of n (ties prefer z, then y, like q3map2).
 int dominantAxis(const glm::vec3& n);
