@@ -144,17 +144,18 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
             for (const auto& [key, value] : now) {
                 ASSERT_TRUE(baseline[c.map].count(key)) << key;
                 double want = baseline[c.map][key];
-                bool fraction = key == "saturated" || key == "black";
-                double tol = fraction ? 0.005 : std::max(0.25, 0.01 * std::fabs(want));
+                // The run is deterministic: any change is a change in the
+                // light stage, to be looked at and re-baselined. The
+                // tolerance absorbs the baseline's printed digits and the few luxels
+                // that Embree's SSE and AVX code paths may trace differently.
+                double tol = 0.002 + 0.002 * std::fabs(want);
                 EXPECT_NEAR(value, want, tol) << c.map << " " << key;
             }
         }
 
-        // The relit map runs in the stock engine's dedicated server.
-        if (!fs::exists(server)) {
-            std::printf("openarena-server not installed: load check skipped\n");
-            continue;
-        }
+        // The relit map runs in the stock engine's dedicated server
+        // (scripts/install-deps.sh installs it; without it the test fails).
+        ASSERT_TRUE(fs::exists(server)) << server << " is not installed";
         auto s = q3test::runDedicatedServer(t.path(), c.map, 50);
         EXPECT_EQ(s.exitCode, 0) << s.output;
         EXPECT_NE(s.output.find(std::string("Server: ") + c.map), std::string::npos) << s.output;

@@ -11,3 +11,6 @@ set_target_properties(falloff_plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 add_executable(hdr_exposures hdr_exposures.cpp)
 target_link_libraries(hdr_exposures PRIVATE q3hdr PkgConfig::STB)
 set_target_properties(hdr_exposures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(srf_for_bsp srf_for_bsp.cpp)
+target_link_libraries(srf_for_bsp PRIVATE q3light)
+set_target_properties(srf_for_bsp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
