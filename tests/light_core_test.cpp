@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 
 #include "bsp/bsp_file.h"
+#include "color_convert.h"
+#include "light_options.h"
 #include "luxel_locator.h"
 #include "support/box_map.h"
 #include "support/light_probe.h"
@@ -125,4 +127,56 @@ TEST(RawStore, DirectLightStaysLightAndTheFinishingTermsComeOnceAtTheEnd) {
         // and only the encoder turned it into a byte
         EXPECT_EQ(b.drawVerts[k].color[0], uint8_t(std::min(255.0f, lit.run.vertexes.light[k].x)));
     }
+}
+
+// The colour chain against q3map2's formulas, worked out by hand here: a
+// value v on the 0..255 scale, times the scale, contrast, to the power
+// 1/gamma on the 0..1 scale, with -exposure E the largest channel m mapped to
+// 255 (1 - exp(-m/E)) and the others in proportion, saturation, divided by
+// -compensate, then clamped keeping the colour (largest channel 255), and
+// truncated.
+TEST(ColorChain, GammaExposureCompensateAndTheColourKeepingClamp) {
+    auto bytes = [](glm::vec3 c, float scale, const char* opts) {
+        CaptureLog log;
+        std::vector<std::string> args;
+        for (std::string o : {std::string(opts)}) {
+            size_t p = 0;
+            while (p < o.size()) {
+                size_t q = o.find(' ', p);
+                if (q == std::string::npos) q = o.size();
+                if (q > p) args.push_back(o.substr(p, q - p));
+                p = q + 1;
+            }
+        }
+        LightParseResult r = parseLightOptions(args, log);
+        EXPECT_TRUE(r.errors.empty());
+        return colorToBytes(c, scale, ColorConversion::fromOptions(r.options));
+    };
+    using B = std::array<uint8_t, 3>;
+    // Defaults: values pass through, truncated.
+    EXPECT_EQ(bytes({100.7f, 0.4f, 254.99f}, 1, ""), (B{100, 0, 254}));
+    // The scale (a shader's q3map_lightmapBrightness, -vertexscale) first.
+    EXPECT_EQ(bytes({50, 60, 70}, 2, ""), (B{100, 120, 140}));
+    // Over 255: the colour is kept, the largest channel becomes 255.
+    EXPECT_EQ(bytes({510, 255, 0}, 1, ""), (B{255, 127, 0}));
+    // -gamma 2: 64 -> 255 * sqrt(64 / 255) = 127.75.
+    EXPECT_EQ(bytes({64, 255, 16}, 1, "-gamma 2"), (B{127, 255, 63}));
+    // -compensate 2 halves before the clamp: 510 -> 255, 100 -> 50; 600 -> 300
+    // -> 255 with the others scaled by 255 / 300.
+    EXPECT_EQ(bytes({510, 100, 0}, 1, "-compensate 2"), (B{255, 50, 0}));
+    EXPECT_EQ(bytes({600, 300, 60}, 1, "-compensate 2"), (B{255, 127, 25}));
+    // -contrast 50: factor 259 (50 + 255) / (255 (259 - 50)) = 1.4822 about 128,
+    // before gamma: 200 -> 234.72, 100 -> 86.50.
+    EXPECT_EQ(bytes({200, 100, 128}, 1, "-contrast 50"), (B{234, 86, 128}));
+    // -exposure 100: the largest channel 300 -> 255 (1 - e^-3) = 242.30, the
+    // others scaled by the same factor: 150 -> 121.15.
+    EXPECT_EQ(bytes({300, 150, 0}, 1, "-exposure 100"), (B{242, 121, 0}));
+    // Gamma comes before exposure: 200 with gamma 2 is 225.83, then
+    // 255 (1 - e^(-225.83 / 100)) = 228.35.
+    EXPECT_EQ(bytes({200, 200, 200}, 1, "-gamma 2 -exposure 100"), (B{228, 228, 228}));
+    // -saturation 0: the Rec. 601-like luminance weights q3map2 uses.
+    glm::vec3 c(200, 100, 50);
+    float gray = 200 * 0.3086f + 100 * 0.6094f + 50 * 0.0820f;
+    uint8_t g = uint8_t(gray);
+    EXPECT_EQ(bytes(c, 1, "-saturation 0"), (B{g, g, g}));
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 
 namespace q3 {
 
@@ -30,33 +31,31 @@ ColorConversion ColorConversion::fromOptions(const LightOptions& o) {
 }
 
 glm::vec3 convertColor(const glm::vec3& color, float scale, const ColorConversion& cc) {
+    // q3map2's order: brightness scale, contrast, negatives to 0, gamma,
+    // exposure, saturation, compensate, the colour-keeping clamp, sRGB.
     if (scale <= 0) scale = 1;
     glm::vec3 s = color * scale;
-    if (cc.saturation != 1) {
-        // Luminance weights for linear RGB.
-        const glm::vec3 w(0.3086f, 0.6094f, 0.0820f);
-        float gray = s.x * w.x + s.y * w.y + s.z * w.z;
-        s = glm::vec3(gray) * (1 - cc.saturation) + s * cc.saturation;
-    }
+    if (cc.contrast != 1)
+        for (int i = 0; i < 3; ++i) s[i] = cc.contrast * (s[i] - 128) + 128;
     float invGamma = 1.0f / cc.gamma;
     // pow(v, 1) is v exactly, so gamma 1 skips the call and keeps the bytes.
     if (invGamma == 1.0f)
         for (int i = 0; i < 3; ++i) s[i] = s[i] < 0 ? 0 : (s[i] / 255.0f) * 255.0f;
     else
         for (int i = 0; i < 3; ++i) s[i] = s[i] < 0 ? 0 : std::pow(s[i] / 255.0f, invGamma) * 255.0f;
-    float m = maxComponent(s);
-    if (cc.exposure == 0) {
-        if (m > cc.maxLight) s *= cc.maxLight / m;
-    } else {
-        float dif = (1 - std::exp(-m / cc.exposure)) * 255.0f;
-        s *= m > 0 ? dif / m : 0.0f;
+    if (cc.exposure != 0) {
+        float m = maxComponent(s);
+        if (m > 0) s *= (1 - std::exp(-m / cc.exposure)) * 255.0f / m;
+    }
+    if (cc.saturation != 1) {
+        // Luminance weights for linear RGB.
+        const glm::vec3 w(0.3086f, 0.6094f, 0.0820f);
+        float gray = s.x * w.x + s.y * w.y + s.z * w.z;
+        s = glm::max(glm::vec3(gray) * (1 - cc.saturation) + s * cc.saturation, glm::vec3(0));
     }
     s *= 1.0f / cc.compensate;
-    if (cc.contrast != 1) {
-        for (int i = 0; i < 3; ++i) s[i] = std::max(0.0f, cc.contrast * (s[i] - 128) + 128);
-        m = maxComponent(s);
-        if (m > 255) s *= 255 / m;
-    }
+    float m = maxComponent(s);
+    if (m > cc.maxLight) s *= cc.maxLight / m;
     if (cc.srgb)
         for (int i = 0; i < 3; ++i) s[i] = std::floor(linearToSrgb(s[i] / 255.0f) * 255.0f + 0.5f);
     return s;

@@ -1,6 +1,7 @@
 // q3map2's float-to-byte conversion of light values (lightmaps, vertex
-// colours, grid): saturation, gamma, exposure or colour-preserving clamp,
-// compensate, contrast, optional sRGB. Values are on the 0..255 byte scale.
+// colours, grid), in q3map2's order: brightness scale, contrast, gamma,
+// exposure, saturation, compensate, the colour-preserving clamp, optional
+// sRGB. Values are on the 0..255 byte scale.
 #pragma once
 
 #include <array>
