@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -179,4 +180,87 @@ TEST(ColorChain, GammaExposureCompensateAndTheColourKeepingClamp) {
     float gray = 200 * 0.3086f + 100 * 0.6094f + 50 * 0.0820f;
     uint8_t g = uint8_t(gray);
     EXPECT_EQ(bytes(c, 1, "-saturation 0"), (B{g, g, g}));
+}
+
+// One point light seen from a grid cell: the directed light is the light's
+// inverse-square value at the cell (no angle term for a point in space), the
+// direction points at the light, and the ambient is worldspawn's; the lump
+// holds their bytes and the direction's latitude/longitude.
+TEST(LightGrid, APointLightGivesItsAnalyticValueAndDirection) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;  // interior -256..256 x -256..256 x 0..256; walls 16 thick
+    m.worldspawnKeys = "\"_ambient\" \"10\"\n";
+    const glm::vec3 light(32, 16, 200);
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"32 16 200\"\n\"light\" \"100\"\n}\n";
+    LitMap lit = lightMap(m.write(t.path(), "grid"), "");
+    // Cells every 64 x 64 x 128 from (-256, -256, 0): 9 x 9 x 3.
+    ASSERT_EQ(lit.run.grid.size(), 9u * 9u * 3u);
+    int checked = 0;
+    for (int gx : {2, 4, 6})
+        for (int gy : {3, 4}) {
+            size_t index = size_t(1 * 81 + gy * 9 + gx);
+            glm::vec3 p(-256.0f + 64.0f * float(gx), -256.0f + 64.0f * float(gy), 128.0f);
+            const GridSample& g = lit.run.grid[index];
+            ASSERT_TRUE(g.valid) << index;
+            glm::vec3 toLight = light - p;
+            float d = glm::length(toLight);
+            float want = 100.0f * 7500.0f / (d * d);
+            EXPECT_NEAR(g.directed.x, want, 1e-3f * want) << "cell " << gx << " " << gy;
+            EXPECT_NEAR(glm::dot(g.dir, toLight / d), 1.0f, 1e-5f);
+            EXPECT_NEAR(g.ambient.x, 10.0f, 1e-4f);
+            const uint8_t* b = &lit.run.bsp.lightGrid[index * 8];
+            EXPECT_EQ(b[0], 10);
+            EXPECT_EQ(b[3], uint8_t(std::min(255.0f, want)));
+            // The engine's decoding of the two direction bytes.
+            float lng = float(b[7]) * 2.0f * 3.14159265f / 255.0f, lat = float(b[6]) * 2.0f * 3.14159265f / 255.0f;
+            glm::vec3 decoded(std::cos(lng) * std::sin(lat), std::sin(lng) * std::sin(lat), std::cos(lat));
+            EXPECT_GT(glm::dot(decoded, toLight / d), 0.995f) << "cell " << gx << " " << gy;
+            ++checked;
+        }
+    EXPECT_EQ(checked, 6);
+}
+
+// With -deluxe the stored direction at a luxel points at the light that
+// lights it, in the store and in the deluxe page after each lightmap page.
+TEST(Deluxe, TheStoredDirectionPointsAtASingleLight) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    const glm::vec3 light(-60, 40, 150);
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"-60 40 150\"\n\"light\" \"300\"\n}\n";
+    LitMap lit = lightMap(m.write(t.path(), "deluxe"), "-fast -deluxe");
+    size_t checked = 0;
+    for (size_t r = 0; r < lit.run.layout.raws.size(); ++r) {
+        const RawLightmap& raw = lit.run.layout.raws[r];
+        const LuxelStore& st = lit.run.stores[r];
+        ASSERT_TRUE(st.directional());
+        for (size_t i = 0; i < st.size(); ++i) {
+            const SurfaceSample& s = raw.samples[i];
+            if (s.cluster < 0 || st.direct[i].x <= 0) continue;
+            glm::vec3 want = glm::normalize(light - s.origin);
+            EXPECT_GT(glm::dot(glm::normalize(st.dir[i]), want), 0.9999f) << "raw " << r << " luxel " << i;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 1000u);
+    // The deluxe page: every lightmapped vertex's texel decodes to the
+    // direction from that vertex to the light, within the byte precision and
+    // the distance from the vertex to its luxel's sample.
+    const Bsp& b = lit.run.bsp;
+    ASSERT_EQ(b.lightmapPageCount() % 2, 0u);
+    size_t vertices = 0;
+    for (const BspSurface& s : b.surfaces) {
+        if (s.lightmapNum < 0) continue;
+        for (int v = 0; v < s.numVerts; ++v) {
+            const BspDrawVert& dv = b.drawVerts[size_t(s.firstVert + v)];
+            int x = std::clamp(int(dv.lightmap[0] * 128.0f), 0, 127), y = std::clamp(int(dv.lightmap[1] * 128.0f), 0, 127);
+            const uint8_t* px = b.lightmaps.data() + size_t(s.lightmapNum + 1) * kLightmapPageBytes + size_t(y * 128 + x) * 3;
+            glm::vec3 decoded(px[0] / 127.5f - 1.0f, px[1] / 127.5f - 1.0f, px[2] / 127.5f - 1.0f);
+            glm::vec3 want = glm::normalize(light - glm::vec3(dv.xyz.x, dv.xyz.y, dv.xyz.z));
+            EXPECT_GT(glm::dot(glm::normalize(decoded), want), 0.98f) << "vertex " << v;
+            ++vertices;
+        }
+    }
+    EXPECT_GE(vertices, 24u);
 }

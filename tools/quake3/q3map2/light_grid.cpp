@@ -100,7 +100,9 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             glm::vec3 mainDir = l > 0 ? dirSum / l : glm::vec3(0, 0, 1);
             g.ambient = ambient;
             for (const auto& c : contribs) {
-                float d = glm::dot(c.dir, mainDir);
+                // (a dot of two unit vectors may round past 1; the ambient
+                // share 1 - d must not go negative)
+                float d = std::min(1.0f, glm::dot(c.dir, mainDir));
                 d = std::max(0.0f, opt.gridAmbientDirectionality + d * (opt.gridDirectionality - opt.gridAmbientDirectionality));
                 g.directed += c.color * d;
                 g.ambient += c.color * (0.25f * (1.0f - d));
