@@ -85,7 +85,8 @@ TEST(FastMath, AtanPolynomialMatchesLibmOnTheUnitInterval) {
         worst = std::max(worst, std::fabs(got - want) / want);
     }
     EXPECT_LT(worst, 1e-6);
-    EXPECT_FLOAT_EQ(q3::atanUnitPolynomial(0), 0.9999998977538572f);
+    // atan(t) / t tends to 1 as t goes to 0.
+    EXPECT_NEAR(q3::atanUnitPolynomial(0), 1.0f, 1e-6f);
 }
 
 TEST(FormFactor, FourLaneVersionMatchesTheReferenceAndTheSquareFormula) {

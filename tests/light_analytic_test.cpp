@@ -84,18 +84,24 @@ TEST(LightAnalytic, PointLightInverseSquareAndCosine) {
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
     LitMap lit = lightMap(m.write(t.path(), "point"), "");
     const float photons = 300.0f * 7500.0f;
-    int checked = 0;
-    for (float x : {0.0f, 64.0f, 160.0f, 256.0f, 320.0f}) {
-        auto p = probeLuxel(lit.run, lit.run.bsp, {x, 32, 0}, {0, 0, 1});
+    // Floor (cosine of the angle from vertical) and a wall (of the angle
+    // from horizontal).
+    struct Probe {
+        glm::vec3 p, n;
+    };
+    const Probe probes[] = {{{0, 32, 0}, {0, 0, 1}},    {{64, 32, 0}, {0, 0, 1}},  {{160, 32, 0}, {0, 0, 1}},
+                            {{256, 32, 0}, {0, 0, 1}},  {{320, 32, 0}, {0, 0, 1}}, {{512, 0, 100}, {-1, 0, 0}},
+                            {{512, 200, 300}, {-1, 0, 0}}};
+    for (const Probe& pr : probes) {
+        auto p = probeLuxel(lit.run, lit.run.bsp, pr.p, pr.n);
         ASSERT_TRUE(p.has_value());
+        EXPECT_LT(glm::length(p->origin - pr.p), 16.0f) << "the probe found a luxel of that surface";
         glm::vec3 toLight = glm::vec3(0, 0, 200) - p->origin;
         float d = glm::length(toLight);
         float expected = photons / (d * d) * glm::dot(p->normal, toLight / d);
-        EXPECT_NEAR(p->value.x, expected, 0.01f * expected) << "x=" << x << " origin z=" << p->origin.z;
+        EXPECT_NEAR(p->value.x, expected, 0.01f * expected) << "at " << pr.p.x << " " << pr.p.y << " " << pr.p.z;
         EXPECT_NEAR(p->value.y, p->value.x, 1e-3f);
-        ++checked;
     }
-    EXPECT_EQ(checked, 5);
 }
 
 TEST(LightAnalytic, AreaLightMatchesTheDiskFormFactor) {
@@ -200,8 +206,8 @@ TEST(LightAnalytic, SunThroughAHoleCastsTheRightShadowEdges) {
     BoxMap m = sunHoleRoom(z0);
     LitMap lit = lightMap(m.write(t.path(), "sun"), "");
     const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
-    float shift = (z0 - 1) / std::tan(glm::radians(60.0f));
     int litCount = 0, darkCount = 0;
+    float litMin = 1e9f, litMax = -1e9f;
     for (float x = -400; x <= 0; x += 4) {
         auto p = probeLuxel(lit.run, lit.run.bsp, {x, 0, 0}, {0, 0, 1});
         ASSERT_TRUE(p.has_value());
@@ -212,6 +218,8 @@ TEST(LightAnalytic, SunThroughAHoleCastsTheRightShadowEdges) {
         if (inside) {
             EXPECT_NEAR(p->value.x, sunAdd, 0.01f * sunAdd) << "x=" << p->origin.x;
             ++litCount;
+            litMin = std::min(litMin, p->origin.x);
+            litMax = std::max(litMax, p->origin.x);
         } else {
             EXPECT_LT(p->value.x, 0.01f) << "x=" << p->origin.x;
             ++darkCount;
@@ -219,7 +227,10 @@ TEST(LightAnalytic, SunThroughAHoleCastsTheRightShadowEdges) {
     }
     EXPECT_GT(litCount, 10);
     EXPECT_GT(darkCount, 10);
-    EXPECT_NEAR(shift, 230.4f, 0.1f);
+    // The lit band is the hole moved along the sun by z0 / tan(60): from
+    // -294.4 to -166.4 on the floor, within a luxel (16 units) of each edge.
+    EXPECT_NEAR(litMin, -64.0f - z0 / std::tan(glm::radians(60.0f)), 16.0f);
+    EXPECT_NEAR(litMax, 64.0f - z0 / std::tan(glm::radians(60.0f)), 16.0f);
 }
 
 TEST(LightAnalytic, AlphaShadowPassesTheTransparentFraction) {

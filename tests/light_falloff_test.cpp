@@ -125,31 +125,77 @@ TEST(FalloffMap, QuadraticSourceLightIsItsBrightnessAtOneHundredUnits) {
     }
 }
 
-TEST(FalloffMap, HardFalloffLightIsZeroPastItsZeroDistance) {
+namespace {
+
+// A map lit by one Source light at (0 0 64), probed along the floor's
+// diagonal: returns (distance, value) pairs, the value divided by the
+// cosine so it is the falloff curve itself. -nofastpoint keeps the light's
+// contributions below q3map2's cut-off of 1, so the whole curve shows.
+std::vector<std::pair<float, float>> floorCurve(const std::string& keys) {
     TempDir t;
     writeShaders(t.path(), kShaders);
     BoxMap m;
     m.mins = {-768, -768, 0};
     m.maxs = {768, 768, 256};
-    m.entities = light("0 0 64", "\"_light\" \"255 255 255 100\"\n\"_fifty_percent_distance\" \"150\"\n"
-                                 "\"_zero_percent_distance\" \"400\"\n\"_hardfalloff\" \"1\"\n");
-    LitMap lit = lightMap(m.write(t.path(), "hard"), "");
-    Light ref = parsed("\"_fifty_percent_distance\" \"150\"\n\"_zero_percent_distance\" \"400\"\n\"_hardfalloff\" \"1\"\n");
-    float ratio = ref.constantAttn + 100 * ref.linearAttn + 10000 * ref.quadraticAttn;
-    int zeros = 0;
-    for (float x = 0; x <= 700; x += 50) {
-        auto p = probeLuxel(lit.run, lit.run.bsp, {x, 0, 0}, {0, 0, 1});
-        ASSERT_TRUE(p.has_value());
+    m.entities = light("0 0 64", "\"_light\" \"255 255 255 100\"\n" + keys);
+    LitMap lit = lightMap(m.write(t.path(), "curve"), "-nofastpoint");
+    std::vector<std::pair<float, float>> out;
+    for (float x = 0; x <= 740; x += 20) {
+        auto p = probeLuxel(lit.run, lit.run.bsp, {x, x, 0}, {0, 0, 1});
+        EXPECT_TRUE(p.has_value());
+        if (!p) continue;
         glm::vec3 toL = glm::vec3(0, 0, 64) - p->origin;
         float d = glm::length(toL);
-        float expected = 100 * ratio * sourceFalloff(ref, d) * (toL.z / d);
-        EXPECT_NEAR(p->value.x, expected, 0.01f * expected + 1e-4f) << "d=" << d;
-        if (d >= 400) {
-            EXPECT_EQ(p->value.x, 0.0f) << "d=" << d;
-            ++zeros;
-        }
+        out.emplace_back(d, p->value.x / (toL.z / d));
+    }
+    return out;
+}
+
+float smoothFade(double d, double start, double end) {
+    double t = std::clamp((d - start) / (end - start), 0.0, 1.0);
+    return float(1 - t * t * t * (t * (6 * t - 15) + 10));
+}
+
+}  // namespace
+
+TEST(FalloffMap, HardFalloffLightIsZeroPastItsZeroDistance) {
+    // The curve from its definition (VRAD's): the denominator
+    // D(d) = 1 + L d + Q d^2 through D(50) = 2 and D(900) = 256, the light at
+    // 100 units its brightness, and between 0.75 * 900 + 0.25 * 50 = 687.5
+    // and 900 a fade of 1 - t^3 (t (6t - 15) + 10).
+    const double a = 50, b = 900, det = a * b * b - b * a * a;
+    const double L = (b * b - 255.0 * a * a) / det, Q = (255.0 * a - b) / det;
+    ASSERT_GT(L, 0);
+    ASSERT_GT(Q, 0);
+    auto D = [&](double d) { return 1 + L * d + Q * d * d; };
+    int zeros = 0, fading = 0;
+    for (auto [d, v] : floorCurve("\"_fifty_percent_distance\" \"50\"\n\"_zero_percent_distance\" \"900\"\n"
+                                  "\"_hardfalloff\" \"1\"\n")) {
+        float expected = float(100.0 * D(100) / D(std::max(1.0f, d))) * smoothFade(d, 687.5, 900);
+        EXPECT_NEAR(v, expected, 0.01f * expected + 1e-4f) << "d=" << d;
+        zeros += d >= 900;
+        fading += d > 687.5 && d < 900;
+        if (d >= 900) EXPECT_EQ(v, 0.0f) << "d=" << d;
     }
     EXPECT_GT(zeros, 3);
+    EXPECT_GT(fading, 3);
+}
+
+TEST(FalloffMap, AZeroPercentDistanceTooCloseFallsBackToTheFiftyPercentQuadratic) {
+    // Through (0, 1), (150, 2) and (400, 256) the quadratic would have a
+    // negative linear term (its light would rise with distance near the
+    // light); the light then falls as 1 / (1 + d^2 / 150^2), with a warning.
+    CaptureLog log;
+    auto ents = parseEntities("{\n\"classname\" \"light\"\n\"_fifty_percent_distance\" \"150\"\n"
+                              "\"_zero_percent_distance\" \"400\"\n}\n",
+                              "t", log);
+    Light l;
+    ASSERT_TRUE(parseSourceFalloff(ents[0], l, log));
+    EXPECT_TRUE(log.contains("too close to _fifty_percent_distance"));
+    for (auto [d, v] : floorCurve("\"_fifty_percent_distance\" \"150\"\n\"_zero_percent_distance\" \"400\"\n")) {
+        float expected = float(100.0 * (1 + 100.0 * 100.0 / 22500.0) / (1 + double(d) * d / 22500.0));
+        EXPECT_NEAR(v, expected, 0.01f * expected + 1e-4f) << "d=" << d;
+    }
 }
 
 TEST(FalloffMap, LightSpotCones) {
