@@ -13,6 +13,8 @@
 #include "bsp/bsp_file.h"
 #include "color_convert.h"
 #include "light_options.h"
+#include "light_dirt.h"
+#include "light_trace.h"
 #include "luxel_locator.h"
 #include "support/box_map.h"
 #include "support/light_probe.h"
@@ -263,4 +265,41 @@ TEST(Deluxe, TheStoredDirectionPointsAtASingleLight) {
         }
     }
     EXPECT_GE(vertices, 24u);
+}
+
+// Dirt in a corner of known occlusion: a floor sample at distance h from a
+// wall. q3map2's ordered cone (16 azimuths x 3 elevations at 14.67, 44 and
+// 73.33 degrees from the normal, plus the normal itself) is traced here
+// analytically against the wall plane: each ray that meets the wall within
+// -dirtdepth at distance t gathers 1 - t / depth, and dirt = 1 - gather / 49.
+TEST(Dirt, AFloorSampleNearAWallGathersTheAnalyticOcclusion) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;  // walls at x = +-256, y = +-256; ceiling at 256
+    LitMap lit = lightMap(m.write(t.path(), "corner"), "-fast");
+    CaptureLog log;
+    LightOptions opt;
+    opt.dirty = true;
+    std::unique_ptr<TraceScene> scene = buildLightTraceScene(lit.inputs, opt, log);
+    const float depth = 128;
+    for (float h : {4.0f, 16.0f, 40.0f, 80.0f, 127.0f, 200.0f}) {
+        SurfaceSample s;
+        s.origin = {256.0f - h, 10.0f, 1.0f};
+        s.normal = {0, 0, 1};
+        s.cluster = 0;
+        std::vector<float> dirt = dirtForSamples({s}, *scene, opt, 0);
+        double gather = 0;
+        const double pi = 3.14159265358979323846, step = 88.0 / 3.0 * pi / 180.0;
+        auto trace = [&](double dx) {
+            if (dx <= 0) return;
+            double tHit = h / dx;
+            if (tHit < depth) gather += 1.0 - tHit / depth;
+        };
+        for (int i = 0; i < 16; ++i)
+            for (int j = 0; j < 3; ++j) trace(std::sin(step * (0.5 + j)) * std::cos(2 * pi * i / 16));
+        trace(0);  // the normal itself never meets the wall
+        float want = float(1.0 - gather / 49.0);
+        EXPECT_NEAR(dirt[0], want, 2e-3f) << "h=" << h;
+        if (h >= depth) EXPECT_EQ(dirt[0], 1.0f);
+    }
 }

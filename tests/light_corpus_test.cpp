@@ -61,15 +61,21 @@ void expectSameExceptLight(const Bsp& in, const Bsp& out, const char* map) {
 
 TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     SKIP_WITHOUT_CORPUS();
-    // Floors: what this light stage reaches today, a little below, so a
-    // regression fails. Targets (q3map2 relighting itself) are in the docs.
+    // Floors: what this light stage reaches today (oa_ctf2 0.909 / 95.3% /
+    // 1.000, oa_minia 0.851 / 19.6% / 0.583, aggressor 0.947 / 76.6% / 0.988,
+    // kaos 0.762 / 57.6% / 0.942, q3dm6ish 0.878 / 88.8% / 1.000), less what
+    // Embree's code paths on another CPU may move: a regression fails.
     const Case cases[] = {
-        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.88, 0.93, 0.97, 1.03},
-        {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.80, 0.17, 0.55, 0.70},
+        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.90, 0.945, 0.99, 1.01},
+        // Darker than shipped at the median vertex (0.58): so is upstream q3map2
+        // relighting it with the same options (0.878 / 22.6% / 0.594, see
+        // docs/light-quality.md); the shipped lightmaps have less dirt than
+        // -dirty gives.
+        {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.84, 0.19, 0.57, 0.60},
         // openarena-081-maps versions that keep their light entities (no cmdline recorded).
-        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.93, 0.74, 0.95, 1.03},
-        {"pak1-maps.pk3", "kaos", "-fast -patchshadows", 0.74, 0.55, 0.90, 1.00},
-        {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.83, 0.84, 0.97, 1.03},
+        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.94, 0.76, 0.98, 1.00},
+        {"pak1-maps.pk3", "kaos", "-fast -patchshadows", 0.755, 0.57, 0.93, 0.955},
+        {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.87, 0.88, 0.99, 1.01},
     };
     q3test::TempDir t;
     for (const Case& c : cases) {

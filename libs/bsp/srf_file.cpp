@@ -1,5 +1,6 @@
 #include "bsp/srf_file.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -117,6 +118,26 @@ std::string formatSrf(const SurfaceExtras& extras, const std::string& comment) {
     block("default", extras.defaults, nullptr);
     for (size_t i = 0; i < extras.surfaces.size(); ++i) block(std::to_string(i), extras.surfaces[i], &extras.defaults);
     return out;
+}
+
+Vec3f srfPlaneAxis(const Vec3f& n) {
+    float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+    if (ax == 0 && ay == 0 && az == 0) return {0, 0, 0};
+    const float e = 0.0001f;
+    if (az > ax - e && az > ay - e) return {0, 0, n.z > 0 ? 1.0f : -1.0f};
+    if (ax > ay - e && ax > az - e) return {n.x > 0 ? 1.0f : -1.0f, 0, 0};
+    return {0, n.y > 0 ? 1.0f : -1.0f, 0};
+}
+
+Vec3f srfCurvedPatchAxis(const BspDrawVert* verts, size_t count) {
+    static const Vec3f axes[6] = {{0, 0, -1}, {0, 0, 1}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}};
+    for (const Vec3f& a : axes) {
+        bool all = true;
+        for (size_t i = 0; i < count && all; ++i)
+            if (verts[i].normal.x * a.x + verts[i].normal.y * a.y + verts[i].normal.z * a.z < 0.25f) all = false;
+        if (all) return a;
+    }
+    return {0, 0, 0};
 }
 
 std::optional<SurfaceExtras> readSrfFile(const std::filesystem::path& path, Log& log) {

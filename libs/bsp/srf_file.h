@@ -45,6 +45,14 @@ SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& 
 // per surface with the keys that differ from it (shader always).
 std::string formatSrf(const SurfaceExtras& extras, const std::string& comment);
 
+// The lightmap axis q3map2's BSP stage records for a planar surface: the
+// signed unit axis nearest the normal, ties going to z, then x, then y.
+Vec3f srfPlaneAxis(const Vec3f& normal);
+// For a curved patch: the first of -z, +z, -x, +x, -y, +y that every control
+// vertex normal is within about 75 degrees of (dot at least 0.25), else zero
+// (the light stage then maps the patch by its rows and columns).
+Vec3f srfCurvedPatchAxis(const BspDrawVert* verts, size_t count);
+
 // nullopt when the file does not exist.
 std::optional<SurfaceExtras> readSrfFile(const std::filesystem::path& path, Log& log);
 

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -23,7 +25,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: lightmap_compare reference.bsp relit.bsp [-png prefix]\n");
         return 2;
     }
-    Bsp a = readBspFile(argv[1]), b = readBspFile(argv[2]);
+    // Read without the semantic checks: upstream q3map2 writes the odd
+    // non-finite lightmap origin that only this tool would trip over.
+    auto load = [](const char* path) {
+        std::ifstream f(path, std::ios::binary);
+        std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), {});
+        return parseBsp(bytes, path, false);
+    };
+    Bsp a = load(argv[1]), b = load(argv[2]);
     if (a.surfaces.size() != b.surfaces.size() || a.drawVerts.size() != b.drawVerts.size()) {
         std::fprintf(stderr, "the two BSPs do not have the same surfaces\n");
         return 1;

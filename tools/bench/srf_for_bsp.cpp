@@ -50,6 +50,12 @@ int main(int argc, char** argv) {
             axis[ss[i].axis] = n[ss[i].axis] < 0 ? -1.0f : 1.0f;
             const BspSurface& bs = in.bsp.surfaces[i];
             if (bs.surfaceType != SurfacePatch) e.lightmapAxis = axis;
+            // Patches as q3map2's BSP stage: a flat one by its plane, a curved
+            // one by the axis all its normals face, if any.
+            else if (bs.lightmapVecs[2].x != 0 || bs.lightmapVecs[2].y != 0 || bs.lightmapVecs[2].z != 0)
+                e.lightmapAxis = srfPlaneAxis(bs.lightmapVecs[2]);
+            else
+                e.lightmapAxis = srfCurvedPatchAxis(&in.bsp.drawVerts[size_t(bs.firstVert)], size_t(bs.numVerts));
         }
         if (in.bsp.surfaces[i].surfaceType == SurfacePatch) {
             const BspSurface& bs = in.bsp.surfaces[i];

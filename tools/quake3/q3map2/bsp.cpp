@@ -38,31 +38,6 @@ bool lightmapped(const BuildSurface& s, const BuildShader& sh) {
     return !sh.info.has(ParmNoLightmap) && !sh.info.has(ParmPointLight);
 }
 
-// The lightmap projection axis q3map2's BSP stage records for a plane: the
-// signed unit axis nearest the normal, ties going to z, then x, then y.
-glm::dvec3 planeLightmapAxis(const glm::dvec3& n) {
-    glm::dvec3 a = glm::abs(n);
-    if (glm::length(n) == 0) return glm::dvec3(0);
-    const double e = 0.0001;
-    if (a.z > a.x - e && a.z > a.y - e) return {0, 0, n.z > 0 ? 1 : -1};
-    if (a.x > a.y - e && a.x > a.z - e) return {n.x > 0 ? 1 : -1, 0, 0};
-    return {0, n.y > 0 ? 1 : -1, 0};
-}
-
-// A curved patch's axis: the first of -z, +z, -x, +x, -y, +y that every
-// control vertex normal is within about 75 degrees of, else none (the light
-// stage then maps the patch by its own rows and columns).
-glm::dvec3 patchLightmapAxis(const BuildSurface& s) {
-    static const glm::dvec3 axes[6] = {{0, 0, -1}, {0, 0, 1}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}};
-    for (const glm::dvec3& a : axes) {
-        bool all = true;
-        for (const BspDrawVert& v : s.verts)
-            if (v.normal.x * a.x + v.normal.y * a.y + v.normal.z * a.z < 0.25) all = false;
-        if (all) return a;
-    }
-    return glm::dvec3(0);
-}
-
 // A patch whose control points all lie on one plane (within q3map2's 0.1
 // units): its normal, else zero.
 glm::dvec3 flatPatchNormal(const BuildSurface& s) {
@@ -239,13 +214,14 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
             if (sh.info.lightmapAxis) {
                 const auto& a = *sh.info.lightmapAxis;
                 axis = glm::dvec3(a[0], a[1], a[2]);
-            } else if (glm::length(axis) == 0 && s.type == SurfacePlanar) {
-                axis = planeLightmapAxis(s.planeNormal);
-            } else if (glm::length(axis) == 0 && s.type == SurfacePatch) {
-                glm::dvec3 flat = flatPatchNormal(s);
-                axis = glm::length(flat) > 0 ? planeLightmapAxis(flat) : patchLightmapAxis(s);
             }
             se.lightmapAxis = v3(axis);
+            if (glm::length(axis) == 0 && s.type == SurfacePlanar) {
+                se.lightmapAxis = srfPlaneAxis(v3(s.planeNormal));
+            } else if (glm::length(axis) == 0 && s.type == SurfacePatch) {
+                glm::dvec3 flat = flatPatchNormal(s);
+                se.lightmapAxis = glm::length(flat) > 0 ? srfPlaneAxis(v3(flat)) : srfCurvedPatchAxis(s.verts.data(), s.verts.size());
+            }
         } else {
             se.sampleSize = 0;
             se.lightmapAxis = {0, 0, 0};
