@@ -426,88 +426,95 @@ bool placeRect(std::vector<Page>& pages, int size, int w, int h, int& page, int&
 
 }  // namespace
 
-StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const LightOptions& opt, const ColorConversion& cc, ThreadPool* pool) {
-    StoredLightmaps out;
-    out.pageSize = opt.lightmapSize;
-    const int P = out.pageSize;
-    const bool collapse = !opt.noCollapse && !opt.deluxe;
-    struct Encoded {
-        int w, h;
-        std::vector<uint8_t> rgb, dir;
-        std::vector<float> hdrDir;  // with -deluxe and -hdr: unit directions
-        int page = -1, x = 0, y = 0;
-        int sameAs = -1;
-        bool uniform = false;
-    };
-    std::vector<Encoded> enc(layout.raws.size());
-    // The linear value of encoded texel i (1.0 = byte 255), read from the
-    // store rather than kept: a collapsed lightmap's one texel is luxel 0.
-    auto hdrScale = [&](size_t r) { return layout.raws[r].brightness * opt.brightness; };
-    auto hdrAt = [&](size_t r, size_t i, int c) { return stores[r].light[i][c] * hdrScale(r) / 255.0f; };
-    auto encode = [&](size_t r, unsigned) {
-        const RawLightmap& raw = layout.raws[r];
-        const LuxelStore& st = stores[r];
-        Encoded& e = enc[r];
-        e.w = raw.width;
-        e.h = raw.height;
-        e.rgb.resize(raw.luxelCount() * 3);
-        float scale = hdrScale(r);
+namespace {
+
+// One raw lightmap as bytes, and where it went.
+struct Encoded {
+    int w = 0, h = 0;
+    std::vector<uint8_t> rgb, dir;
+    std::vector<float> hdrDir;  // with -deluxe and -hdr: unit directions
+    int page = -1, x = 0, y = 0;
+    int sameAs = -1;
+    bool uniform = false;
+};
+
+// What the storage steps share: the inputs and the linear value of an
+// encoded texel (1.0 = byte 255), read from the store rather than kept (a
+// collapsed lightmap's one texel is luxel 0).
+struct StoreContext {
+    const LightmapLayout& layout;
+    const std::vector<LuxelStore>& stores;
+    const LightOptions& opt;
+    const ColorConversion& cc;
+    bool collapse;
+    float scale(size_t r) const { return layout.raws[r].brightness * opt.brightness; }
+    float linear(size_t r, size_t i, int c) const { return stores[r].light[i][c] * scale(r) / 255.0f; }
+};
+
+// Bytes (and deluxe directions) of raw lightmap r; a uniform lightmap,
+// equal in bytes and within one byte step in floats (so a saturated one
+// keeps its HDR detail; the decision does not depend on -hdr), becomes one
+// texel.
+void encodeRaw(const StoreContext& ctx, size_t r, Encoded& e) {
+    const RawLightmap& raw = ctx.layout.raws[r];
+    const LuxelStore& st = ctx.stores[r];
+    e.w = raw.width;
+    e.h = raw.height;
+    e.rgb.resize(raw.luxelCount() * 3);
+    float scale = ctx.scale(r);
+    for (size_t i = 0; i < raw.luxelCount(); ++i) {
+        auto b = colorToBytes(st.light[i], scale, ctx.cc);
+        std::memcpy(&e.rgb[i * 3], b.data(), 3);
+    }
+    if (ctx.opt.deluxe) {
+        e.dir.resize(raw.luxelCount() * 3);
+        if (ctx.opt.hdr) e.hdrDir.resize(raw.luxelCount() * 3);
         for (size_t i = 0; i < raw.luxelCount(); ++i) {
-            auto b = colorToBytes(st.light[i], scale, cc);
-            std::memcpy(&e.rgb[i * 3], b.data(), 3);
-        }
-        if (opt.deluxe) {
-            e.dir.resize(raw.luxelCount() * 3);
-            if (opt.hdr) e.hdrDir.resize(raw.luxelCount() * 3);
-            for (size_t i = 0; i < raw.luxelCount(); ++i) {
-                glm::vec3 d = st.dir[i];
-                float l = glm::length(d);
-                d = l > 1e-8f ? d / l : raw.samples[i].normal;
-                if (opt.hdr)
-                    for (int c = 0; c < 3; ++c) e.hdrDir[i * 3 + size_t(c)] = d[c];
-                for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));
-            }
-        }
-        if (collapse) {
-            // Uniform means equal bytes and floats within one byte step, so
-            // a saturated (above 255) lightmap keeps its HDR detail; the
-            // decision does not depend on -hdr, so neither does lump 14.
-            bool uniform = true;
-            for (size_t i = 1; i < raw.luxelCount() && uniform; ++i) {
-                uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0;
-                for (int c = 0; c < 3 && uniform; ++c) uniform = std::fabs(hdrAt(r, i, c) - hdrAt(r, 0, c)) * 255 <= 1;
-            }
-            if (uniform && raw.luxelCount() > 1) {
-                e.uniform = true;
-                e.w = e.h = 1;
-                e.rgb.resize(3);
-            }
-        }
-    };
-    if (pool) pool->forEach(enc.size(), encode, 8);
-    else
-        for (size_t r = 0; r < enc.size(); ++r) encode(r, 0);
-    for (const Encoded& e : enc) out.collapsedUniform += e.uniform;
-    // Identical lightmaps share one place.
-    if (collapse) {
-        std::unordered_map<std::string, int> seen;
-        for (size_t r = 0; r < enc.size(); ++r) {
-            std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
-            auto [it, fresh] = seen.emplace(std::move(key), int(r));
-            if (!fresh) {
-                const size_t first = size_t(it->second), texels = size_t(enc[r].w) * size_t(enc[r].h);
-                bool close = true;
-                for (size_t i = 0; i < texels && close; ++i)
-                    for (int c = 0; c < 3 && close; ++c) close = std::fabs(hdrAt(first, i, c) - hdrAt(r, i, c)) * 255 <= 1;
-                if (close) {
-                    enc[r].sameAs = it->second;
-                    ++out.shared;
-                }
-            }
+            glm::vec3 d = st.dir[i];
+            float l = glm::length(d);
+            d = l > 1e-8f ? d / l : raw.samples[i].normal;
+            if (ctx.opt.hdr)
+                for (int c = 0; c < 3; ++c) e.hdrDir[i * 3 + size_t(c)] = d[c];
+            for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));
         }
     }
-    // Pack tall ones first.
+    if (!ctx.collapse) return;
+    bool uniform = true;
+    for (size_t i = 1; i < raw.luxelCount() && uniform; ++i) {
+        uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0;
+        for (int c = 0; c < 3 && uniform; ++c) uniform = std::fabs(ctx.linear(r, i, c) - ctx.linear(r, 0, c)) * 255 <= 1;
+    }
+    if (uniform && raw.luxelCount() > 1) {
+        e.uniform = true;
+        e.w = e.h = 1;
+        e.rgb.resize(3);
+    }
+}
+
+// Identical lightmaps (equal bytes, floats within a byte step) share the
+// first one's place. Returns how many were shared.
+size_t shareIdentical(const StoreContext& ctx, std::vector<Encoded>& enc) {
+    size_t shared = 0;
+    std::unordered_map<std::string, int> seen;
+    for (size_t r = 0; r < enc.size(); ++r) {
+        std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
+        auto [it, fresh] = seen.emplace(std::move(key), int(r));
+        if (fresh) continue;
+        const size_t first = size_t(it->second), texels = size_t(enc[r].w) * size_t(enc[r].h);
+        bool close = true;
+        for (size_t i = 0; i < texels && close; ++i)
+            for (int c = 0; c < 3 && close; ++c) close = std::fabs(ctx.linear(first, i, c) - ctx.linear(r, i, c)) * 255 <= 1;
+        if (close) {
+            enc[r].sameAs = it->second;
+            ++shared;
+        }
+    }
+    return shared;
+}
+
+// Places every unshared lightmap on a page, tall ones first; returns the
+// order they were placed in and fills the page count and used texels.
+std::vector<size_t> packPages(std::vector<Encoded>& enc, int pageSize, size_t& pageCount, size_t& usedTexels) {
     std::vector<size_t> order;
     for (size_t r = 0; r < enc.size(); ++r)
         if (enc[r].sameAs < 0) order.push_back(r);
@@ -517,52 +524,85 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     std::vector<Page> pages;
     for (size_t r : order) {
         Encoded& e = enc[r];
-        if (!placeRect(pages, P, e.w, e.h, e.page, e.x, e.y))
-            throw std::runtime_error(format("lightmap of %dx%d does not fit a %d page", e.w, e.h, P));
-        out.usedTexels += size_t(e.w) * size_t(e.h);
+        if (!placeRect(pages, pageSize, e.w, e.h, e.page, e.x, e.y))
+            throw std::runtime_error(format("lightmap of %dx%d does not fit a %d page", e.w, e.h, pageSize));
+        usedTexels += size_t(e.w) * size_t(e.h);
     }
-    out.pages.assign(pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P) * 3, 0));
-    if (opt.deluxe) out.deluxePages.assign(pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P) * 3, 127));
-    if (opt.hdr) {
-        out.hdrPages.assign(pages.size(), std::vector<float>(size_t(P) * size_t(P) * 3, 0.0f));
-        if (opt.deluxe) out.hdrDeluxePages.assign(pages.size(), std::vector<float>(size_t(P) * size_t(P) * 3, 0.0f));
-    }
+    pageCount = pages.size();
+    return order;
+}
+
+// Copies each placed lightmap into its page (bytes, deluxe bytes, and with
+// -hdr the linear values and directions).
+void fillPages(const StoreContext& ctx, const std::vector<Encoded>& enc, const std::vector<size_t>& order,
+               StoredLightmaps& out) {
+    const int P = out.pageSize;
+    const bool deluxe = ctx.opt.deluxe, hdr = ctx.opt.hdr;
     for (size_t r : order) {
         const Encoded& e = enc[r];
         for (int y = 0; y < e.h; ++y) {
-            std::memcpy(&out.pages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3], &e.rgb[size_t(y * e.w) * 3],
-                        size_t(e.w) * 3);
-            if (opt.deluxe)
-                std::memcpy(&out.deluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
-                            &e.dir[size_t(y * e.w) * 3], size_t(e.w) * 3);
-            if (opt.hdr) {
-                float* row = &out.hdrPages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3];
+            const size_t at = (size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3;
+            std::memcpy(&out.pages[size_t(e.page)][at], &e.rgb[size_t(y * e.w) * 3], size_t(e.w) * 3);
+            if (deluxe) std::memcpy(&out.deluxePages[size_t(e.page)][at], &e.dir[size_t(y * e.w) * 3], size_t(e.w) * 3);
+            if (hdr) {
+                float* row = &out.hdrPages[size_t(e.page)][at];
                 for (int x = 0; x < e.w; ++x)
-                    for (int c = 0; c < 3; ++c) row[x * 3 + c] = hdrAt(r, size_t(y * e.w + x), c);
-                if (opt.deluxe)
-                    std::memcpy(&out.hdrDeluxePages[size_t(e.page)][(size_t(e.y + y) * size_t(P) + size_t(e.x)) * 3],
-                                &e.hdrDir[size_t(y * e.w) * 3], size_t(e.w) * 3 * sizeof(float));
+                    for (int c = 0; c < 3; ++c) row[x * 3 + c] = ctx.linear(r, size_t(y * e.w + x), c);
+                if (deluxe)
+                    std::memcpy(&out.hdrDeluxePages[size_t(e.page)][at], &e.hdrDir[size_t(y * e.w) * 3],
+                                size_t(e.w) * 3 * sizeof(float));
             }
         }
     }
-    // Drawvert lightmap coordinates and surface page numbers; every surface
-    // without a lightmap is marked vertex lit, as q3map2 marks it.
+}
+
+// Drawvert lightmap coordinates and surface page numbers; every surface
+// without a lightmap is marked vertex lit, as q3map2 marks it.
+void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<Encoded>& enc, int pageSize) {
     for (BspSurface& s : bsp.surfaces) s.lightmapNum = kLightmapByVertex;
-    for (size_t r = 0; r < layout.raws.size(); ++r) {
-        const RawLightmap& raw = layout.raws[r];
+    for (size_t r = 0; r < ctx.layout.raws.size(); ++r) {
+        const RawLightmap& raw = ctx.layout.raws[r];
         const Encoded& e = enc[enc[r].sameAs >= 0 ? size_t(enc[r].sameAs) : r];
-        int pageNum = opt.deluxe ? e.page * 2 : e.page;
+        int pageNum = ctx.opt.deluxe ? e.page * 2 : e.page;
         for (uint32_t si : raw.surfaces) {
             BspSurface& s = bsp.surfaces[si];
             s.lightmapNum = pageNum;
             for (int v = 0; v < s.numVerts; ++v) {
                 BspDrawVert& dv = bsp.drawVerts[size_t(s.firstVert + v)];
                 glm::vec2 l = e.w == 1 && e.h == 1 ? glm::vec2(0) : raw.vertexLuxel(bsp, si, v);
-                dv.lightmap[0] = (float(e.x) + l.x + 0.5f) / float(P);
-                dv.lightmap[1] = (float(e.y) + l.y + 0.5f) / float(P);
+                dv.lightmap[0] = (float(e.x) + l.x + 0.5f) / float(pageSize);
+                dv.lightmap[1] = (float(e.y) + l.y + 0.5f) / float(pageSize);
             }
         }
     }
+}
+
+}  // namespace
+
+StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
+                               const LightOptions& opt, const ColorConversion& cc, ThreadPool* pool) {
+    StoredLightmaps out;
+    out.pageSize = opt.lightmapSize;
+    const int P = out.pageSize;
+    const StoreContext ctx{layout, stores, opt, cc, !opt.noCollapse && !opt.deluxe};
+    std::vector<Encoded> enc(layout.raws.size());
+    auto encode = [&](size_t r, unsigned) { encodeRaw(ctx, r, enc[r]); };
+    if (pool) pool->forEach(enc.size(), encode, 8);
+    else
+        for (size_t r = 0; r < enc.size(); ++r) encode(r, 0);
+    for (const Encoded& e : enc) out.collapsedUniform += e.uniform;
+    if (ctx.collapse) out.shared = shareIdentical(ctx, enc);
+    size_t pageCount = 0;
+    std::vector<size_t> order = packPages(enc, P, pageCount, out.usedTexels);
+    const size_t pageFloats = size_t(P) * size_t(P) * 3;
+    out.pages.assign(pageCount, std::vector<uint8_t>(pageFloats, 0));
+    if (opt.deluxe) out.deluxePages.assign(pageCount, std::vector<uint8_t>(pageFloats, 127));
+    if (opt.hdr) {
+        out.hdrPages.assign(pageCount, std::vector<float>(pageFloats, 0.0f));
+        if (opt.deluxe) out.hdrDeluxePages.assign(pageCount, std::vector<float>(pageFloats, 0.0f));
+    }
+    fillPages(ctx, enc, order, out);
+    writeSurfaceLightmaps(bsp, ctx, enc, P);
     return out;
 }
 
