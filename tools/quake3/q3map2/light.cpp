@@ -184,10 +184,145 @@ std::vector<bool> opaqueBrushes(const LightInputs& in) {
 
 }  // namespace
 
+namespace {
+
+// q3map2's attenuation flags from spawnflags (1 linear, 2 no angle; -wolf
+// swaps the defaults), 16 not in the grid, and a lightJunior's grid-only.
+Light entityLightBase(const Entity& e, bool junior, const LightOptions& opt) {
+    int spawnflags = int(e.number("spawnflags").value_or(0));
+    Light l;
+    if (!opt.wolfLinear) {
+        if (spawnflags & 1) {
+            l.attenLinear = true;
+            l.attenAngle = false;
+        }
+        if (spawnflags & 2) l.attenAngle = false;
+    } else {
+        l.attenLinear = true;
+        l.attenAngle = false;
+        if (spawnflags & 1) {
+            l.attenLinear = false;
+            l.attenAngle = true;
+        }
+        if (spawnflags & 2) l.attenAngle = true;
+    }
+    if (spawnflags & 16) l.grid = false;
+    if (junior) {
+        l.grid = true;
+        l.surfaces = false;
+    }
+    if (l.attenLinear) {
+        l.fade = float(e.number("fade").value_or(0));
+        if (l.fade == 0) l.fade = 1;
+    }
+    l.angleScale = float(e.number("_anglescale").value_or(0));
+    if (l.angleScale != 0) l.attenAngle = true;
+    l.origin = vecKey(e, "origin", glm::vec3(0));
+    if (e.has("_color")) {
+        l.color = vecKey(e, "_color", glm::vec3(1));
+        if (!(spawnflags & 32)) l.color = normalizeColor(l.color);
+    }
+    l.extraDist = float(e.number("_extradist").value_or(opt.extraDist));
+    l.filterRadius = std::max(0.0f, firstNumber(e, {"_filterradius", "_filteradius", "_filter_radius"}, 0));
+    l.type = LightType::Point;
+    return l;
+}
+
+// A light with Source keys ("r g b brightness" _light, constant / linear /
+// quadratic or fitted falloff, a cone): fills `l` and returns true; false
+// when the entity has none of them.
+bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vector<Entity>& entities, float intensity,
+                       int samples, const LightOptions& opt, Log& log, Light& l) {
+    glm::vec3 srcColor;
+    float srcBrightness;
+    bool srcLight = sourceColor(e, "_light", srcColor, srcBrightness);
+    bool srcFalloff = parseSourceFalloff(e, l, log);
+    bool srcCone = iequals(cls, "light_spot") || e.has("_cone") || e.has("_inner_cone");
+    if (!srcLight && !srcFalloff && !srcCone) return false;
+    if (srcLight) {
+        l.color = srcColor;
+        intensity = srcBrightness / float(samples);
+    }
+    if (!l.sourceFalloff) {
+        l.sourceFalloff = true;
+        l.constantAttn = 1;
+    }
+    float ratio = l.constantAttn + 100 * l.linearAttn + 10000 * l.quadraticAttn;
+    l.photons = intensity * (ratio > 0 ? ratio : 1.0f) * opt.pointScale * opt.scale;
+    l.attenLinear = false;
+    if (!srcCone) return true;
+    float inner = float(e.number("_inner_cone").value_or(0));
+    if (inner == 0) inner = 10;
+    float outer = float(e.number("_cone").value_or(0));
+    if (outer == 0 || outer < inner) outer = std::max(outer, inner);
+    if (inner >= 180 && outer >= 180) return true;
+    inner = std::min(inner, 90.0f);
+    outer = std::min(outer, 90.0f);
+    l.type = LightType::Spot;
+    l.sourceCone = true;
+    l.coneInnerCos = std::cos(glm::radians(inner));
+    l.coneOuterCos = std::cos(glm::radians(outer));
+    l.coneExponent = float(e.number("_exponent").value_or(0));
+    std::string target = e.value("target");
+    const Entity* t = target.empty() ? nullptr : findTarget(entities, target);
+    if (t) {
+        glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
+        l.normal = glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, -1);
+    } else {
+        l.normal = glm::normalize(sourceDirection(e));
+    }
+    return true;
+}
+
+// A q3map2 spot: a light with a target. Returns false when the target is
+// missing (the light stays a point light). A spot with _sun becomes `samples`
+// suns along its axis (jittered by _deviance degrees), added to `out`, and
+// `l` is then not added.
+bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities, float intensity, int samples,
+                float deviance, const LightOptions& opt, Log& log, Light& l, bool& becameSun, std::vector<Light>& out) {
+    becameSun = false;
+    const Entity* t = findTarget(entities, e.value("target"));
+    if (!t) {
+        log.warning(format("light at (%d %d %d) has missing target \"%s\"", int(l.origin.x), int(l.origin.y),
+                           int(l.origin.z), e.value("target").c_str()));
+        return false;
+    }
+    glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
+    float dist = glm::length(d);
+    l.normal = dist > 0 ? d / dist : glm::vec3(0, 0, -1);
+    float radius = float(e.number("radius").value_or(0));
+    if (radius == 0) radius = 64;
+    if (dist == 0) dist = 64;
+    l.radiusByDist = (radius + 16) / dist;
+    l.type = LightType::Spot;
+    l.attenLinear = false;
+    l.attenAngle = true;
+    l.fade = 1;
+    if (e.number("_sun").value_or(0) == 0) return true;
+    // A spot with _sun is a sun shining along the spot's axis.
+    Light sun;
+    sun.type = LightType::Sun;
+    sun.color = l.color;
+    std::mt19937 rng(uint32_t(0x50000 + ei));
+    float dev = deviance * 3.14159265358979323846f / 180.0f;
+    glm::vec3 base = -l.normal;
+    for (int k = 0; k < samples; ++k) {
+        glm::vec3 dir = k > 0 && dev > 0 ? jitteredDirection(base, dev, rng) : base;
+        sun.normal = glm::normalize(dir);
+        sun.origin = sun.normal * kWorldEnvelope;
+        sun.photons = intensity * opt.skyScale * opt.scale;
+        out.push_back(sun);
+    }
+    becameSun = true;
+    return true;
+}
+
+}  // namespace
+
 std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const LightOptions& opt, Log& log) {
     std::vector<Light> out;
-    float pointScale = kPointScale * opt.pointScale * opt.scale;
-    float spotScale = kPointScale * opt.spotScale * opt.scale;
+    const float pointScale = kPointScale * opt.pointScale * opt.scale;
+    const float spotScale = kPointScale * opt.spotScale * opt.scale;
     for (size_t ei = 0; ei < entities.size(); ++ei) {
         const Entity& e = entities[ei];
         std::string cls = e.classname();
@@ -197,133 +332,24 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
             addEnvironmentLights(e, ei, opt, out);
             continue;
         }
-        int spawnflags = int(e.number("spawnflags").value_or(0));
-        Light l;
-        if (!opt.wolfLinear) {
-            if (spawnflags & 1) {
-                l.attenLinear = true;
-                l.attenAngle = false;
-            }
-            if (spawnflags & 2) l.attenAngle = false;
-        } else {
-            l.attenLinear = true;
-            l.attenAngle = false;
-            if (spawnflags & 1) {
-                l.attenLinear = false;
-                l.attenAngle = true;
-            }
-            if (spawnflags & 2) l.attenAngle = true;
-        }
-        if (spawnflags & 16) l.grid = false;
-        if (junior) {
-            l.grid = true;
-            l.surfaces = false;
-        }
-        if (l.attenLinear) {
-            l.fade = float(e.number("fade").value_or(0));
-            if (l.fade == 0) l.fade = 1;
-        }
-        l.angleScale = float(e.number("_anglescale").value_or(0));
-        if (l.angleScale != 0) l.attenAngle = true;
-        l.origin = vecKey(e, "origin", glm::vec3(0));
+        Light l = entityLightBase(e, junior, opt);
         float intensity = firstNumber(e, {"_light", "light"}, 300);
         if (intensity == 0) intensity = 300;
-        if (float s = float(e.number("scale").value_or(0)); s != 0) intensity *= s;
+        if (float sc = float(e.number("scale").value_or(0)); sc != 0) intensity *= sc;
         float deviance = std::max(0.0f, firstNumber(e, {"_deviance", "_deviation", "_jitter"}, 0));
         int samples = std::max(1, int(e.number("_samples").value_or(1)));
         intensity /= float(samples);
-        if (e.has("_color")) {
-            l.color = vecKey(e, "_color", glm::vec3(1));
-            if (!(spawnflags & 32)) l.color = normalizeColor(l.color);
-        }
-        l.extraDist = float(e.number("_extradist").value_or(opt.extraDist));
-        l.filterRadius = std::max(0.0f, firstNumber(e, {"_filterradius", "_filteradius", "_filter_radius"}, 0));
         l.photons = intensity;
-        l.type = LightType::Point;
         l.falloffTolerance = kFalloffTolerance / float(samples);
-
-        // Source lights: "r g b brightness", c/l/q or fitted falloff, cones.
-        glm::vec3 srcColor;
-        float srcBrightness;
-        bool srcLight = sourceColor(e, "_light", srcColor, srcBrightness);
-        bool srcFalloff = parseSourceFalloff(e, l, log);
-        bool srcCone = iequals(cls, "light_spot") || e.has("_cone") || e.has("_inner_cone");
-        if (srcLight || srcFalloff || srcCone) {
-            if (srcLight) {
-                l.color = srcColor;
-                intensity = srcBrightness / float(samples);
-            }
-            if (!l.sourceFalloff) {
-                l.sourceFalloff = true;
-                l.constantAttn = 1;
-            }
-            float ratio = l.constantAttn + 100 * l.linearAttn + 10000 * l.quadraticAttn;
-            l.photons = intensity * (ratio > 0 ? ratio : 1.0f) * opt.pointScale * opt.scale;
-            l.attenLinear = false;
-            if (srcCone) {
-                float inner = float(e.number("_inner_cone").value_or(0));
-                if (inner == 0) inner = 10;
-                float outer = float(e.number("_cone").value_or(0));
-                if (outer == 0 || outer < inner) outer = std::max(outer, inner);
-                if (!(inner >= 180 && outer >= 180)) {
-                    inner = std::min(inner, 90.0f);
-                    outer = std::min(outer, 90.0f);
-                    l.type = LightType::Spot;
-                    l.sourceCone = true;
-                    l.coneInnerCos = std::cos(glm::radians(inner));
-                    l.coneOuterCos = std::cos(glm::radians(outer));
-                    l.coneExponent = float(e.number("_exponent").value_or(0));
-                    std::string target = e.value("target");
-                    const Entity* t = target.empty() ? nullptr : findTarget(entities, target);
-                    if (t) {
-                        glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
-                        l.normal = glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, -1);
-                    } else {
-                        l.normal = glm::normalize(sourceDirection(e));
-                    }
-                }
-            }
+        if (sourceEntityLight(e, cls, entities, intensity, samples, opt, log, l)) {
             addWithJitter(out, l, samples, deviance, uint32_t(0x10000 + ei));
             continue;
         }
-        std::string target = e.value("target");
-        if (!target.empty()) {
-            const Entity* t = findTarget(entities, target);
-            if (!t) {
-                log.warning(format("light at (%d %d %d) has missing target \"%s\"", int(l.origin.x), int(l.origin.y),
-                                   int(l.origin.z), target.c_str()));
-                l.photons *= pointScale;
-            } else {
-                glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
-                float dist = glm::length(d);
-                l.normal = dist > 0 ? d / dist : glm::vec3(0, 0, -1);
-                float radius = float(e.number("radius").value_or(0));
-                if (radius == 0) radius = 64;
-                if (dist == 0) dist = 64;
-                l.radiusByDist = (radius + 16) / dist;
-                l.type = LightType::Spot;
-                l.attenLinear = false;
-                l.attenAngle = true;
-                l.fade = 1;
-                if (e.number("_sun").value_or(0) != 0) {
-                    // A spot with _sun is a sun shining along the spot's axis.
-                    Light sun;
-                    sun.type = LightType::Sun;
-                    sun.color = l.color;
-                    std::mt19937 rng(uint32_t(0x50000 + ei));
-                    float dev = deviance * 3.14159265358979323846f / 180.0f;
-                    glm::vec3 base = -l.normal;
-                    for (int k = 0; k < samples; ++k) {
-                        glm::vec3 dir = k > 0 && dev > 0 ? jitteredDirection(base, dev, rng) : base;
-                        sun.normal = glm::normalize(dir);
-                        sun.origin = sun.normal * kWorldEnvelope;
-                        sun.photons = intensity * opt.skyScale * opt.scale;
-                        out.push_back(sun);
-                    }
-                    continue;
-                }
-                l.photons *= spotScale;
-            }
+        bool becameSun = false;
+        if (!e.value("target").empty() &&
+            q3map2Spot(e, ei, entities, intensity, samples, deviance, opt, log, l, becameSun, out)) {
+            if (becameSun) continue;
+            l.photons *= spotScale;
         } else {
             l.photons *= pointScale;
         }
