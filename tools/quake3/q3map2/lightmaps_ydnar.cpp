@@ -75,16 +75,14 @@ glm::vec2 RawLightmap::vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) c
     return {float(double(p[sAxis]) / sampleSize - baseS), float(double(p[tAxis]) / sampleSize - baseT)};
 }
 
-LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
-                               Log& log, const std::vector<Vec3f>* normals) {
-    LightmapLayout layout;
-    layout.surfaceRaw.assign(b.surfaces.size(), -1);
-    const int maxSize = std::max(4, opt.lightmapSize);
+namespace {
 
-    // Planar surfaces grouped by what must agree to share a projection.
-    using Key = std::tuple<int, int, int, int, int, long, long, long, long, int>;
-    std::map<Key, std::vector<uint32_t>> groups;
-    std::vector<uint32_t> singles;
+// Planar surfaces grouped by what must agree to share a projection: shader,
+// sample size, axis, entity, shadow reception, plane and fog; the rest
+// (patches, non-planar) each alone.
+using PlaneKey = std::tuple<int, int, int, int, int, long, long, long, long, int>;
+void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
+                   std::map<PlaneKey, std::vector<uint32_t>>& groups, std::vector<uint32_t>& singles) {
     for (uint32_t i = 0; i < b.surfaces.size(); ++i) {
         const SurfaceSettings& ss = settings[i];
         if (ss.lighting != SurfaceLighting::Lightmap) continue;
@@ -92,139 +90,166 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
         if (s.surfaceType == SurfacePlanar) {
             const Vec3f& p0 = b.drawVerts[size_t(s.firstVert)].xyz;
             float dist = glm::dot(ss.planeNormal, gv(p0));
-            Key k{s.shaderNum, ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
-                  std::lround(ss.planeNormal.x * 1000), std::lround(ss.planeNormal.y * 1000),
-                  std::lround(ss.planeNormal.z * 1000), std::lround(dist * 8), s.fogNum};
+            PlaneKey k{s.shaderNum, ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
+                       std::lround(ss.planeNormal.x * 1000), std::lround(ss.planeNormal.y * 1000),
+                       std::lround(ss.planeNormal.z * 1000), std::lround(dist * 8), s.fogNum};
             groups[k].push_back(i);
         } else {
             singles.push_back(i);
         }
     }
+}
 
-    auto finishRaw = [&](RawLightmap& raw, const Extent& e) {
-        raw.baseS = std::floor(e.minS / raw.sampleSize);
-        raw.baseT = std::floor(e.minT / raw.sampleSize);
-        raw.width = e.width(raw.sampleSize);
-        raw.height = e.height(raw.sampleSize);
-    };
-    auto growToFit = [&](int& sampleSize, const std::function<std::pair<int, int>(int)>& size) {
-        auto [w, h] = size(sampleSize);
-        if (w <= maxSize && h <= maxSize) return false;
-        while (w > maxSize || h > maxSize) {
-            int m = std::max(w, h);
-            sampleSize = std::max(sampleSize + 1, int(std::ceil(double(sampleSize) * double(m) / double(maxSize - 2))));
-            std::tie(w, h) = size(sampleSize);
-        }
-        return true;
-    };
+void finishRaw(RawLightmap& raw, const Extent& e) {
+    raw.baseS = std::floor(e.minS / raw.sampleSize);
+    raw.baseT = std::floor(e.minT / raw.sampleSize);
+    raw.width = e.width(raw.sampleSize);
+    raw.height = e.height(raw.sampleSize);
+}
 
-    for (auto& [key, members] : groups) {
-        int axis = std::get<2>(key), sAxis, tAxis;
-        projectionAxes(axis, sAxis, tAxis);
-        // As q3map2 does: a raw lightmap starts at the first surface not yet
-        // placed and takes every later one whose bounds touch its own while
-        // the union fits, passing over the rest again until none joins, so
-        // surfaces far apart on one plane do not share a mostly empty
-        // rectangle.
-        std::vector<Extent> ext(members.size());
-        for (size_t m = 0; m < members.size(); ++m) ext[m] = surfaceExtent(b, b.surfaces[members[m]], sAxis, tAxis);
-        std::vector<uint8_t> placed(members.size(), 0);
-        for (size_t m = 0; m < members.size(); ++m) {
-            if (placed[m]) continue;
-            placed[m] = 1;
-            const uint32_t si = members[m];
-            const int ss = settings[si].sampleSize;
-            RawLightmap raw;
-            raw.axis = axis;
-            raw.sAxis = sAxis;
-            raw.tAxis = tAxis;
-            raw.sampleSize = ss;
-            Extent extent = ext[m];
-            if (growToFit(raw.sampleSize, [&](int s2) { return std::make_pair(extent.width(s2), extent.height(s2)); })) {
-                ++layout.grownSurfaces;
-                if (opt.debugSampleSize || layout.grownSurfaces <= 3)
-                    log.verbose(format("surface %u is too large for sample size %d and lightmap size %d: using %d", si,
-                                       ss, maxSize, raw.sampleSize));
-            }
-            raw.surfaces.push_back(si);
-            // A surface that had to grow keeps its lightmap to itself.
-            for (bool added = raw.sampleSize == ss; added;) {
-                added = false;
-                for (size_t k = m + 1; k < members.size(); ++k) {
-                    if (placed[k] || settings[members[k]].sampleSize != ss || !extent.touches(ext[k])) continue;
-                    Extent merged = extent;
-                    merged.add(ext[k]);
-                    if (merged.width(ss) > maxSize || merged.height(ss) > maxSize) continue;
-                    extent = merged;
-                    raw.surfaces.push_back(members[k]);
-                    placed[k] = 1;
-                    added = true;
-                }
-            }
-            finishRaw(raw, extent);
-            layout.raws.push_back(std::move(raw));
-        }
+// Grows `sampleSize` until the lightmap `size(sampleSize)` gives fits the
+// page; true when it had to.
+bool growToFit(int& sampleSize, int maxSize, const std::function<std::pair<int, int>(int)>& size) {
+    auto [w, h] = size(sampleSize);
+    if (w <= maxSize && h <= maxSize) return false;
+    while (w > maxSize || h > maxSize) {
+        int m = std::max(w, h);
+        sampleSize = std::max(sampleSize + 1, int(std::ceil(double(sampleSize) * double(m) / double(maxSize - 2))));
+        std::tie(w, h) = size(sampleSize);
     }
+    return true;
+}
 
-    for (uint32_t si : singles) {
-        const BspSurface& s = b.surfaces[si];
+// One plane's surfaces into raw lightmaps, as q3map2 merges them: a raw
+// lightmap starts at the first surface not yet placed and takes every later
+// one whose bounds touch its own while the union fits, passing over the rest
+// again until none joins, so surfaces far apart on one plane do not share a
+// mostly empty rectangle. A surface that had to grow keeps its lightmap to
+// itself.
+void mergeTouching(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<uint32_t>& members,
+                   int axis, int maxSize, const LightOptions& opt, Log& log, LightmapLayout& layout) {
+    int sAxis, tAxis;
+    projectionAxes(axis, sAxis, tAxis);
+    std::vector<Extent> ext(members.size());
+    for (size_t m = 0; m < members.size(); ++m) ext[m] = surfaceExtent(b, b.surfaces[members[m]], sAxis, tAxis);
+    std::vector<uint8_t> placed(members.size(), 0);
+    for (size_t m = 0; m < members.size(); ++m) {
+        if (placed[m]) continue;
+        placed[m] = 1;
+        const uint32_t si = members[m];
+        const int ss = settings[si].sampleSize;
         RawLightmap raw;
-        raw.sampleSize = settings[si].sampleSize;
-        raw.surfaces.push_back(si);
-        if (s.surfaceType == SurfacePatch) {
-            raw.patch = true;
-            const BspDrawVert* ctrl = &b.drawVerts[size_t(s.firstVert)];
-            float lu = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, true);
-            float lv = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, false);
-            auto size = [&](int ss) {
-                return std::make_pair(std::max(2, int(std::ceil(lu / float(ss))) + 1),
-                                      std::max(2, int(std::ceil(lv / float(ss))) + 1));
-            };
-            if (growToFit(raw.sampleSize, size)) ++layout.grownSurfaces;
-            std::tie(raw.width, raw.height) = size(raw.sampleSize);
-        } else {
-            raw.axis = settings[si].axis;
-            projectionAxes(raw.axis, raw.sAxis, raw.tAxis);
-            Extent e = surfaceExtent(b, s, raw.sAxis, raw.tAxis);
-            if (growToFit(raw.sampleSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
-                ++layout.grownSurfaces;
-            finishRaw(raw, e);
+        raw.axis = axis;
+        raw.sAxis = sAxis;
+        raw.tAxis = tAxis;
+        raw.sampleSize = ss;
+        Extent extent = ext[m];
+        if (growToFit(raw.sampleSize, maxSize,
+                      [&](int s2) { return std::make_pair(extent.width(s2), extent.height(s2)); })) {
+            ++layout.grownSurfaces;
+            if (opt.debugSampleSize || layout.grownSurfaces <= 3)
+                log.verbose(format("surface %u is too large for sample size %d and lightmap size %d: using %d", si, ss,
+                                   maxSize, raw.sampleSize));
         }
+        raw.surfaces.push_back(si);
+        for (bool added = raw.sampleSize == ss; added;) {
+            added = false;
+            for (size_t k = m + 1; k < members.size(); ++k) {
+                if (placed[k] || settings[members[k]].sampleSize != ss || !extent.touches(ext[k])) continue;
+                Extent merged = extent;
+                merged.add(ext[k]);
+                if (merged.width(ss) > maxSize || merged.height(ss) > maxSize) continue;
+                extent = merged;
+                raw.surfaces.push_back(members[k]);
+                placed[k] = 1;
+                added = true;
+            }
+        }
+        finishRaw(raw, extent);
         layout.raws.push_back(std::move(raw));
     }
+}
 
+// A patch (mapped by its rows and columns) or a non-planar surface
+// (projected along its axis), alone in its raw lightmap.
+RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, uint32_t si, int maxSize,
+                      LightmapLayout& layout) {
+    const BspSurface& s = b.surfaces[si];
+    RawLightmap raw;
+    raw.sampleSize = settings[si].sampleSize;
+    raw.surfaces.push_back(si);
+    if (s.surfaceType == SurfacePatch) {
+        raw.patch = true;
+        const BspDrawVert* ctrl = &b.drawVerts[size_t(s.firstVert)];
+        float lu = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, true);
+        float lv = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, false);
+        auto size = [&](int ss) {
+            return std::make_pair(std::max(2, int(std::ceil(lu / float(ss))) + 1),
+                                  std::max(2, int(std::ceil(lv / float(ss))) + 1));
+        };
+        if (growToFit(raw.sampleSize, maxSize, size)) ++layout.grownSurfaces;
+        std::tie(raw.width, raw.height) = size(raw.sampleSize);
+    } else {
+        raw.axis = settings[si].axis;
+        projectionAxes(raw.axis, raw.sAxis, raw.tAxis);
+        Extent e = surfaceExtent(b, s, raw.sAxis, raw.tAxis);
+        if (growToFit(raw.sampleSize, maxSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
+            ++layout.grownSurfaces;
+        finishRaw(raw, e);
+    }
+    return raw;
+}
+
+// The per-lightmap settings from its first surface, and the triangles that
+// map luxels onto its (non-patch) surfaces.
+void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<Vec3f>* normals,
+                 RawLightmap& raw) {
+    const SurfaceSettings& ss = settings[raw.surfaces.front()];
+    raw.shader = ss.shader;
+    raw.sampleOffset = ss.shader ? ss.shader->lightmapSampleOffset : 1.0f;
+    raw.brightness = ss.shader ? ss.shader->lightmapBrightness : 1.0f;
+    raw.flags.receiveShadows = ss.receiveShadows;
+    raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
+    raw.flags.twoSided = ss.shader && ss.shader->twoSided;
+    raw.collisionOnly = ss.collisionOnly;
+    if (raw.patch) return;
+    for (uint32_t si : raw.surfaces) {
+        const BspSurface& s = b.surfaces[si];
+        const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+            LightmapTriangle t;
+            t.surface = si;
+            for (int c = 0; c < 3; ++c) {
+                int vi = b.drawIndexes[size_t(s.firstIndex + k + c)];
+                t.p[c] = raw.vertexLuxel(b, si, vi);
+                t.w[c] = gv(v[vi].xyz);
+                t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
+                if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
+            }
+            raw.tris.push_back(t);
+        }
+    }
+}
+
+}  // namespace
+
+LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
+                               Log& log, const std::vector<Vec3f>* normals) {
+    LightmapLayout layout;
+    layout.surfaceRaw.assign(b.surfaces.size(), -1);
+    const int maxSize = std::max(4, opt.lightmapSize);
+    std::map<PlaneKey, std::vector<uint32_t>> groups;
+    std::vector<uint32_t> singles;
+    groupSurfaces(b, settings, groups, singles);
+    for (auto& [key, members] : groups) mergeTouching(b, settings, members, std::get<2>(key), maxSize, opt, log, layout);
+    for (uint32_t si : singles) layout.raws.push_back(singleRaw(b, settings, si, maxSize, layout));
     // Deterministic order (by first surface), then the surface -> raw map.
     std::sort(layout.raws.begin(), layout.raws.end(),
               [](const RawLightmap& x, const RawLightmap& y) { return x.surfaces.front() < y.surfaces.front(); });
     for (size_t r = 0; r < layout.raws.size(); ++r) {
         RawLightmap& raw = layout.raws[r];
         for (uint32_t si : raw.surfaces) layout.surfaceRaw[si] = int32_t(r);
-        const SurfaceSettings& ss = settings[raw.surfaces.front()];
-        raw.shader = ss.shader;
-        raw.sampleOffset = ss.shader ? ss.shader->lightmapSampleOffset : 1.0f;
-        raw.brightness = ss.shader ? ss.shader->lightmapBrightness : 1.0f;
-        raw.flags.receiveShadows = ss.receiveShadows;
-        raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
-        raw.flags.twoSided = ss.shader && ss.shader->twoSided;
-        raw.collisionOnly = ss.collisionOnly;
-        if (!raw.patch) {
-            for (uint32_t si : raw.surfaces) {
-                const BspSurface& s = b.surfaces[si];
-                const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
-                for (int k = 0; k + 2 < s.numIndexes; k += 3) {
-                    LightmapTriangle t;
-                    t.surface = si;
-                    for (int c = 0; c < 3; ++c) {
-                        int vi = b.drawIndexes[size_t(s.firstIndex + k + c)];
-                        t.p[c] = raw.vertexLuxel(b, si, vi);
-                        t.w[c] = gv(v[vi].xyz);
-                        t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
-                        if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
-                    }
-                    raw.tris.push_back(t);
-                }
-            }
-        }
+        completeRaw(b, settings, normals, raw);
     }
     return layout;
 }
