@@ -62,14 +62,14 @@ int contentShader(const BuildMap& bm, const BuildBrush& b) {
 
 }  // namespace
 
-BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions& opt, const CommonOptions& common,
-                          Log& log) {
-    BspStageResult result;
-    BuildMap bm;
-    bm.map = readMapFile(mapFile);
-    const std::string source = mapFile.string();
+namespace {
+
+// The map as the options leave it: -nodetail drops detail brushes,
+// -nocurves patches.
+MapFile readFilteredMap(const std::filesystem::path& mapFile, const BspOptions& opt) {
+    MapFile map = readMapFile(mapFile);
     if (opt.noDetail)
-        for (MapEntity& e : bm.map.entities)
+        for (MapEntity& e : map.entities)
             e.brushes.erase(std::remove_if(e.brushes.begin(), e.brushes.end(),
                                            [](const MapBrush& b) {
                                                for (const MapBrushSide& s : b.sides)
@@ -78,30 +78,14 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
                                            }),
                             e.brushes.end());
     if (opt.noCurves)
-        for (MapEntity& e : bm.map.entities) e.patches.clear();
+        for (MapEntity& e : map.entities) e.patches.clear();
+    return map;
+}
 
-    Vfs vfs = Vfs::mount(makeVfsConfig(common.game, mapFile, log), log);
-    ShaderLibrary lib = ShaderLibrary::load(vfs, log);
-    ImageCache images(vfs);
-    BspShaderTable table(bm, lib, images, log);
-    ShaderResolver resolve = [&](const std::string& n) { return table.resolve(n); };
-
-    buildBrushes(bm, resolve, source, log);
-    // Brush sides marked detail in the file make the brush detail.
-    for (BuildBrush& b : bm.brushes)
-        for (const BuildSide& s : b.sides)
-            if (s.source && (s.source->contents & flags::ContentsDetail)) b.contents |= flags::ContentsDetail;
-
-    FaceStats fs;
-    std::vector<FacePiece> faces = visibleFaces(bm, fs, log);
-    if (fs.leaked && opt.leakTest) throw std::runtime_error(source + ": the map leaks (-leaktest)");
-    SurfaceOptions sopt;
-    sopt.sampleSize = opt.sampleSize;
-    buildFaceSurfaces(bm, faces, sopt);
-    buildPatchSurfaces(bm, resolve, sopt);
-    buildModelSurfaces(bm, resolve, vfs, sopt, log);
-
-    // Models: the world, then each entity with brushes or patches.
+// Model numbers: the world 0, then each entity with brushes or patches; the
+// surfaces and brushes are ordered by model. Returns each entity's model
+// (-1: none).
+std::vector<int> orderByModel(BuildMap& bm) {
     for (size_t ei = 1; ei < bm.map.entities.size(); ++ei) {
         const MapEntity& e = bm.map.entities[ei];
         if (owningEntity(bm, int(ei)) != int(ei)) continue;
@@ -117,18 +101,11 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     std::stable_sort(bm.brushes.begin(), bm.brushes.end(), [&](const BuildBrush& a, const BuildBrush& b) {
         return modelRank(a.entity) < modelRank(b.entity);
     });
+    return modelOf;
+}
 
-    glm::dvec3 wmins(1e30), wmaxs(-1e30);
-    for (const BuildBrush& b : bm.brushes)
-        if (b.entity == 0) wmins = glm::min(wmins, b.mins), wmaxs = glm::max(wmaxs, b.maxs);
-    for (const BuildSurface& s : bm.surfaces)
-        if (s.entity == 0) boundsOf(s, wmins, wmaxs);
-    if (wmins.x > wmaxs.x) throw std::runtime_error(source + ": the world has no brushes, patches or models");
-
-    BuiltTree tree = buildTree(bm, wmins, wmaxs);
-
-    // Assemble the BSP.
-    Bsp& out = result.bsp;
+// Shaders, planes, the tree's nodes and leafs, and the brushes.
+void emitTreeAndBrushes(const BuildMap& bm, const BuiltTree& tree, Bsp& out) {
     for (const BuildShader& sh : bm.shaders) {
         BspShader s{};
         std::snprintf(s.name, sizeof(s.name), "%s", sh.name.c_str());
@@ -170,6 +147,10 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
         for (const BuildSide& s : b.sides) out.brushSides.push_back({s.planeNum, s.shader});
         out.brushes.push_back(o);
     }
+}
+
+// Surfaces, drawverts and indexes, and the .srf record of each surface.
+SurfaceExtras emitSurfaces(const BuildMap& bm, Bsp& out) {
     SurfaceExtras extras;
     extras.defaults.sampleSize = 16;
     for (const BuildSurface& s : bm.surfaces) {
@@ -232,7 +213,10 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
         se.planar = s.type == SurfacePlanar && glm::length(s.planeNormal) > 0;
         extras.surfaces.push_back(se);
     }
-    // Models.
+    return extras;
+}
+
+void emitModels(const BuildMap& bm, Bsp& out) {
     auto addModel = [&](int entity) {
         BspModel m{};
         glm::dvec3 mins(1e30), maxs(-1e30);
@@ -260,7 +244,9 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     };
     addModel(0);
     for (int e : bm.modelEntities) addModel(e);
+}
 
+void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, Bsp& out) {
     // Entities: lights stay in the .map (the light stage reads them there)
     // unless worldspawn keeps them; misc_model and func_group are consumed.
     const MapEntity& world = bm.map.entities.front();
@@ -274,10 +260,55 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
         if (ei > 0 && istartsWith(cls, "light") && !keepLights) continue;
         Entity o;
         o.pairs = e.keys;
-        if (ei > 0 && modelOf[ei] > 0) o.set("model", "*" + std::to_string(modelOf[ei]));
+        if (ei > 0 && modelOf[ei] > 0) o.set("model", format("*%d", modelOf[ei]));
         ents.push_back(std::move(o));
     }
     out.setEntityText(unparseEntities(ents));
+}
+
+}  // namespace
+
+BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions& opt, const CommonOptions& common,
+                          Log& log) {
+    BspStageResult result;
+    BuildMap bm;
+    bm.map = readFilteredMap(mapFile, opt);
+    const std::string source = mapFile.string();
+    Vfs vfs = Vfs::mount(makeVfsConfig(common.game, mapFile, log), log);
+    ShaderLibrary lib = ShaderLibrary::load(vfs, log);
+    ImageCache images(vfs);
+    BspShaderTable table(bm, lib, images, log);
+    ShaderResolver resolve = [&](const std::string& n) { return table.resolve(n); };
+
+    buildBrushes(bm, resolve, source, log);
+    // Brush sides marked detail in the file make the brush detail.
+    for (BuildBrush& b : bm.brushes)
+        for (const BuildSide& s : b.sides)
+            if (s.source && (s.source->contents & flags::ContentsDetail)) b.contents |= flags::ContentsDetail;
+
+    FaceStats fs;
+    std::vector<FacePiece> faces = visibleFaces(bm, fs, log);
+    if (fs.leaked && opt.leakTest) throw std::runtime_error(source + ": the map leaks (-leaktest)");
+    SurfaceOptions sopt;
+    sopt.sampleSize = opt.sampleSize;
+    buildFaceSurfaces(bm, faces, sopt);
+    buildPatchSurfaces(bm, resolve, sopt);
+    buildModelSurfaces(bm, resolve, vfs, sopt, log);
+    std::vector<int> modelOf = orderByModel(bm);
+
+    glm::dvec3 wmins(1e30), wmaxs(-1e30);
+    for (const BuildBrush& b : bm.brushes)
+        if (b.entity == 0) wmins = glm::min(wmins, b.mins), wmaxs = glm::max(wmaxs, b.maxs);
+    for (const BuildSurface& s : bm.surfaces)
+        if (s.entity == 0) boundsOf(s, wmins, wmaxs);
+    if (wmins.x > wmaxs.x) throw std::runtime_error(source + ": the world has no brushes, patches or models");
+    BuiltTree tree = buildTree(bm, wmins, wmaxs);
+
+    Bsp& out = result.bsp;
+    emitTreeAndBrushes(bm, tree, out);
+    SurfaceExtras extras = emitSurfaces(bm, out);
+    emitModels(bm, out);
+    emitEntities(bm, modelOf, out);
     result.srfText = formatSrf(extras, "surface extras for " + mapFile.filename().string() +
                                            ", written by the q3light BSP stage");
     result.surfaces = out.surfaces.size();
