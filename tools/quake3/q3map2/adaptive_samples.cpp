@@ -32,157 +32,194 @@ struct Level {
     bool deeper = false;  // the next level was taken
 };
 
-}  // namespace
+// The refinement of one light over one raw lightmap, step by step.
+class Refinement {
+public:
+    Refinement(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum, int samples)
+        : raw_(raw), bsp_(bsp), tree_(tree), illum_(illum), samples_(samples), n_(raw.luxelCount()),
+          one_(n_), marked_(n_, 0), stampSeen_(n_, 0), litFlag_(n_, 0), blocks_(raw.samples), single_(1) {}
 
-void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
-                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out) {
-    const size_t n = raw.luxelCount();
-    const int w = raw.width, h = raw.height;
-    std::vector<SampleLight> one(n);
-    std::vector<uint32_t> marked(n, 0), stampSeen(n, 0);
-    uint32_t generation = 0;
-    std::vector<uint32_t> single(1);
-    const SampleBlocks blocks(raw.samples);
-    IlluminateScratch scratch;
-    std::vector<uint8_t> litFlag(n, 0);
-    std::vector<uint32_t> touched;
-    std::vector<size_t> refinedAdded;  // refined luxels, which the light may not have reached
-    static const float kDirs[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
-    auto mappedAt = [&](size_t i) { return raw.samples[i].cluster >= 0; };
-    for (uint32_t li : lights) {
-        single[0] = li;
+    // Lights the luxels with light `li` alone and refines its partly lit
+    // stamps; adds the result to `out`.
+    void run(uint32_t li, std::span<SampleLight> out) {
+        single_[0] = li;
         // Only the luxels the previous light reached need clearing.
-        for (uint32_t i : touched) {
-            one[i] = SampleLight{};
-            litFlag[i] = 0;
+        for (uint32_t i : touched_) {
+            one_[i] = SampleLight{};
+            litFlag_[i] = 0;
         }
-        touched.clear();
-        illum.illuminate(raw.samples, raw.flags, single, one, &blocks, &touched, &scratch);
+        touched_.clear();
+        illum_.illuminate(raw_.samples, raw_.flags, single_, one_, &blocks_, &touched_, &scratch_);
         bool any = false;
-        for (uint32_t i : touched) {
-            litFlag[i] = lit(one[i]);
-            any |= litFlag[i] != 0;
+        for (uint32_t i : touched_) {
+            litFlag_[i] = lit(one_[i]);
+            any |= litFlag_[i] != 0;
         }
-        if (any && samples > 1) {
-            // Luxels of partly lit stamps. A stamp needs a lit luxel, so only
-            // the (up to four) stamps around each lit luxel are looked at;
-            // generation counters stand in for clearing the marks.
-            ++generation;
-            std::vector<size_t> todo;
-            for (uint32_t lit0 : touched) {
-                if (!litFlag[lit0]) continue;
-                int lx = int(lit0 % size_t(w)), ly = int(lit0 / size_t(w));
-                for (int y = ly - 1; y <= ly; ++y)
-                    for (int x = lx - 1; x <= lx; ++x) {
-                        if (x < 0 || y < 0 || x + 1 >= w || y + 1 >= h) continue;
-                        size_t stamp = size_t(y) * size_t(w) + size_t(x);
-                        if (stampSeen[stamp] == generation) continue;
-                        stampSeen[stamp] = generation;
-                        size_t idx[4] = {stamp, stamp + 1, stamp + size_t(w), stamp + size_t(w) + 1};
-                        int litCount = litFlag[idx[0]] + litFlag[idx[1]] + litFlag[idx[2]] + litFlag[idx[3]];
-                        int mappedCount = 0;
-                        for (size_t i : idx) mappedCount += mappedAt(i);
-                        if (litCount == mappedCount) continue;
-                        SampleLight v[4];
-                        bool m[4];
-                        for (int b = 0; b < 4; ++b) {
-                            m[b] = mappedAt(idx[b]);
-                            v[b] = one[idx[b]];
-                        }
-                        if (!partlyLit(v, m)) continue;
-                        for (size_t i : idx)
-                            if (mappedAt(i) && marked[i] != generation) {
-                                marked[i] = generation;
-                                todo.push_back(i);
-                            }
-                    }
-            }
-            std::sort(todo.begin(), todo.end());
-            // Levels: positions a quarter luxel off centre, then an eighth, ...
-            // (each level's four points are shared by the level above's four).
-            int maxLevels = samples - 1;
-            std::vector<std::vector<Level>> levels(size_t(maxLevels), std::vector<Level>(todo.size()));
-            std::vector<size_t> active(todo.size());
-            for (size_t k = 0; k < todo.size(); ++k) active[k] = k;
-            float bias = 0.25f;
-            for (int level = 0; level < maxLevels && !active.empty(); ++level, bias *= 0.5f) {
-                std::vector<SurfaceSample> subs;
-                std::vector<std::pair<size_t, int>> owner;
-                for (size_t k : active) {
-                    size_t i = todo[k];
-                    float fx = float(i % size_t(w)), fy = float(i / size_t(w));
-                    for (int b = 0; b < 4; ++b) {
-                        SurfaceSample s;
-                        if (!subSample(raw, bsp, tree, int(i), fx + bias * kDirs[b][0], fy + bias * kDirs[b][1], s) ||
-                            s.cluster < 0)
-                            continue;
-                        levels[size_t(level)][k].mapped[b] = true;
-                        subs.push_back(s);
-                        owner.emplace_back(k, b);
-                    }
-                }
-                std::vector<SampleLight> subLight(subs.size());
-                illum.illuminate(subs, raw.flags, single, subLight, nullptr, nullptr, &scratch);
-                for (size_t j = 0; j < subs.size(); ++j)
-                    levels[size_t(level)][owner[j].first].value[owner[j].second] = subLight[j];
-                // Go finer where this level's stamp is itself partly lit.
-                std::vector<size_t> next;
-                if (level + 1 < maxLevels)
-                    for (size_t k : active) {
-                        Level& L = levels[size_t(level)][k];
-                        if (partlyLit(L.value, L.mapped)) {
-                            L.deeper = true;
-                            next.push_back(k);
-                        }
-                    }
-                active.swap(next);
-            }
-            // Averages, deepest level first: each mapped sample of a level
-            // that went finer averages with the finer level's mapped samples.
-            auto levelSum = [&](const Level& L, SampleLight& sum) {
-                int count = 0;
-                sum = SampleLight{};
-                for (int b = 0; b < 4; ++b) {
-                    if (!L.mapped[b]) continue;
-                    sum.color += L.value[b].color;
-                    sum.dir += L.value[b].dir;
-                    ++count;
-                }
-                return count;
-            };
-            for (size_t k = 0; k < todo.size(); ++k) {
-                int deepest = 0;
-                while (deepest + 1 < maxLevels && levels[size_t(deepest)][k].deeper) ++deepest;
-                for (int level = deepest; level >= 1; --level) {
-                    SampleLight sum;
-                    int count = levelSum(levels[size_t(level)][k], sum);
-                    Level& up = levels[size_t(level - 1)][k];
-                    for (int b = 0; b < 4; ++b) {
-                        if (!up.mapped[b]) continue;
-                        up.value[b].color = (up.value[b].color + sum.color) / float(1 + count);
-                        up.value[b].dir = (up.value[b].dir + sum.dir) / float(1 + count);
-                    }
-                }
-                SampleLight sum;
-                int count = levelSum(levels[0][k], sum);
-                SampleLight& v = one[todo[k]];
-                refinedAdded.push_back(todo[k]);
-                v.color = (v.color + sum.color) / float(1 + count);
-                v.dir = (v.dir + sum.dir) / float(1 + count);
-            }
+        std::vector<size_t> refined;
+        if (any && samples_ > 1) {
+            std::vector<size_t> todo = partlyLitLuxels();
+            std::vector<std::vector<Level>> levels = sampleLevels(todo);
+            averageLevels(todo, levels);
+            refined = std::move(todo);
         }
         // Refined luxels were all reached (they are lit or next to lit ones
         // in a stamp the light reached), so the reached list covers them
         // once the refined ones are added.
-        for (size_t k : refinedAdded) touched.push_back(uint32_t(k));
-        std::sort(touched.begin(), touched.end());
-        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-        for (uint32_t i : touched) {
-            out[i].color += one[i].color;
-            out[i].dir += one[i].dir;
+        for (size_t k : refined) touched_.push_back(uint32_t(k));
+        std::sort(touched_.begin(), touched_.end());
+        touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+        for (uint32_t i : touched_) {
+            out[i].color += one_[i].color;
+            out[i].dir += one_[i].dir;
         }
-        refinedAdded.clear();
     }
+
+private:
+    bool mappedAt(size_t i) const { return raw_.samples[i].cluster >= 0; }
+
+    // Luxels of partly lit stamps, sorted. A stamp needs a lit luxel, so
+    // only the (up to four) stamps around each lit luxel are looked at;
+    // generation counters stand in for clearing the marks.
+    std::vector<size_t> partlyLitLuxels() {
+        const int w = raw_.width, h = raw_.height;
+        ++generation_;
+        std::vector<size_t> todo;
+        for (uint32_t lit0 : touched_) {
+            if (!litFlag_[lit0]) continue;
+            int lx = int(lit0 % size_t(w)), ly = int(lit0 / size_t(w));
+            for (int y = ly - 1; y <= ly; ++y)
+                for (int x = lx - 1; x <= lx; ++x) {
+                    if (x < 0 || y < 0 || x + 1 >= w || y + 1 >= h) continue;
+                    size_t stamp = size_t(y) * size_t(w) + size_t(x);
+                    if (stampSeen_[stamp] == generation_) continue;
+                    stampSeen_[stamp] = generation_;
+                    size_t idx[4] = {stamp, stamp + 1, stamp + size_t(w), stamp + size_t(w) + 1};
+                    int litCount = litFlag_[idx[0]] + litFlag_[idx[1]] + litFlag_[idx[2]] + litFlag_[idx[3]];
+                    int mappedCount = 0;
+                    for (size_t i : idx) mappedCount += mappedAt(i);
+                    if (litCount == mappedCount) continue;
+                    SampleLight v[4];
+                    bool m[4];
+                    for (int b = 0; b < 4; ++b) {
+                        m[b] = mappedAt(idx[b]);
+                        v[b] = one_[idx[b]];
+                    }
+                    if (!partlyLit(v, m)) continue;
+                    for (size_t i : idx)
+                        if (mappedAt(i) && marked_[i] != generation_) {
+                            marked_[i] = generation_;
+                            todo.push_back(i);
+                        }
+                }
+        }
+        std::sort(todo.begin(), todo.end());
+        return todo;
+    }
+
+    // Levels: positions a quarter luxel off centre, then an eighth, ...
+    // (each level's four points are shared by the level above's four),
+    // going finer where a level's stamp is itself partly lit.
+    std::vector<std::vector<Level>> sampleLevels(const std::vector<size_t>& todo) {
+        static const float kDirs[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
+        const int w = raw_.width;
+        const int maxLevels = samples_ - 1;
+        std::vector<std::vector<Level>> levels(size_t(maxLevels), std::vector<Level>(todo.size()));
+        std::vector<size_t> active(todo.size());
+        for (size_t k = 0; k < todo.size(); ++k) active[k] = k;
+        float bias = 0.25f;
+        for (int level = 0; level < maxLevels && !active.empty(); ++level, bias *= 0.5f) {
+            std::vector<SurfaceSample> subs;
+            std::vector<std::pair<size_t, int>> owner;
+            for (size_t k : active) {
+                size_t i = todo[k];
+                float fx = float(i % size_t(w)), fy = float(i / size_t(w));
+                for (int b = 0; b < 4; ++b) {
+                    SurfaceSample s;
+                    if (!subSample(raw_, bsp_, tree_, int(i), fx + bias * kDirs[b][0], fy + bias * kDirs[b][1], s) ||
+                        s.cluster < 0)
+                        continue;
+                    levels[size_t(level)][k].mapped[b] = true;
+                    subs.push_back(s);
+                    owner.emplace_back(k, b);
+                }
+            }
+            std::vector<SampleLight> subLight(subs.size());
+            illum_.illuminate(subs, raw_.flags, single_, subLight, nullptr, nullptr, &scratch_);
+            for (size_t j = 0; j < subs.size(); ++j)
+                levels[size_t(level)][owner[j].first].value[owner[j].second] = subLight[j];
+            std::vector<size_t> next;
+            if (level + 1 < maxLevels)
+                for (size_t k : active) {
+                    Level& L = levels[size_t(level)][k];
+                    if (partlyLit(L.value, L.mapped)) {
+                        L.deeper = true;
+                        next.push_back(k);
+                    }
+                }
+            active.swap(next);
+        }
+        return levels;
+    }
+
+    // Averages, deepest level first: each mapped sample of a level that
+    // went finer averages with the finer level's mapped samples; the luxel
+    // then averages with its first level.
+    void averageLevels(const std::vector<size_t>& todo, std::vector<std::vector<Level>>& levels) {
+        const int maxLevels = samples_ - 1;
+        auto levelSum = [&](const Level& L, SampleLight& sum) {
+            int count = 0;
+            sum = SampleLight{};
+            for (int b = 0; b < 4; ++b) {
+                if (!L.mapped[b]) continue;
+                sum.color += L.value[b].color;
+                sum.dir += L.value[b].dir;
+                ++count;
+            }
+            return count;
+        };
+        for (size_t k = 0; k < todo.size(); ++k) {
+            int deepest = 0;
+            while (deepest + 1 < maxLevels && levels[size_t(deepest)][k].deeper) ++deepest;
+            for (int level = deepest; level >= 1; --level) {
+                SampleLight sum;
+                int count = levelSum(levels[size_t(level)][k], sum);
+                Level& up = levels[size_t(level - 1)][k];
+                for (int b = 0; b < 4; ++b) {
+                    if (!up.mapped[b]) continue;
+                    up.value[b].color = (up.value[b].color + sum.color) / float(1 + count);
+                    up.value[b].dir = (up.value[b].dir + sum.dir) / float(1 + count);
+                }
+            }
+            SampleLight sum;
+            int count = levelSum(levels[0][k], sum);
+            SampleLight& v = one_[todo[k]];
+            v.color = (v.color + sum.color) / float(1 + count);
+            v.dir = (v.dir + sum.dir) / float(1 + count);
+        }
+    }
+
+    const RawLightmap& raw_;
+    const Bsp& bsp_;
+    const BspTree& tree_;
+    const Illuminator& illum_;
+    const int samples_;
+    const size_t n_;
+    std::vector<SampleLight> one_;
+    std::vector<uint32_t> marked_, stampSeen_;
+    uint32_t generation_ = 0;
+    std::vector<uint8_t> litFlag_;
+    const SampleBlocks blocks_;
+    IlluminateScratch scratch_;
+    std::vector<uint32_t> single_;
+    std::vector<uint32_t> touched_;
+};
+
+}  // namespace
+
+void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
+                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out) {
+    Refinement refinement(raw, bsp, tree, illum, samples);
+    for (uint32_t li : lights) refinement.run(li, out);
 }
 
 }  // namespace q3
