@@ -31,6 +31,7 @@ LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options
     for (std::string a; ss >> a;) args.push_back(a);
     LightParseResult parsed = parseLightOptions(args, log);
     if (!parsed.errors.empty()) throw std::runtime_error(parsed.errors.front());
+    parsed.options.keepLightStages = true;  // tests compare the stages
     ThreadPool pool(threads);
     m.run = runLight(m.inputs, parsed.options, pool, log);
     return m;

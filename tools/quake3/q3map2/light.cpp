@@ -436,7 +436,7 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldSettings& world,
                 ThreadPool& pool, LightRun& run) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight);
-    FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr};
+    FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages};
     pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
         finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
     }, 1);

@@ -70,6 +70,11 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
     }
     std::vector<glm::vec3> flood;
     if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight);
+    // The finished light goes into the direct light's memory unless the
+    // stages are kept for whoever reads them after the run.
+    std::vector<glm::vec3> finished;
+    if (ctx.keepStages) finished.assign(n, glm::vec3(0));
+    std::vector<glm::vec3>& out = ctx.keepStages ? finished : store.direct;
     std::vector<uint8_t> valid(n, 0);
     for (size_t i = 0; i < n; ++i) {
         if (raw.samples[i].cluster < 0) continue;
@@ -78,7 +83,12 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
         if (!flood.empty()) c += flood[i];
         if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
         if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
-        store.light[i] = glm::max(c, ctx.minLight);
+        out[i] = glm::max(c, ctx.minLight);
+    }
+    store.light = std::move(out);
+    if (!ctx.keepStages) {
+        store.direct = std::vector<glm::vec3>();
+        store.indirect = std::vector<glm::vec3>();
     }
     fillSeams(store, valid, ctx);
 }

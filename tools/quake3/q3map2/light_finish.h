@@ -23,6 +23,9 @@ struct FinishContext {
     glm::vec3 ambient{0};
     glm::vec3 minLight{0};
     const struct Floodlight* floodlight = nullptr;
+    // Keep `direct` and `indirect` after finishing (tests and tools that read
+    // them); otherwise the finished light takes the direct light's memory.
+    bool keepStages = false;
 };
 
 // Fills store.light from store.direct/indirect (and completes store.dir on

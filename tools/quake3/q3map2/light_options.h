@@ -61,6 +61,9 @@ struct LightOptions {
     bool hdr = false;
     bool ioq3Hdr = false;  // also write ioquake3's maps/<map>/lm_NNNN.hdr
     TraceBackendKind trace = TraceBackendKind::Embree;
+    // Not an option: keep every stage of the stores after the run (tests and
+    // tools that compare direct light with finished light).
+    bool keepLightStages = false;
     // Options the stage does not know (warned about and skipped).
     std::vector<std::string> unknown;
 };

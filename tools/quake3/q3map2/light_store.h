@@ -26,18 +26,19 @@ struct LuxelStore {
     std::array<std::vector<glm::vec3>, 3> basis;  // RNM basis values; empty unless bumped
 
     // `directional`: keep the light direction (-deluxe needs it; nothing
-    // else does, and it is a third of the store's memory).
+    // else does, and it is a third of the store's memory). `light` is made
+    // by the finishing pass (in `direct`'s memory unless the stages are kept).
     void resize(int w, int h, bool directional, bool bumped = false) {
         width = w;
         height = h;
         const size_t n = size_t(w) * size_t(h);
         direct.assign(n, glm::vec3(0));
         indirect.clear();
-        light.assign(n, glm::vec3(0));
+        light.clear();
         dir.assign(directional ? n : 0, glm::vec3(0));
         for (auto& b : basis) b.assign(bumped ? n : 0, glm::vec3(0));
     }
-    size_t size() const { return direct.size(); }
+    size_t size() const { return size_t(width) * size_t(height); }
     bool directional() const { return !dir.empty(); }
     bool bumped() const { return !basis[0].empty(); }
     // Direct plus indirect light of luxel i, before the finishing terms.
