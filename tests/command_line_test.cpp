@@ -84,8 +84,9 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
     EXPECT_TRUE(r.options.unknown.empty()) << r.options.unknown.front();
     EXPECT_FLOAT_EQ(r.options.constantVertexLight.value_or(0), 0.5f);
     EXPECT_EQ(r.options.lightmapDir, "lm");
+    EXPECT_EQ(r.options.bounce, 2);
+    EXPECT_TRUE(r.options.radiosity);
     // Unimplemented ones are named in a warning, never an error.
-    EXPECT_TRUE(log.contains("option -bounce is not supported yet"));
     EXPECT_TRUE(log.contains("option -rnm is not supported yet"));
 }
 

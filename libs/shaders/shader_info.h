@@ -101,6 +101,7 @@ struct ShaderInfo {
     bool noVertexLight = false;
     bool forceSunlight = false;
     std::optional<float> bounceScale;
+    std::optional<int> bouncePatchSize;  // q3map_bouncePatchSize: luxels per radiosity patch side
     bool noDirty = false;
     std::string normalImage;
     std::optional<float> shadeAngleDegrees;

@@ -1,5 +1,7 @@
 #include "shaders/shader_parser.h"
 
+#include <algorithm>
+
 #include "common/strings.h"
 #include "common/tokenizer.h"
 
@@ -217,6 +219,8 @@ void Parser::directive(ShaderInfo& si, const std::string& key) {
         si.forceSunlight = true;
     } else if (key == "q3map_bouncescale") {
         if (auto v = num(a, 0, key)) si.bounceScale = *v;
+    } else if (key == "q3map_bouncepatchsize") {
+        if (auto v = num(a, 0, key)) si.bouncePatchSize = std::max(1, int(*v));
     } else if (key == "q3map_nodirty") {
         si.noDirty = true;
     } else if (key == "q3map_normalimage") {

@@ -26,6 +26,7 @@
 #include "light_options.h"
 #include "light_trace.h"
 #include "fixaas.h"
+#include "light_bounce.h"
 #include "light_finish.h"
 #include "light_vertex.h"
 #include "lightmaps_ydnar.h"
@@ -436,7 +437,8 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldSettings& world,
                 ThreadPool& pool, LightRun& run) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight);
-    FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages};
+    FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages,
+                      opt.bounceOnly};
     pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
         finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
     }, 1);
@@ -446,7 +448,8 @@ void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene
 // The light grid (lump 15) from its own copy of the lights, whose envelopes
 // follow -fastgrid rather than -fast. Returns the rays it traced.
 uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                  std::vector<Light> gridLights, const WorldSettings& world, ThreadPool& pool, Log& log, LightRun& run) {
+                  std::vector<Light> gridLights, const WorldSettings& world, const BouncedLight* bounced,
+                  ThreadPool& pool, Log& log, LightRun& run) {
     if (opt.noGrid || in.bsp.models.empty()) return 0;
     GridLayout grid = layoutGrid(in.bsp, world.gridSize);
     if (grid.sizeChanged && !run.entities.empty()) {
@@ -457,7 +460,10 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
     }
     setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt, nullptr);
     Illuminator gridIllum(scene, tree, gridLights, opt);
-    run.grid = computeGrid(grid, gridIllum, tree, world.ambient, world.minGrid, opt, pool, log);
+    GridBounce bounce;
+    if (bounced)
+        bounce = [&](const glm::vec3& p) { return bounced->atPoint(p, run.layout, in.bsp, scene); };
+    run.grid = computeGrid(grid, gridIllum, tree, world.ambient, world.minGrid, opt, pool, log, bounce);
     run.summary.addCount("grid points", run.grid.size());
     return gridIllum.raysTraced();
 }
@@ -521,10 +527,22 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     directPass(in, opt, tree, illum, pool, log, run);
     clock.end("direct light");
 
+    std::unique_ptr<BouncedLight> bounced;
+    if (std::optional<BounceSettings> bs = BounceSettings::from(opt)) {
+        BounceStats stats;
+        bounced = bouncePass(in, run.settings, run.layout, run.stores, run.vertexes, *scene, *bs, pool, log, &stats);
+        run.summary.addCount("radiosity patches", stats.patches);
+        run.summary.addCount("radiosity transfers", stats.transfers);
+        run.summary.addCount("radiosity bounces", uint64_t(stats.log.bounces));
+        run.summary.addCount("radiosity rays", stats.rays);
+        clock.end("bounced light");
+        if (!bs->grid) bounced.reset();
+    }
+
     finishPass(in, opt, *scene, world, pool, run);
     clock.end("finishing");
 
-    uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, pool, log, run);
+    uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run);
     clock.end("light grid");
 
     encodePass(in, opt, pool, run);

@@ -79,7 +79,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
     for (size_t i = 0; i < n; ++i) {
         if (raw.samples[i].cluster < 0) continue;
         valid[i] = 1;
-        glm::vec3 c = store.raw(i) + ctx.ambient;
+        glm::vec3 c = lightToFinish(store, i, ctx.bounceOnly) + ctx.ambient;
         if (!flood.empty()) c += flood[i];
         if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
         if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
@@ -111,7 +111,8 @@ void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings
         if (opt.noVertex) continue;
         for (int v = 0; v < s.numVerts; ++v) {
             size_t k = size_t(s.firstVert + v);
-            vertexes.light[k] = glm::max(vertexes.raw(k) + ambient, minVertexLight);
+            glm::vec3 raw = opt.bounceOnly ? (vertexes.indirect.empty() ? glm::vec3(0) : vertexes.indirect[k]) : vertexes.raw(k);
+            vertexes.light[k] = glm::max(raw + ambient, minVertexLight);
         }
     }
 }

@@ -26,6 +26,7 @@ struct FinishContext {
     // Keep `direct` and `indirect` after finishing (tests and tools that read
     // them); otherwise the finished light takes the direct light's memory.
     bool keepStages = false;
+    bool bounceOnly = false;  // -bounceonly: the indirect light alone
 };
 
 // Fills store.light from store.direct/indirect (and completes store.dir on
@@ -37,5 +38,11 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
 void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
                     const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
                     const glm::vec3& minVertexLight, const LightOptions& opt);
+
+// Direct plus indirect light, or with -bounceonly the indirect alone.
+inline glm::vec3 lightToFinish(const LuxelStore& st, size_t i, bool bounceOnly) {
+    if (!bounceOnly) return st.raw(i);
+    return st.indirect.empty() ? glm::vec3(0) : st.indirect[i];
+}
 
 }  // namespace q3

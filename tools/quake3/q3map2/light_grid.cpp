@@ -60,7 +60,7 @@ float hashUnit(uint64_t x) {
 
 std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const BspTree& tree,
                                     const glm::vec3& ambient, const glm::vec3& minGridLight, const LightOptions& opt,
-                                    ThreadPool& pool, Log& log) {
+                                    ThreadPool& pool, Log& log, const GridBounce& bounce) {
     std::vector<GridSample> out(grid.points());
     Progress progress(log, "light grid", out.size());
     const int bx = grid.bounds[0], by = grid.bounds[1];
@@ -107,6 +107,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 g.directed += c.color * d;
                 g.ambient += c.color * (0.25f * (1.0f - d));
             }
+            if (bounce) g.ambient += bounce(origins[num - begin]);
             g.ambient = glm::max(g.ambient, minGridLight);
             g.dir = mainDir;
         };

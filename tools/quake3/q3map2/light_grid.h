@@ -2,6 +2,7 @@
 // points of a regular grid over the world model, for lighting entities.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -32,10 +33,13 @@ struct GridSample {
     bool valid = false;  // false: in solid, stored as all zeros
 };
 
+// Bounced light at a grid point, added to its ambient (empty: none).
+using GridBounce = std::function<glm::vec3(const glm::vec3&)>;
+
 // Float grid values (for HDR sidecars) and the encoded lump.
 std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const BspTree& tree,
                                     const glm::vec3& ambient, const glm::vec3& minGridLight, const LightOptions& opt,
-                                    ThreadPool& pool, Log& log);
+                                    ThreadPool& pool, Log& log, const GridBounce& bounce = {});
 std::vector<uint8_t> encodeGrid(const std::vector<GridSample>& samples, const LightOptions& opt, const ColorConversion& cc);
 
 // The two direction bytes of a grid point (the engine's lat/long encoding).

@@ -63,7 +63,13 @@ public:
     // Everything but an area light's form factor: Arrives with `out` filled,
     // None, or (area lights without -faster) NeedsFormFactor with `q` filled;
     // finishArea() then turns the factor into the arrival.
-    Reach reach(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const;
+    Reach reach(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const {
+        return r.surface ? reachAt<true>(l, r, out, q) : reachAt<false>(l, r, out, q);
+    }
+    // The same for a receiver whose kind the caller knows (`Surface` must
+    // equal r.surface): one body, compiled once per kind for the hot loops.
+    template <bool Surface>
+    Reach reachAt(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const;
     // The first rejections of an area light at a surface receiver and its
     // form factor query (reach() for area lights calls this).
     bool areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q) const;
@@ -181,10 +187,11 @@ inline bool LightModel::finishArea(const Light& l, const Receiver& r, const Form
     return finish(l, r, factor * l.add, q.dir, target, out);
 }
 
-inline Reach LightModel::reach(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const {
+template <bool Surface>
+inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const {
     if (l.type == LightType::Sun) {
         float add = l.photons;
-        if (r.surface) {
+        if constexpr (Surface) {
             float angle = l.attenAngle ? glm::dot(r.normal, l.normal) : 1.0f;
             if (r.twoSided && angle < 0) angle = -angle;
             add = l.photons * angle;
@@ -204,24 +211,32 @@ inline Reach LightModel::reach(const Light& l, const Receiver& r, LightArrival& 
     // A surface takes an area light's form factor after the rejections of
     // areaQuery() alone; a point after the common ones below.
     const bool formFactor = l.type == LightType::Area && !faster_;
-    if (formFactor && r.surface) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
+    if (Surface && formFactor) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
 
-    if (r.surface && !r.twoSided && glm::dot(l.origin - r.origin, r.normal) < 0) return Reach::None;
+    if (Surface && !r.twoSided && glm::dot(l.origin - r.origin, r.normal) < 0) return Reach::None;
     if (!tree_.clusterVisible(r.cluster, l.cluster)) return Reach::None;
-    if (!r.surface && (glm::any(glm::lessThan(r.origin, l.pvsMins)) || glm::any(glm::greaterThan(r.origin, l.pvsMaxs))))
+    if (!Surface && (glm::any(glm::lessThan(r.origin, l.pvsMins)) || glm::any(glm::greaterThan(r.origin, l.pvsMaxs))))
         return Reach::None;
     glm::vec3 toLight = l.origin - r.origin;
     float dist = glm::length(toLight);
     // (q3map2 keeps a point exactly at the envelope, a surface not.)
-    if ((r.surface ? dist >= l.envelope : dist > l.envelope) || dist <= 0) return Reach::None;
+    if ((Surface ? dist >= l.envelope : dist > l.envelope) || dist <= 0) return Reach::None;
     glm::vec3 dir = toLight / dist;
-    if (formFactor) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
+    if (formFactor) {
+        // A point in space: the differential area faces the light.
+        float d = glm::dot(r.origin, l.normal) - l.planeDist;
+        if (!l.twoSided && d < -1.0f) return Reach::None;
+        q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
+        q.dir = dir;
+        q.normal = dir;
+        return Reach::NeedsFormFactor;
+    }
 
     float add = 0;
     if (l.type == LightType::Area) {
         // -faster: an area light as a point light with both cosines.
         float dd = q3Distance(l, dist);
-        if (!r.surface) {
+        if constexpr (!Surface) {
             add = l.photons / (dd * dd);
         } else {
             float d = glm::dot(r.origin, l.normal) - l.planeDist;
@@ -237,7 +252,7 @@ inline Reach LightModel::reach(const Light& l, const Receiver& r, LightArrival& 
         }
     } else {
         float angle = 1.0f;
-        if (r.surface) {
+        if constexpr (Surface) {
             if (l.attenAngle) {
                 angle = glm::dot(r.normal, dir);
                 if (r.twoSided && angle < 0) angle = -angle;

@@ -199,14 +199,29 @@ std::vector<Setting> buildTable() {
     add(S(kFiles, {"-custinfoparms"}, Flag, "off", "", "read scripts/custinfoparms.txt", nullptr, NotYet));
     add(S(kFiles, {"-cpma"}, Flag, "off", "", "CPMA vertex lighting", nullptr, NotYet));
     // Bounced light.
-    add(S(kBounce, {"-bounce"}, Num, "0", "bounces", "radiosity bounces", nullptr, NotYet));
-    add(S(kBounce, {"-bouncescale"}, Num, "0.25", "factor", "scale bounced light", nullptr, NotYet)
+    add(S(kBounce, {"-bounce"}, Num, "0", "bounces", "bounced light: at most this many bounces (docs/radiosity.md)",
+          SET_INT(bounce)));
+    add(S(kBounce, {"-radiosity"}, Flag, "off", "",
+          "bounced light to convergence (0.1% of the first bounce, at most 100 or -bounce N), reflectivity as the "
+          "textures are (-bouncescale 1), and in the light grid",
+          SET_TRUE(radiosity)));
+    add(S(kBounce, {"-bouncescale"}, Num, "0.25 (-radiosity: 1)", "factor", "scale every surface's reflectivity",
+          [](LightOptions& o, const Args& a) { o.bounceScale = f(a, 0); })
             .shader({"q3map_bounceScale"}));
-    add(S(kBounce, {"-bouncecolorratio"}, Num, "1", "0..1", "texture colouring of bounced light", nullptr, NotYet));
-    add(S(kBounce, {"-bouncegrid"}, Flag, "off", "", "bounced light in the light grid", nullptr, NotYet));
-    add(S(kBounce, {"-bounceonly"}, Flag, "off", "", "store only bounced light", nullptr, NotYet));
-    add(S(kBounce, {"-fastbounce"}, Flag, "off", "", "-fast for bounced light", nullptr, NotYet));
-    add(S(kBounce, {"-nobouncestore"}, Flag, "off", "", "do not store files between bounces", nullptr, Ignore));
+    add(S(kBounce, {"-bouncecolorratio"}, Num, "1", "0..1",
+          "how much of the texture's colour bounced light takes (0: grey)", SET_FLOAT(bounceColorRatio)));
+    add(S(kBounce, {"-bouncegrid"}, Flag, "off (-radiosity: on)", "", "bounced light in the light grid",
+          SET_TRUE(bounceGrid)));
+    add(S(kBounce, {"-bounceonly"}, Flag, "off", "", "store only the bounced light (with ambient and minimum)",
+          SET_TRUE(bounceOnly)));
+    add(S(kBounce, {"-bouncepatchsize"}, Num, "4", "luxels", "radiosity patch side, in luxels",
+          SET_INT(bouncePatchSize))
+            .shader({"q3map_bouncePatchSize"}));
+    add(S(kBounce, {"-bouncerays"}, Num, "256", "rays", "rays per patch that find what it sees", SET_INT(bounceRays)));
+    add(S(kBounce, {"-fastbounce"}, Flag, "off", "", "q3map2's -fast for bounce lights (this solver has no "
+          "per-light cut-off to drop)", nullptr, Ignore));
+    add(S(kBounce, {"-nobouncestore"}, Flag, "off", "", "do not store files between bounces (none are stored)",
+          nullptr, Ignore));
     add(S(kBounce, {"-dump"}, Flag, "off", "", "dump radiosity lights as prefabs", nullptr, NotYet));
     // World light: keys only.
     add(S(kWorld, {}, Word, "0", "light", "ambient light added everywhere (times _color)").world({"_ambient", "ambient"}));
@@ -234,7 +249,6 @@ std::vector<Setting> buildTable() {
     add(S(kOwn, {"-trace"}, Word, "embree", "embree|native", "ray tracer: Embree, or this project's own BVH",
           nullptr));
     add(S(kOwn, {"-rnm"}, Flag, "off", "", "radiosity normal mapping", nullptr, NotYet));
-    add(S(kOwn, {"-radiosity"}, Flag, "off", "", "patch-based progressive radiosity", nullptr, NotYet));
     return t;
 }
 

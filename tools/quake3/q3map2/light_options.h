@@ -57,6 +57,15 @@ struct LightOptions {
     bool deluxe = false;
     bool noGrid = false, noLightmaps = false, noVertex = false;
     std::optional<float> constantVertexLight;
+    // Bounced light (light_bounce.h).
+    int bounce = 0;                   // -bounce N: at most N bounces
+    bool radiosity = false;           // -radiosity: to convergence, physical reflectivity
+    std::optional<float> bounceScale; // -bouncescale; default 1 with -radiosity, 0.25 with -bounce
+    float bounceColorRatio = 1;
+    bool bounceGrid = false;
+    bool bounceOnly = false;
+    int bouncePatchSize = 4;          // luxels per patch side
+    int bounceRays = 256;             // rays per patch for the transfers
     // This build's own.
     bool hdr = false;
     bool ioq3Hdr = false;  // also write ioquake3's maps/<map>/lm_NNNN.hdr

@@ -68,7 +68,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         size_t needing = 0;
         for (size_t k = 0; k < n; ++k) {
             FormFactorQuery& q = queries[needing];
-            Reach step = model_.reach(l, receivers[k], a, q);
+            Reach step = model_.reachAt<false>(l, receivers[k], a, q);
             if (step == Reach::Arrives) accept(k, l);
             else if (step == Reach::NeedsFormFactor) {
                 facPoints[needing] = q.point;

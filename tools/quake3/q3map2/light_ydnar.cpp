@@ -148,7 +148,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                 }
                 const SurfaceSample& s = samples[i];
                 if (s.cluster < 0) continue;
-                if (model_.reach(l, surfaceReceiver(s, flags), a, q) == Reach::Arrives) keep(i, a);
+                if (model_.reachAt<true>(l, surfaceReceiver(s, flags), a, q) == Reach::Arrives) keep(i, a);
             }
         }
         if (idx.empty()) continue;

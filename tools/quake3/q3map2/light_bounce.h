@@ -1,0 +1,54 @@
+// Bounced light (q3map2's -bounce, and -radiosity): patch radiosity between
+// the direct pass and the finishing terms. Patches (radiosity_patches.h)
+// take the direct light their luxels and vertices received; transfers
+// between them are traced once (radiosity_transfers.h); the solution gathers
+// bounce after bounce (radiosity_solver.h); the result goes back to the
+// stores' `indirect` light (radiosity_gather.h), before ambient, minimum
+// light and dirt, so only light bounces. docs/radiosity.md.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "light_inputs.h"
+#include "light_options.h"
+#include "light_store.h"
+#include "lightmaps_ydnar.h"
+#include "radiosity_patches.h"
+#include "radiosity_solver.h"
+
+namespace q3 {
+
+struct BounceSettings {
+    int maxBounces = 0;
+    double threshold = 0.001;  // stop when a bounce sends less than this share of the first
+    PatchSettings patches;
+    int rays = 256;     // per patch, for the transfers
+    bool grid = false;  // the light grid gets bounced light too
+    // nullopt when neither -bounce nor -radiosity asks for bounced light.
+    static std::optional<BounceSettings> from(const LightOptions& opt);
+};
+
+// The solution, for passes after it (the light grid).
+struct BouncedLight {
+    PatchSet set;
+    std::vector<glm::vec3> exitance;  // per patch: reflectivity times all light received
+    // Bounced light arriving at a point in space, averaged over orientations.
+    glm::vec3 atPoint(const glm::vec3& point, const LightmapLayout& layout, const Bsp& bsp,
+                      const TraceScene& scene) const;
+};
+
+struct BounceStats {
+    size_t patches = 0, transfers = 0, transferBytes = 0;
+    uint64_t rays = 0;
+    double transferSeconds = 0;
+    BounceLog log;
+};
+
+// Fills every store's `indirect` and the vertex store's.
+std::unique_ptr<BouncedLight> bouncePass(const LightInputs& in, const std::vector<SurfaceSettings>& settings,
+                                         const LightmapLayout& layout, std::vector<LuxelStore>& stores,
+                                         VertexStore& vertexes, const TraceScene& scene, const BounceSettings& bs,
+                                         ThreadPool& pool, Log& log, BounceStats* stats);
+
+}  // namespace q3

@@ -1,0 +1,93 @@
+#include "radiosity_gather.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace q3 {
+
+void gatherToLuxels(const PatchSet& set, const std::vector<glm::vec3>& patchLight, const LightmapLayout& layout,
+                    std::vector<LuxelStore>& stores) {
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        const RawLightmap& raw = layout.raws[r];
+        const PatchSet::RawCells& cells = set.raws[r];
+        LuxelStore& st = stores[r];
+        st.indirect.assign(raw.luxelCount(), glm::vec3(0));
+        const float n = float(cells.size);
+        auto cellLight = [&](int cx, int cy, glm::vec3& light) {
+            if (cx < 0 || cy < 0 || cx >= cells.cellsX || cy >= cells.cellsY) return false;
+            int32_t p = cells.patchOfCell[size_t(cy) * size_t(cells.cellsX) + size_t(cx)];
+            if (p < 0) return false;
+            light = patchLight[size_t(p)];
+            return true;
+        };
+        for (size_t i = 0; i < raw.luxelCount(); ++i) {
+            if (raw.luxelTri[i] < 0 || raw.samples[i].cluster < 0) continue;
+            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+            // Cell c's centre is at luxel (c + 0.5) n - 0.5.
+            float fx = (float(x) + 0.5f) / n - 0.5f, fy = (float(y) + 0.5f) / n - 0.5f;
+            int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+            float tx = fx - float(x0), ty = fy - float(y0);
+            glm::vec3 sum(0), light;
+            float weight = 0;
+            const float w[4] = {(1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty};
+            const int dx[4] = {0, 1, 0, 1}, dy[4] = {0, 0, 1, 1};
+            for (int k = 0; k < 4; ++k)
+                if (w[k] > 0 && cellLight(x0 + dx[k], y0 + dy[k], light)) {
+                    sum += light * w[k];
+                    weight += w[k];
+                }
+            if (weight <= 0 && cellLight(x / cells.size, y / cells.size, light)) {
+                sum = light;
+                weight = 1;
+            }
+            if (weight > 0) st.indirect[i] = sum / weight;
+        }
+    }
+}
+
+void gatherToVertexes(const PatchSet& set, const std::vector<glm::vec3>& patchLight, const Bsp& bsp,
+                      const std::vector<SurfaceSettings>& settings, VertexStore& vertexes) {
+    vertexes.indirect.assign(bsp.drawVerts.size(), glm::vec3(0));
+    std::vector<float> weight(bsp.drawVerts.size(), 0.0f);
+    for (size_t si = 0; si < bsp.surfaces.size(); ++si) {
+        int32_t first = set.firstTrianglePatch[si];
+        if (first < 0 || settings[si].lighting != SurfaceLighting::Vertex) continue;
+        const BspSurface& s = bsp.surfaces[si];
+        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+            const Patch& p = set.patches[size_t(first + k / 3)];
+            for (int c = 0; c < 3; ++c) {
+                size_t v = size_t(s.firstVert + bsp.drawIndexes[size_t(s.firstIndex + k + c)]);
+                vertexes.indirect[v] += patchLight[size_t(first + k / 3)] * p.area;
+                weight[v] += p.area;
+            }
+        }
+    }
+    for (size_t v = 0; v < weight.size(); ++v)
+        if (weight[v] > 0) vertexes.indirect[v] /= weight[v];
+}
+
+glm::vec3 gatherAtPoint(const PatchSet& set, const std::vector<glm::vec3>& exitance, const LightmapLayout& layout,
+                        const Bsp& bsp, const TraceScene& scene, const std::vector<glm::vec3>& directions,
+                        const glm::vec3& point) {
+    std::vector<Ray> rays(directions.size());
+    std::vector<Hit> hits(directions.size());
+    for (size_t k = 0; k < directions.size(); ++k) {
+        rays[k] = Ray{};
+        rays[k].origin = point;
+        rays[k].dir = directions[k];
+        rays[k].tmax = 65536.0f;
+    }
+    scene.closestHitBatch(rays, TraceSet::Opaque, hits);
+    glm::vec3 sum(0);
+    for (size_t k = 0; k < hits.size(); ++k) {
+        if (!hits[k].hit) continue;
+        int32_t p = patchAt(set, layout, bsp, scene.geometry(), hits[k].triangle, point + directions[k] * hits[k].t);
+        if (p < 0 || glm::dot(directions[k], set.patches[size_t(p)].normal) >= 0) continue;
+        sum += exitance[size_t(p)];
+    }
+    return sum / float(std::max<size_t>(1, directions.size()));
+}
+
+}  // namespace q3
