@@ -14,6 +14,12 @@ glm::vec3 gv(const Vec3f& v) {
     return {v.x, v.y, v.z};
 }
 
+uint64_t planeKey(const glm::vec3& n, float d, int dOffset = 0) {
+    auto q = [](float v) { return uint64_t(uint32_t(int32_t(std::lround(v * 100.0f)) + (1 << 20))) & 0x1fffff; };
+    uint64_t k = q(n.x) | q(n.y) << 21 | q(n.z) << 42;
+    return k * 0x9e3779b97f4a7c15ull ^ uint64_t(uint32_t(int32_t(std::lround(d)) + dOffset));
+}
+
 // World area of one luxel of a raw lightmap at luxel i.
 float luxelArea(const RawLightmap& raw, size_t i) {
     const SurfaceSample& s = raw.samples[i];
@@ -78,6 +84,13 @@ PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>&
         cells.patchOfCell.assign(size_t(cells.cellsX) * size_t(cells.cellsY), -1);
         if (raw.collisionOnly || (raw.shader && raw.shader->has(ParmSky))) continue;
         const glm::vec3 reflectivity = reflect(raw.shader);
+        if (!raw.patch && !raw.surfaces.empty()) {
+            const SurfaceSettings& ss = settings[raw.surfaces.front()];
+            float d = glm::dot(ss.planeNormal, gv(b.drawVerts[size_t(b.surfaces[raw.surfaces.front()].firstVert)].xyz));
+            set.rawPlane.resize(layout.raws.size(), glm::vec4(0));
+            set.rawPlane[r] = glm::vec4(ss.planeNormal, d);
+            set.rawsOnPlane[planeKey(ss.planeNormal, d)].push_back(uint32_t(r));
+        }
         std::vector<Patch> cellPatch(cells.patchOfCell.size());
         for (size_t i = 0; i < raw.luxelCount(); ++i) {
             const SurfaceSample& s = raw.samples[i];
@@ -160,7 +173,6 @@ PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>&
             set.patches.push_back(p);
         }
     }
-    set.locator = std::make_shared<LuxelLocator>(layout);
     // Trace triangles of patches and of vertex-lit surfaces: the patch
     // nearest their centre among their surface's.
     set.trianglePatch.assign(geometry.triangles.size(), -1);
@@ -187,35 +199,19 @@ PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>&
     return set;
 }
 
-int32_t patchAt(const PatchSet& set, const LightmapLayout& layout, const Bsp& bsp, const TraceGeometry& geometry,
-                uint32_t triangle, const glm::vec3& point) {
-    if (triangle >= geometry.triangles.size()) return -1;
-    if (set.trianglePatch[triangle] >= 0) return set.trianglePatch[triangle];
-    const TraceTriangle& tri = geometry.triangles[triangle];
-    uint32_t surface = tri.surface;
-    int r = surface < bsp.surfaces.size() ? layout.surfaceRaw[surface] : -1;
-    if (surface >= bsp.surfaces.size() && set.locator) {
-        // A brush face: the drawn surface on it, if any, is the one seen.
-        glm::vec3 n = glm::cross(tri.v[1] - tri.v[0], tri.v[2] - tri.v[0]);
-        if (glm::length(n) <= 0) return -1;
-        auto ref = set.locator->find(point, glm::normalize(n), 64.0f);
-        if (!ref) return -1;
-        r = int(ref->raw);
-        const RawLightmap& lr = layout.raws[size_t(r)];
-        const PatchSet::RawCells& lc = set.raws[size_t(r)];
-        int lx = int(ref->luxel % uint32_t(lr.width)), ly = int(ref->luxel / uint32_t(lr.width));
-        return lc.patchOfCell[size_t(ly / lc.size) * size_t(lc.cellsX) + size_t(lx / lc.size)];
-    }
-    if (r < 0) return -1;
-    const RawLightmap& raw = layout.raws[size_t(r)];
-    const PatchSet::RawCells& cells = set.raws[size_t(r)];
+namespace {
+
+// The patch of the cell of raw lightmap r that `point` projects into, or of a
+// neighbouring cell when that one has no mapped luxel (a surface's edge).
+int32_t patchInRaw(const PatchSet& set, const LightmapLayout& layout, size_t r, const glm::vec3& point) {
+    const RawLightmap& raw = layout.raws[r];
+    const PatchSet::RawCells& cells = set.raws[r];
     float fx = float(double(point[raw.sAxis]) / raw.sampleSize - raw.baseS);
     float fy = float(double(point[raw.tAxis]) / raw.sampleSize - raw.baseT);
     int x = std::clamp(int(std::lround(fx)), 0, raw.width - 1), y = std::clamp(int(std::lround(fy)), 0, raw.height - 1);
     int cx = x / cells.size, cy = y / cells.size;
     int32_t p = cells.patchOfCell[size_t(cy) * size_t(cells.cellsX) + size_t(cx)];
     if (p >= 0) return p;
-    // At a surface's edge the cell may hold no mapped luxel: a neighbour's.
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
             int nx = cx + dx, ny = cy + dy;
@@ -223,6 +219,41 @@ int32_t patchAt(const PatchSet& set, const LightmapLayout& layout, const Bsp& bs
             int32_t q = cells.patchOfCell[size_t(ny) * size_t(cells.cellsX) + size_t(nx)];
             if (q >= 0) return q;
         }
+    return -1;
+}
+
+}  // namespace
+
+int32_t patchAt(const PatchSet& set, const LightmapLayout& layout, const Bsp& bsp, const TraceGeometry& geometry,
+                uint32_t triangle, const glm::vec3& point) {
+    if (triangle >= geometry.triangles.size()) return -1;
+    if (set.trianglePatch[triangle] >= 0) return set.trianglePatch[triangle];
+    const TraceTriangle& tri = geometry.triangles[triangle];
+    if (tri.surface < bsp.surfaces.size()) {
+        int r = layout.surfaceRaw[tri.surface];
+        return r < 0 ? -1 : patchInRaw(set, layout, size_t(r), point);
+    }
+    // A brush face: the drawn surface lying on it, if any, is what is seen;
+    // one no drawn surface lies on (caulk, the inside of a wall) absorbs.
+    glm::vec3 n = glm::cross(tri.v[1] - tri.v[0], tri.v[2] - tri.v[0]);
+    if (glm::length(n) <= 0) return -1;
+    n = glm::normalize(n);
+    float d = glm::dot(n, tri.v[0]);
+    for (int off : {0, -1, 1}) {
+        auto it = set.rawsOnPlane.find(planeKey(n, d, off));
+        if (it == set.rawsOnPlane.end()) continue;
+        for (uint32_t pr : it->second) {
+            const glm::vec4& pl = set.rawPlane[pr];
+            if (glm::dot(glm::vec3(pl), n) < 0.999f || std::fabs(glm::dot(glm::vec3(pl), point) - pl.w) > 1.0f)
+                continue;
+            const RawLightmap& lr = layout.raws[pr];
+            float fx = float(double(point[lr.sAxis]) / lr.sampleSize - lr.baseS);
+            float fy = float(double(point[lr.tAxis]) / lr.sampleSize - lr.baseT);
+            if (fx < -1 || fy < -1 || fx > float(lr.width) || fy > float(lr.height)) continue;
+            int32_t p = patchInRaw(set, layout, pr, point);
+            if (p >= 0) return p;
+        }
+    }
     return -1;
 }
 

@@ -9,14 +9,15 @@
 
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "light_inputs.h"
 #include "light_store.h"
 #include "lightmaps_ydnar.h"
-#include "luxel_locator.h"
 #include "trace/trace_scene.h"
 
 namespace q3 {
@@ -55,8 +56,10 @@ struct PatchSet {
     // of the hit point instead (patchAt).
     std::vector<int32_t> trianglePatch;
     // For hits on triangles that are no drawn surface (a solid brush's face
-    // coinciding with one): the luxel at the hit point, facing the same way.
-    std::shared_ptr<const LuxelLocator> locator;
+    // coinciding with one): the planar lightmaps on each plane, by a key of
+    // rounded normal and distance.
+    std::unordered_map<uint64_t, std::vector<uint32_t>> rawsOnPlane;
+    std::vector<glm::vec4> rawPlane;  // per raw: normal and distance (planar ones)
 };
 
 // The texture's average colour as q3map2 takes it (the shader's image),

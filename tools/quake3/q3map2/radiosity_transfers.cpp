@@ -44,9 +44,11 @@ void receiverTransfers(const PatchSet& set, const LightmapLayout& layout, const 
                        const std::vector<glm::vec3>& hemisphere, size_t j, std::vector<uint32_t>& senders,
                        std::vector<float>& weights) {
     const TraceGeometry& geometry = scene.geometry();
-    std::vector<Ray> rays(hemisphere.size());
-    std::vector<Hit> hits(hemisphere.size());
-    std::vector<uint32_t> seen;
+    thread_local std::vector<Ray> rays;
+    thread_local std::vector<Hit> hits;
+    thread_local std::vector<uint32_t> seen;
+    rays.resize(hemisphere.size());
+    hits.resize(hemisphere.size());
     const Patch& p = set.patches[j];
     if (p.area <= 0) return;
     glm::vec3 rt, up;
