@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "common/progress.h"
 #include "common/strings.h"
@@ -54,6 +55,30 @@ float hashUnit(uint64_t x) {
     x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
     x ^= x >> 31;
     return float(x >> 40) / float(1ull << 24);
+}
+
+}  // namespace
+
+namespace {
+
+// False when the light model gives nothing to every grid point in the box
+// [mins, maxs]: the light's PVS bounds miss the box, the box lies beyond its
+// envelope, or (an area light taken with its form factor) the box is behind
+// a one-sided emitter or so far that the form factor's bound, from a point
+// pushed at most 16 units off the emitter's plane, is under the cut-off.
+bool gridLightMayReachBox(const Light& l, const glm::vec3& mins, const glm::vec3& maxs, bool faster) {
+    if (l.type == LightType::Sun) return true;
+    if (glm::any(glm::lessThan(maxs, l.pvsMins)) || glm::any(glm::greaterThan(mins, l.pvsMaxs))) return false;
+    const glm::vec3 gap = l.origin - glm::clamp(l.origin, mins, maxs);
+    const float nearest = glm::length(gap);
+    if (nearest > l.envelope) return false;
+    if (l.type != LightType::Area || faster) return true;
+    if (!l.twoSided) {
+        glm::vec3 far(l.normal.x > 0 ? maxs.x : mins.x, l.normal.y > 0 ? maxs.y : mins.y,
+                      l.normal.z > 0 ? maxs.z : mins.z);
+        if (glm::dot(far, l.normal) - l.planeDist < -1.0f) return false;
+    }
+    return !(l.fast && l.area > 0 && areaLightBelowTolerance(l, nearest - 16.0f));
 }
 
 }  // namespace
@@ -111,6 +136,24 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             g.ambient = glm::max(g.ambient, minGridLight);
             g.dir = mainDir;
         };
+        // Lights no point of this block can receive are dropped from its
+        // lists once, instead of once per point.
+        glm::vec3 mins(kWorldEnvelope), maxs(-kWorldEnvelope);
+        for (size_t i = 0; i < origins.size(); ++i)
+            if (clusters[i] >= 0) {
+                mins = glm::min(mins, origins[i]);
+                maxs = glm::max(maxs, origins[i]);
+            }
+        std::vector<std::pair<int, std::vector<uint32_t>>> blockLists;
+        auto listFor = [&](int cluster) -> const std::vector<uint32_t>& {
+            for (const auto& [c, list] : blockLists)
+                if (c == cluster) return list;
+            std::vector<uint32_t> list;
+            for (uint32_t li : byCluster[size_t(cluster)])
+                if (gridLightMayReachBox(illum.lights()[li], mins, maxs, opt.faster)) list.push_back(li);
+            blockLists.emplace_back(cluster, std::move(list));
+            return blockLists.back().second;
+        };
         // Runs of up to four points in one cluster share the light list and
         // take their area-light form factors together.
         std::vector<Illuminator::PointContribution> contribs[4];
@@ -128,7 +171,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             }
             size_t run = 1;
             while (run < 4 && i + run < origins.size() && clusters[i + run] == cluster) ++run;
-            illum.pointContributions4({&origins[i], run}, {&clusters[i], run}, byCluster[size_t(cluster)],
+            illum.pointContributions4({&origins[i], run}, {&clusters[i], run}, listFor(cluster),
                                       {contribs, run}, scratch);
             for (size_t k = 0; k < run; ++k) finish(begin + i + k, contribs[k]);
             i += run;

@@ -46,6 +46,7 @@ struct LightArrival {
 // the direction to the light.
 struct FormFactorQuery {
     glm::vec3 point{0}, normal{0, 0, 1}, dir{0, 0, 1};
+    float dist = 0;  // from the receiver to the light's origin, along dir
 };
 
 enum class Reach { None, Arrives, NeedsFormFactor };
@@ -76,9 +77,11 @@ public:
     bool finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor, LightArrival& out) const;
 
 private:
-    // The cut-off, colour and shadow ray every light type shares.
+    // The cut-off, colour and shadow ray every light type shares. With
+    // `targetDist` given, the shadow ray runs along `dir` for that length
+    // (the caller's own direction to the target), else it is found here.
     bool finish(const Light& l, const Receiver& r, float add, const glm::vec3& dir, const glm::vec3& target,
-                LightArrival& out) const;
+                LightArrival& out, float targetDist = -1) const;
     const BspTree& tree_;
     bool faster_;
 };
@@ -122,18 +125,23 @@ inline bool areaLightMayReachBox(const Light& l, const glm::vec3& mins, const gl
 }
 
 inline bool LightModel::finish(const Light& l, const Receiver& r, float add, const glm::vec3& dir, const glm::vec3& target,
-                        LightArrival& out) const {
+                        LightArrival& out, float targetDist) const {
     if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
     out.color = l.color * add;
     out.add = add;
     out.dir = dir;
     out.sun = false;
-    glm::vec3 seg = target - r.origin;
-    float len = glm::length(seg);
     out.shadow = Ray{};
     out.shadow.origin = r.origin;
-    out.shadow.dir = len > 0 ? seg / len : dir;
     out.shadow.tmin = 0;
+    if (targetDist > 0) {
+        out.shadow.dir = dir;
+        out.shadow.tmax = targetDist;
+        return true;
+    }
+    glm::vec3 seg = target - r.origin;
+    float len = glm::length(seg);
+    out.shadow.dir = len > 0 ? seg / len : dir;
     out.shadow.tmax = len;
     return true;
 }
@@ -157,15 +165,16 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
             glm::vec3 fromPushed = l.origin - q.point;
             if (areaLightBelowTolerance(l, std::sqrt(glm::dot(fromPushed, fromPushed)))) return false;
         }
-        q.dir = toLight / std::sqrt(dist2);
+        q.dist = std::sqrt(dist2);
+        q.dir = toLight / q.dist;
         q.normal = r.normal;
         return true;
     }
     // A point in space: the differential area faces the light.
     if (!l.twoSided && d < -1.0f) return false;
     q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
-    float dist = glm::length(toLight);
-    q.dir = toLight / dist;
+    q.dist = glm::length(toLight);
+    q.dir = toLight / q.dist;
     q.normal = q.dir;
     return true;
 }
@@ -173,18 +182,22 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
 inline bool LightModel::finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor,
                             LightArrival& out) const {
     glm::vec3 target = l.origin;
+    float targetDist = q.dist;
     if (factor <= 0) {
         // The back of a two-sided emitter (or of a two-sided receiving
         // surface) is lit like its front; a surface's shadow ray then ends
         // just behind the emitter.
         if (factor < 0 && (l.twoSided || (r.surface && r.twoSided))) {
             factor = -factor;
-            if (r.surface) target = l.origin - l.normal * 2.0f;
+            if (r.surface) {
+                target = l.origin - l.normal * 2.0f;
+                targetDist = -1;
+            }
         } else {
             return false;
         }
     }
-    return finish(l, r, factor * l.add, q.dir, target, out);
+    return finish(l, r, factor * l.add, q.dir, target, out, targetDist);
 }
 
 template <bool Surface>
@@ -227,7 +240,11 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
         float d = glm::dot(r.origin, l.normal) - l.planeDist;
         if (!l.twoSided && d < -1.0f) return Reach::None;
         q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
+        // The form factor's bound already falls short of the cut-off: the
+        // light would be dropped after it, so it is not computed.
+        if (l.fast && l.area > 0 && areaLightBelowTolerance(l, glm::length(l.origin - q.point))) return Reach::None;
         q.dir = dir;
+        q.dist = dist;
         q.normal = dir;
         return Reach::NeedsFormFactor;
     }
@@ -284,7 +301,7 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
             }
         }
     }
-    return finish(l, r, add, dir, l.origin, out) ? Reach::Arrives : Reach::None;
+    return finish(l, r, add, dir, l.origin, out, dist) ? Reach::Arrives : Reach::None;
 }
 
 }  // namespace q3

@@ -12,22 +12,22 @@
 
 namespace q3 {
 
-void Illuminator::tracePending(PointScratch& sc) const {
-    sc.trans.assign(sc.pending.size(), Transmission{});
+void Illuminator::tracePending(const PointPending* pending, size_t count, PointScratch& sc) const {
+    sc.trans.assign(count, Transmission{});
     if (opt_.notrace) return;
     sc.rays.clear();
     sc.which.clear();
-    for (size_t i = 0; i < sc.pending.size(); ++i)
-        if (!sc.pending[i].sun) {
-            sc.rays.push_back(sc.pending[i].ray);
+    for (size_t i = 0; i < count; ++i)
+        if (!pending[i].arrival.sun) {
+            sc.rays.push_back(pending[i].arrival.shadow);
             sc.which.push_back(i);
         }
     sc.traced.assign(sc.rays.size(), Transmission{});
     scene_.transmissionBatch(sc.rays, sc.traced);
     for (size_t k = 0; k < sc.which.size(); ++k) sc.trans[sc.which[k]] = sc.traced[k];
-    for (size_t i = 0; i < sc.pending.size(); ++i)
-        if (sc.pending[i].sun) sc.trans[i] = scene_.toSky(sc.pending[i].ray, sc.pending[i].skyShader);
-    rays_.fetch_add(sc.pending.size(), std::memory_order_relaxed);
+    for (size_t i = 0; i < count; ++i)
+        if (pending[i].arrival.sun) sc.trans[i] = scene_.toSky(pending[i].arrival.shadow, pending[i].skyShader);
+    rays_.fetch_add(count, std::memory_order_relaxed);
 }
 
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
@@ -41,7 +41,6 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
                                       const std::vector<uint32_t>& lightList,
                                       std::span<std::vector<PointContribution>> out, PointScratch& sc) const {
     const size_t n = std::min<size_t>(points.size(), 4);
-    for (size_t k = 0; k < n; ++k) sc.pendingOf[k].clear();
     glm::vec3 facPoints[4], facDirs[4];
     FormFactorQuery queries[4];
     float factors[4];
@@ -51,16 +50,17 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         receivers[k].origin = points[k];
         receivers[k].cluster = clusters[k];
         receivers[k].surface = false;
+        sc.pendingCount[k] = 0;
     }
-    LightArrival a;
+    // The next free slot of point k; it is kept only when the light arrives.
+    auto slot = [&](size_t k) -> PointPending& {
+        std::vector<PointPending>& v = sc.pendingOf[k];
+        if (sc.pendingCount[k] == v.size()) v.resize(v.size() * 2 + 16);
+        return v[sc.pendingCount[k]];
+    };
     auto accept = [&](size_t k, const Light& l) {
-        PointPending p;
-        p.color = a.color;
-        p.dir = a.dir;
-        p.ray = a.shadow;
-        p.sun = a.sun;
-        p.skyShader = a.sun ? l.skyShader : -1;
-        sc.pendingOf[k].push_back(p);
+        PointPending& p = sc.pendingOf[k][sc.pendingCount[k]++];
+        p.skyShader = p.arrival.sun ? l.skyShader : -1;
     };
     for (uint32_t li : lightList) {
         const Light& l = lights_[li];
@@ -68,7 +68,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         size_t needing = 0;
         for (size_t k = 0; k < n; ++k) {
             FormFactorQuery& q = queries[needing];
-            Reach step = model_.reachAt<false>(l, receivers[k], a, q);
+            Reach step = model_.reachAt<false>(l, receivers[k], slot(k).arrival, q);
             if (step == Reach::Arrives) accept(k, l);
             else if (step == Reach::NeedsFormFactor) {
                 facPoints[needing] = q.point;
@@ -81,16 +81,22 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         else pointToPolygonFormFactors({facPoints, needing}, {facDirs, needing}, l.winding, {factors, needing});
         for (size_t j = 0; j < needing; ++j) {
             size_t k = facOwner[j];
-            if (model_.finishArea(l, receivers[k], queries[j], factors[j], a)) accept(k, l);
+            if (model_.finishArea(l, receivers[k], queries[j], factors[j], slot(k).arrival)) accept(k, l);
         }
     }
     for (size_t k = 0; k < n; ++k) {
-        out[k].clear();
-        sc.pending.swap(sc.pendingOf[k]);
-        tracePending(sc);
-        for (size_t i = 0; i < sc.pending.size(); ++i)
-            if (!sc.trans[i].blocked()) out[k].push_back({sc.pending[i].color * sc.trans[i].color, sc.pending[i].dir});
-        sc.pending.swap(sc.pendingOf[k]);
+        const PointPending* pending = sc.pendingOf[k].data();
+        const size_t count = sc.pendingCount[k];
+        tracePending(pending, count, sc);
+        out[k].resize(count);
+        size_t kept = 0;
+        for (size_t i = 0; i < count; ++i)
+            if (!sc.trans[i].blocked()) {
+                PointContribution& c = out[k][kept++];
+                c.color = pending[i].arrival.color * sc.trans[i].color;
+                c.dir = pending[i].arrival.dir;
+            }
+        out[k].resize(kept);
     }
 }
 

@@ -77,7 +77,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                              IlluminateScratch* scratch) const {
     std::optional<IlluminateScratch> ownScratch;
     if (!scratch) scratch = &ownScratch.emplace();
-    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors] = *scratch;
+    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors, dists] = *scratch;
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
     std::optional<SampleBlocks> ownBlocks;
@@ -120,6 +120,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             points.clear();
             normals.clear();
             toLight.clear();
+            dists.clear();
             for (uint32_t i = 0; i < samples.size(); ++i) {
                 if (i % kBlock == 0 && !blockMayReach(l, i / kBlock)) {
                     i += kBlock - 1;
@@ -131,6 +132,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                 points.push_back(q.point);
                 normals.push_back(q.normal);
                 toLight.push_back(q.dir);
+                dists.push_back(q.dist);
             }
             factors.resize(cand.size());
             pointToPolygonFormFactors(points, normals, l.winding, factors);
@@ -138,6 +140,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                 q.point = points[k];
                 q.normal = normals[k];
                 q.dir = toLight[k];
+                q.dist = dists[k];
                 if (model_.finishArea(l, surfaceReceiver(samples[cand[k]], flags), q, factors[k], a)) keep(cand[k], a);
             }
         } else {

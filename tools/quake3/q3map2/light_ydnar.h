@@ -58,7 +58,7 @@ struct IlluminateScratch {
     std::vector<Transmission> trans;
     std::vector<uint32_t> cand;
     std::vector<glm::vec3> points, normals, toLight;
-    std::vector<float> factors;
+    std::vector<float> factors, dists;
 };
 
 class Illuminator {
@@ -99,19 +99,20 @@ public:
 
 private:
     // A grid point's pending light: what arrives and how to trace it.
+    // A light that reaches a point, before its shadow test. The light
+    // model writes straight into these slots (a copy through the stack of
+    // what it has just written costs a store-forwarding stall per light).
     struct PointPending {
-        glm::vec3 color{0}, dir{0};
-        Ray ray;
+        LightArrival arrival;
         int skyShader = -1;
-        bool sun = false;
     };
-    // Shadow tests of one point's pending lights into scratch.trans.
-    void tracePending(PointScratch& scratch) const;
+    // Shadow tests of `count` pending lights into scratch.trans.
+    void tracePending(const PointPending* pending, size_t count, PointScratch& scratch) const;
 
 public:
     struct PointScratch {
-        std::vector<PointPending> pending;
-        std::vector<PointPending> pendingOf[4];  // pointContributions4, per point
+        std::vector<PointPending> pendingOf[4];  // per point, the first pendingCount[k] in use
+        size_t pendingCount[4] = {0, 0, 0, 0};
         std::vector<Transmission> trans, traced;
         std::vector<Ray> rays;
         std::vector<size_t> which;

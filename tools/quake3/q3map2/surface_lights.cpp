@@ -191,7 +191,7 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
     const Bsp& b = in.bsp;
     bool noShaderSun = !in.entities.empty() && in.entities[0].number("_noshadersun").value_or(0) != 0;
     std::vector<bool> sunDone(b.shaders.size(), false);
-    size_t areaSurfaces = 0;
+    size_t areaSurfaces = 0, fromPatches = 0;
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
         const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
@@ -245,6 +245,7 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
             if (l < 1e-6f) return;
             emitArea(out, src, w, n / l, opt, subdivide, 0);
         };
+        const size_t before = out.size();
         if (s.surfaceType == SurfacePatch) {
             PatchMesh pm = tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f);
             for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
@@ -255,8 +256,9 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
                 emitTriangle(v[b.drawIndexes[size_t(s.firstIndex + k)]], v[b.drawIndexes[size_t(s.firstIndex + k + 1)]],
                              v[b.drawIndexes[size_t(s.firstIndex + k + 2)]]);
         }
+        if (s.surfaceType == SurfacePatch) fromPatches += out.size() - before;
     }
-    log.verbose(format("%zu surfaces emit area light", areaSurfaces));
+    log.verbose(format("%zu surfaces emit area light (%zu of the area lights from patches)", areaSurfaces, fromPatches));
     return out;
 }
 
