@@ -1,6 +1,6 @@
 // Regression on real maps, run as a mapper would: the q3map2 binary relights
 // OpenArena maps from the Debian packages with the options recorded in
-// their own _q3map2_cmdline (minus -bounce), and the result must validate,
+// their own _q3map2_cmdline (-bounce included), and the result must validate,
 // keep every lump the light stage does not own byte for byte, load in
 // ioquake3's dedicated server, and keep its lighting statistics within
 // tolerance of tests/baselines/corpus_lighting.txt. A change that moves the
@@ -93,7 +93,7 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
         CaptureLog log;
         std::vector<Entity> ents = parseEntities(original.entityText(), c.map, log);
         std::vector<std::string> opts =
-            recordedStageOptions(ents.front().value("_q3map2_cmdline"), "-light", {"-bounce"});
+            recordedStageOptions(ents.front().value("_q3map2_cmdline"), "-light");
         if (opts.empty()) opts = splitWhitespace(c.fallbackOptions);
         std::vector<std::string> argv = {Q3MAP2_BINARY, "-game", "oa", "-fs_basepath",
                                          q3test::openArenaBasePath().string(), "-threads", "2", "-light"};

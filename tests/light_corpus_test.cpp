@@ -23,7 +23,7 @@ namespace {
 struct Case {
     const char* pk3;  // nullptr: the copy the game would load
     const char* map;
-    const char* options;  // the map's own _q3map2_cmdline light options, minus -bounce
+    const char* options;  // the map's own _q3map2_cmdline light options
     double pearson, within25, medianLo, medianHi;
 };
 
@@ -61,12 +61,13 @@ void expectSameExceptLight(const Bsp& in, const Bsp& out, const char* map) {
 
 TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     SKIP_WITHOUT_CORPUS();
-    // Floors: what this light stage reaches today (oa_ctf2 0.909 / 95.3% /
-    // 1.000, oa_minia 0.851 / 19.6% / 0.583, aggressor 0.947 / 76.6% / 0.988,
+    // Floors: what this light stage reaches today (oa_ctf2 with its -bounce 8
+    // 0.911 / 95.4% / 1.000, oa_minia 0.851 / 19.6% / 0.583, aggressor 0.947 / 76.6% / 0.988,
     // kaos 0.762 / 57.6% / 0.942, q3dm6ish 0.878 / 88.8% / 1.000), less what
     // Embree's code paths on another CPU may move: a regression fails.
     const Case cases[] = {
-        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -samples 3 -gamma 1", 0.90, 0.945, 0.99, 1.01},
+        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -bounce 8 -samples 3 -gamma 1", 0.90, 0.945, 0.99,
+         1.01},
         // Darker than shipped at the median vertex (0.58): so is upstream q3map2
         // relighting it with the same options (0.878 / 22.6% / 0.594, see
         // docs/light-quality.md); the shipped lightmaps have less dirt than
@@ -101,8 +102,11 @@ TEST(LightCorpus, ThreadCountDoesNotChangeTheOutput) {
     SKIP_WITHOUT_CORPUS();
     q3test::TempDir t;
     std::filesystem::path bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
-    q3test::LitMap one = q3test::lightMap(bsp, "-fast -samples 2 -dirty", 1, q3test::openArenaBasePath());
-    q3test::LitMap two = q3test::lightMap(bsp, "-fast -samples 2 -dirty", 2, q3test::openArenaBasePath());
+    // Bounced light included: its transfers and bounces are gathered per
+    // patch in a fixed order, whatever thread found them.
+    const char* opts = "-fast -samples 2 -dirty -bounce 8";
+    q3test::LitMap one = q3test::lightMap(bsp, opts, 1, q3test::openArenaBasePath());
+    q3test::LitMap two = q3test::lightMap(bsp, opts, 2, q3test::openArenaBasePath());
     EXPECT_TRUE(serializeBsp(one.run.bsp) == serializeBsp(two.run.bsp));
 }
 

@@ -80,6 +80,25 @@ TEST(Radiosity, FurnaceConvergesToDirectOverOneMinusReflectivity) {
     }
 }
 
+// -bounce N is the same solver stopped after N bounces, with q3map2's default
+// reflectivity scale of 0.25: in the furnace the light is the direct light
+// times 1 + r + ... + r^N for r = 0.25 rho (q3map2 itself gives 1.38 here
+// with -bounce 8, against the physical 2.008). One bounce is 1.6% short of
+// the converged 1.1435, well outside the tolerance.
+TEST(Radiosity, FurnaceWithBounceNStopsAfterNBouncesAtAQuarterOfTheReflectivity) {
+    TempDir t;
+    BoxMap m = furnace(t, 128);
+    LitMap lit = lightMap(m.write(t.path(), "furnace"), "-bounce 1");
+    const double r = 0.25 * 128.0 / 255.0, want = 1 + r;
+    auto ref = LuxelLocator(lit.run.layout).find({0, 0, 0}, {0, 0, 1}, 32);
+    ASSERT_TRUE(ref.has_value());
+    const LuxelStore& st = lit.run.stores[ref->raw];
+    ASSERT_FALSE(st.indirect.empty());
+    const double direct = st.direct[ref->luxel].x, total = direct + st.indirect[ref->luxel].x;
+    EXPECT_NEAR(total / direct, want, 0.003 * want);
+    std::printf("furnace -bounce 1: total / direct %.4f, wants %.4f\n", total / direct, want);
+}
+
 // The transfers from a receiver at the centre of a plate to a parallel
 // square plate above it add up to the analytic form factor of the square.
 TEST(Radiosity, ParallelPlatesMatchTheAnalyticFormFactor) {
