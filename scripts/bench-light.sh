@@ -22,7 +22,7 @@ for m in "${maps[@]}"; do
     for pk3 in pak1-maps.pk3 pak6-patch085.pk3 pak6-patch088.pk3; do
         unzip -o -q -j "$base/baseoa/$pk3" "maps/$m.bsp" -d "$work/orig" 2>/dev/null || true
     done
-    recorded=$(strings "$work/orig/$m.bsp" | grep -o '"_q3map2_cmdline" "[^"]*"' | head -1 |
+    recorded=$( (strings "$work/orig/$m.bsp" | grep -o '"_q3map2_cmdline" "[^"]*"' || true) | head -1 |
                sed -E 's/.*-light //; s/;.*//; s/"$//; s/(^| )-dirt( |$)/ /g')
     [[ "$recorded" == *_q3map2_cmdline* ]] && recorded=""
     for s in "${sets[@]}"; do
