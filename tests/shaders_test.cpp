@@ -134,6 +134,50 @@ TEST(ShaderParser, ReadsEveryLightingKey) {
     EXPECT_EQ(shaders[3].colorImageCandidates().front(), "textures/test/bumped_d.tga");
 }
 
+// What the engine draws a stage with: its colour source, alpha test, texture
+// coordinate source, wrapping and blend, as the preview renderer reads them.
+TEST(ShaderParser, ReadsHowEachStageIsDrawn) {
+    const char* script = R"(textures/test/window
+{
+	nopicmip
+	{
+		clampMap textures/test/window.tga
+		alphaFunc GE128
+		rgbGen Vertex
+	}
+	{
+		map $lightmap
+		rgbGen identity
+		blendFunc GL_DST_COLOR GL_ZERO
+	}
+	{
+		map textures/test/env.tga
+		tcGen environment
+		blendFunc add
+		rgbGen const ( 0.5 0.25 1 )
+	}
+}
+)";
+    CaptureLog log;
+    auto shaders = parseShaderScript(script, "scripts/window.shader", log);
+    ASSERT_EQ(shaders.size(), 1u);
+    const ShaderInfo& si = shaders[0];
+    EXPECT_TRUE(si.noPicmip);
+    EXPECT_FALSE(si.noMipmaps);
+    ASSERT_EQ(si.stages.size(), 3u);
+    EXPECT_EQ(si.stages[0].map, "textures/test/window.tga");
+    EXPECT_TRUE(si.stages[0].clampMap);
+    EXPECT_EQ(si.stages[0].alphaFunc, "ge128");
+    EXPECT_EQ(si.stages[0].rgbGen, std::vector<std::string>{"vertex"});
+    EXPECT_TRUE(si.stages[1].lightmapStage);
+    EXPECT_FALSE(si.stages[1].clampMap);
+    EXPECT_EQ(si.stages[1].blendFunc, "gl_dst_color gl_zero");
+    EXPECT_EQ(si.stages[1].rgbGen, std::vector<std::string>{"identity"});
+    EXPECT_EQ(si.stages[2].tcGen, "environment");
+    EXPECT_EQ(si.stages[2].blendFunc, "add");
+    EXPECT_EQ(si.stages[2].rgbGen, (std::vector<std::string>{"const", "(", "0.5", "0.25", "1", ")"}));
+}
+
 TEST(ShaderParser, MalformedScriptsWarnWithFileAndLineAndContinue) {
     CaptureLog log;
     auto shaders = parseShaderScript("textures/a/one\n{\n q3map_surfacelight lots\n}\n"

@@ -70,7 +70,12 @@ struct ShaderStage {
     std::string map;        // first map/clampMap/animMap image, "$lightmap", "$whiteimage", ...
     bool lightmapStage = false;
     bool normalMap = false;  // a normalMap/bumpMap stage (or "stage normalmap")
-    std::string blendFunc;
+    bool clampMap = false;   // clampMap: no wrapping
+    std::string blendFunc;  // as written, e.g. "gl_dst_color gl_zero" or "filter"
+    // What the engine draws with, lower-cased, as written (empty: the default).
+    std::vector<std::string> rgbGen;  // "identity", "vertex", "const ( 1 1 1 )", "wave ...", ...
+    std::string alphaFunc;            // "gt0", "lt128", "ge128"
+    std::string tcGen;                // "environment", "lightmap", ...
 };
 
 struct ShaderInfo {
@@ -114,6 +119,8 @@ struct ShaderInfo {
     std::string implicitImage;  // q3map_implicitMap / implicitMask / implicitBlend
     std::vector<ShaderStage> stages;
     std::vector<std::string> skyParms;
+    bool noPicmip = false;   // nopicmip: the engine keeps full-size images
+    bool noMipmaps = false;  // nomipmaps
 
     // Every q3map_ / qer_ key seen, lower-cased, with its arguments, so later
     // stages can read keys this struct does not name yet.

@@ -134,7 +134,10 @@ bool Parser::parseStage(ShaderInfo& si) {
         std::string key = toLower(t);
         std::vector<std::string> a = args();
         if ((key == "map" || key == "clampmap") && !a.empty()) {
-            if (st.map.empty()) st.map = a[0];
+            if (st.map.empty()) {
+                st.map = a[0];
+                st.clampMap = key == "clampmap";
+            }
             if (iequals(a[0], "$lightmap")) st.lightmapStage = true;
         } else if (key == "animmap" && a.size() >= 2) {
             if (st.map.empty()) st.map = a[1];
@@ -144,7 +147,14 @@ bool Parser::parseStage(ShaderInfo& si) {
         } else if (key == "stage" && !a.empty()) {
             if (iequals(a[0], "normalmap") || iequals(a[0], "bumpmap")) st.normalMap = true;
         } else if (key == "blendfunc") {
-            for (const auto& s : a) st.blendFunc += (st.blendFunc.empty() ? "" : " ") + s;
+            for (const auto& s : a) st.blendFunc += (st.blendFunc.empty() ? "" : " ") + toLower(s);
+        } else if (key == "rgbgen") {
+            st.rgbGen.clear();
+            for (const auto& s : a) st.rgbGen.push_back(toLower(s));
+        } else if (key == "alphafunc" && !a.empty()) {
+            st.alphaFunc = toLower(a[0]);
+        } else if (key == "tcgen" && !a.empty()) {
+            st.tcGen = toLower(a[0]);
         }
     }
     si.stages.push_back(std::move(st));
@@ -243,6 +253,11 @@ void Parser::directive(ShaderInfo& si, const std::string& key) {
             si.twoSided = true;
     } else if (key == "skyparms") {
         si.skyParms = a;
+    } else if (key == "nopicmip") {
+        si.noPicmip = true;
+    } else if (key == "nomipmaps") {
+        si.noMipmaps = true;
+        si.noPicmip = true;
     }
 }
 

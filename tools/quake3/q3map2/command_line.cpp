@@ -45,7 +45,7 @@ std::string nearestCommonOption(const std::string& arg) {
     };
     for (const CommonSpec& c : kCommon) consider(c.name);
     for (const char* s : kUpstreamStages) consider(s);
-    for (const char* s : {"-light", "-info", "-help", "-fixaas", "-version"}) consider(s);
+    for (const char* s : {"-light", "-info", "-help", "-fixaas", "-preview", "-version"}) consider(s);
     return best;
 }
 
@@ -80,6 +80,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             if (iequals(a, "-fixaas")) {
                 cl.stage = Stage::FixAas;
                 cl.stageName = "-fixaas";
+                continue;
+            }
+            if (iequals(a, "-preview")) {
+                cl.stage = Stage::Preview;
+                cl.stageName = "-preview";
                 continue;
             }
             if (iequals(a, "-version") || iequals(a, "--version")) {
@@ -155,7 +160,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             cl.files.push_back(a);
             continue;
         }
-        if (cl.stage == Stage::Light || cl.stage == Stage::Help || cl.stage == Stage::Upstream) {
+        if (cl.stage == Stage::Light || cl.stage == Stage::Help || cl.stage == Stage::Upstream ||
+            cl.stage == Stage::Preview) {
+            // (-preview splits its own words: options with values, the map, the picture)
             cl.stageArgs.push_back(a);
             continue;
         }
@@ -181,7 +188,8 @@ std::string mainHelp() {
            "       q3map2 [common options] -bsp [bsp options] <map.map>\n"
            "       q3map2 [common options] -info <map.bsp> [more.bsp ...]\n"
            "       q3map2 -fixaas <map.bsp>   (bot .aas files beside it take its new checksum)\n"
-           "       q3map2 -help [light|bsp]\n"
+           "       q3map2 [common options] -preview [preview options] <map.bsp> <out.png>\n"
+           "       q3map2 -help [light|bsp|preview]\n"
            "\n"
            "This q3map2 implements the light stage, -info, and a simple -bsp for small\n"
            "maps (no vis, fog, meta surfaces; see -help bsp). Other stages (-vis,\n"
