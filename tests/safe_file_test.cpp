@@ -134,3 +134,17 @@ TEST(SafeFile, FileSetChangesNothingUnlessEveryWriteSucceeds) {
     EXPECT_EQ(q3test::readFile(t / "a.bsp"), pattern(20, 5));
     EXPECT_EQ(q3test::readFile(t / "b.exr"), pattern(30, 6));
 }
+
+TEST(SafeFile, AFolderStillToBeMadeBelowTheWorkingFolderIsWritable) {
+    // "q3map2 -light -hdr map.bsp" run in the maps folder writes map/... sidecars.
+    q3test::TempDir t;
+    const fs::path before = fs::current_path();
+    fs::current_path(t.path());
+    EXPECT_NO_THROW(checkWritable("sidecars/lightmaps.rgbe"));
+    EXPECT_NO_THROW(checkWritable("a/b/c.bin"));
+    AtomicFileSet files;
+    files.add("sidecars/lightmaps.rgbe", pattern(100, 3));
+    files.commit();
+    fs::current_path(before);
+    EXPECT_EQ(q3test::readFile(t / "sidecars" / "lightmaps.rgbe"), pattern(100, 3));
+}

@@ -102,7 +102,10 @@ void checkWritable(const fs::path& destIn, bool replaceReadOnly) {
     fs::path dest = realDestination(destIn);
     std::error_code ec;
     fs::path dir = dest.parent_path().empty() ? fs::path(".") : dest.parent_path();
-    while (!fs::exists(dir, ec) && dir.has_parent_path() && dir.parent_path() != dir) dir = dir.parent_path();
+    // Up to the nearest folder that exists; a relative path ends at the
+    // working folder ("sub/file" with no "sub" yet is checked in ".").
+    while (!fs::exists(dir, ec) && dir.parent_path() != dir)
+        dir = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
     if (!fs::is_directory(dir, ec))
         throw WriteError(format("%s: cannot be written: %s is not a folder", destIn.string().c_str(),
                                 dir.string().c_str()));

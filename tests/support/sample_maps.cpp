@@ -46,6 +46,7 @@ std::vector<PointCheck> readPointChecks(const fs::path& file) {
         std::istringstream ss(line);
         PointCheck c;
         if (!(ss >> c.name)) continue;
+        if (c.name == "camera") continue;  // the picture check's camera (readPreviewView)
         c.line = n;
         if (!(ss >> c.point.x >> c.point.y >> c.point.z >> c.normal.x >> c.normal.y >> c.normal.z >> c.set >>
               c.tolerance >> c.kind))
@@ -78,6 +79,27 @@ float expectedValue(const PointCheck& c, const glm::vec3& origin, const glm::vec
     if (c.kind == "zero") return 0;
     if (c.kind == "baseline" || c.kind == "above") return a[0];
     throw std::runtime_error("unknown check kind " + c.kind);
+}
+
+
+std::optional<PreviewView> readPreviewView(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(file.string() + ": cannot open");
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        if (auto h = line.find('#'); h != std::string::npos) line.resize(h);
+        std::istringstream ss(line);
+        std::string word;
+        if (!(ss >> word) || word != "camera") continue;
+        PreviewView v;
+        if (!(ss >> v.camera[0] >> v.camera[1] >> v.camera[2] >> v.camera[3] >> v.camera[4]))
+            throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": camera x y z yaw pitch [options]");
+        for (std::string w; ss >> w;) v.options.push_back(w);
+        return v;
+    }
+    return std::nullopt;
 }
 
 }  // namespace q3test

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,14 @@ struct PointCheck {
 };
 
 std::vector<PointCheck> readPointChecks(const std::filesystem::path& file);
+
+// The line "camera x y z yaw pitch [options]" of a .points file: where the
+// picture check's preview looks from, and any further -preview options.
+struct PreviewView {
+    float camera[5] = {0, 0, 0, 0, 0};
+    std::vector<std::string> options;
+};
+std::optional<PreviewView> readPreviewView(const std::filesystem::path& file);
 
 // The value a check expects for a luxel sampled at `origin` facing `normal`.
 float expectedValue(const PointCheck& c, const glm::vec3& origin, const glm::vec3& normal);

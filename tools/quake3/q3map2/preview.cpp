@@ -1,9 +1,8 @@
 #include "preview.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
-
-#include <stb/stb_image_write.h>
 
 #include "bsp/bsp_file.h"
 #include "bsp/entities.h"
@@ -51,18 +50,6 @@ std::optional<PreviewCamera> entityCamera(const std::vector<Entity>& ents, bool 
         if ((c == "info_player_deathmatch" || c == "info_player_start") && e.vector3("origin")) return cameraAt(e, 26);
     }
     return std::nullopt;
-}
-
-std::vector<uint8_t> encodePng(const PreviewFrame& f) {
-    std::vector<uint8_t> out;
-    auto sink = [](void* ctx, void* data, int size) {
-        auto* v = static_cast<std::vector<uint8_t>*>(ctx);
-        const auto* b = static_cast<const uint8_t*>(data);
-        v->insert(v->end(), b, b + size);
-    };
-    if (!stbi_write_png_to_func(sink, &out, f.width, f.height, 3, f.rgb.data(), f.width * 3))
-        throw std::runtime_error("PNG encoding failed");
-    return out;
 }
 
 }  // namespace
@@ -137,7 +124,17 @@ PreviewOptions parsePreviewOptions(const std::vector<std::string>& args, std::ve
         } else if (a == "-source") {
             if (!need(1)) break;
             std::string s = toLower(args[++i]);
-            if (s != "ldr") errors.push_back(format("-source %s: only ldr (the BSP's own lightmaps) is drawn yet", s.c_str()));
+            if (s == "ldr") o.source = PreviewSource::Ldr;
+            else if (s == "hdr") o.source = PreviewSource::Hdr;
+            else if (s == "rnm") errors.push_back("-source rnm: the light stage writes no basis lightmaps yet");
+            else errors.push_back(format("-source %s: ldr (the BSP's lightmaps) or hdr (the -hdr sidecars)", s.c_str()));
+        } else if (a == "-exposure") {
+            if (!need(1)) break;
+            auto f = floatArg(args[++i]);
+            if (!f || std::fabs(*f) > 32) errors.push_back(format("-exposure \"%s\": stops, -32 to 32", args[i].c_str()));
+            else o.settings.exposure = *f;
+        } else if (a == "-lightpages") {
+            o.lightPages = true;
         } else if (a == "-trace") {
             if (!need(1)) break;
             std::string s = toLower(args[++i]);
@@ -150,18 +147,18 @@ PreviewOptions parsePreviewOptions(const std::vector<std::string>& args, std::ve
             files.push_back(args[i]);
         }
     }
-    if (files.size() != 2) {
-        errors.push_back("-preview needs the map and the picture: q3map2 -preview [options] maps/name.bsp out.png");
-    } else {
+    if (files.size() == 2 || (o.lightPages && files.size() == 1)) {
         o.map = files[0];
-        o.output = files[1];
+        if (files.size() == 2) o.output = files[1];
+    } else {
+        errors.push_back("-preview needs the map and the picture: q3map2 -preview [options] maps/name.bsp out.png");
     }
     o.settings.samples = std::max(1, o.settings.samples);
     return o;
 }
 
 std::string previewHelp() {
-    return "q3map2 -preview [options] <map.bsp> <out.png>: draws the lit map as ioquake3's renderer does\n"
+    return "q3map2 -preview [options] <map.bsp> [<out.png>]: draws the lit map as ioquake3's renderer does\n"
            "  -camera x y z yaw pitch   eye and Quake angles (yaw 0 = +x, pitch > 0 looks down)\n"
            "  -camera intermission      the map's info_player_intermission (the default when it has one;\n"
            "                            else the first spawn point, 26 units up)\n"
@@ -172,7 +169,12 @@ std::string previewHelp() {
            "  -picmip N                 the engine's r_picmip (default 0, OpenArena's; 1 halves textures)\n"
            "  -overbrightbits N         the engine's r_overBrightBits (default 1, a fullscreen client)\n"
            "  -mapoverbrightbits N      the engine's r_mapOverBrightBits (default 2)\n"
-           "  -source ldr               the BSP's lightmaps and vertex colours (the only source yet)\n"
+           "  -source ldr               the BSP's lightmaps and vertex colours, as the engine shows them (default)\n"
+           "  -source hdr               the HDR sidecars of -light -hdr (maps/<map>/lm_NNNN.exr, vertexlight.q3lf),\n"
+           "                            unclamped, then -exposure and a filmic shoulder instead of the clamp\n"
+           "  -exposure E               stops of exposure for -source hdr (default 0)\n"
+           "  -lightpages               also write every lightmap page as a PNG in maps/<map>/ (lm_NNNN.png;\n"
+           "                            with -source hdr lm_NNNN_hdr.png); the picture is then optional\n"
            "  -trace embree|native      ray tracer (default embree)\n";
 }
 
@@ -204,7 +206,17 @@ int previewMain(const CommandLine& cl, Log& log) {
             cam.origin = glm::vec3((w.mins.x + w.maxs.x) / 2, (w.mins.y + w.maxs.y) / 2, (w.mins.z + w.maxs.z) / 2);
         }
         cam.fovXDegrees = o.fov;
-        checkWritable(o.output);
+        if (!o.output.empty()) checkWritable(o.output);
+        const std::filesystem::path sidecars = paths.bsp.parent_path() / paths.name;
+        const int shift = o.settings.mapOverBrightBits - o.settings.overBrightBits;
+        PreviewLighting lighting =
+            o.source == PreviewSource::Hdr ? hdrLighting(bsp, sidecars, shift) : ldrLighting(bsp, shift);
+        if (o.lightPages) {
+            auto files = writeLightPages(bsp, sidecars, o.source == PreviewSource::Hdr, o.settings.exposure);
+            log.info(format("preview: %zu lightmap page%s written to %s", files.size(), files.size() == 1 ? "" : "s",
+                            sidecars.string().c_str()));
+            if (o.output.empty()) return 0;
+        }
 
         VfsConfig vc = makeVfsConfig(cl.common.game, paths.bsp, log);
         Vfs vfs = Vfs::mount(vc, log);
@@ -224,17 +236,17 @@ int previewMain(const CommandLine& cl, Log& log) {
             materials[i] = &m;
             drawn[i] = true;
         }
-        PreviewScene scene = buildPreviewScene(bsp, drawn, o.backend);
+        PreviewScene scene = buildPreviewScene(bsp, drawn, lighting.vertexLight, o.backend);
         auto t1 = std::chrono::steady_clock::now();
         unsigned threads = unsigned(std::max(0, cl.common.threads));
         ThreadPool pool(threads);
-        PreviewFrame frame = renderPreview(bsp, scene, materials, cam, o.settings, pool);
+        PreviewFrame frame = renderPreview(bsp, scene, materials, lighting, cam, o.settings, pool);
         auto t2 = std::chrono::steady_clock::now();
-        writeFileAtomic(o.output, encodePng(frame));
+        writeFileAtomic(o.output, encodePngRgb(frame.width, frame.height, frame.rgb));
         double render = std::chrono::duration<double>(t2 - t1).count();
-        log.info(format("preview: %s from (%.0f %.0f %.0f) yaw %.0f pitch %.0f, %dx%d, %zu triangles; setup %.2f s, "
+        log.info(format("preview: %s (%s) from (%.0f %.0f %.0f) yaw %.0f pitch %.0f, %dx%d, %zu triangles; setup %.2f s, "
                         "render %.2f s (%.2f M rays/s, %u threads); wrote %s",
-                        paths.bsp.filename().string().c_str(), cam.origin.x, cam.origin.y, cam.origin.z,
+                        paths.bsp.filename().string().c_str(), lighting.hdr ? "hdr" : "ldr", cam.origin.x, cam.origin.y, cam.origin.z,
                         cam.yawDegrees, cam.pitchDegrees, frame.width, frame.height, scene.triangles.size(),
                         std::chrono::duration<double>(t1 - t0).count(), render,
                         render > 0 ? double(frame.rays) / render / 1e6 : 0.0, pool.size(), o.output.c_str()));

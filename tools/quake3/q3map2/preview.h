@@ -1,7 +1,8 @@
 // q3map2 -preview: renders a lit BSP to a PNG from a camera, as ioquake3's
 // first renderer draws it (docs/preview.md).
 //   q3map2 [common options] -preview [-camera x y z yaw pitch | -camera intermission]
-//          [-size WxH] [-fov F] [-samples N] [-lightmaponly] map.bsp out.png
+//          [-size WxH] [-fov F] [-samples N] [-lightmaponly] [-source ldr|hdr]
+//          [-exposure E] [-lightpages] map.bsp [out.png]
 #pragma once
 
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "command_line.h"
 #include "common/log.h"
+#include "preview_lighting.h"
 #include "preview_render.h"
 #include "trace/trace_scene.h"
 
@@ -21,6 +23,8 @@ struct PreviewOptions {
     PreviewSettings settings;
     float fov = 90;
     bool lightmapOnly = false;
+    PreviewSource source = PreviewSource::Ldr;
+    bool lightPages = false;  // -lightpages: the pages as PNGs (then the picture is optional)
     int picmip = 0;  // OpenArena's default (ioquake3's own is 1)
     TraceBackendKind backend = TraceBackendKind::Embree;
     std::string map, output;

@@ -181,19 +181,6 @@ glm::vec3 PreviewMaterial::skyAt(const glm::vec3& d, float identityLight) const 
     return glm::vec3(img->sampleLevel(0, st)) * identityLight;
 }
 
-glm::vec3 shiftLightingBytes(const uint8_t rgb[3], int shift) {
-    int r = shift >= 0 ? rgb[0] << shift : rgb[0] >> -shift;
-    int g = shift >= 0 ? rgb[1] << shift : rgb[1] >> -shift;
-    int b = shift >= 0 ? rgb[2] << shift : rgb[2] >> -shift;
-    if ((r | g | b) > 255) {
-        int m = std::max({r, g, b});
-        r = r * 255 / m;
-        g = g * 255 / m;
-        b = b * 255 / m;
-    }
-    return glm::vec3(float(r), float(g), float(b)) / 255.0f;
-}
-
 std::shared_ptr<const MipImage> PreviewMaterials::image(const std::string& path, bool noPicmip, bool mipmaps,
                                                         bool clamp) {
     std::string key = format("%s|%d|%d|%d", normalizeGamePath(path).c_str(), int(noPicmip), int(mipmaps), int(clamp));

@@ -64,11 +64,6 @@ struct PreviewMaterial {
     std::vector<PreviewStage> stages;
 };
 
-// The engine's colour shift of lightmap and vertex bytes: times
-// 2^(mapOverBrightBits - overBrightBits), scaled back by the largest channel
-// when one passes 255. Returns 0..1.
-glm::vec3 shiftLightingBytes(const uint8_t rgb[3], int shift);
-
 class PreviewMaterials {
 public:
     // `picmip` as r_picmip, `identityLight` 1 / 2^overBrightBits.

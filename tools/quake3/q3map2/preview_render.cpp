@@ -11,32 +11,24 @@ namespace q3 {
 
 namespace {
 
-constexpr int kPage = 128;        // lump 14 page side
 constexpr int kMaxLayers = 8;     // blended or cut-out surfaces a ray passes through
 constexpr float kDegrees = 3.14159265358979f / 180.0f;
 
 glm::vec3 gv(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
-// Lump 14 pages after the engine's colour shift, as it uploads them.
-std::vector<glm::vec3> shiftedPages(const Bsp& bsp, int shift) {
-    std::vector<glm::vec3> out(bsp.lightmaps.size() / 3);
-    for (size_t i = 0; i < out.size(); ++i) out[i] = shiftLightingBytes(&bsp.lightmaps[3 * i], shift);
-    return out;
-}
-
 class Shader {
 public:
     Shader(const Bsp& bsp, const PreviewScene& scene, const std::vector<const PreviewMaterial*>& materials,
-           const PreviewSettings& st, float pixelAngle, const glm::vec3& eye)
+           const PreviewLighting& lighting, const PreviewSettings& st, float pixelAngle, const glm::vec3& eye)
         : bsp_(bsp),
           scene_(scene),
           materials_(materials),
-          shift_(st.mapOverBrightBits - st.overBrightBits),
+          lighting_(lighting),
           identityLight_(1.0f / float(1 << std::max(0, st.overBrightBits))),
           pixelAngle_(pixelAngle),
           eye_(eye),
-          pages_(shiftedPages(bsp, shift_)),
-          pageCount_(int(pages_.size() / size_t(kPage * kPage))) {}
+          // HDR light is not clamped where the engine's bytes and framebuffer would clamp it.
+          ceiling_(lighting.hdr ? 1e30f : 1.0f) {}
 
     // Framebuffer colour (before the overbright ramp) along a ray.
     glm::vec3 trace(Ray ray, int layer, uint64_t& rays) const {
@@ -59,15 +51,16 @@ public:
 
 private:
     glm::vec3 lightmapAt(int page, glm::vec2 st) const {
-        if (page < 0 || page >= pageCount_) return glm::vec3(1);
-        const glm::vec3* px = &pages_[size_t(page) * kPage * kPage];
-        float fx = std::clamp(st.x, 0.0f, 1.0f) * kPage - 0.5f, fy = std::clamp(st.y, 0.0f, 1.0f) * kPage - 0.5f;
+        if (page < 0 || page >= lighting_.pageCount) return glm::vec3(1);
+        const int P = lighting_.pageSize;
+        const glm::vec3* px = &lighting_.pages[size_t(page) * size_t(P) * size_t(P)];
+        float fx = std::clamp(st.x, 0.0f, 1.0f) * float(P) - 0.5f, fy = std::clamp(st.y, 0.0f, 1.0f) * float(P) - 0.5f;
         int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
         float ax = fx - float(x0), ay = fy - float(y0);
         auto at = [&](int x, int y) {
-            x = std::clamp(x, 0, kPage - 1);
-            y = std::clamp(y, 0, kPage - 1);
-            return px[size_t(y) * kPage + size_t(x)];
+            x = std::clamp(x, 0, P - 1);
+            y = std::clamp(y, 0, P - 1);
+            return px[size_t(y) * size_t(P) + size_t(x)];
         };
         return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), ax), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), ax), ay);
     }
@@ -82,8 +75,7 @@ private:
         glm::vec2 st = mix3(glm::vec2(a.st[0], a.st[1]), glm::vec2(b.st[0], b.st[1]), glm::vec2(c.st[0], c.st[1]));
         glm::vec2 lst = mix3(glm::vec2(a.lightmap[0], a.lightmap[1]), glm::vec2(b.lightmap[0], b.lightmap[1]),
                              glm::vec2(c.lightmap[0], c.lightmap[1]));
-        glm::vec3 vc = mix3(shiftLightingBytes(a.color, shift_), shiftLightingBytes(b.color, shift_),
-                            shiftLightingBytes(c.color, shift_));
+        glm::vec3 vc = mix3(tri.light[0], tri.light[1], tri.light[2]);
         glm::vec3 n = glm::normalize(mix3(gv(a.normal), gv(b.normal), gv(c.normal)));
         const glm::vec3 p = ray.origin + ray.dir * h.t;
         float cosine = std::max(0.05f, std::fabs(glm::dot(n, ray.dir)));
@@ -131,16 +123,16 @@ private:
         }
         for (size_t i = 0; i < count; ++i) {
             const PreviewStage& s = m.stages[i];
-            const glm::vec3 src = glm::clamp(sampled[i].color, 0.0f, 1.0f);
+            const glm::vec3 src = glm::clamp(sampled[i].color, 0.0f, ceiling_);
             const float alpha = sampled[i].alpha;
             auto factor = [&](BlendFactor f) -> glm::vec3 {
                 switch (f) {
                 case BlendFactor::One: return glm::vec3(1);
                 case BlendFactor::Zero: return glm::vec3(0);
                 case BlendFactor::SrcColor: return src;
-                case BlendFactor::OneMinusSrcColor: return glm::vec3(1) - src;
+                case BlendFactor::OneMinusSrcColor: return glm::max(glm::vec3(1) - src, 0.0f);
                 case BlendFactor::DstColor: return fb;
-                case BlendFactor::OneMinusDstColor: return glm::vec3(1) - fb;
+                case BlendFactor::OneMinusDstColor: return glm::max(glm::vec3(1) - fb, 0.0f);
                 case BlendFactor::SrcAlpha: return glm::vec3(alpha);
                 case BlendFactor::OneMinusSrcAlpha: return glm::vec3(1 - alpha);
                 case BlendFactor::DstAlpha: return glm::vec3(1);
@@ -148,7 +140,7 @@ private:
                 }
                 return glm::vec3(1);
             };
-            fb = glm::clamp(src * factor(s.srcFactor) + fb * factor(s.dstFactor), 0.0f, 1.0f);
+            fb = glm::clamp(src * factor(s.srcFactor) + fb * factor(s.dstFactor), 0.0f, ceiling_);
         }
         return true;
     }
@@ -156,18 +148,18 @@ private:
     const Bsp& bsp_;
     const PreviewScene& scene_;
     const std::vector<const PreviewMaterial*>& materials_;
-    int shift_;
+    const PreviewLighting& lighting_;
     float identityLight_;
     float pixelAngle_;
     glm::vec3 eye_;
-    std::vector<glm::vec3> pages_;
-    int pageCount_;
+    float ceiling_;
 };
 
 }  // namespace
 
 PreviewFrame renderPreview(const Bsp& bsp, const PreviewScene& scene, const std::vector<const PreviewMaterial*>& materials,
-                           const PreviewCamera& cam, const PreviewSettings& st, ThreadPool& pool) {
+                           const PreviewLighting& lighting, const PreviewCamera& cam, const PreviewSettings& st,
+                           ThreadPool& pool) {
     PreviewFrame f;
     f.width = st.width;
     f.height = st.height;
@@ -179,7 +171,8 @@ PreviewFrame renderPreview(const Bsp& bsp, const PreviewScene& scene, const std:
     const float pixelAngle = 2 * tx / float(st.width);
     const float ramp = float(1 << std::max(0, st.overBrightBits));
     const int n = std::max(1, st.samples);
-    Shader shader(bsp, scene, materials, st, pixelAngle, cam.origin);
+    const float gain = std::exp2(st.exposure);
+    Shader shader(bsp, scene, materials, lighting, st, pixelAngle, cam.origin);
     std::atomic<uint64_t> rays{0};
     pool.parallelFor(size_t(st.height), 4, [&](size_t begin, size_t end, unsigned) {
         uint64_t local = 0;
@@ -195,8 +188,12 @@ PreviewFrame renderPreview(const Bsp& bsp, const PreviewScene& scene, const std:
                         r.dir = glm::normalize(forward + right * ((2 * px - 1) * tx) + up * ((1 - 2 * py) * ty));
                         r.tmin = 0;
                         r.tmax = 1e6f;
-                        // The gamma ramp's overbright doubling, clamped as the display does.
-                        sum += glm::min(shader.trace(r, 0, local) * ramp, glm::vec3(1));
+                        // The gamma ramp's overbright doubling, clamped as the display does;
+                        // HDR light is exposed and tone mapped instead.
+                        glm::vec3 c = shader.trace(r, 0, local) * ramp;
+                        if (lighting.hdr)
+                            for (int k = 0; k < 3; ++k) c[k] = toneMapFilmic(c[k] * gain);
+                        sum += glm::min(c, glm::vec3(1));
                     }
                 sum /= float(n * n);
                 uint8_t* o = &f.rgb[(y * size_t(st.width) + size_t(x)) * 3];

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "bsp/bsp_types.h"
+#include "preview_lighting.h"
 #include "preview_materials.h"
 #include "preview_scene.h"
 #include "threads/thread_pool.h"
@@ -30,6 +31,7 @@ struct PreviewSettings {
     int width = 640, height = 360;
     int samples = 1;  // per pixel side: samples^2 rays a pixel
     int overBrightBits = 1, mapOverBrightBits = 2;
+    float exposure = 0;  // stops, for HDR light
 };
 
 struct PreviewFrame {
@@ -38,8 +40,10 @@ struct PreviewFrame {
     uint64_t rays = 0;
 };
 
-// `materials[s]` is BSP surface s's material (null when it is not drawn).
+// `materials[s]` is BSP surface s's material (null when it is not drawn);
+// `lighting` the light its lightmap and vertex stages read.
 PreviewFrame renderPreview(const Bsp& bsp, const PreviewScene& scene, const std::vector<const PreviewMaterial*>& materials,
-                           const PreviewCamera& camera, const PreviewSettings& settings, ThreadPool& pool);
+                           const PreviewLighting& lighting, const PreviewCamera& camera, const PreviewSettings& settings,
+                           ThreadPool& pool);
 
 }  // namespace q3

@@ -1,5 +1,6 @@
 #include "preview_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -12,12 +13,20 @@ namespace {
 
 glm::vec3 gv(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
-void addTriangle(PreviewScene& s, TraceGeometry& g, uint32_t surface, const BspDrawVert& a, const BspDrawVert& b,
-                 const BspDrawVert& c) {
+struct Corner {
+    const BspDrawVert* v;
+    glm::vec3 light;
+};
+
+void addTriangle(PreviewScene& s, TraceGeometry& g, uint32_t surface, Corner ca, Corner cb, Corner cc) {
     PreviewTriangle t;
+    const BspDrawVert &a = *ca.v, &b = *cb.v, &c = *cc.v;
     t.v[0] = a;
     t.v[1] = b;
     t.v[2] = c;
+    t.light[0] = ca.light;
+    t.light[1] = cb.light;
+    t.light[2] = cc.light;
     t.surface = surface;
     glm::vec3 p0 = gv(a.xyz), p1 = gv(b.xyz), p2 = gv(c.xyz);
     float worldArea = glm::length(glm::cross(p1 - p0, p2 - p0));
@@ -38,9 +47,29 @@ void addTriangle(PreviewScene& s, TraceGeometry& g, uint32_t surface, const BspD
     s.triangles.push_back(t);
 }
 
+// A patch's vertex light interpolated as its other attributes are: the
+// colours ride through the tessellation in the texture coordinates of a copy
+// of the control points (the subdivision depends on positions alone, so both
+// meshes have the same vertices in the same order).
+std::vector<glm::vec3> tessellatedLight(const BspDrawVert* control, const glm::vec3* light, int width, int height,
+                                        size_t expect) {
+    std::vector<BspDrawVert> carrier(control, control + size_t(width) * size_t(height));
+    for (size_t k = 0; k < carrier.size(); ++k) {
+        carrier[k].st[0] = light[k].x;
+        carrier[k].st[1] = light[k].y;
+        carrier[k].lightmap[0] = light[k].z;
+    }
+    PatchMesh m = tessellatePatch(carrier.data(), width, height, 4.0f);
+    std::vector<glm::vec3> out(expect, glm::vec3(0));
+    for (size_t k = 0; k < std::min(expect, m.verts.size()); ++k)
+        out[k] = glm::vec3(m.verts[k].st[0], m.verts[k].st[1], m.verts[k].lightmap[0]);
+    return out;
+}
+
 }  // namespace
 
-PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, TraceBackendKind backend) {
+PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, const std::vector<glm::vec3>& vertexLight,
+                               TraceBackendKind backend) {
     PreviewScene s;
     auto g = std::make_shared<TraceGeometry>();
     if (bsp.models.empty()) {
@@ -52,16 +81,19 @@ PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, T
         const BspSurface& surf = bsp.surfaces[size_t(i)];
         if (!drawn[size_t(i)]) continue;
         const BspDrawVert* v = &bsp.drawVerts[size_t(surf.firstVert)];
+        const glm::vec3* light = &vertexLight[size_t(surf.firstVert)];
         if (surf.surfaceType == SurfacePatch) {
             if (surf.patchWidth < 3 || surf.patchHeight < 3) continue;
             PatchMesh pm = tessellatePatch(v, surf.patchWidth, surf.patchHeight, 4.0f);
+            std::vector<glm::vec3> pl = tessellatedLight(v, light, surf.patchWidth, surf.patchHeight, pm.verts.size());
+            auto corner = [&](uint32_t k) { return Corner{&pm.verts[k], pl[k]}; };
             for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
-                addTriangle(s, *g, uint32_t(i), pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]],
-                            pm.verts[pm.indexes[k + 2]]);
+                addTriangle(s, *g, uint32_t(i), corner(pm.indexes[k]), corner(pm.indexes[k + 1]), corner(pm.indexes[k + 2]));
         } else if (surf.surfaceType == SurfacePlanar || surf.surfaceType == SurfaceTriangles) {
+            auto corner = [&](int32_t k) { return Corner{&v[k], light[k]}; };
             for (int k = 0; k + 2 < surf.numIndexes; k += 3) {
                 const int32_t* idx = &bsp.drawIndexes[size_t(surf.firstIndex + k)];
-                addTriangle(s, *g, uint32_t(i), v[idx[0]], v[idx[1]], v[idx[2]]);
+                addTriangle(s, *g, uint32_t(i), corner(idx[0]), corner(idx[1]), corner(idx[2]));
             }
         }
     }

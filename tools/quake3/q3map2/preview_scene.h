@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "bsp/bsp_types.h"
 #include "trace/trace_scene.h"
 
@@ -13,6 +15,7 @@ namespace q3 {
 
 struct PreviewTriangle {
     BspDrawVert v[3];
+    glm::vec3 light[3];  // the vertices' light (PreviewLighting::vertexLight, interpolated on patches)
     uint32_t surface = 0;
     float stPerUnit = 0;  // texture coordinate change per world unit (for mip levels)
 };
@@ -22,7 +25,9 @@ struct PreviewScene {
     std::unique_ptr<TraceScene> trace;  // triangle i of its geometry is triangles[i]
 };
 
-// `drawn[s]`: whether BSP surface s is drawn at all (its shader draws).
-PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, TraceBackendKind backend);
+// `drawn[s]`: whether BSP surface s is drawn at all (its shader draws);
+// `vertexLight` has one colour per drawvert.
+PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, const std::vector<glm::vec3>& vertexLight,
+                               TraceBackendKind backend);
 
 }  // namespace q3
