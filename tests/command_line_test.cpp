@@ -72,7 +72,7 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
         "-samplesize 16 -samplessearchboxsize 2 -samples 3 -saturation 1 -scale 1 -shadeangle 60 -shade "
         "-skyscale 1 -sky 1 -slowallocate -sphericalscale 1 -spherical 1 -spotscale 1 -spot 1 -sRGB -sRGBcolor "
         "-sRGBlight -sRGBtex -style -styles -sunonly -super 2 -supersample 2 -thresh 1 -trianglecheck -trisoup "
-        "-vertexscale 1 -wolf -hdr -rnm -radiosity -trace native";
+        "-vertexscale 1 -wolf -hdr -rnm -radiosity -sunonly -trace native";
     CaptureLog log;
     LightParseResult r = parseLightOptions(split(all), log);
     EXPECT_TRUE(r.errors.empty()) << r.errors.front();
@@ -86,8 +86,9 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
     EXPECT_EQ(r.options.lightmapDir, "lm");
     EXPECT_EQ(r.options.bounce, 2);
     EXPECT_TRUE(r.options.radiosity);
+    EXPECT_TRUE(r.options.rnm);
     // Unimplemented ones are named in a warning, never an error.
-    EXPECT_TRUE(log.contains("option -rnm is not supported yet"));
+    EXPECT_TRUE(log.contains("option -sunonly is not supported yet"));
 }
 
 TEST(LightOptions, UnknownOptionsWarnAndBadValuesAreErrors) {

@@ -109,6 +109,8 @@ struct ShaderInfo {
     std::optional<int> bouncePatchSize;  // q3map_bouncePatchSize: luxels per radiosity patch side
     bool noDirty = false;
     std::string normalImage;
+    std::string ssbumpImage;   // q3map_ssbumpImage: a self-shadowed bump map (basis weights)
+    std::optional<bool> rnm;   // q3map_rnm 0|1: bumped for -rnm or not, whatever the images say
     std::optional<float> shadeAngleDegrees;
     bool patchShadows = false;
     bool noClip = false;

@@ -235,6 +235,10 @@ void Parser::directive(ShaderInfo& si, const std::string& key) {
         si.noDirty = true;
     } else if (key == "q3map_normalimage") {
         if (!a.empty()) si.normalImage = normalizeGamePath(a[0]);
+    } else if (key == "q3map_ssbumpimage") {
+        if (!a.empty()) si.ssbumpImage = normalizeGamePath(a[0]);
+    } else if (key == "q3map_rnm") {
+        if (auto v = num(a, 0, key)) si.rnm = *v != 0;
     } else if (key == "q3map_shadeangle") {
         if (auto v = num(a, 0, key)) si.shadeAngleDegrees = *v;
     } else if (key == "q3map_patchshadows") {

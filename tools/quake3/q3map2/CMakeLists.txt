@@ -2,7 +2,7 @@
 # thin q3map2 executable.
 add_library(q3light STATIC
   command_line.cpp light_options.cpp world_settings.cpp map_paths.cpp fixaas.cpp shader_usage.cpp info.cpp upstream.cpp
-  light_inputs.cpp light_trace.cpp light.cpp color_convert.cpp surface_settings.cpp light_envelopes.cpp form_factor.cpp
+  light_inputs.cpp light_trace.cpp light.cpp color_convert.cpp surface_settings.cpp rnm_basis.cpp light_envelopes.cpp form_factor.cpp
   surface_lights.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_grid.cpp light_point_contributions.cpp light_dirt.cpp luxel_lighting.cpp adaptive_samples.cpp
   light_vertex.cpp light_finish.cpp luxel_locator.cpp light_bounce.cpp radiosity_patches.cpp radiosity_transfers.cpp
   radiosity_solver.cpp radiosity_gather.cpp light_falloff.cpp light_phong.cpp light_floodlight.cpp sample_cone.cpp light_filter.cpp

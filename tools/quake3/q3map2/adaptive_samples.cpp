@@ -68,10 +68,7 @@ public:
         for (size_t k : refined) touched_.push_back(uint32_t(k));
         std::sort(touched_.begin(), touched_.end());
         touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
-        for (uint32_t i : touched_) {
-            out[i].color += one_[i].color;
-            out[i].dir += one_[i].dir;
-        }
+        for (uint32_t i : touched_) out[i] += one_[i];
     }
 
 private:
@@ -171,8 +168,7 @@ private:
             sum = SampleLight{};
             for (int b = 0; b < 4; ++b) {
                 if (!L.mapped[b]) continue;
-                sum.color += L.value[b].color;
-                sum.dir += L.value[b].dir;
+                sum += L.value[b];
                 ++count;
             }
             return count;
@@ -186,15 +182,15 @@ private:
                 Level& up = levels[size_t(level - 1)][k];
                 for (int b = 0; b < 4; ++b) {
                     if (!up.mapped[b]) continue;
-                    up.value[b].color = (up.value[b].color + sum.color) / float(1 + count);
-                    up.value[b].dir = (up.value[b].dir + sum.dir) / float(1 + count);
+                    up.value[b] += sum;
+                    up.value[b] = up.value[b] / float(1 + count);
                 }
             }
             SampleLight sum;
             int count = levelSum(levels[0][k], sum);
             SampleLight& v = one_[todo[k]];
-            v.color = (v.color + sum.color) / float(1 + count);
-            v.dir = (v.dir + sum.dir) / float(1 + count);
+            v += sum;
+            v = v / float(1 + count);
         }
     }
 

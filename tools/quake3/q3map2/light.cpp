@@ -427,7 +427,7 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
         for (size_t i = 0; i < layout.raws.size(); ++i)
             run.stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
     }
-    run.vertexes.resize(in.bsp.drawVerts.size());
+    run.vertexes.resize(in.bsp.drawVerts.size(), opt.rnm);
     VertexLightStats stats;
     lightVertexesDirect(in.bsp, run.settings, illum, tree, opt, pool, run.vertexes, &stats);
     run.summary.addCount("vertexes lit", stats.litVertexes);
@@ -660,16 +660,27 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
     RgbeSet rgbe;
     rgbe.pageSize = P;
     rgbe.layers = {"light"};
+    if (opt.rnm) rgbe.layers = {"light", "rnm0", "rnm1", "rnm2"};
+    const size_t texels = size_t(P) * size_t(P);
+    auto appendRgbe = [&](std::vector<uint8_t>& page, const std::vector<float>& rgb) {
+        size_t at = page.size();
+        page.resize(at + texels * 4);
+        for (size_t i = 0; i < texels; ++i) {
+            auto v = encodeRgbe(rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]);
+            std::memcpy(&page[at + i * 4], v.data(), 4);
+        }
+    };
     for (size_t k = 0; k < st.hdrPages.size(); ++k) {
         int lumpPage = int(opt.deluxe ? 2 * k : k);
         std::vector<HdrLayer> layers = {{"", st.hdrPages[k]}};
         if (opt.deluxe) layers.push_back({"deluxe", st.hdrDeluxePages[k]});
+        if (opt.rnm)
+            for (size_t b = 0; b < 3; ++b) layers.push_back({format("rnm%zu", b), st.hdrBasisPages[b][k]});
         out.emplace_back(format("lm_%04d.exr", lumpPage), encodeExr(P, P, layers));
-        std::vector<uint8_t> page(size_t(P) * size_t(P) * 4);
-        for (size_t i = 0; i < size_t(P) * size_t(P); ++i) {
-            auto v = encodeRgbe(st.hdrPages[k][i * 3], st.hdrPages[k][i * 3 + 1], st.hdrPages[k][i * 3 + 2]);
-            std::memcpy(&page[i * 4], v.data(), 4);
-        }
+        std::vector<uint8_t> page;
+        appendRgbe(page, st.hdrPages[k]);
+        if (opt.rnm)
+            for (size_t b = 0; b < 3; ++b) appendRgbe(page, st.hdrBasisPages[b][k]);
         rgbe.pages.push_back(std::move(page));
         if (opt.ioq3Hdr && P == 128) {
             std::vector<float> scaled = st.hdrPages[k];
@@ -683,6 +694,25 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
     for (const glm::vec3& v : run.vertexes.light)
         for (int c = 0; c < 3; ++c) verts.push_back(v[c] / 255.0f);
     out.emplace_back("vertexlight.q3lf", encodeFloatSidecar("VERT", 3, verts));
+    if (opt.rnm) {
+        // Per drawvert the three basis colours: a bumped vertex-lit surface's
+        // own, every other vertex's flat light in all three.
+        std::vector<uint8_t> own(run.vertexes.light.size(), 0);
+        for (size_t si = 0; si < run.bsp.surfaces.size() && si < run.settings.size(); ++si) {
+            const SurfaceSettings& ss = run.settings[si];
+            if (!ss.bumped || ss.lighting != SurfaceLighting::Vertex || run.vertexes.basis[0].empty()) continue;
+            const BspSurface& s = run.bsp.surfaces[si];
+            for (int k = 0; k < s.numVerts; ++k) own[size_t(s.firstVert + k)] = 1;
+        }
+        std::vector<float> rnm;
+        rnm.reserve(run.vertexes.light.size() * 9);
+        for (size_t v = 0; v < run.vertexes.light.size(); ++v)
+            for (size_t b = 0; b < 3; ++b) {
+                const glm::vec3& c = own[v] ? run.vertexes.basis[b][v] : run.vertexes.light[v];
+                for (int k = 0; k < 3; ++k) rnm.push_back(c[k] / 255.0f);
+            }
+        out.emplace_back("vertexrnm.q3lf", encodeFloatSidecar("VRNM", 9, rnm));
+    }
     std::vector<float> grid;
     grid.reserve(run.grid.size() * 10);
     for (const GridSample& g : run.grid) {

@@ -64,6 +64,7 @@ std::unique_ptr<BouncedLight> bouncePass(const LightInputs& in, const std::vecto
     out->exitance.resize(set.patches.size());
     for (size_t i = 0; i < set.patches.size(); ++i)
         out->exitance[i] = set.patches[i].reflectivity * (set.patches[i].direct + indirect[i]);
+    gatherBasisToLuxels(set, t, indirect, out->exitance, layout, stores);
     if (stats) {
         stats->patches = set.patches.size();
         stats->transfers = t.sender.size();

@@ -26,36 +26,49 @@ glm::vec3 sampleFinished(const LuxelStore& st, glm::vec2 p) {
 // twice, so seams darken towards ambient; minlight still holds.
 void fillSeams(LuxelStore& store, std::vector<uint8_t>& valid, const FinishContext& ctx) {
     const size_t n = store.size();
-    const bool directional = store.directional();
+    const bool directional = store.directional(), bumped = store.bumped();
+    auto seamValue = [&](const glm::vec3& sum, int count) {
+        if (ctx.opt.dark) return glm::max((sum + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight);
+        return sum / float(count);
+    };
     for (int pass = 0; pass < 4; ++pass) {
         std::vector<size_t> filled;
-        std::vector<glm::vec3> values, dirs;
+        std::vector<glm::vec3> values, dirs, basisValues;
         for (size_t i = 0; i < n; ++i) {
             if (valid[i]) continue;
-            glm::vec3 sum(0), dsum(0);
+            glm::vec3 sum(0), dsum(0), bsum[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};
             int count = 0;
             forEachNeighbour(store.width, store.height, i, [&](size_t j, int, int) {
                 if (!valid[j]) return;
                 sum += store.light[j];
                 if (directional) dsum += store.dir[j];
+                if (bumped)
+                    for (size_t b = 0; b < 3; ++b) bsum[b] += store.basis[b][j];
                 ++count;
             });
             if (count) {
                 filled.push_back(i);
-                if (ctx.opt.dark) values.push_back(glm::max((sum + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight));
-                else values.push_back(sum / float(count));
+                values.push_back(seamValue(sum, count));
                 dirs.push_back(dsum);
+                if (bumped)
+                    for (size_t b = 0; b < 3; ++b) basisValues.push_back(seamValue(bsum[b], count));
             }
         }
         if (filled.empty()) break;
         for (size_t k = 0; k < filled.size(); ++k) {
             store.light[filled[k]] = values[k];
             if (directional) store.dir[filled[k]] = dirs[k];
+            if (bumped)
+                for (size_t b = 0; b < 3; ++b) store.basis[b][filled[k]] = basisValues[k * 3 + b];
             valid[filled[k]] = 1;
         }
     }
     for (size_t i = 0; i < n; ++i)
-        if (!valid[i]) store.light[i] = glm::max(ctx.ambient, ctx.minLight);
+        if (!valid[i]) {
+            store.light[i] = glm::max(ctx.ambient, ctx.minLight);
+            if (bumped)
+                for (size_t b = 0; b < 3; ++b) store.basis[b][i] = store.light[i];
+        }
 }
 
 }  // namespace
@@ -76,15 +89,31 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
     if (ctx.keepStages) finished.assign(n, glm::vec3(0));
     std::vector<glm::vec3>& out = ctx.keepStages ? finished : store.direct;
     std::vector<uint8_t> valid(n, 0);
-    for (size_t i = 0; i < n; ++i) {
-        if (raw.samples[i].cluster < 0) continue;
-        valid[i] = 1;
-        glm::vec3 c = lightToFinish(store, i, ctx.bounceOnly) + ctx.ambient;
+    // The same terms for a value of raw light (flat, or one basis direction).
+    auto finishOne = [&](glm::vec3 c, size_t i) {
+        c += ctx.ambient;
         if (!flood.empty()) c += flood[i];
         if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
         if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
-        out[i] = glm::max(c, ctx.minLight);
+        return glm::max(c, ctx.minLight);
+    };
+    for (size_t i = 0; i < n; ++i) {
+        if (raw.samples[i].cluster < 0) continue;
+        valid[i] = 1;
+        out[i] = finishOne(lightToFinish(store, i, ctx.bounceOnly), i);
     }
+    if (store.bumped())
+        for (size_t b = 0; b < 3; ++b) {
+            std::vector<glm::vec3>& basis = store.basis[b];
+            const std::vector<glm::vec3>& bounced = store.basisIndirect[b];
+            for (size_t i = 0; i < n; ++i) {
+                if (!valid[i]) continue;
+                glm::vec3 raw = ctx.bounceOnly ? glm::vec3(0) : basis[i];
+                if (!bounced.empty()) raw += bounced[i];
+                basis[i] = finishOne(raw, i);
+            }
+            store.basisIndirect[b] = std::vector<glm::vec3>();
+        }
     store.light = std::move(out);
     if (!ctx.keepStages) {
         store.direct = std::vector<glm::vec3>();
@@ -114,6 +143,17 @@ void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings
             glm::vec3 raw = opt.bounceOnly ? (vertexes.indirect.empty() ? glm::vec3(0) : vertexes.indirect[k]) : vertexes.raw(k);
             vertexes.light[k] = glm::max(raw + ambient, minVertexLight);
         }
+        if (ss.bumped && !vertexes.basis[0].empty())
+            for (size_t b = 0; b < 3; ++b)
+                for (int v = 0; v < s.numVerts; ++v) {
+                    size_t k = size_t(s.firstVert + v);
+                    glm::vec3 raw = opt.bounceOnly ? glm::vec3(0) : vertexes.basis[b][k];
+                    // Bounced light reaches a vertex as the mean over its
+                    // patches, with no direction: the same in each basis.
+                    if (!vertexes.basisIndirect[b].empty()) raw += vertexes.basisIndirect[b][k];
+                    else if (!vertexes.indirect.empty()) raw += vertexes.indirect[k];
+                    vertexes.basis[b][k] = glm::max(raw + ambient, minVertexLight);
+                }
     }
 }
 

@@ -39,6 +39,10 @@ struct LightArrival {
     float add = 0;           // the scalar intensity
     Ray shadow;              // to the light (suns: towards the sky)
     bool sun = false;
+    // The receiver cosine `color` contains (n . dir for most lights, 1 for a
+    // light without angle attenuation or a point in space); RNM divides it
+    // out to give each basis direction its own cosine.
+    float cosine = 1;
 };
 
 // Where an area light's form factor is taken: a point pushed off the
@@ -131,6 +135,7 @@ inline bool LightModel::finish(const Light& l, const Receiver& r, float add, con
     out.add = add;
     out.dir = dir;
     out.sun = false;
+    out.cosine = 1;
     out.shadow = Ray{};
     out.shadow.origin = r.origin;
     out.shadow.tmin = 0;
@@ -197,7 +202,11 @@ inline bool LightModel::finishArea(const Light& l, const Receiver& r, const Form
             return false;
         }
     }
-    return finish(l, r, factor * l.add, q.dir, target, out, targetDist);
+    if (!finish(l, r, factor * l.add, q.dir, target, out, targetDist)) return false;
+    // The form factor holds the receiver's cosine over the whole emitter; its
+    // centre's direction stands for it (not below 0.1 near a grazing emitter).
+    if (r.surface) out.cosine = std::max(0.1f, std::fabs(glm::dot(r.normal, q.dir)));
+    return true;
 }
 
 template <bool Surface>
@@ -214,6 +223,9 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
         out.add = add;
         out.dir = l.normal;
         out.sun = true;
+        out.cosine = 1;
+        if constexpr (Surface)
+            if (l.attenAngle) out.cosine = std::fabs(glm::dot(r.normal, l.normal));
         out.shadow = Ray{};
         out.shadow.origin = r.origin;
         out.shadow.dir = l.normal;
@@ -301,7 +313,10 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
             }
         }
     }
-    return finish(l, r, add, dir, l.origin, out, dist) ? Reach::Arrives : Reach::None;
+    if (!finish(l, r, add, dir, l.origin, out, dist)) return Reach::None;
+    if constexpr (Surface)
+        if (l.type == LightType::Area || l.attenAngle) out.cosine = std::fabs(glm::dot(r.normal, dir));
+    return Reach::Arrives;
 }
 
 }  // namespace q3

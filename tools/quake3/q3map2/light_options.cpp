@@ -248,7 +248,9 @@ std::vector<Setting> buildTable() {
           [](LightOptions& o, const Args&) { o.hdr = o.ioq3Hdr = true; }));
     add(S(kOwn, {"-trace"}, Word, "embree", "embree|native", "ray tracer: Embree, or this project's own BVH",
           nullptr));
-    add(S(kOwn, {"-rnm"}, Flag, "off", "", "radiosity normal mapping", nullptr, NotYet));
+    add(S(kOwn, {"-rnm"}, Flag, "off", "",
+          "radiosity normal mapping: three basis lightmaps per bumped surface in the HDR sidecars (implies -hdr; docs/rnm.md)",
+          [](LightOptions& o, const Args&) { o.hdr = o.rnm = true; }));
     return t;
 }
 

@@ -69,6 +69,7 @@ struct LightOptions {
     // This build's own.
     bool hdr = false;
     bool ioq3Hdr = false;  // also write ioquake3's maps/<map>/lm_NNNN.hdr
+    bool rnm = false;      // -rnm: basis lightmaps for bumped surfaces (implies hdr)
     TraceBackendKind trace = TraceBackendKind::Embree;
     // Not an option: keep every stage of the stores after the run (tests and
     // tools that compare direct light with finished light).

@@ -23,7 +23,11 @@ struct LuxelStore {
     std::vector<glm::vec3> indirect;  // empty until a bounce pass fills it
     std::vector<glm::vec3> light;
     std::vector<glm::vec3> dir;       // brightness-weighted light direction sum; empty unless directional
-    std::array<std::vector<glm::vec3>, 3> basis;  // RNM basis values; empty unless bumped
+    // RNM (-rnm on a bumped surface): the light of each basis direction
+    // (rnm_basis.h), direct until the finishing pass, which adds the bounced
+    // basis light and the finishing terms as it does for the flat value.
+    std::array<std::vector<glm::vec3>, 3> basis;          // empty unless bumped
+    std::array<std::vector<glm::vec3>, 3> basisIndirect;  // empty until a bounce pass fills it
 
     // `directional`: keep the light direction (-deluxe needs it; nothing
     // else does, and it is a third of the store's memory). `light` is made
@@ -37,6 +41,7 @@ struct LuxelStore {
         light.clear();
         dir.assign(directional ? n : 0, glm::vec3(0));
         for (auto& b : basis) b.assign(bumped ? n : 0, glm::vec3(0));
+        for (auto& b : basisIndirect) b.clear();
     }
     size_t size() const { return size_t(width) * size_t(height); }
     bool directional() const { return !dir.empty(); }
@@ -51,10 +56,16 @@ struct VertexStore {
     std::vector<glm::vec3> direct;
     std::vector<glm::vec3> indirect;
     std::vector<glm::vec3> light;
-    void resize(size_t n) {
+    // RNM: per drawvert the three basis values (direct, then finished), for
+    // the vertices of bumped vertex-lit surfaces (zero elsewhere); empty
+    // without -rnm.
+    std::array<std::vector<glm::vec3>, 3> basis, basisIndirect;
+    void resize(size_t n, bool rnm = false) {
         direct.assign(n, glm::vec3(0));
         indirect.clear();
         light.assign(n, glm::vec3(0));
+        for (auto& b : basis) b.assign(rnm ? n : 0, glm::vec3(0));
+        for (auto& b : basisIndirect) b.clear();
     }
     glm::vec3 raw(size_t i) const { return indirect.empty() ? direct[i] : direct[i] + indirect[i]; }
 };

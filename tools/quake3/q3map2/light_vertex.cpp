@@ -50,9 +50,15 @@ void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& set
             flags.receiveShadows = ss.receiveShadows;
             flags.twoSided = ss.shader && ss.shader->twoSided;
             flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
+            flags.bumped = ss.bumped && !vertexes.basis[0].empty();
+            flags.texS = ss.texS;
+            flags.texT = ss.texT;
             illum.illuminate(samples, flags, illum.candidates(mins, maxs, clusters), out);
         }
         for (int k = 0; k < s.numVerts; ++k) vertexes.direct[size_t(s.firstVert + k)] = out[size_t(k)].color;
+        if (ss.bumped && !vertexes.basis[0].empty())
+            for (int k = 0; k < s.numVerts; ++k)
+                for (size_t b = 0; b < 3; ++b) vertexes.basis[b][size_t(s.firstVert + k)] = out[size_t(k)].basis[b];
         lit += size_t(s.numVerts);
     }, 16);
     if (stats) stats->litVertexes = lit;

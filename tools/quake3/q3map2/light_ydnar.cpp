@@ -1,6 +1,7 @@
 #include "light_ydnar.h"
 
 #include "form_factor.h"
+#include "rnm_basis.h"
 
 #include <algorithm>
 #include <optional>
@@ -77,7 +78,24 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
                              IlluminateScratch* scratch) const {
     std::optional<IlluminateScratch> ownScratch;
     if (!scratch) scratch = &ownScratch.emplace();
-    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors, dists] = *scratch;
+    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors, dists, units, cosines,
+           frames] = *scratch;
+    const bool bumped = flags.bumped;
+    if (bumped) {
+        frames.resize(samples.size());
+        for (size_t i = 0; i < samples.size(); ++i) {
+            const glm::vec3& n = samples[i].normal;
+            frames[i] = rnmWorldBasis(n, flags.texS, glm::dot(n, glm::cross(flags.texS, flags.texT)) < 0);
+        }
+    }
+    // Light `c` (after shadows) from arrival k into its sample.
+    auto deposit = [&](size_t k, const glm::vec3& c) {
+        SampleLight& o = out[idx[k]];
+        o.color += c;
+        o.dir += dirs[k];
+        if (bumped) addToBasis(frames[idx[k]], samples[idx[k]].normal, units[k], c, cosines[k], o.basis);
+        if (touched) touched->push_back(idx[k]);
+    };
     bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
     std::optional<SampleBlocks> ownBlocks;
@@ -105,12 +123,18 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
         rays.clear();
         colors.clear();
         dirs.clear();
+        units.clear();
+        cosines.clear();
         const float weight = lightGray(l.color);
         auto keep = [&](uint32_t i, const LightArrival& a) {
             idx.push_back(i);
             rays.push_back(a.shadow);
             colors.push_back(a.color);
             dirs.push_back(a.dir * (a.add * weight));
+            if (bumped) {
+                units.push_back(a.dir);
+                cosines.push_back(a.cosine);
+            }
         };
         LightArrival a;
         FormFactorQuery q;
@@ -157,11 +181,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
         if (idx.empty()) continue;
         bool isSun = l.type == LightType::Sun;
         if (!trace || (isSun && flags.forceSunlight)) {
-            for (size_t k = 0; k < idx.size(); ++k) {
-                out[idx[k]].color += colors[k];
-                out[idx[k]].dir += dirs[k];
-                if (touched) touched->push_back(idx[k]);
-            }
+            for (size_t k = 0; k < idx.size(); ++k) deposit(k, colors[k]);
             continue;
         }
         traced += idx.size();
@@ -169,22 +189,14 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             occ.resize(rays.size());
             scene_.occludedBatch(rays, occ);
             for (size_t k = 0; k < idx.size(); ++k)
-                if (!occ[k]) {
-                    out[idx[k]].color += colors[k];
-                    out[idx[k]].dir += dirs[k];
-                    if (touched) touched->push_back(idx[k]);
-                }
+                if (!occ[k]) deposit(k, colors[k]);
             continue;
         }
         trans.resize(rays.size());
         if (isSun) scene_.toSkyBatch(rays, l.skyShader, trans);
         else scene_.transmissionBatch(rays, trans);
-        for (size_t k = 0; k < idx.size(); ++k) {
-            if (trans[k].blocked()) continue;
-            out[idx[k]].color += colors[k] * trans[k].color;
-            out[idx[k]].dir += dirs[k];
-            if (touched) touched->push_back(idx[k]);
-        }
+        for (size_t k = 0; k < idx.size(); ++k)
+            if (!trans[k].blocked()) deposit(k, colors[k] * trans[k].color);
     }
     rays_.fetch_add(traced, std::memory_order_relaxed);
 }

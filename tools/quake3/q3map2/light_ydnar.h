@@ -3,6 +3,7 @@
 // through the shared scene. Used by lightmaps, vertex light and the grid.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <span>
 #include <vector>
@@ -30,12 +31,34 @@ void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up);
 struct SampleLight {
     glm::vec3 color{0};
     glm::vec3 dir{0};  // brightness-weighted light direction (deluxe maps)
+    glm::vec3 basis[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};  // RNM (bumped samples only)
+
+    SampleLight& operator+=(const SampleLight& o) {
+        color += o.color;
+        dir += o.dir;
+        for (int i = 0; i < 3; ++i) basis[i] += o.basis[i];
+        return *this;
+    }
+    // Component by component, as glm divides (the flat light's rounding is
+    // what it always was).
+    SampleLight operator/(float f) const {
+        SampleLight r;
+        r.color = color / f;
+        r.dir = dir / f;
+        for (int i = 0; i < 3; ++i) r.basis[i] = basis[i] / f;
+        return r;
+    }
 };
 
 struct SampleFlags {
     bool twoSided = false;
     bool receiveShadows = true;
     bool forceSunlight = false;
+    // -rnm on a bumped surface: light also goes into the three basis
+    // directions of each sample's frame (from its normal and the texture's
+    // world s and t axes, rnm_basis.h).
+    bool bumped = false;
+    glm::vec3 texS{1, 0, 0}, texT{0, 1, 0};
 };
 
 // Bounds of each run of SampleBlocks::kSize consecutive samples, so a light
@@ -59,6 +82,9 @@ struct IlluminateScratch {
     std::vector<uint32_t> cand;
     std::vector<glm::vec3> points, normals, toLight;
     std::vector<float> factors, dists;
+    std::vector<glm::vec3> units;  // bumped samples: unit directions to the light
+    std::vector<float> cosines;    // and the receiver cosine each colour holds
+    std::vector<std::array<glm::vec3, 3>> frames;  // each sample's RNM basis
 };
 
 class Illuminator {

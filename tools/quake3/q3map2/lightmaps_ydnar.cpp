@@ -211,6 +211,9 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
     raw.flags.receiveShadows = ss.receiveShadows;
     raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
     raw.flags.twoSided = ss.shader && ss.shader->twoSided;
+    raw.flags.bumped = ss.bumped;
+    raw.flags.texS = ss.texS;
+    raw.flags.texT = ss.texT;
     raw.collisionOnly = ss.collisionOnly;
     if (raw.patch) return;
     for (uint32_t si : raw.surfaces) {
@@ -474,6 +477,11 @@ struct StoreContext {
     bool collapse;
     float scale(size_t r) const { return layout.raws[r].brightness * opt.brightness; }
     float linear(size_t r, size_t i, int c) const { return stores[r].light[i][c] * scale(r) / 255.0f; }
+    // Basis direction b's value, the flat one where the surface is not bumped.
+    float linearBasis(size_t r, size_t b, size_t i, int c) const {
+        const LuxelStore& st = stores[r];
+        return (st.bumped() ? st.basis[b][i][c] : st.light[i][c]) * scale(r) / 255.0f;
+    }
 };
 
 // Bytes (and deluxe directions) of raw lightmap r; a uniform lightmap,
@@ -503,7 +511,8 @@ void encodeRaw(const StoreContext& ctx, size_t r, Encoded& e) {
             for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));
         }
     }
-    if (!ctx.collapse) return;
+    // A bumped lightmap keeps every texel: its basis light varies where the flat light may not.
+    if (!ctx.collapse || st.bumped()) return;
     bool uniform = true;
     for (size_t i = 1; i < raw.luxelCount() && uniform; ++i) {
         uniform = std::memcmp(&e.rgb[0], &e.rgb[i * 3], 3) == 0;
@@ -522,6 +531,7 @@ size_t shareIdentical(const StoreContext& ctx, std::vector<Encoded>& enc) {
     size_t shared = 0;
     std::unordered_map<std::string, int> seen;
     for (size_t r = 0; r < enc.size(); ++r) {
+        if (ctx.stores[r].bumped()) continue;  // its basis light is its own
         std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
         auto [it, fresh] = seen.emplace(std::move(key), int(r));
         if (fresh) continue;
@@ -576,6 +586,12 @@ void fillPages(const StoreContext& ctx, const std::vector<Encoded>& enc, const s
                 if (deluxe)
                     std::memcpy(&out.hdrDeluxePages[size_t(e.page)][at], &e.hdrDir[size_t(y * e.w) * 3],
                                 size_t(e.w) * 3 * sizeof(float));
+                if (ctx.opt.rnm)
+                    for (size_t b = 0; b < 3; ++b) {
+                        float* brow = &out.hdrBasisPages[b][size_t(e.page)][at];
+                        for (int x = 0; x < e.w; ++x)
+                            for (int c = 0; c < 3; ++c) brow[x * 3 + c] = ctx.linearBasis(r, b, size_t(y * e.w + x), c);
+                    }
             }
         }
     }
@@ -625,6 +641,8 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     if (opt.hdr) {
         out.hdrPages.assign(pageCount, std::vector<float>(pageFloats, 0.0f));
         if (opt.deluxe) out.hdrDeluxePages.assign(pageCount, std::vector<float>(pageFloats, 0.0f));
+        if (opt.rnm)
+            for (auto& b : out.hdrBasisPages) b.assign(pageCount, std::vector<float>(pageFloats, 0.0f));
     }
     fillPages(ctx, enc, order, out);
     writeSurfaceLightmaps(bsp, ctx, enc, P);

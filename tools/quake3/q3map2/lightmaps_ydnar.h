@@ -3,6 +3,8 @@
 // end packing into pages with collapse of uniform and identical lightmaps.
 #pragma once
 
+#include <array>
+
 #include <cstdint>
 #include <vector>
 
@@ -78,6 +80,9 @@ struct StoredLightmaps {
     // With -hdr: the same pages as linear floats (RGB), 1.0 = byte 255 before
     // the conversion chain, and the deluxe directions as floats.
     std::vector<std::vector<float>> hdrPages, hdrDeluxePages;
+    // With -rnm: per basis direction the same pages' basis light (texels of
+    // surfaces that are not bumped hold the flat value).
+    std::array<std::vector<std::vector<float>>, 3> hdrBasisPages;
     size_t usedTexels = 0;
     size_t collapsedUniform = 0, shared = 0;
     double packingRatio() const;

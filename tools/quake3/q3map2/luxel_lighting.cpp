@@ -44,22 +44,16 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
     std::vector<SampleLight> lit(subs.size());
     ctx.illum.illuminate(subs, raw.flags, lights, lit);
     std::vector<SampleLight> sum(luxels.size());
-    for (size_t j = 0; j < subs.size(); ++j) {
-        sum[owner[j]].color += lit[j].color;
-        sum[owner[j]].dir += lit[j].dir;
-    }
-    for (size_t k = 0; k < luxels.size(); ++k) {
-        if (perLuxel[k] == 0) continue;
-        result[luxels[k]].color = sum[k].color / float(perLuxel[k]);
-        result[luxels[k]].dir = sum[k].dir / float(perLuxel[k]);
-    }
+    for (size_t j = 0; j < subs.size(); ++j) sum[owner[j]] += lit[j];
+    for (size_t k = 0; k < luxels.size(); ++k)
+        if (perLuxel[k] != 0) result[luxels[k]] = sum[k] / float(perLuxel[k]);
 }
 
 }  // namespace
 
 void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx) {
     const LightOptions& opt = ctx.opt;
-    store.resize(raw.width, raw.height, opt.deluxe);
+    store.resize(raw.width, raw.height, opt.deluxe, raw.flags.bumped);
     const bool directional = store.directional();
     const size_t n = raw.luxelCount();
     std::vector<uint32_t> lights;
@@ -125,17 +119,17 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
             for (const auto& [radius, group] : groups) {
                 std::fill(part.begin(), part.end(), SampleLight{});
                 lightGroup(group, radius, part);
-                for (size_t i : mapped) {
-                    lit[i].color += part[i].color;
-                    lit[i].dir += part[i].dir;
-                }
+                for (size_t i : mapped) lit[i] += part[i];
             }
         }
     }
 
+    const bool bumped = store.bumped();
     for (size_t i : mapped) {
         store.direct[i] = lit[i].color;
         if (directional) store.dir[i] = lit[i].dir;
+        if (bumped)
+            for (int b = 0; b < 3; ++b) store.basis[size_t(b)][i] = lit[i].basis[b];
     }
 }
 

@@ -12,11 +12,20 @@
 
 #include "light_store.h"
 #include "radiosity_patches.h"
+#include "radiosity_transfers.h"
 
 namespace q3 {
 
 void gatherToLuxels(const PatchSet& set, const std::vector<glm::vec3>& patchLight, const LightmapLayout& layout,
                     std::vector<LuxelStore>& stores);
+
+// -rnm: the bounced light of each bumped raw lightmap's patches split among
+// the basis directions by where each sender lies (rnm_basis.h), scaled so
+// each patch's flat total is `patchLight`'s, into the stores' basisIndirect.
+// `exitance` is what each patch sends in the converged solution.
+void gatherBasisToLuxels(const PatchSet& set, const Transfers& t, const std::vector<glm::vec3>& patchLight,
+                         const std::vector<glm::vec3>& exitance, const LightmapLayout& layout,
+                         std::vector<LuxelStore>& stores);
 
 void gatherToVertexes(const PatchSet& set, const std::vector<glm::vec3>& patchLight, const Bsp& bsp,
                       const std::vector<SurfaceSettings>& settings, VertexStore& vertexes);

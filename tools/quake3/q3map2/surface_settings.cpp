@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+
 #include <glm/geometric.hpp>
 
 #include "common/strings.h"
+#include "rnm_basis.h"
 
 namespace q3 {
 
@@ -75,6 +78,7 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
     for (size_t m = 0; m < b.models.size(); ++m)
         for (int i = 0; i < b.models[m].numSurfaces; ++i) out[size_t(b.models[m].firstSurface + i)].model = int(m);
 
+    std::unordered_map<const ShaderInfo*, BumpSource> bumps;  // per shader, for -rnm
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
         SurfaceSettings& ss = out[i];
@@ -123,6 +127,19 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
 
         if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
         else if (opt.shade) ss.shadeAngleDegrees = opt.shadeAngle > 0 ? opt.shadeAngle : 80;
+
+        if (opt.rnm && in.vfs && (ss.lighting == SurfaceLighting::Lightmap || ss.lighting == SurfaceLighting::Vertex)) {
+            auto found = bumps.find(&si);
+            if (found == bumps.end()) found = bumps.emplace(&si, bumpSource(si, *in.vfs)).first;
+            if (found->second.bumped) {
+                TextureAxes axes = textureAxes(b, s);
+                ss.bumped = true;
+                ss.ssbump = found->second.ssbump;
+                ss.bumpImage = found->second.image;
+                ss.texS = axes.s;
+                ss.texT = axes.t;
+            }
+        }
     }
     if (!in.haveSrf)
         log.verbose(format("surface settings derived for %zu surfaces without a .srf", out.size()));

@@ -29,6 +29,12 @@ struct SurfaceSettings {
     // lightmap but gets no light beyond ambient and minlight, as q3map2's
     // output for such surfaces shows.
     bool collisionOnly = false;
+    // -rnm: the surface is bumped (rnm_basis.h's rule) and gets basis light;
+    // its texture's world s and t axes give each sample's tangent frame.
+    bool bumped = false;
+    bool ssbump = false;
+    std::string bumpImage;
+    glm::vec3 texS{1, 0, 0}, texT{0, 1, 0};
 };
 
 // How a surface is lit, as q3map2's light stage decides it (the incoming
