@@ -91,3 +91,4 @@ target_include_directories(preview_pictures_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_compile_definitions(preview_pictures_test PRIVATE PREVIEW_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output/previews")
 add_dependencies(preview_pictures_test q3map2)
 q3_test(rnm_test LABEL unit SOURCES rnm_test.cpp)
+add_dependencies(rnm_test q3map2)

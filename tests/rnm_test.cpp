@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -16,7 +17,10 @@
 #include "bsp/bsp_file.h"
 #include "common/strings.h"
 #include "hdr/hdr_files.h"
+#include "image/image.h"
+#include "image/tga_write.h"
 #include "rnm_basis.h"
+#include "ssbump.h"
 #include "support/box_map.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
@@ -284,4 +288,72 @@ TEST(RnmLight, SidecarsCarryTheBasisLayersAndAreTheSameAtAnyThreadCount) {
     EXPECT_TRUE(sawExr);
     EXPECT_TRUE(sawRnm);
     EXPECT_EQ(one.run.bsp.lightmaps, two.run.bsp.lightmaps);
+}
+
+namespace {
+
+Image heightImage(int w, int h, const std::function<float(int, int)>& f) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(size_t(w) * size_t(h) * 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            uint8_t v = uint8_t(std::lround(std::clamp(f(x, y), 0.0f, 1.0f) * 255));
+            uint8_t* p = &img.rgba[(size_t(y) * size_t(w) + size_t(x)) * 4];
+            p[0] = p[1] = p[2] = v;
+            p[3] = 255;
+        }
+    return img;
+}
+
+}  // namespace
+
+TEST(Ssbump, AFlatHeightFieldIsOpenInEveryChannel) {
+    ThreadPool pool(2);
+    std::vector<uint8_t> out = makeSsbump(heightImage(32, 32, [](int, int) { return 0.5f; }), {}, pool);
+    for (uint8_t v : out) EXPECT_EQ(v, 255);
+}
+
+TEST(Ssbump, ABumpShadowsTheSideAwayFromEachBasisDirection) {
+    // A cone 24 texels across and 8 high in a 64 x 64 field.
+    ThreadPool pool(2);
+    SsbumpOptions opt;
+    opt.height = 8;
+    auto cone = [](int x, int y) {
+        float d = std::sqrt(float((x - 32) * (x - 32) + (y - 32) * (y - 32)));
+        return std::max(0.0f, 1 - d / 12);
+    };
+    std::vector<uint8_t> out = makeSsbump(heightImage(64, 64, cone), opt, pool);
+    auto at = [&](int x, int y, int c) { return int(out[(size_t(y) * 64 + size_t(x)) * 3 + size_t(c)]); };
+    // b0 leans +x. West of the cone, the cone stands in b0's sky: channel 0
+    // is lower there than at the same distance east.
+    EXPECT_LT(at(17, 32, 0), at(47, 32, 0) - 10);
+    // b1 leans +y (down the image), b2 -y: the mirror images about the row.
+    EXPECT_NEAR(at(17, 32, 1), at(17, 32, 2), 3);
+    EXPECT_LT(at(32, 17, 1), at(32, 47, 1) - 10);
+    EXPECT_LT(at(32, 47, 2), at(32, 17, 2) - 10);
+    // On the cone's flanks: the east flank faces b0, the west flank away from it.
+    EXPECT_GT(at(38, 32, 0), at(26, 32, 0) + 30);
+    // Far from the cone, open ground.
+    EXPECT_GE(at(2, 2, 0), 250);
+    EXPECT_GE(at(2, 2, 1), 250);
+}
+
+TEST(Ssbump, TheStageWritesATga) {
+    TempDir t;
+    Image img = heightImage(16, 16, [](int x, int) { return x < 8 ? 0.0f : 1.0f; });
+    std::vector<uint8_t> rgb(16 * 16 * 3);
+    for (size_t i = 0; i < 256; ++i) rgb[i * 3] = rgb[i * 3 + 1] = rgb[i * 3 + 2] = img.rgba[i * 4];
+    writeFile(t / "h.tga", encodeTga24(rgb, 16, 16));
+    auto r = runCommand({Q3MAP2_BINARY, "-ssbump", "-height", "4", (t / "h.tga").string(), (t / "s.tga").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    auto out = decodeImage(readFile(t / "s.tga"), "s.tga");
+    ASSERT_TRUE(out.has_value());
+    EXPECT_EQ(out->width, 16);
+    // A step up at x = 8 facing -x: the texel at the foot of the step (x = 7) loses the b0 sky.
+    EXPECT_LT(out->rgba[(4 * 16 + 7) * 4 + 0], out->rgba[(4 * 16 + 12) * 4 + 0]);
+    r = runCommand({Q3MAP2_BINARY, "-ssbump", (t / "missing.tga").string(), (t / "s2.tga").string()});
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.output.find("missing.tga: cannot be read"), std::string::npos) << r.output;
 }

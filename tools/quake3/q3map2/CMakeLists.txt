@@ -7,7 +7,7 @@ add_library(q3light STATIC
   light_vertex.cpp light_finish.cpp luxel_locator.cpp light_bounce.cpp radiosity_patches.cpp radiosity_transfers.cpp
   radiosity_solver.cpp radiosity_gather.cpp light_falloff.cpp light_phong.cpp light_floodlight.cpp sample_cone.cpp light_filter.cpp
   bsp.cpp bsp_options.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp
-  bsp_tree_build.cpp preview.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp)
+  bsp_tree_build.cpp preview.cpp ssbump.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp)
 target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3light PUBLIC q3bsp q3map q3shaders q3image q3trace q3threads q3hdr q3net PkgConfig::STB)
 target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")

@@ -45,7 +45,7 @@ std::string nearestCommonOption(const std::string& arg) {
     };
     for (const CommonSpec& c : kCommon) consider(c.name);
     for (const char* s : kUpstreamStages) consider(s);
-    for (const char* s : {"-light", "-info", "-help", "-fixaas", "-preview", "-version"}) consider(s);
+    for (const char* s : {"-light", "-info", "-help", "-fixaas", "-preview", "-ssbump", "-version"}) consider(s);
     return best;
 }
 
@@ -85,6 +85,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             if (iequals(a, "-preview")) {
                 cl.stage = Stage::Preview;
                 cl.stageName = "-preview";
+                continue;
+            }
+            if (iequals(a, "-ssbump")) {
+                cl.stage = Stage::Ssbump;
+                cl.stageName = "-ssbump";
                 continue;
             }
             if (iequals(a, "-version") || iequals(a, "--version")) {
@@ -161,7 +166,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             continue;
         }
         if (cl.stage == Stage::Light || cl.stage == Stage::Help || cl.stage == Stage::Upstream ||
-            cl.stage == Stage::Preview) {
+            cl.stage == Stage::Preview || cl.stage == Stage::Ssbump) {
             // (-preview splits its own words: options with values, the map, the picture)
             cl.stageArgs.push_back(a);
             continue;
@@ -189,7 +194,8 @@ std::string mainHelp() {
            "       q3map2 [common options] -info <map.bsp> [more.bsp ...]\n"
            "       q3map2 -fixaas <map.bsp>   (bot .aas files beside it take its new checksum)\n"
            "       q3map2 [common options] -preview [preview options] <map.bsp> <out.png>\n"
-           "       q3map2 -help [light|bsp|preview]\n"
+           "       q3map2 [-threads N] -ssbump [options] <height.tga> <out.tga>   (self-shadowed bump map)\n"
+           "       q3map2 -help [light|bsp|preview|ssbump]\n"
            "\n"
            "This q3map2 implements the light stage, -info, and a simple -bsp for small\n"
            "maps (no vis, fog, meta surfaces; see -help bsp). Other stages (-vis,\n"

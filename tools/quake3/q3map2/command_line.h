@@ -8,7 +8,7 @@
 
 namespace q3 {
 
-enum class Stage { None, Light, Info, Help, Version, FixAas, Preview, Upstream };
+enum class Stage { None, Light, Info, Help, Version, FixAas, Preview, Ssbump, Upstream };
 
 struct CommonOptions {
     bool verbose = false;

@@ -10,6 +10,7 @@
 #include "bsp_options.h"
 #include "fixaas.h"
 #include "preview.h"
+#include "ssbump.h"
 #include "info.h"
 #include "light.h"
 #include "light_options.h"
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
         case q3::Stage::Info: return q3::infoMain(cl, log);
         case q3::Stage::FixAas: return q3::fixAasMain(cl, log);
         case q3::Stage::Preview: return q3::previewMain(cl, log);
+        case q3::Stage::Ssbump: return q3::ssbumpMain(cl, log);
         case q3::Stage::Version: log.info("q3map2 (q3light) " Q3LIGHT_VERSION); return 0;
         case q3::Stage::Help: {
             std::string topic = cl.stageArgs.empty() ? "" : q3::toLower(cl.stageArgs[0]);
@@ -81,9 +83,10 @@ int main(int argc, char** argv) {
             else if (topic == "light-markdown") std::fputs(q3::lightOptionsMarkdown().c_str(), stdout);
             else if (topic == "bsp" || topic == "meta") log.info(q3::bspOptionsHelp());
             else if (topic == "preview") log.info(q3::previewHelp());
+            else if (topic == "ssbump") log.info(q3::ssbumpHelp());
             else if (topic.empty()) log.info(q3::mainHelp());
             else {
-                log.error("-help " + cl.stageArgs[0] + ": no such topic (q3map2 -help light, -help bsp, -help preview, or -help)");
+                log.error("-help " + cl.stageArgs[0] + ": no such topic (q3map2 -help light, -help bsp, -help preview, -help ssbump, or -help)");
                 return 2;
             }
             return 0;
