@@ -1,5 +1,5 @@
-// Picture regression: every sample map is compiled, lit (-hdr, so the HDR
-// view can be drawn too) and previewed from the camera in its .points file
+// Picture regression: every sample map is compiled, lit (-rnm, which writes
+// the HDR sidecars too, so the HDR and RNM views can be drawn) and previewed from the camera in its .points file
 // by the real q3map2 binary; the picture must match tests/baselines/previews/
 // <map>.png to 45 dB PSNR. On a failure the new picture and a difference
 // image (|new - baseline| x 8) are left in the build folder. After an
@@ -80,7 +80,7 @@ TEST_P(PreviewPictures, MatchTheBaseline) {
     const fs::path map = *mapsDir_ / (name + ".map"), bsp = *mapsDir_ / (name + ".bsp");
     auto r = q3test::runCommand({Q3MAP2_BINARY, "-bsp", map.string()});
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    r = q3test::runCommand({Q3MAP2_BINARY, "-threads", "2", "-light", "-hdr", bsp.string()});
+    r = q3test::runCommand({Q3MAP2_BINARY, "-threads", "2", "-light", "-rnm", bsp.string()});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const fs::path shot = *mapsDir_ / (name + ".png");
     std::vector<std::string> cmd = {Q3MAP2_BINARY, "-threads", "2", "-preview", "-camera"};

@@ -14,6 +14,7 @@
 #include "preview_materials.h"
 #include "preview_render.h"
 #include "preview_scene.h"
+#include "rnm_basis.h"
 #include "support/test_support.h"
 #include "vfs/vfs.h"
 
@@ -77,11 +78,13 @@ struct Render {
 };
 
 Render render(const Bsp& bsp, Rig& rig, PreviewCamera cam, PreviewSettings st = {}, const PreviewLighting* given = nullptr,
-              unsigned threads = 2, bool white = false) {
+              unsigned threads = 2, bool white = false, const std::string& ssbump = "") {
     PreviewMaterials mats(*rig.images, 0, 1.0f / float(1 << st.overBrightBits));
     mats.setWhiteImages(white);
+    if (given && given->rnm()) mats.enableBumps(rig.vfs);
     ShaderInfo si;
     si.name = bsp.shaders[0].nameString();
+    si.ssbumpImage = ssbump;
     std::vector<const PreviewMaterial*> materials = {&mats.get(si, bsp.surfaces[0].lightmapNum >= 0)};
     PreviewLighting lighting = given ? *given : ldrLighting(bsp, st.mapOverBrightBits - st.overBrightBits);
     PreviewScene scene = buildPreviewScene(bsp, {true}, lighting.vertexLight, TraceBackendKind::Native);
@@ -254,4 +257,64 @@ TEST(PreviewOptions, BadWordsAreNamed) {
     EXPECT_TRUE(o.intermission);
     EXPECT_EQ(o.map, "m.bsp");
     EXPECT_EQ(o.output, "o.png");
+}
+
+TEST(PreviewRender, TheRnmViewBlendsTheBasisPagesByTheNormalMap) {
+    // Basis light 0.3, 0.1, 0.05 (framebuffer units); the wall's texture
+    // has a companion normal map grey_n, written per case.
+    auto withNormal = [](Rig& rig, glm::vec3 n, const std::string& name) {
+        std::vector<uint8_t> rgb(16 * 16 * 3);
+        for (size_t i = 0; i < 256; ++i)
+            for (int c = 0; c < 3; ++c) rgb[i * 3 + size_t(c)] = uint8_t(std::lround((n[c] * 0.5f + 0.5f) * 255));
+        q3test::writeFile(rig.dir / "b" / "baseq3" / "textures" / "test" / (name + ".tga"), encodeTga24(rgb, 16, 16));
+        rig.vfs = Vfs::mount({{rig.dir / "b"}, {"baseq3"}, {}}, rig.log);
+        rig.images = std::make_unique<ImageCache>(rig.vfs);
+    };
+    PreviewLighting rnm;
+    rnm.hdr = true;
+    rnm.pageCount = 1;
+    rnm.pages.assign(128 * 128, glm::vec3(0.15f));
+    rnm.basisPages[0].assign(128 * 128, glm::vec3(0.3f));
+    rnm.basisPages[1].assign(128 * 128, glm::vec3(0.1f));
+    rnm.basisPages[2].assign(128 * 128, glm::vec3(0.05f));
+    rnm.vertexLight.assign(4, glm::vec3(0));
+    PreviewCamera cam;
+    Bsp bsp = quadBsp(0);
+    // A flat normal: equal weights, the mean 0.15, doubled: 0.3 -> 76.5.
+    {
+        Rig rig(255);
+        withNormal(rig, {0, 0, 1}, "grey_n");
+        int v = render(bsp, rig, cam, {}, &rnm).at(320, 180);
+        EXPECT_GE(v, 76);
+        EXPECT_LE(v, 77);
+    }
+    // A normal along b0: w = (1, 0, 0): 0.3 doubled -> 153 (within the texel's rounding).
+    {
+        Rig rig(255);
+        withNormal(rig, rnmTangentBasis()[0], "grey_n");
+        int v = render(bsp, rig, cam, {}, &rnm).at(320, 180);
+        EXPECT_NEAR(v, 153, 3);
+    }
+    // Without a normal map the surface shows the flat page: 0.15 doubled -> 76.5.
+    {
+        Rig rig(255);
+        int v = render(bsp, rig, cam, {}, &rnm).at(320, 180);
+        EXPECT_GE(v, 76);
+        EXPECT_LE(v, 77);
+    }
+    // An SSBump texel (1, 0.5, 0): w = (1/3, 1/6, 0): 0.1 + 0.0167 doubled -> 59.5.
+    {
+        Rig rig(255);
+        std::vector<uint8_t> rgb(16 * 16 * 3);
+        for (size_t i = 0; i < 256; ++i) {
+            rgb[i * 3] = 255;
+            rgb[i * 3 + 1] = 128;
+            rgb[i * 3 + 2] = 0;
+        }
+        q3test::writeFile(rig.dir / "b" / "baseq3" / "textures" / "test" / "ss.tga", encodeTga24(rgb, 16, 16));
+        rig.vfs = Vfs::mount({{rig.dir / "b"}, {"baseq3"}, {}}, rig.log);
+        rig.images = std::make_unique<ImageCache>(rig.vfs);
+        int v = render(bsp, rig, cam, {}, &rnm, 2, false, "textures/test/ss").at(320, 180);
+        EXPECT_NEAR(v, 59.6, 1.0);
+    }
 }

@@ -103,7 +103,9 @@ int main(int argc, char** argv) {
         double b = std::sin((x + y) * 0.1) * 10;
         return Rgba{clampByte(90 + b), clampByte(140 + b), 220};
     });
-    // Bumpy plaster and its tangent-space normal map: round bumps 16 texels apart.
+    // Bumpy plaster and its tangent-space normal map: round bumps 16 texels
+    // apart. Green is the direction t grows (down the image), as ioquake3's
+    // opengl2 renderer and -rnm read normal maps.
     ok &= write(dir, "bumpy", 64, [](int x, int y) { return flat(150, 10, x, y, 4); });
     ok &= write(dir, "bumpy_n", 64, [](int x, int y) {
         double u = (x % 16 + 0.5) / 16 * 2 - 1, v = (y % 16 + 0.5) / 16 * 2 - 1;
@@ -112,7 +114,7 @@ int main(int argc, char** argv) {
         if (r2 < 0.8) {
             // A spherical cap: the normal leans away from the bump's centre.
             nx = u * 0.6;
-            ny = -v * 0.6;
+            ny = v * 0.6;
             double l = std::sqrt(nx * nx + ny * ny + 1);
             nx /= l, ny /= l, nz = 1 / l;
         }

@@ -126,8 +126,8 @@ PreviewOptions parsePreviewOptions(const std::vector<std::string>& args, std::ve
             std::string s = toLower(args[++i]);
             if (s == "ldr") o.source = PreviewSource::Ldr;
             else if (s == "hdr") o.source = PreviewSource::Hdr;
-            else if (s == "rnm") errors.push_back("-source rnm: the light stage writes no basis lightmaps yet");
-            else errors.push_back(format("-source %s: ldr (the BSP's lightmaps) or hdr (the -hdr sidecars)", s.c_str()));
+            else if (s == "rnm") o.source = PreviewSource::Rnm;
+            else errors.push_back(format("-source %s: ldr (the BSP's lightmaps), hdr (the -hdr sidecars) or rnm (-rnm's basis lightmaps)", s.c_str()));
         } else if (a == "-exposure") {
             if (!need(1)) break;
             auto f = floatArg(args[++i]);
@@ -172,9 +172,12 @@ std::string previewHelp() {
            "  -source ldr               the BSP's lightmaps and vertex colours, as the engine shows them (default)\n"
            "  -source hdr               the HDR sidecars of -light -hdr (maps/<map>/lm_NNNN.exr, vertexlight.q3lf),\n"
            "                            unclamped, then -exposure and a filmic shoulder instead of the clamp\n"
-           "  -exposure E               stops of exposure for -source hdr (default 0)\n"
+           "  -source rnm               the HDR sidecars with -rnm's basis lightmaps, recombined per pixel with each\n"
+           "                            bumped shader's normal map (or SSBump image), as a renderer would\n"
+           "  -exposure E               stops of exposure for -source hdr and rnm (default 0)\n"
            "  -lightpages               also write every lightmap page as a PNG in maps/<map>/ (lm_NNNN.png;\n"
-           "                            with -source hdr lm_NNNN_hdr.png); the picture is then optional\n"
+           "                            with -source hdr or rnm lm_NNNN_hdr.png, and lm_NNNN_rnm.png: the basis\n"
+           "                            pages in false colour); the picture is then optional\n"
            "  -trace embree|native      ray tracer (default embree)\n";
 }
 
@@ -209,10 +212,11 @@ int previewMain(const CommandLine& cl, Log& log) {
         if (!o.output.empty()) checkWritable(o.output);
         const std::filesystem::path sidecars = paths.bsp.parent_path() / paths.name;
         const int shift = o.settings.mapOverBrightBits - o.settings.overBrightBits;
-        PreviewLighting lighting =
-            o.source == PreviewSource::Hdr ? hdrLighting(bsp, sidecars, shift) : ldrLighting(bsp, shift);
+        PreviewLighting lighting = o.source == PreviewSource::Rnm   ? rnmLighting(bsp, sidecars, shift)
+                                   : o.source == PreviewSource::Hdr ? hdrLighting(bsp, sidecars, shift)
+                                                                    : ldrLighting(bsp, shift);
         if (o.lightPages) {
-            auto files = writeLightPages(bsp, sidecars, o.source == PreviewSource::Hdr, o.settings.exposure);
+            auto files = writeLightPages(bsp, sidecars, o.source != PreviewSource::Ldr, o.settings.exposure);
             log.info(format("preview: %zu lightmap page%s written to %s", files.size(), files.size() == 1 ? "" : "s",
                             sidecars.string().c_str()));
             if (o.output.empty()) return 0;
@@ -224,6 +228,7 @@ int previewMain(const CommandLine& cl, Log& log) {
         ImageCache images(vfs);
         PreviewMaterials mats(images, o.picmip, 1.0f / float(1 << o.settings.overBrightBits));
         mats.setWhiteImages(o.lightmapOnly);
+        if (o.source == PreviewSource::Rnm) mats.enableBumps(vfs);
         std::vector<ShaderInfo> shaderInfos;
         for (const BspShader& s : bsp.shaders) shaderInfos.push_back(shaders.resolve(s.nameString()));
         std::vector<const PreviewMaterial*> materials(bsp.surfaces.size(), nullptr);
@@ -246,7 +251,7 @@ int previewMain(const CommandLine& cl, Log& log) {
         double render = std::chrono::duration<double>(t2 - t1).count();
         log.info(format("preview: %s (%s) from (%.0f %.0f %.0f) yaw %.0f pitch %.0f, %dx%d, %zu triangles; setup %.2f s, "
                         "render %.2f s (%.2f M rays/s, %u threads); wrote %s",
-                        paths.bsp.filename().string().c_str(), lighting.hdr ? "hdr" : "ldr", cam.origin.x, cam.origin.y, cam.origin.z,
+                        paths.bsp.filename().string().c_str(), lighting.rnm() ? "rnm" : lighting.hdr ? "hdr" : "ldr", cam.origin.x, cam.origin.y, cam.origin.z,
                         cam.yawDegrees, cam.pitchDegrees, frame.width, frame.height, scene.triangles.size(),
                         std::chrono::duration<double>(t1 - t0).count(), render,
                         render > 0 ? double(frame.rays) / render / 1e6 : 0.0, pool.size(), o.output.c_str()));

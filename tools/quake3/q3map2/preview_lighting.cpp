@@ -69,7 +69,9 @@ PreviewLighting ldrLighting(const Bsp& bsp, int shift) {
     return l;
 }
 
-PreviewLighting hdrLighting(const Bsp& bsp, const std::filesystem::path& dir, int shift) {
+namespace {
+
+PreviewLighting loadHdr(const Bsp& bsp, const std::filesystem::path& dir, int shift, bool rnm) {
     PreviewLighting l;
     l.hdr = true;
     const float scale = std::ldexp(1.0f, shift);
@@ -87,13 +89,26 @@ PreviewLighting hdrLighting(const Bsp& bsp, const std::filesystem::path& dir, in
         if (!sized) {
             l.pageSize = w;
             l.pages.assign(size_t(l.pageCount) * size_t(w) * size_t(w), glm::vec3(0));
+            if (rnm)
+                for (auto& b : l.basisPages) b.assign(l.pages.size(), glm::vec3(0));
             sized = true;
         } else if (w != l.pageSize) {
             throw std::runtime_error(file.string() + format(": %dx%d, the other pages are %dx%d", w, h, l.pageSize, l.pageSize));
         }
-        glm::vec3* out = &l.pages[size_t(p) * size_t(w) * size_t(w)];
-        for (size_t i = 0; i < size_t(w) * size_t(w); ++i)
-            out[i] = glm::vec3(main->rgb[3 * i], main->rgb[3 * i + 1], main->rgb[3 * i + 2]) * scale;
+        auto copy = [&](const HdrLayer& layer, std::vector<glm::vec3>& into) {
+            glm::vec3* out = &into[size_t(p) * size_t(w) * size_t(w)];
+            for (size_t i = 0; i < size_t(w) * size_t(w); ++i)
+                out[i] = glm::vec3(layer.rgb[3 * i], layer.rgb[3 * i + 1], layer.rgb[3 * i + 2]) * scale;
+        };
+        copy(*main, l.pages);
+        if (rnm)
+            for (size_t b = 0; b < 3; ++b) {
+                std::string name = format("rnm%zu", b);
+                auto layer = std::find_if(layers.begin(), layers.end(), [&](const HdrLayer& x) { return x.name == name; });
+                if (layer == layers.end())
+                    throw std::runtime_error(file.string() + ": no " + name + " layer (relight with -rnm)");
+                copy(*layer, l.basisPages[b]);
+            }
     }
     std::filesystem::path vfile = dir / "vertexlight.q3lf";
     std::string kind;
@@ -106,6 +121,17 @@ PreviewLighting hdrLighting(const Bsp& bsp, const std::filesystem::path& dir, in
     for (size_t i = 0; i < l.vertexLight.size(); ++i) l.vertexLight[i] = glm::vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]) * scale;
     return l;
 }
+
+}  // namespace
+
+PreviewLighting hdrLighting(const Bsp& bsp, const std::filesystem::path& dir, int shift) {
+    return loadHdr(bsp, dir, shift, false);
+}
+
+PreviewLighting rnmLighting(const Bsp& bsp, const std::filesystem::path& dir, int shift) {
+    return loadHdr(bsp, dir, shift, true);
+}
+
 
 float toneMapFilmic(float x) {
     constexpr float knee = 0.6f;
@@ -154,6 +180,28 @@ std::vector<std::filesystem::path> writeLightPages(const Bsp& bsp, const std::fi
         std::filesystem::path f = dir / format("lm_%04d_hdr.png", p);
         writeFileAtomic(f, encodePngRgb(w, h, rgb));
         written.push_back(f);
+        // The basis layers in false colour: each basis direction's luminance in one channel.
+        const HdrLayer* basis[3] = {nullptr, nullptr, nullptr};
+        for (const HdrLayer& layer : layers)
+            for (int b = 0; b < 3; ++b)
+                if (layer.name == format("rnm%d", b)) basis[b] = &layer;
+        if (basis[0] && basis[1] && basis[2]) {
+            for (size_t t = 0; t < size_t(w) * size_t(h); ++t)
+                for (int b = 0; b < 3; ++b) {
+                    const float* c = &basis[b]->rgb[t * 3];
+                    rgb[t * 3 + size_t(b)] = toByte(toneMapFilmic((0.299f * c[0] + 0.587f * c[1] + 0.114f * c[2]) * gain));
+                }
+            std::filesystem::path fr = dir / format("lm_%04d_rnm.png", p);
+            writeFileAtomic(fr, encodePngRgb(w, h, rgb));
+            written.push_back(fr);
+            // And each basis page on its own, tone mapped as the flat one.
+            for (int b = 0; b < 3; ++b) {
+                for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = toByte(toneMapFilmic(basis[b]->rgb[i] * gain));
+                std::filesystem::path fb = dir / format("lm_%04d_rnm%d.png", p, b);
+                writeFileAtomic(fb, encodePngRgb(w, h, rgb));
+                written.push_back(fb);
+            }
+        }
     }
     return written;
 }

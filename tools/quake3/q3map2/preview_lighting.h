@@ -5,6 +5,7 @@
 // and the page pictures of -lightpages.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -16,7 +17,7 @@
 
 namespace q3 {
 
-enum class PreviewSource { Ldr, Hdr };
+enum class PreviewSource { Ldr, Hdr, Rnm };
 
 struct PreviewLighting {
     int pageSize = 128;
@@ -27,6 +28,9 @@ struct PreviewLighting {
     std::vector<glm::vec3> pages;
     std::vector<glm::vec3> vertexLight;  // per drawvert (lump 10), the same units
     bool hdr = false;                    // no clamp at 1 anywhere; the frame is tone mapped
+    // -source rnm: the three basis pages (layers rnm0..2), laid out as `pages`.
+    std::array<std::vector<glm::vec3>, 3> basisPages;
+    bool rnm() const { return !basisPages[0].empty(); }
 };
 
 // The engine's colour shift of lightmap and vertex bytes: times 2^shift,
@@ -40,6 +44,8 @@ PreviewLighting ldrLighting(const Bsp& bsp, int shift);
 // uses and vertexlight.q3lf. Throws, naming the file, when one is missing or
 // does not fit the BSP.
 PreviewLighting hdrLighting(const Bsp& bsp, const std::filesystem::path& sidecarDir, int shift);
+// The same with the basis layers of -light -rnm (an error when a page has none).
+PreviewLighting rnmLighting(const Bsp& bsp, const std::filesystem::path& sidecarDir, int shift);
 
 // A filmic shoulder: the identity up to 0.6, then a smooth roll-off that
 // approaches 1 (continuous in value and slope), so what the LDR view shows
@@ -47,7 +53,10 @@ PreviewLighting hdrLighting(const Bsp& bsp, const std::filesystem::path& sidecar
 float toneMapFilmic(float x);
 
 // -lightpages: every lump 14 page as it is stored (<dir>/lm_NNNN.png), or
-// with `hdr` every HDR page times 2^exposure, tone mapped (lm_NNNN_hdr.png).
+// with `hdr` every HDR page times 2^exposure, tone mapped (lm_NNNN_hdr.png),
+// and where the page has basis layers a false-colour picture of them
+// (lm_NNNN_rnm.png: red, green, blue = the luminance of basis 0, 1, 2) and
+// each basis page tone mapped (lm_NNNN_rnm0.png ... _rnm2.png).
 // Returns the files written.
 std::vector<std::filesystem::path> writeLightPages(const Bsp& bsp, const std::filesystem::path& sidecarDir, bool hdr,
                                                    float exposure);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/strings.h"
+#include "rnm_basis.h"
 
 namespace q3 {
 
@@ -201,6 +202,13 @@ const PreviewMaterial& PreviewMaterials::get(const ShaderInfo& si, bool lightmap
 
 PreviewMaterial PreviewMaterials::build(const ShaderInfo& si, bool lightmapped) {
     PreviewMaterial m;
+    if (vfs_ && lightmapped) {
+        BumpSource b = bumpSource(si, *vfs_);
+        if (b.bumped && !b.image.empty()) {
+            m.bump = image(b.image, si.noPicmip, !si.noMipmaps, false);
+            m.ssbump = b.ssbump;
+        }
+    }
     if (si.has(ParmNoDraw) || si.has(ParmFog)) {
         m.draw = false;
         return m;

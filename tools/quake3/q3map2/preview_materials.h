@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "vfs/vfs.h"
 #include "shaders/shader_info.h"
 
 namespace q3 {
@@ -62,6 +63,10 @@ struct PreviewMaterial {
     // The first stage covers what is behind (replaces it) unless it blends.
     bool translucent = false;
     std::vector<PreviewStage> stages;
+    // For the RNM view: the surface's normal map (tangent space, green along
+    // +t), or with `ssbump` its self-shadowed bump map; null when not bumped.
+    std::shared_ptr<const MipImage> bump;
+    bool ssbump = false;
 };
 
 class PreviewMaterials {
@@ -76,6 +81,8 @@ public:
 
     // White stand-ins for every image (the engine's r_lightmap 1 look).
     void setWhiteImages(bool white) { white_ = white; }
+    // Look up each lightmapped shader's bump image (rnm_basis.h's rule).
+    void enableBumps(const Vfs& vfs) { vfs_ = &vfs; }
     float identityLight() const { return identityLight_; }
 
 private:
@@ -86,6 +93,7 @@ private:
     int picmip_;
     float identityLight_;
     bool white_ = false;
+    const Vfs* vfs_ = nullptr;
     std::unordered_map<std::string, PreviewMaterial> materials_;
     std::unordered_map<std::string, std::shared_ptr<const MipImage>> mips_;
 };

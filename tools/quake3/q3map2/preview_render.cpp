@@ -7,6 +7,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "rnm_basis.h"
+
 namespace q3 {
 
 namespace {
@@ -50,10 +52,38 @@ public:
     }
 
 private:
-    glm::vec3 lightmapAt(int page, glm::vec2 st) const {
+    glm::vec3 lightmapAt(int page, glm::vec2 st) const { return pageAt(lighting_.pages, page, st); }
+
+    // The RNM view's light: the basis pages weighted by the bump texel, as a
+    // renderer blends them (docs/rnm.md): for a normal n (tangent space),
+    // w_i = max(0, n . b_i)^2 normalised; for an SSBump texel, w_i = its
+    // channel i / 3.
+    glm::vec3 bumpedLightAt(int page, glm::vec2 lst, const PreviewMaterial& m, glm::vec2 st, float footprint) const {
+        glm::vec4 t = m.bump->sample(st, footprint);
+        float w[3];
+        if (m.ssbump) {
+            for (int i = 0; i < 3; ++i) w[i] = t[i] / 3;
+        } else {
+            glm::vec3 n = glm::vec3(t) * 2.0f - 1.0f;
+            float len = glm::length(n);
+            n = len > 1e-6f ? n / len : glm::vec3(0, 0, 1);
+            float sum = 0;
+            for (int i = 0; i < 3; ++i) {
+                float d = std::max(0.0f, glm::dot(n, rnmTangentBasis()[size_t(i)]));
+                w[i] = d * d;
+                sum += w[i];
+            }
+            for (float& x : w) x = sum > 0 ? x / sum : 1.0f / 3;
+        }
+        glm::vec3 c(0);
+        for (size_t i = 0; i < 3; ++i) c += pageAt(lighting_.basisPages[i], page, lst) * w[i];
+        return c;
+    }
+
+    glm::vec3 pageAt(const std::vector<glm::vec3>& pages, int page, glm::vec2 st) const {
         if (page < 0 || page >= lighting_.pageCount) return glm::vec3(1);
         const int P = lighting_.pageSize;
-        const glm::vec3* px = &lighting_.pages[size_t(page) * size_t(P) * size_t(P)];
+        const glm::vec3* px = &pages[size_t(page) * size_t(P) * size_t(P)];
         float fx = std::clamp(st.x, 0.0f, 1.0f) * float(P) - 0.5f, fy = std::clamp(st.y, 0.0f, 1.0f) * float(P) - 0.5f;
         int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
         float ax = fx - float(x0), ay = fy - float(y0);
@@ -92,7 +122,8 @@ private:
             const PreviewStage& s = m.stages[i];
             glm::vec4 texel(1);
             if (s.lightmap) {
-                texel = glm::vec4(lightmapAt(surf.lightmapNum, lst), 1);
+                if (m.bump && lighting_.rnm()) texel = glm::vec4(bumpedLightAt(surf.lightmapNum, lst, m, st, footprint), 1);
+                else texel = glm::vec4(lightmapAt(surf.lightmapNum, lst), 1);
             } else if (s.image) {
                 glm::vec2 uv = st;
                 if (s.environment) {
