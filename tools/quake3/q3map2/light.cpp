@@ -380,6 +380,15 @@ private:
 void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, const BspTree& tree,
                 ThreadPool& pool, Log& log, LightRun& run) {
     run.settings = resolveSurfaceSettings(in, opt, world.sampleSize, log);
+    if (opt.rnm) {
+        size_t bumped = 0, vertexBumped = 0;
+        for (const SurfaceSettings& ss : run.settings) {
+            bumped += ss.bumped;
+            vertexBumped += ss.bumped && ss.lighting == SurfaceLighting::Vertex;
+        }
+        log.info(format("rnm: %zu bumped surfaces (%zu vertex lit) get basis light", bumped, vertexBumped));
+        run.summary.addCount("bumped surfaces", bumped);
+    }
     std::vector<Vec3f> shadingNormals = smoothNormals(in.bsp, run.settings);
     run.layout = layoutLightmaps(in.bsp, run.settings, opt, log, &shadingNormals);
     LightmapLayout& layout = run.layout;
