@@ -92,3 +92,4 @@ target_compile_definitions(preview_pictures_test PRIVATE PREVIEW_OUTPUT_DIR="${C
 add_dependencies(preview_pictures_test q3map2)
 q3_test(rnm_test LABEL unit SOURCES rnm_test.cpp)
 add_dependencies(rnm_test q3map2)
+q3_test(ambient_cube_test LABEL unit SOURCES ambient_cube_test.cpp)

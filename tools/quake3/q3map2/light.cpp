@@ -621,6 +621,13 @@ int lightMain(const CommandLine& cl, Log& log) {
     log.info(format("wrote %s: %zu lightmap pages (%.1f%% of texels used; %zu uniform collapsed, %zu shared)%s",
                     in.paths.bsp.string().c_str(), run.stored.pages.size(), 100.0 * run.stored.packingRatio(),
                     run.stored.collapsedUniform, run.stored.shared, run.external() ? ", external" : ""));
+    if (opt.hdr) {
+        const std::filesystem::path dir = in.paths.bsp.parent_path() / in.paths.name;
+        log.info(format("HDR sidecars in %s%s", dir.string().c_str(),
+                        opt.ioq3Hdr ? "; ioquake3 opengl2 (r_hdr 1) reads its lm_NNNN.hdr, lightgrid.raw and vertlight.raw "
+                                      "there only as loose files (not from a pk3)"
+                                    : ""));
+    }
     log.info(run.summary.text());
     noteStaleAas(in.paths.bsp, log);
     return 0;
@@ -661,6 +668,20 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOp
     files.add(in.paths.bsp, serializeBsp(run.bsp));
     files.commit();
 }
+
+namespace {
+
+std::vector<uint8_t> rawFloats(const std::vector<float>& v) {
+    std::vector<uint8_t> out(v.size() * 4);
+    for (size_t i = 0; i < v.size(); ++i) {
+        uint32_t u;
+        std::memcpy(&u, &v[i], 4);
+        for (int b = 0; b < 4; ++b) out[i * 4 + size_t(b)] = uint8_t(u >> (8 * b));
+    }
+    return out;
+}
+
+}  // namespace
 
 std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run, const LightOptions& opt) {
     std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
@@ -731,6 +752,42 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
         grid.push_back(g.valid ? 1.0f : 0.0f);
     }
     out.emplace_back("lightgrid.q3lf", encodeFloatSidecar("GRID", 10, grid));
+    // The ambient cubes: six RGB faces per grid point, then 1 for a point
+    // lit where it stands or 0 for one in solid (its cube from neighbours).
+    std::vector<float> cubes;
+    cubes.reserve(run.grid.size() * 19);
+    for (const GridSample& g : run.grid) {
+        for (const glm::vec3& f : g.cube)
+            for (int c = 0; c < 3; ++c) cubes.push_back(f[c] / 255.0f);
+        cubes.push_back(g.valid ? 1.0f : 0.0f);
+    }
+    out.emplace_back("lightgrid_cube.q3lf", encodeFloatSidecar("CUBE", 19, cubes));
+    if (opt.ioq3Hdr) {
+        // ioquake3 opengl2 (r_hdr 1): raw little-endian floats on the byte
+        // scale, sized exactly as its loader demands.
+        std::vector<float> gridRaw(run.grid.size() * 6, 0.0f);
+        for (size_t i = 0; i < run.grid.size(); ++i) {
+            const GridSample& g = run.grid[i];
+            if (!g.valid) continue;
+            for (int c = 0; c < 3; ++c) {
+                gridRaw[i * 6 + size_t(c)] = g.ambient[c] * opt.gridScale * opt.gridAmbientScale;
+                gridRaw[i * 6 + 3 + size_t(c)] = g.directed[c] * opt.gridScale;
+            }
+        }
+        out.emplace_back("lightgrid.raw", rawFloats(gridRaw));
+        std::vector<float> vertRaw(run.vertexes.light.size() * 3, 0.0f);
+        for (size_t si = 0; si < run.bsp.surfaces.size(); ++si) {
+            const BspSurface& s = run.bsp.surfaces[si];
+            const SurfaceSettings* ss = si < run.settings.size() ? &run.settings[si] : nullptr;
+            const float scale = (ss && ss->shader ? ss->shader->vertexScale : 1.0f) * opt.vertexScale;
+            for (int k = 0; k < s.numVerts; ++k) {
+                const size_t v = size_t(s.firstVert + k);
+                if (v >= run.vertexes.light.size()) continue;
+                for (int c = 0; c < 3; ++c) vertRaw[v * 3 + size_t(c)] = run.vertexes.light[v][c] * scale;
+            }
+        }
+        out.emplace_back("vertlight.raw", rawFloats(vertRaw));
+    }
     return out;
 }
 

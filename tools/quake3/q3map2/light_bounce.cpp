@@ -23,7 +23,7 @@ std::optional<BounceSettings> BounceSettings::from(const LightOptions& opt) {
     return b;
 }
 
-glm::vec3 BouncedLight::atPoint(const glm::vec3& point, const LightmapLayout& layout, const Bsp& bsp,
+GridBounceSample BouncedLight::atPoint(const glm::vec3& point, const LightmapLayout& layout, const Bsp& bsp,
                                 const TraceScene& scene) const {
     static const std::vector<glm::vec3> directions = [] {
         // 162 directions over the sphere (two hemispheres of 81).
@@ -39,7 +39,9 @@ glm::vec3 BouncedLight::atPoint(const glm::vec3& point, const LightmapLayout& la
         }
         return all;
     }();
-    return gatherAtPoint(set, exitance, layout, bsp, scene, directions, point);
+    GridBounceSample out;
+    out.mean = gatherAtPoint(set, exitance, layout, bsp, scene, directions, point, &out.cube);
+    return out;
 }
 
 std::unique_ptr<BouncedLight> bouncePass(const LightInputs& in, const std::vector<SurfaceSettings>& settings,

@@ -14,6 +14,7 @@
 #include "light_options.h"
 #include "light_store.h"
 #include "lightmaps_ydnar.h"
+#include "light_grid.h"
 #include "radiosity_patches.h"
 #include "radiosity_solver.h"
 
@@ -33,9 +34,11 @@ struct BounceSettings {
 struct BouncedLight {
     PatchSet set;
     std::vector<glm::vec3> exitance;  // per patch: reflectivity times all light received
-    // Bounced light arriving at a point in space, averaged over orientations.
-    glm::vec3 atPoint(const glm::vec3& point, const LightmapLayout& layout, const Bsp& bsp,
-                      const TraceScene& scene) const;
+    // Bounced light arriving at a point in space, averaged over orientations,
+    // and what a surface facing each axis direction receives (an ambient
+    // cube), from the same 162 rays.
+    GridBounceSample atPoint(const glm::vec3& point, const LightmapLayout& layout, const Bsp& bsp,
+                             const TraceScene& scene) const;
 };
 
 struct BounceStats {

@@ -33,6 +33,47 @@ GridLayout layoutGrid(const Bsp& bsp, const glm::vec3& requestedSize) {
     return g;
 }
 
+glm::vec3 evaluateCube(const AmbientCube& cube, const glm::vec3& n) {
+    glm::vec3 c(0);
+    for (int a = 0; a < 3; ++a) c += cube[size_t(2 * a + (n[a] < 0 ? 1 : 0))] * (n[a] * n[a]);
+    return c;
+}
+
+void fillSolidCubes(const GridLayout& grid, std::vector<GridSample>& samples, int passes) {
+    const int bx = grid.bounds[0], by = grid.bounds[1], bz = grid.bounds[2];
+    std::vector<uint8_t> known(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i) known[i] = samples[i].valid;
+    for (int pass = 0; pass < passes; ++pass) {
+        std::vector<std::pair<size_t, AmbientCube>> filled;
+        for (int z = 0; z < bz; ++z)
+            for (int y = 0; y < by; ++y)
+                for (int x = 0; x < bx; ++x) {
+                    const size_t i = (size_t(z) * size_t(by) + size_t(y)) * size_t(bx) + size_t(x);
+                    if (known[i]) continue;
+                    AmbientCube sum{};
+                    int n = 0;
+                    const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+                    for (const auto& o : d) {
+                        int xx = x + o[0], yy = y + o[1], zz = z + o[2];
+                        if (xx < 0 || yy < 0 || zz < 0 || xx >= bx || yy >= by || zz >= bz) continue;
+                        const size_t j = (size_t(zz) * size_t(by) + size_t(yy)) * size_t(bx) + size_t(xx);
+                        if (!known[j]) continue;
+                        for (size_t f = 0; f < 6; ++f) sum[f] += samples[j].cube[f];
+                        ++n;
+                    }
+                    if (n == 0) continue;
+                    for (auto& f : sum) f /= float(n);
+                    filled.emplace_back(i, sum);
+                }
+        if (filled.empty()) break;
+        for (const auto& [i, cube] : filled) {
+            samples[i].cube = cube;
+            samples[i].cubeFilled = true;
+            known[i] = 1;
+        }
+    }
+}
+
 void normalToLatLong(const glm::vec3& n, uint8_t out[2]) {
     if (n.x == 0 && n.y == 0) {
         out[0] = n.z > 0 ? 0 : 128;
@@ -124,6 +165,14 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             float l = glm::length(dirSum);
             glm::vec3 mainDir = l > 0 ? dirSum / l : glm::vec3(0, 0, 1);
             g.ambient = ambient;
+            // The cube: each arrival on the faces its direction looks through.
+            AmbientCube& cube = g.cube;
+            cube.fill(ambient);
+            for (const auto& c : contribs)
+                for (int a = 0; a < 3; ++a) {
+                    float t = c.dir[a];
+                    cube[size_t(2 * a + (t < 0 ? 1 : 0))] += c.color * std::fabs(t);
+                }
             for (const auto& c : contribs) {
                 // (a dot of two unit vectors may round past 1; the ambient
                 // share 1 - d must not go negative)
@@ -132,8 +181,13 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 g.directed += c.color * d;
                 g.ambient += c.color * (0.25f * (1.0f - d));
             }
-            if (bounce) g.ambient += bounce(origins[num - begin]);
+            if (bounce) {
+                GridBounceSample b = bounce(origins[num - begin]);
+                g.ambient += b.mean;
+                for (size_t f = 0; f < 6; ++f) cube[f] += b.cube[f];
+            }
             g.ambient = glm::max(g.ambient, minGridLight);
+            for (auto& f : cube) f = glm::max(f, minGridLight);
             g.dir = mainDir;
         };
         // Lights no point of this block can receive are dropped from its
@@ -178,6 +232,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
         }
         progress.advance(end - begin);
     });
+    fillSolidCubes(grid, out);
     return out;
 }
 

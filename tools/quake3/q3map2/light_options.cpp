@@ -244,8 +244,11 @@ std::vector<Setting> buildTable() {
     // This build's own.
     add(S(kOwn, {"-hdr"}, Flag, "off", "",
           "also write HDR lightmaps (OpenEXR, RGBE32) and HDR vertex and grid light (docs/formats.md)", SET_TRUE(hdr)));
-    add(S(kOwn, {"-ioq3hdr"}, Flag, "off", "", "with -hdr, also ioquake3 opengl2's maps/<map>/lm_NNNN.hdr",
+    add(S(kOwn, {"-ioq3hdr"}, Flag, "on with -hdr", "",
+          "-hdr and ioquake3 opengl2's files: maps/<map>/lm_NNNN.hdr, lightgrid.raw, vertlight.raw (docs/ambient-cubes.md)",
           [](LightOptions& o, const Args&) { o.hdr = o.ioq3Hdr = true; }));
+    add(S(kOwn, {"-noioq3hdr"}, Flag, "off", "", "with -hdr, leave out ioquake3 opengl2's files",
+          [](LightOptions& o, const Args&) { o.ioq3Hdr = false; }));
     add(S(kOwn, {"-trace"}, Word, "embree", "embree|native", "ray tracer: Embree, or this project's own BVH",
           nullptr));
     add(S(kOwn, {"-rnm"}, Flag, "off", "",

@@ -68,7 +68,7 @@ struct LightOptions {
     int bounceRays = 256;             // rays per patch for the transfers
     // This build's own.
     bool hdr = false;
-    bool ioq3Hdr = false;  // also write ioquake3's maps/<map>/lm_NNNN.hdr
+    bool ioq3Hdr = true;   // with hdr: ioquake3 opengl2's lm_NNNN.hdr, lightgrid.raw, vertlight.raw
     bool rnm = false;      // -rnm: basis lightmaps for bumped surfaces (implies hdr)
     TraceBackendKind trace = TraceBackendKind::Embree;
     // Not an option: keep every stage of the stores after the run (tests and

@@ -122,7 +122,7 @@ void gatherToVertexes(const PatchSet& set, const std::vector<glm::vec3>& patchLi
 
 glm::vec3 gatherAtPoint(const PatchSet& set, const std::vector<glm::vec3>& exitance, const LightmapLayout& layout,
                         const Bsp& bsp, const TraceScene& scene, const std::vector<glm::vec3>& directions,
-                        const glm::vec3& point) {
+                        const glm::vec3& point, std::array<glm::vec3, 6>* cube) {
     std::vector<Ray> rays(directions.size());
     std::vector<Hit> hits(directions.size());
     for (size_t k = 0; k < directions.size(); ++k) {
@@ -133,13 +133,23 @@ glm::vec3 gatherAtPoint(const PatchSet& set, const std::vector<glm::vec3>& exita
     }
     scene.closestHitBatch(rays, TraceSet::Opaque, hits);
     glm::vec3 sum(0);
+    std::array<glm::vec3, 6> faces{};
     for (size_t k = 0; k < hits.size(); ++k) {
         if (!hits[k].hit) continue;
         int32_t p = patchAt(set, layout, bsp, scene.geometry(), hits[k].triangle, point + directions[k] * hits[k].t);
         if (p < 0 || glm::dot(directions[k], set.patches[size_t(p)].normal) >= 0) continue;
-        sum += exitance[size_t(p)];
+        const glm::vec3& m = exitance[size_t(p)];
+        sum += m;
+        if (cube)
+            for (int a = 0; a < 3; ++a) {
+                float t = directions[k][a];
+                faces[size_t(2 * a + (t < 0 ? 1 : 0))] += m * std::fabs(t);
+            }
     }
-    return sum / float(std::max<size_t>(1, directions.size()));
+    const float n = float(std::max<size_t>(1, directions.size()));
+    if (cube)
+        for (size_t f = 0; f < 6; ++f) (*cube)[f] = faces[f] * (4.0f / n);
+    return sum / n;
 }
 
 }  // namespace q3

@@ -6,6 +6,7 @@
 // a point in space (a grid cell) the mean light the patches around it send.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -33,8 +34,11 @@ void gatherToVertexes(const PatchSet& set, const std::vector<glm::vec3>& patchLi
 // The light the patches send towards `point`, averaged over `directions`
 // (unit vectors over the whole sphere): what a surface at the point receives
 // from bounced light on average over its orientations.
+// `cube` (optional) gets, per axis direction (+X, -X, +Y, -Y, +Z, -Z), the
+// irradiance a surface facing it receives: (4 / N) sum of exitance times
+// max(0, direction . axis) over the N uniform directions.
 glm::vec3 gatherAtPoint(const PatchSet& set, const std::vector<glm::vec3>& exitance, const LightmapLayout& layout,
                         const Bsp& bsp, const TraceScene& scene, const std::vector<glm::vec3>& directions,
-                        const glm::vec3& point);
+                        const glm::vec3& point, std::array<glm::vec3, 6>* cube = nullptr);
 
 }  // namespace q3
