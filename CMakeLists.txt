@@ -25,6 +25,8 @@ find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Assimp reads misc_model models (md3, ase, lwo, obj).
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR>=3)
 if(Q3L_WITH_EMBREE)
   find_package(embree 3 QUIET)

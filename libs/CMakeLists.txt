@@ -14,8 +14,8 @@ add_library(q3bsp STATIC
   bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/winding.cpp bsp/bsp_tree.cpp bsp/lightmap_metrics.cpp)
 target_link_libraries(q3bsp PUBLIC glm::glm)
 
-add_library(q3map STATIC map/map_file.cpp model/obj_model.cpp)
-target_link_libraries(q3map PUBLIC q3common glm::glm)
+add_library(q3map STATIC map/map_file.cpp model/model_file.cpp)
+target_link_libraries(q3map PUBLIC q3common glm::glm PRIVATE PkgConfig::ASSIMP)
 target_link_libraries(q3bsp PUBLIC q3common)
 
 add_library(q3vfs STATIC vfs/vfs.cpp)

@@ -15,7 +15,7 @@
 #include "command_line.h"
 #include "common/strings.h"
 #include "map/map_file.h"
-#include "model/obj_model.h"
+#include "model/model_file.h"
 #include "support/test_support.h"
 
 using namespace q3;
@@ -249,16 +249,29 @@ TEST(BspStage, PatchesKeepTheirControlGridAndBounds) {
     EXPECT_GT(b.drawVerts[size_t(ps->firstVert + 4)].normal.z, 0.99f);
 }
 
-TEST(ObjModel, ParsesFacesIntoTrianglesByMaterial) {
-    Model m = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\nusemtl a\nf 1/1 2/2 3/2 4/1\n"
-                       "usemtl b\nf -1 -2 -3\n",
-                       "m.obj");
+namespace {
+std::vector<uint8_t> bytesOf(const std::string& s) { return std::vector<uint8_t>(s.begin(), s.end()); }
+}  // namespace
+
+TEST(ModelFile, ReadsObjFacesIntoTrianglesByMaterial) {
+    Model m = loadModel(bytesOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\nusemtl a\nf 1/1 2/2 3/2 4/1\n"
+                                "usemtl b\nf -1 -2 -3\n"),
+                        "m.obj");
     ASSERT_EQ(m.surfaces.size(), 2u);
-    EXPECT_EQ(m.surfaces[0].material, "a");
-    EXPECT_EQ(m.surfaces[0].indexes.size(), 6u);
-    EXPECT_FLOAT_EQ(m.surfaces[0].verts[1].st.y, 0.0f);  // t flipped: 1 - 1
-    EXPECT_EQ(m.surfaces[1].verts[0].xyz, glm::vec3(0, 1, 0));
-    EXPECT_THROW(parseObj("v 0 0 0\nf 1 2 3\n", "bad.obj"), ModelError);
+    const ModelSurface& a = m.surfaces[0].material == "a" ? m.surfaces[0] : m.surfaces[1];
+    const ModelSurface& b = m.surfaces[0].material == "a" ? m.surfaces[1] : m.surfaces[0];
+    EXPECT_EQ(a.material, "a");
+    EXPECT_EQ(b.material, "b");
+    EXPECT_EQ(a.indexes.size(), 6u);
+    // The quad's corner with vt 1 1 has t flipped to 1 - 1 = 0.
+    bool sawFlipped = false;
+    for (const ModelVertex& v : a.verts)
+        if (v.xyz == glm::vec3(1, 0, 0)) sawFlipped = v.st.y == 0.0f && v.st.x == 1.0f;
+    EXPECT_TRUE(sawFlipped);
+    EXPECT_EQ(b.indexes.size(), 3u);
+    EXPECT_THROW(loadModel(bytesOf("v 0 0 0\nf 1 2 3\n"), "bad.obj"), ModelError);
+    EXPECT_THROW(loadModel(bytesOf("not a model at all"), "bad.md3"), ModelError);
+    EXPECT_THROW(loadModel({}, "empty.obj"), ModelError);
 }
 
 TEST(SrfFile, WrittenTextReadsBack) {

@@ -8,7 +8,7 @@
 #include "bsp/patch_mesh.h"
 #include "bsp_texture.h"
 #include "common/strings.h"
-#include "model/obj_model.h"
+#include "model/model_file.h"
 
 namespace q3 {
 
@@ -130,9 +130,10 @@ void buildModelSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Vfs& 
             log.warning(where + ": no \"model\" key; skipped");
             continue;
         }
-        if (extensionOf(path) != ".obj") {
-            log.warning(format("%s: model %s: only .obj models are read by this BSP stage; skipped", where.c_str(),
-                               path.c_str()));
+        const std::string ext = toLower(extensionOf(path));
+        if (ext != ".obj" && ext != ".md3" && ext != ".ase" && ext != ".lwo") {
+            log.warning(format("%s: model %s: this BSP stage reads .md3, .ase, .lwo and .obj models; skipped",
+                               where.c_str(), path.c_str()));
             continue;
         }
         auto bytes = vfs.read(path);
@@ -142,7 +143,7 @@ void buildModelSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Vfs& 
         }
         Model model;
         try {
-            model = parseObj(std::string(bytes->begin(), bytes->end()), path);
+            model = loadModel(*bytes, path);
         } catch (const ModelError& err) {
             log.warning(format("%s: %s; skipped", where.c_str(), err.what()));
             continue;
@@ -182,7 +183,7 @@ void buildModelSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Vfs& 
             // model do not land on the same luxels.
             BuildSurface groups[6];
             for (size_t t = 0; t + 2 < ms.indexes.size(); t += 3) {
-                // OBJ faces turn counter-clockwise seen from the front; the
+                // Model faces turn counter-clockwise seen from the front; the
                 // engine's turn clockwise, so each triangle is reversed.
                 uint32_t tri[3] = {ms.indexes[t], ms.indexes[t + 2], ms.indexes[t + 1]};
                 glm::dvec3 pos[3];
