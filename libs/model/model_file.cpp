@@ -43,7 +43,7 @@ std::map<std::string, std::string> md3Shaders(const std::vector<uint8_t>& b) {
     size_t at = size_t(std::max(0, offset));
     for (int32_t s = 0; s < surfaces && s < 4096; ++s) {
         int32_t shaders = 0, ofsShaders = 0, ofsEnd = 0;
-        if (!readAt(b, at + 76, shaders) || !readAt(b, at + 96, ofsShaders) || !readAt(b, at + 104, ofsEnd)) break;
+        if (!readAt(b, at + 76, shaders) || !readAt(b, at + 92, ofsShaders) || !readAt(b, at + 104, ofsEnd)) break;
         std::string name = fixedString(b, at + 4, 64);
         if (shaders > 0 && ofsShaders > 0) out[name] = fixedString(b, at + size_t(ofsShaders), 64);
         if (ofsEnd <= 0) break;

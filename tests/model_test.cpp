@@ -1,0 +1,172 @@
+// misc_model models from the game: an md3 from OpenArena's pk3 loads with
+// its own vertex positions, triangles and shader paths (checked against the
+// md3's bytes read here), and the BSP stage places it by origin, angle and
+// modelscale as q3map2 does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "bsp/bsp_file.h"
+#include "common/log.h"
+#include "common/strings.h"
+#include "model/model_file.h"
+#include "support/sample_maps.h"
+#include "support/test_support.h"
+#include "vfs/vfs.h"
+
+using namespace q3;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kGargoyle = "models/mapobjects/czest2ctf/gargoyle.md3";
+
+// The first frame of an md3, read straight from its bytes: per surface its
+// shader, vertex positions (1/64 unit steps) and triangle count.
+struct Md3Surface {
+    std::string shader;
+    std::vector<glm::vec3> xyz;
+    size_t triangles = 0;
+};
+
+std::vector<Md3Surface> readMd3(const std::vector<uint8_t>& b) {
+    auto i32 = [&](size_t at) {
+        int32_t v;
+        if (at + 4 > b.size()) throw std::runtime_error("md3 too short");
+        std::memcpy(&v, &b[at], 4);
+        return v;
+    };
+    std::vector<Md3Surface> out;
+    size_t at = size_t(i32(100));
+    for (int32_t s = 0; s < i32(84); ++s) {
+        Md3Surface m;
+        m.shader = std::string(reinterpret_cast<const char*>(&b[at + size_t(i32(at + 92))]));
+        const int32_t verts = i32(at + 80), tris = i32(at + 84), ofsXyz = i32(at + 100);
+        m.triangles = size_t(tris);
+        for (int32_t v = 0; v < verts; ++v) {
+            int16_t p[3];
+            std::memcpy(p, &b.at(at + size_t(ofsXyz) + size_t(v) * 8), 6);
+            m.xyz.emplace_back(float(p[0]) / 64, float(p[1]) / 64, float(p[2]) / 64);
+        }
+        out.push_back(std::move(m));
+        at += size_t(i32(at + 104));
+    }
+    return out;
+}
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+    for (size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+    return s;
+}
+
+float nearest(const std::vector<glm::vec3>& set, const glm::vec3& p) {
+    float best = 1e30f;
+    for (const glm::vec3& q : set) best = std::min(best, glm::length(q - p));
+    return best;
+}
+
+}  // namespace
+
+TEST(ModelCorpus, AnMd3FromAPk3LoadsWithItsOwnPositionsTrianglesAndShaders) {
+    SKIP_WITHOUT_CORPUS();
+    CaptureLog log;
+    Vfs vfs = Vfs::mount({{q3test::openArenaBasePath()}, {"baseoa"}, {}}, log);
+    auto bytes = vfs.read(kGargoyle);
+    ASSERT_TRUE(bytes.has_value());
+    std::vector<Md3Surface> raw = readMd3(*bytes);
+    ASSERT_EQ(raw.size(), 2u);
+    Model m = loadModel(*bytes, kGargoyle);
+    // Both surfaces name the same shader: one model surface, all the triangles.
+    ASSERT_EQ(m.surfaces.size(), 1u);
+    EXPECT_EQ(m.surfaces[0].material, "models/mapobjects/czest2ctf/gargoyle");
+    EXPECT_EQ(m.surfaces[0].indexes.size() / 3, raw[0].triangles + raw[1].triangles);
+    std::vector<glm::vec3> all;
+    for (const Md3Surface& s : raw) all.insert(all.end(), s.xyz.begin(), s.xyz.end());
+    for (const ModelVertex& v : m.surfaces[0].verts) EXPECT_LT(nearest(all, v.xyz), 1e-4f);
+    // And every md3 vertex is there (nothing dropped or moved).
+    std::vector<glm::vec3> loaded;
+    for (const ModelVertex& v : m.surfaces[0].verts) loaded.push_back(v.xyz);
+    for (const glm::vec3& p : all) EXPECT_LT(nearest(loaded, p), 1e-4f);
+    // Normals are unit vectors; texture coordinates lie on the texture.
+    for (const ModelVertex& v : m.surfaces[0].verts) {
+        EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-3f);
+        EXPECT_GE(v.st.x, -0.01f);
+        EXPECT_LE(v.st.x, 1.01f);
+    }
+}
+
+TEST(ModelCorpus, TheBspStagePlacesAnMd3ByOriginAngleAndScale) {
+    SKIP_WITHOUT_CORPUS();
+    q3test::TempDir t;
+    fs::path maps = q3test::makeSampleGame(t.path());
+    // trisoup_room with the gargoyle in place of its crates.
+    std::ifstream in(q3test::sampleMapsDir() / "trisoup_room.map");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string map = text.str();
+    size_t first = map.find("\"classname\" \"misc_model\"");
+    ASSERT_NE(first, std::string::npos);
+    size_t open = map.rfind('{', first), close = map.find('}', first);
+    map.replace(open, close - open + 1,
+                "{\n\"classname\" \"misc_model\"\n\"origin\" \"100 50 20\"\n\"angle\" \"90\"\n\"modelscale\" \"2\"\n"
+                "\"model\" \"" + std::string(kGargoyle) + "\"\n}");
+    size_t second = map.find("\"classname\" \"misc_model\"", map.find(kGargoyle));
+    ASSERT_NE(second, std::string::npos);
+    open = map.rfind('{', second);
+    close = map.find('}', second);
+    map.erase(open, close - open + 1);
+    q3test::writeFile(maps / "gargoyle.map", std::vector<uint8_t>(map.begin(), map.end()));
+    auto r = q3test::runCommand({Q3MAP2_BINARY, "-fs_basepath", q3test::openArenaBasePath().string(), "-fs_game",
+                                 "baseoa", "-bsp", (maps / "gargoyle.map").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("gargoyle.md3 not found"), std::string::npos) << r.output;
+    Bsp bsp = readBspFile(maps / "gargoyle.bsp");
+    CaptureLog log;
+    Vfs vfs = Vfs::mount({{q3test::openArenaBasePath()}, {"baseoa"}, {}}, log);
+    std::vector<glm::vec3> expected;
+    size_t triangles = 0;
+    for (const Md3Surface& s : readMd3(*vfs.read(kGargoyle))) {
+        triangles += s.triangles;
+        for (const glm::vec3& v : s.xyz) expected.push_back(glm::vec3(-v.y, v.x, v.z) * 2.0f + glm::vec3(100, 50, 20));
+    }
+    size_t placed = 0, soupTriangles = 0;
+    for (const BspSurface& s : bsp.surfaces) {
+        if (bsp.shaders[size_t(s.shaderNum)].nameString() != "models/mapobjects/czest2ctf/gargoyle") continue;
+        EXPECT_EQ(s.surfaceType, SurfaceTriangles);
+        soupTriangles += size_t(s.numIndexes / 3);
+        for (int k = 0; k < s.numVerts; ++k) {
+            const Vec3f& p = bsp.drawVerts[size_t(s.firstVert + k)].xyz;
+            EXPECT_LT(nearest(expected, glm::vec3(p.x, p.y, p.z)), 0.01f);
+            ++placed;
+        }
+    }
+    EXPECT_GT(placed, 100u);
+    EXPECT_EQ(soupTriangles, triangles);  // every triangle, none lost to degenerate culling
+}
+
+TEST(ModelCorpus, AMissingOrBrokenModelIsNamedAndTheCompileGoesOn) {
+    q3test::TempDir t;
+    fs::path maps = q3test::makeSampleGame(t.path());
+    std::ifstream in(q3test::sampleMapsDir() / "trisoup_room.map");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string map = text.str();
+    map = replaceAll(map, "models/samples/crate.obj", "models/samples/broken.md3");
+    q3test::writeFile(t / "baseq3" / "models" / "samples" / "broken.md3", std::vector<uint8_t>{'I', 'D', 'P', '3', 1, 2});
+    q3test::writeFile(maps / "broken.map", std::vector<uint8_t>(map.begin(), map.end()));
+    auto r = q3test::runCommand({Q3MAP2_BINARY, "-bsp", (maps / "broken.map").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("models/samples/broken.md3"), std::string::npos) << r.output;
+    EXPECT_NE(toLower(r.output).find("warning"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(maps / "broken.bsp"));
+    map = replaceAll(map, "models/samples/broken.md3", "models/samples/missing.md3");
+    q3test::writeFile(maps / "missing.map", std::vector<uint8_t>(map.begin(), map.end()));
+    r = q3test::runCommand({Q3MAP2_BINARY, "-bsp", (maps / "missing.map").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("models/samples/missing.md3 not found"), std::string::npos) << r.output;
+}
