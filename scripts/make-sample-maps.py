@@ -185,6 +185,14 @@ def main(outdir):
         [("classname", "light"), ("origin", "100 0 192"), ("light", "200")],
         player((-160, 160, 32))])
 
+    maps["md3_statue"] = ("A statue OpenArena ships (misc_model, md3 from pak0.pk3, found through -fs_basepath)\n"
+                          "// standing on the floor of a room, a vertex-lit triangle soup, lit by one light.", [],
+                          room((-256, -256, 0), (256, 256, 320), W, F), [
+        [("classname", "misc_model"), ("origin", "0 0 81"), ("angle", "45"),
+         ("model", "models/mapobjects/kit89-models/liz-statue/liz-statue.md3")],
+        [("classname", "light"), ("origin", "150 -150 250"), ("light", "1000")],
+        player((-192, -192, 32))])
+
     cb = room((-128, -128, 0), (128, 128, 256),
               {"-x": "samples/white", "+x": "samples/white", "-y": "samples/red", "+y": "samples/green",
                "-z": "samples/white", "+z": "samples/white"})

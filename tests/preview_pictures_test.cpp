@@ -78,12 +78,19 @@ TEST_P(PreviewPictures, MatchTheBaseline) {
     auto view = q3test::readPreviewView(q3test::sampleMapsDir() / (name + ".points"));
     ASSERT_TRUE(view.has_value()) << name << ".points has no camera line";
     const fs::path map = *mapsDir_ / (name + ".map"), bsp = *mapsDir_ / (name + ".bsp");
-    auto r = q3test::runCommand({Q3MAP2_BINARY, "-bsp", map.string()});
+    // A map with OpenArena's models finds them through its common options.
+    const std::vector<std::string> game = q3test::sampleMapGameArgs(name, dir_->path());
+    if (!game.empty() && q3test::openArenaBasePath().empty()) GTEST_SKIP() << name << " needs the OpenArena packages";
+    auto withGame = [&](std::vector<std::string> args) {
+        args.insert(args.begin() + 1, game.begin(), game.end());
+        return args;
+    };
+    auto r = q3test::runCommand(withGame({Q3MAP2_BINARY, "-bsp", map.string()}));
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    r = q3test::runCommand({Q3MAP2_BINARY, "-threads", "2", "-light", "-rnm", bsp.string()});
+    r = q3test::runCommand(withGame({Q3MAP2_BINARY, "-threads", "2", "-light", "-rnm", bsp.string()}));
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const fs::path shot = *mapsDir_ / (name + ".png");
-    std::vector<std::string> cmd = {Q3MAP2_BINARY, "-threads", "2", "-preview", "-camera"};
+    std::vector<std::string> cmd = withGame({Q3MAP2_BINARY, "-threads", "2", "-preview", "-camera"});
     for (float v : view->camera) cmd.push_back(std::to_string(v));
     cmd.insert(cmd.end(), view->options.begin(), view->options.end());
     cmd.insert(cmd.end(), {bsp.string(), shot.string()});

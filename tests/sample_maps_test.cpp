@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 #include "bsp/bsp_file.h"
 #include "bsp/srf_file.h"
@@ -40,10 +41,27 @@ protected:
     // Compiles the map once per test; returns the BSP path.
     fs::path compile(const std::string& name) {
         fs::path map = *mapsDir_ / (name + ".map");
-        auto r = q3test::runCommand({Q3MAP2_BINARY, "-bsp", map.string()});
+        std::vector<std::string> cmd = {Q3MAP2_BINARY};
+        for (const std::string& a : gameArgs(name)) cmd.push_back(a);
+        cmd.insert(cmd.end(), {"-bsp", map.string()});
+        auto r = q3test::runCommand(cmd);
         EXPECT_EQ(r.exitCode, 0) << r.output;
-        EXPECT_EQ(q3::toLower(r.output).find("warning"), std::string::npos) << r.output;
+        EXPECT_EQ(q3::toLower(withoutGameWarnings(r.output)).find("warning"), std::string::npos) << r.output;
         return *mapsDir_ / (name + ".bsp");
+    }
+    // A map that uses OpenArena's files: its common options (skipped, by
+    // the caller, when the packages are missing).
+    static std::vector<std::string> gameArgs(const std::string& name) { return q3test::sampleMapGameArgs(name, gameRoot()); }
+    // OpenArena's own scripts have a faulty line or two the stage warns about.
+    static std::string withoutGameWarnings(const std::string& out) {
+        std::string kept, line;
+        std::istringstream in(out);
+        while (std::getline(in, line))
+            if (line.find(".pk3:scripts/") == std::string::npos) kept += line + "\n";
+        return kept;
+    }
+    bool skipWithoutGame(const std::string& name) {
+        return !gameArgs(name).empty() && q3test::openArenaBasePath().empty();
     }
     static fs::path gameRoot() { return dir_->path(); }
     static q3test::TempDir* dir_;
@@ -58,6 +76,7 @@ float mean(const glm::vec3& v) { return (v.x + v.y + v.z) / 3.0f; }
 
 TEST_P(SampleMaps, CompilesToASoundBsp) {
     const std::string name = GetParam();
+    if (skipWithoutGame(name)) GTEST_SKIP() << name << " needs the OpenArena packages";
     fs::path bspPath = compile(name);
     Bsp bsp = readBspFile(bspPath);
     BspCheck check = checkBsp(bsp, bspPath.string());
@@ -139,11 +158,12 @@ TEST_P(SampleMaps, CompilesToASoundBsp) {
 
 TEST_P(SampleMaps, NamedLuxelsMatchAnalyticValuesAndBaselines) {
     const std::string name = GetParam();
+    if (skipWithoutGame(name)) GTEST_SKIP() << name << " needs the OpenArena packages";
     fs::path bspPath = compile(name);
     auto checks = q3test::readPointChecks(q3test::sampleMapsDir() / (name + ".points"));
     ASSERT_FALSE(checks.empty());
     for (const auto& [set, options] : kOptionSets) {
-        q3test::LitMap lit = q3test::lightMap(bspPath, options, 2, gameRoot());
+        q3test::LitMap lit = q3test::lightMap(bspPath, options, 2, gameRoot(), gameArgs(name));
         for (const q3test::PointCheck& c : checks) {
             if (c.set != "all" && c.set != set) continue;
             auto p = q3test::probeLuxel(lit.run, lit.run.bsp, c.point, c.normal);
@@ -166,8 +186,9 @@ TEST_P(SampleMaps, LitMapLoadsInTheDedicatedServer) {
     if (!fs::exists(server))
         GTEST_SKIP() << "openarena-server is not installed (scripts/install-deps.sh installs it)";
     const std::string name = GetParam();
+    if (skipWithoutGame(name)) GTEST_SKIP() << name << " needs the OpenArena packages";
     fs::path bspPath = compile(name);
-    q3test::LitMap lit = q3test::lightMap(bspPath, "-fast", 2, gameRoot());
+    q3test::LitMap lit = q3test::lightMap(bspPath, "-fast", 2, gameRoot(), gameArgs(name));
     q3test::TempDir home;
     fs::create_directories(home.path() / "baseoa" / "maps");
     q3test::writeFile(home.path() / "baseoa" / "maps" / (name + ".bsp"), serializeBsp(lit.run.bsp));

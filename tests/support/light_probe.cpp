@@ -20,11 +20,16 @@ std::optional<LuxelProbe> probeLuxel(const LightRun& run, const Bsp&, const glm:
 }
 
 LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options, unsigned threads,
-                const std::filesystem::path& basePath) {
+                const std::filesystem::path& basePath, const std::vector<std::string>& gameArgs) {
     LitMap m;
     CaptureLog log;
     CommonOptions common;
     common.game.basePaths = {basePath.empty() ? bspPath.parent_path().parent_path().parent_path() : basePath};
+    if (!gameArgs.empty()) common.game.basePaths.clear();
+    for (size_t i = 0; i + 1 < gameArgs.size(); i += 2) {
+        if (gameArgs[i] == "-fs_basepath") common.game.basePaths.emplace_back(gameArgs[i + 1]);
+        else if (gameArgs[i] == "-fs_game") common.game.fsGames.push_back(gameArgs[i + 1]);
+    }
     m.inputs = loadLightInputs(bspPath, common, log);
     std::vector<std::string> args;
     std::istringstream ss(options);

@@ -30,7 +30,9 @@ struct LitMap {
     q3::LightInputs inputs;
     q3::LightRun run;
 };
+// `gameArgs`: "-fs_basepath DIR" and "-fs_game NAME" pairs (sampleMapGameArgs)
+// that replace the base path with their own.
 LitMap lightMap(const std::filesystem::path& bsp, const std::string& options, unsigned threads = 2,
-                const std::filesystem::path& basePath = {});
+                const std::filesystem::path& basePath = {}, const std::vector<std::string>& gameArgs = {});
 
 }  // namespace q3test

@@ -1,5 +1,7 @@
 #include "support/sample_maps.h"
 
+#include "support/test_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -46,7 +48,7 @@ std::vector<PointCheck> readPointChecks(const fs::path& file) {
         std::istringstream ss(line);
         PointCheck c;
         if (!(ss >> c.name)) continue;
-        if (c.name == "camera") continue;  // the picture check's camera (readPreviewView)
+        if (c.name == "camera" || c.name == "game") continue;  // readPreviewView, sampleMapGame
         c.line = n;
         if (!(ss >> c.point.x >> c.point.y >> c.point.z >> c.normal.x >> c.normal.y >> c.normal.z >> c.set >>
               c.tolerance >> c.kind))
@@ -81,6 +83,21 @@ float expectedValue(const PointCheck& c, const glm::vec3& origin, const glm::vec
     throw std::runtime_error("unknown check kind " + c.kind);
 }
 
+
+std::vector<std::string> sampleMapGameArgs(const std::string& name, const fs::path& gameRoot) {
+    std::ifstream in(sampleMapsDir() / (name + ".points"));
+    std::string line;
+    while (std::getline(in, line)) {
+        if (auto h = line.find('#'); h != std::string::npos) line.resize(h);
+        std::istringstream ss(line);
+        std::string word, game;
+        if (!(ss >> word) || word != "game") continue;
+        if (!(ss >> game) || game != "openarena")
+            throw std::runtime_error(name + ".points: game " + game + ": only openarena is known");
+        return {"-fs_basepath", gameRoot.string(), "-fs_basepath", openArenaBasePath().string(), "-fs_game", "baseoa"};
+    }
+    return {};
+}
 
 std::optional<PreviewView> readPreviewView(const fs::path& file) {
     std::ifstream in(file);

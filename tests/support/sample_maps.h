@@ -49,6 +49,11 @@ struct PreviewView {
 };
 std::optional<PreviewView> readPreviewView(const std::filesystem::path& file);
 
+// The line "game openarena" of a .points file: the map uses OpenArena's
+// files (an md3 in its pk3s). Returns the common options that find them
+// beside the sample game at `gameRoot` (empty for a map that needs none).
+std::vector<std::string> sampleMapGameArgs(const std::string& name, const std::filesystem::path& gameRoot);
+
 // The value a check expects for a luxel sampled at `origin` facing `normal`.
 float expectedValue(const PointCheck& c, const glm::vec3& origin, const glm::vec3& normal);
 
