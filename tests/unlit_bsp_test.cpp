@@ -119,6 +119,10 @@ TEST(UnlitBsp, LightsLikeTheSameMapMarkedLightmapped) {
     EXPECT_NEAR(p->value.x, expected, 0.01f * expected);
 }
 
+namespace {
+float redOf(const BspDrawVert& v) { return float(v.color[0]); }
+}  // namespace
+
 TEST(UnlitBsp, SoupsAndNolightmapShadersStayVertexLit) {
     TempDir t;
     writeShaders(t.path(), kShaders);
@@ -136,18 +140,47 @@ TEST(UnlitBsp, SoupsAndNolightmapShadersStayVertexLit) {
     std::filesystem::path path = t / "baseq3/maps/vl.bsp";
     writeFile(path, serializeBsp(b));
     LitMap lit = lightMap(path, "-fast");
+    LitMap area = lightMap(path, "-fast -areavertex");
     for (size_t i : {nolightmap, soup}) {
         EXPECT_EQ(lit.run.bsp.surfaces[i].lightmapNum, kLightmapByVertex) << "surface " << i;
         EXPECT_EQ(lit.run.layout.surfaceRaw[i], -1) << "surface " << i;
         const BspSurface& s = lit.run.bsp.surfaces[i];
-        for (int v = 0; v < s.numVerts; ++v) {
-            const BspDrawVert& dv = lit.run.bsp.drawVerts[size_t(s.firstVert + v)];
-            glm::vec3 toLight = glm::vec3(0, 0, 128) - glm::vec3(dv.xyz.x, dv.xyz.y, dv.xyz.z);
+        const BspDrawVert* dvs = &lit.run.bsp.drawVerts[size_t(s.firstVert)];
+        auto pos = [&](int k) { return glm::vec3(dvs[k].xyz.x, dvs[k].xyz.y, dvs[k].xyz.z); };
+        auto irradiance = [](const glm::vec3& p) {
+            glm::vec3 toLight = glm::vec3(0, 0, 128) - p;
             float d = glm::length(toLight);
-            float expected = 300.0f * 7500.0f / (d * d) * toLight.z / d;
-            // Vertex light in bytes, truncated; the sample sits 1 unit off the surface.
-            EXPECT_NEAR(float(dv.color[0]), std::min(255.0f, expected), 1.0f + 0.03f * expected)
+            return 300.0f * 7500.0f / (d * d) * toLight.z / d;
+        };
+        for (int v = 0; v < s.numVerts; ++v) {
+            // As q3map2: the light at the vertex (the sample sits 1 unit off the surface).
+            const float atVertex = irradiance(pos(v));
+            EXPECT_NEAR(redOf(dvs[v]), std::min(255.0f, atVertex), 1.0f + 0.03f * atVertex)
                 << "surface " << i << " vertex " << v;
+            // -areavertex: a vertex stands for the part of its triangles
+            // nearer to it than to their other corners, and gets the mean
+            // light over that part, found here by a fine grid over each triangle.
+            double sum = 0;
+            int n = 0;
+            for (int t = 0; t + 2 < s.numIndexes; t += 3) {
+                const int32_t* idx = &lit.run.bsp.drawIndexes[size_t(s.firstIndex + t)];
+                int c = idx[0] == v ? 0 : idx[1] == v ? 1 : idx[2] == v ? 2 : -1;
+                if (c < 0) continue;
+                const int steps = 60;
+                for (int a = 0; a <= steps; ++a)
+                    for (int b = 0; a + b <= steps; ++b) {
+                        float w[3] = {float(a) / steps, float(b) / steps, float(steps - a - b) / steps};
+                        if (w[c] < w[(c + 1) % 3] || w[c] < w[(c + 2) % 3]) continue;
+                        sum += irradiance(pos(idx[0]) * w[0] + pos(idx[1]) * w[1] + pos(idx[2]) * w[2]);
+                        ++n;
+                    }
+            }
+            ASSERT_GT(n, 0);
+            const float expected = float(sum / n);
+            // Vertex light in bytes, truncated.
+            const BspDrawVert& av = area.run.bsp.drawVerts[size_t(s.firstVert + v)];
+            EXPECT_NEAR(redOf(av), std::min(255.0f, expected), 1.0f + 0.03f * expected)
+                << "surface " << i << " vertex " << v << " (-areavertex)";
         }
     }
     size_t lightmapped = 0;

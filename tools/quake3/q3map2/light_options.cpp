@@ -247,6 +247,10 @@ std::vector<Setting> buildTable() {
     add(S(kOwn, {"-ioq3hdr"}, Flag, "on with -hdr", "",
           "-hdr and ioquake3 opengl2's files: maps/<map>/lm_NNNN.hdr, lightgrid.raw, vertlight.raw (docs/ambient-cubes.md)",
           [](LightOptions& o, const Args&) { o.hdr = o.ioq3Hdr = true; }));
+    add(S(kOwn, {"-areavertex"}, Flag, "off", "",
+          "light each vertex of a vertex-lit surface over the part of its triangles it stands for, not at one point "
+          "beside it as q3map2 does (docs/models.md)",
+          SET_TRUE(areaVertex)));
     add(S(kOwn, {"-noioq3hdr"}, Flag, "off", "", "with -hdr, leave out ioquake3 opengl2's files",
           [](LightOptions& o, const Args&) { o.ioq3Hdr = false; }));
     add(S(kOwn, {"-trace"}, Word, "embree", "embree|native", "ray tracer: Embree, or this project's own BVH",

@@ -70,6 +70,7 @@ struct LightOptions {
     bool hdr = false;
     bool ioq3Hdr = true;   // with hdr: ioquake3 opengl2's lm_NNNN.hdr, lightgrid.raw, vertlight.raw
     bool rnm = false;      // -rnm: basis lightmaps for bumped surfaces (implies hdr)
+    bool areaVertex = false;  // -areavertex: each vertex lit over the part of its triangles it stands for
     TraceBackendKind trace = TraceBackendKind::Embree;
     // Not an option: keep every stage of the stores after the run (tests and
     // tools that compare direct light with finished light).

@@ -39,6 +39,13 @@ struct SampleLight {
         for (int i = 0; i < 3; ++i) basis[i] += o.basis[i];
         return *this;
     }
+    SampleLight operator*(float f) const {
+        SampleLight r;
+        r.color = color * f;
+        r.dir = dir * f;
+        for (int i = 0; i < 3; ++i) r.basis[i] = basis[i] * f;
+        return r;
+    }
     // Component by component, as glm divides (the flat light's rounding is
     // what it always was).
     SampleLight operator/(float f) const {
