@@ -1,0 +1,126 @@
+// Vertex light of a model soup against analytic values: an icosphere
+// (shared vertices, radial normals) under a point light; each vertex facing
+// the light gets I 7500 cos / d^2 at its position within 3% (q3map2's rule
+// samples 1 unit out along the normal, nearer the light: about 2/d brighter).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+#include "bsp/bsp_file.h"
+#include "support/box_map.h"
+#include "support/light_probe.h"
+#include "support/test_support.h"
+
+using namespace q3;
+using namespace q3test;
+
+namespace {
+
+const char* kShaders = R"(
+textures/test/wall
+{
+	{
+		map $lightmap
+	}
+}
+)";
+
+// An icosphere of `level` subdivisions, radius r at c, as one triangle soup.
+void addSphere(Bsp& b, const glm::vec3& c, float r, int level, int shader) {
+    const float t = (1 + std::sqrt(5.0f)) / 2;
+    std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    for (auto& p : v) p = glm::normalize(p);
+    std::vector<int> f = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6,
+                          7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+    for (int l = 0; l < level; ++l) {
+        std::map<std::pair<int, int>, int> mid;
+        auto middle = [&](int a, int b2) {
+            auto key = std::minmax(a, b2);
+            auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            v.push_back(glm::normalize(v[size_t(a)] + v[size_t(b2)]));
+            return mid[key] = int(v.size() - 1);
+        };
+        std::vector<int> g;
+        for (size_t i = 0; i < f.size(); i += 3) {
+            int a = f[i], b2 = f[i + 1], cc = f[i + 2];
+            int ab = middle(a, b2), bc = middle(b2, cc), ca = middle(cc, a);
+            g.insert(g.end(), {a, ab, ca, b2, bc, ab, cc, ca, bc, ab, bc, ca});
+        }
+        f = g;
+    }
+    BspSurface s{};
+    s.shaderNum = shader;
+    s.fogNum = -1;
+    s.surfaceType = SurfaceTriangles;
+    s.firstVert = int(b.drawVerts.size());
+    s.numVerts = int(v.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.numIndexes = int(f.size());
+    s.lightmapNum = kLightmapByVertex;
+    for (const glm::vec3& n : v) {
+        BspDrawVert dv{};
+        glm::vec3 p = c + n * r;
+        dv.xyz = {p.x, p.y, p.z};
+        dv.normal = {n.x, n.y, n.z};
+        dv.st[0] = n.x;
+        dv.st[1] = n.y;
+        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+        b.drawVerts.push_back(dv);
+    }
+    // Clockwise seen from outside, as the engine winds a front face.
+    for (size_t i = 0; i < f.size(); i += 3) b.drawIndexes.insert(b.drawIndexes.end(), {f[i], f[i + 2], f[i + 1]});
+    b.surfaces.push_back(s);
+    b.models[0].numSurfaces += 1;
+}
+
+}  // namespace
+
+TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVertex) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 230\"\n\"light\" \"300\"\n}\n";
+    Bsp b = m.build();
+    const glm::vec3 centre(0, 0, 110);
+    addSphere(b, centre, 40, 3, b.surfaces[0].shaderNum);
+    const size_t sphere = b.surfaces.size() - 1;
+    // The sphere's surface must be in the world model's range and a leaf.
+    for (BspLeaf& l : b.leafs)
+        if (l.cluster >= 0) {
+            b.leafSurfaces.push_back(int32_t(sphere));
+            l.numLeafSurfaces += 1;
+            // (leaf surfaces of the one open leaf are its last block)
+            break;
+        }
+    std::filesystem::path path = t / "baseq3" / "maps" / "sphere.bsp";
+    std::filesystem::create_directories(path.parent_path());
+    writeFile(path, serializeBsp(b));
+    const float photons = 300.0f * 7500.0f;
+    for (const char* opts : {""}) {
+        LitMap lit = lightMap(path, opts);
+        const BspSurface& s = lit.run.bsp.surfaces[sphere];
+        ASSERT_EQ(s.surfaceType, SurfaceTriangles);
+        size_t checked = 0;
+        float worst = 0;
+        for (int k = 0; k < s.numVerts; ++k) {
+            const BspDrawVert& dv = lit.run.bsp.drawVerts[size_t(s.firstVert + k)];
+            glm::vec3 p(dv.xyz.x, dv.xyz.y, dv.xyz.z), n(dv.normal.x, dv.normal.y, dv.normal.z);
+            glm::vec3 toLight = glm::vec3(0, 0, 230) - p;
+            float d = glm::length(toLight), cosine = glm::dot(n, toLight / d);
+            if (cosine < 0.3f) continue;  // near the terminator the sample's own offset matters
+            float expected = photons / (d * d) * cosine;
+            float got = lit.run.vertexes.light[size_t(s.firstVert + k)].x;
+            EXPECT_NEAR(got, expected, 0.03f * expected) << opts << " vertex " << k;
+            worst = std::max(worst, std::fabs(got - expected) / expected);
+            ++checked;
+        }
+        EXPECT_GT(checked, 100u) << opts;
+        std::printf("%zu vertices, largest relative difference %.4f\n", checked, worst);
+    }
+}
