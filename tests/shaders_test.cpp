@@ -227,3 +227,34 @@ TEST(ShaderLibraryCorpus, LoadsOpenArenaScripts) {
     EXPECT_TRUE(log.contains("clown2.shader:168"));
     EXPECT_LE(log.count(LogLevel::Warning), 3u);
 }
+
+TEST(ShaderLibrary, TheShaderOrderDecidesWhichDuplicateWinsAndConflictingLightIsListed) {
+    q3test::TempDir t;
+    q3test::writeFile(t / "b/baseq3/scripts/base_light.shader",
+                      std::string("textures/x/lamp\n{\nq3map_surfacelight 10000\n}\ntextures/x/same\n{\n}\n"));
+    q3test::writeFile(t / "b/baseq3/scripts/oalite.shader",
+                      std::string("textures/x/lamp\n{\nq3map_surfacelight 1000\n}\ntextures/x/same\n{\n}\n"));
+    q3test::writeFile(t / "b/baseq3/scripts/shaderlist.txt", std::string("oalite\n"));
+    CaptureLog log;
+    Vfs vfs = Vfs::mount({{t / "b"}, {"baseq3"}, {}}, log);
+    // The list names oalite only: its definition is read first.
+    ShaderLibrary list = ShaderLibrary::load(vfs, log, ShaderOrder::ShaderList);
+    EXPECT_FLOAT_EQ(list.find("textures/x/lamp")->surfaceLight, 1000);
+    // Every file alphabetically, first wins: base_light.
+    ShaderLibrary alpha = ShaderLibrary::load(vfs, log, ShaderOrder::Alphabetical);
+    EXPECT_FLOAT_EQ(alpha.find("textures/x/lamp")->surfaceLight, 10000);
+    // The engine: the file last in alphabetical order wins: oalite.
+    ShaderLibrary engine = ShaderLibrary::load(vfs, log, ShaderOrder::Engine);
+    EXPECT_FLOAT_EQ(engine.find("textures/x/lamp")->surfaceLight, 1000);
+    // The lamp's definitions disagree on light and are listed, the one used first; the
+    // other duplicate agrees and is not.
+    const auto* c = alpha.lightConflict("textures/x/lamp");
+    ASSERT_NE(c, nullptr);
+    ASSERT_EQ(c->size(), 2u);
+    EXPECT_NE((*c)[0].find("base_light.shader:"), std::string::npos) << (*c)[0];
+    EXPECT_NE((*c)[1].find("oalite.shader:"), std::string::npos) << (*c)[1];
+    EXPECT_NE((*c)[0].find(" surfacelight 10000"), std::string::npos) << (*c)[0];
+    EXPECT_NE((*c)[1].find(" surfacelight 1000"), std::string::npos) << (*c)[1];
+    EXPECT_EQ(alpha.lightConflict("textures/x/same"), nullptr);
+    EXPECT_EQ(alpha.duplicateCount(), 2u);
+}

@@ -8,11 +8,28 @@
 
 namespace q3 {
 
-ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log) {
+namespace {
+
+// What a definition says about light, as text to compare and to show.
+std::string lightOf(const ShaderInfo& si) {
+    std::string s;
+    if (si.surfaceLight > 0) s += format("surfacelight %g", si.surfaceLight);
+    if (si.lightRGB) s += format(" lightRGB %g %g %g", (*si.lightRGB)[0], (*si.lightRGB)[1], (*si.lightRGB)[2]);
+    if (!si.lightImage.empty()) s += " lightImage " + si.lightImage;
+    for (const SunParams& sun : si.suns) s += format(" sun %g", sun.intensity);
+    for (const SkyLightParams& sky : si.skyLights) s += format(" skylight %g", sky.value);
+    return s.empty() ? "no light" : (s[0] == ' ' ? s.substr(1) : s);
+}
+
+}  // namespace
+
+ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log, ShaderOrder order) {
     ShaderLibrary lib;
     std::vector<std::string> all = vfs.list("scripts", ".shader");
     std::vector<std::string> ordered;
-    if (auto list = vfs.read("scripts/shaderlist.txt")) {
+    if (order == ShaderOrder::Engine) std::reverse(all.begin(), all.end());
+    if (order == ShaderOrder::ShaderList)
+        if (auto list = vfs.read("scripts/shaderlist.txt")) {
         std::string text(list->begin(), list->end());
         Tokenizer tok(text);
         std::string t;
@@ -42,12 +59,24 @@ ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log) {
 void ShaderLibrary::add(std::vector<ShaderInfo> shaders) {
     for (ShaderInfo& si : shaders) {
         std::string key = si.name;
-        if (shaders_.count(key)) {
+        auto kept = shaders_.find(key);
+        if (kept != shaders_.end()) {
             ++duplicates_;
+            const std::string a = lightOf(kept->second), b = lightOf(si);
+            if (a != b) {
+                auto& c = conflicts_[key];
+                if (c.empty()) c.push_back(format("%s:%d %s", kept->second.file.c_str(), kept->second.line, a.c_str()));
+                c.push_back(format("%s:%d %s", si.file.c_str(), si.line, b.c_str()));
+            }
             continue;
         }
         shaders_.emplace(std::move(key), std::move(si));
     }
+}
+
+const std::vector<std::string>* ShaderLibrary::lightConflict(const std::string& name) const {
+    auto it = conflicts_.find(normalizeGamePath(stripExtension(name)));
+    return it == conflicts_.end() ? nullptr : &it->second;
 }
 
 const ShaderInfo* ShaderLibrary::find(const std::string& name) const {

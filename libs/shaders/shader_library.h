@@ -12,12 +12,20 @@
 
 namespace q3 {
 
+// Which definition wins when several scripts define one shader (-shaderorder).
+enum class ShaderOrder {
+    ShaderList,    // files named in scripts/shaderlist.txt first, in its order, then the rest
+                   // alphabetically; the first definition read wins
+    Alphabetical,  // every file alphabetically, the first definition wins (q3map2 reading every
+                   // script, as with a shaderlist that names them all in order)
+    Engine,        // every file alphabetically, the last file's definition wins (ioquake3)
+};
+
 class ShaderLibrary {
 public:
-    // Reads every scripts/*.shader file. Files named in scripts/shaderlist.txt
-    // come first, in its order, then the rest alphabetically; when two files
-    // define the same shader the first one read wins.
-    static ShaderLibrary load(const Vfs& vfs, Log& log);
+    // Reads every scripts/*.shader file in `order`'s order; within one file
+    // the first definition of a name wins.
+    static ShaderLibrary load(const Vfs& vfs, Log& log, ShaderOrder order = ShaderOrder::ShaderList);
 
     // nullptr when no script defines `name`.
     const ShaderInfo* find(const std::string& name) const;
@@ -33,8 +41,14 @@ public:
     // For tests: add parsed shaders as if read from a script.
     void add(std::vector<ShaderInfo> shaders);
 
+    // Shaders defined more than once with different light (q3map_surfacelight,
+    // q3map_lightRGB, q3map_lightImage, suns, sky light): per name, each
+    // definition as "file:line what", the one used first.
+    const std::vector<std::string>* lightConflict(const std::string& name) const;
+
 private:
     std::unordered_map<std::string, ShaderInfo> shaders_;
+    std::unordered_map<std::string, std::vector<std::string>> conflicts_;
     std::vector<std::string> files_;
     size_t duplicates_ = 0;
 };

@@ -22,7 +22,7 @@ const CommonSpec kCommon[] = {
     {"-fs_game", 1},    {"-fs_basegame", 1},  {"-fs_homepath", 1},  {"-fs_home", 1},
     {"-fs_homebase", 1}, {"-fs_pakpath", 1},  {"-fs_forbiddenpath", 1}, {"-fs_nobasepath", 0},
     {"-fs_nohomepath", 0}, {"-fs_nomagicpath", 0}, {"-connect", 1}, {"-force", 0},
-    {"-subdivisions", 1}, {"-maxmapdrawsurfs", 1}, {"-nocmdline", 0},
+    {"-subdivisions", 1}, {"-maxmapdrawsurfs", 1}, {"-nocmdline", 0}, {"-shaderorder", 1},
 };
 
 const CommonSpec* commonSpec(const std::string& a) {
@@ -142,6 +142,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
             else if (n == "-fs_forbiddenpath") cl.common.game.forbidden.push_back(v);
             else if (n == "-fs_nohomepath") noHome = true;
             else if (n == "-connect") cl.common.connect = v;
+            else if (n == "-shaderorder") {
+                std::string o = toLower(v);
+                if (o == "list" || o == "shaderlist") cl.common.shaderOrder = ShaderOrder::ShaderList;
+                else if (o == "alphabetical") cl.common.shaderOrder = ShaderOrder::Alphabetical;
+                else if (o == "engine") cl.common.shaderOrder = ShaderOrder::Engine;
+                else cl.errors.push_back(format("-shaderorder %s: list, alphabetical or engine", v.c_str()));
+            }
             else if (n == "-force") cl.common.force = true;
             else if (n == "-subdivisions") {
                 auto s = parseNumber(v);
@@ -213,6 +220,10 @@ std::string mainHelp() {
            "  -fs_pakpath <path>        extra directory of pk3 files (lowest priority)\n"
            "  -connect <host:port>      also stream the output to an editor's compile monitor\n"
            "  -force                    light even when the game's files seem missing; replace a read-only BSP\n"
+           "  -shaderorder list|alphabetical|engine\n"
+           "                            which definition of a shader defined twice wins: shaderlist.txt's files\n"
+           "                            first (default), every file alphabetically first-wins (q3map2 reading all),\n"
+           "                            or the last file alphabetically (the engine's)\n"
            "  -subdivisions <F>         patch tessellation quality multiplier\n";
 }
 

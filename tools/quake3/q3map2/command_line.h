@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "shaders/shader_library.h"
 #include "vfs/vfs.h"
 
 namespace q3 {
@@ -17,6 +18,7 @@ struct CommonOptions {
     bool force = false;
     std::string connect;
     float subdivisions = 1;
+    ShaderOrder shaderOrder = ShaderOrder::ShaderList;  // -shaderorder
 };
 
 struct CommandLine {

@@ -37,7 +37,7 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
                         in.paths.map.filename().string().c_str(), in.paths.map.filename().string().c_str()));
     VfsConfig vfsConfig = makeVfsConfig(common.game, in.paths.bsp, log);
     in.vfs = std::make_unique<Vfs>(Vfs::mount(vfsConfig, log));
-    in.shaders = ShaderLibrary::load(*in.vfs, log);
+    in.shaders = ShaderLibrary::load(*in.vfs, log, common.shaderOrder);
     in.images = std::make_unique<ImageCache>(*in.vfs);
     ShaderUsage usage = analyzeShaderUsage(in.bsp, in.shaders, *in.vfs);
     for (const ShaderUse& su : usage.shaders) {
@@ -50,6 +50,15 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
             else log.verbose(msg);
         }
         in.surfaceShaders.push_back(in.shaders.resolve(su.name));
+        // A shader the map draws whose scripts disagree on its light.
+        if (su.surfaceCount > 0)
+            if (const auto* c = in.shaders.lightConflict(su.name)) {
+                std::string defs;
+                for (size_t k = 0; k < c->size(); ++k) defs += (k ? "; " : "") + (*c)[k] + (k == 0 ? " (used)" : "");
+                log.warning(format("shader %s (%d surfaces) is defined %zu times with different light: %s "
+                                   "(-shaderorder decides which is used)",
+                                   su.name.c_str(), su.surfaceCount, c->size(), defs.c_str()));
+            }
     }
     checkGameFilesFound(usage, in.shaders.files().size(), vfsConfig, *in.vfs, common.force);
     return in;
