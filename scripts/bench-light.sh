@@ -4,7 +4,7 @@
 # bounced-light sets (-radiosity, and each map's own recorded options, which
 # ask for -bounce 8 on most of the corpus) with the rays per second of the
 # radiosity transfer pass, with 1 and 2 threads. Prints a markdown table.
-#   scripts/bench-light.sh [maps...]   (default: oa_dm1 oa_ctf2 oa_minia)
+#   scripts/bench-light.sh [maps...]   (default: oa_dm1 oa_ctf2 oa_minia oa_shine oa_thor)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${BUILD_DIR:-$root/build}/bin/q3map2"
@@ -12,7 +12,7 @@ base=/usr/share/games/openarena
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 maps=("$@")
-[[ ${#maps[@]} -eq 0 ]] && maps=(oa_dm1 oa_ctf2 oa_minia)
+[[ ${#maps[@]} -eq 0 ]] && maps=(oa_dm1 oa_ctf2 oa_minia oa_shine oa_thor)
 sets=("-fast" "-fast -samples 2 -patchshadows" "-fast -filter -patchshadows -dirty -samples 3"
       "-samples 2 -patchshadows" "-fast -radiosity -samples 2 -patchshadows" "recorded")
 mkdir -p "$work/baseoa/maps"

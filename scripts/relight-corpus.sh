@@ -3,7 +3,7 @@
 # options recorded in its worldspawn `_q3map2_cmdline` (`-bounce N` and the
 # other bounce options included; without `-dirt`, which q3map2 itself does
 # not know), and prints one line per map: exit code, wall seconds, warnings,
-# the radiosity bounces run (- without bounce), options.
+# the radiosity bounces run (- without bounce), options; then the total time.
 # A robustness sweep, not a test: it takes about ten minutes on two cores.
 #   scripts/relight-corpus.sh [-skip map,map] [maps...]
 set -uo pipefail
@@ -21,6 +21,7 @@ if [[ ${#maps[@]} -eq 0 ]]; then
     for f in "$work"/all/*.bsp; do maps+=("$(basename "$f" .bsp)"); done
 fi
 failed=0
+total_ms=0
 for m in "${maps[@]}"; do
     [[ "$skip" == *",$m,"* ]] && continue
     f="$work/all/$m.bsp"
@@ -36,9 +37,11 @@ for m in "${maps[@]}"; do
     end=$(date +%s%N)
     [[ $rc -ne 0 ]] && failed=1
     ms=$(( (end - start) / 1000000 ))
+    total_ms=$((total_ms + ms))
     bounces=$(awk '/^  radiosity bounces/ {print $3}' "$work/log")
     printf "%-20s rc=%d %4d.%d s  warnings=%-2d bounces=%-2s %s\n" "$m" "$rc" $((ms / 1000)) $((ms % 1000 / 100)) \
         "$(grep -c WARNING "$work/log")" "${bounces:--}" "${opts:-(no recorded options)}"
     [[ $rc -ne 0 ]] && grep -m3 ERROR "$work/log"
 done
+printf "total: %d maps, %d.%d s\n" "${#maps[@]}" $((total_ms / 1000)) $((total_ms % 1000 / 100))
 exit $failed
