@@ -51,6 +51,7 @@ ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log, ShaderOrder order) {
         }
         std::string text(bytes->begin(), bytes->end());
         lib.files_.push_back(f);
+        lib.origins_[f] = vfs.origin(f);
         lib.add(parseShaderScript(text, f, log, vfs.origin(f)));
     }
     return lib;
@@ -64,9 +65,15 @@ void ShaderLibrary::add(std::vector<ShaderInfo> shaders) {
             ++duplicates_;
             const std::string a = lightOf(kept->second), b = lightOf(si);
             if (a != b) {
+                // Name each script where it was read (the archive and its path).
+                auto where = [&](const std::string& file) {
+                    auto o = origins_.find(file);
+                    return o != origins_.end() && !o->second.empty() ? o->second : file;
+                };
                 auto& c = conflicts_[key];
-                if (c.empty()) c.push_back(format("%s:%d %s", kept->second.file.c_str(), kept->second.line, a.c_str()));
-                c.push_back(format("%s:%d %s", si.file.c_str(), si.line, b.c_str()));
+                if (c.empty())
+                    c.push_back(format("%s:%d %s", where(kept->second.file).c_str(), kept->second.line, a.c_str()));
+                c.push_back(format("%s:%d %s", where(si.file).c_str(), si.line, b.c_str()));
             }
             continue;
         }

@@ -49,6 +49,7 @@ public:
 private:
     std::unordered_map<std::string, ShaderInfo> shaders_;
     std::unordered_map<std::string, std::vector<std::string>> conflicts_;
+    std::unordered_map<std::string, std::string> origins_;  // script game path -> where it was read
     std::vector<std::string> files_;
     size_t duplicates_ = 0;
 };
