@@ -98,6 +98,11 @@ int BspTree::clusterForPoint(const float p[3], float epsilon) const {
     return l.cluster;
 }
 
+const uint8_t* BspTree::visibilityRow(int a) const {
+    if (numClusters_ <= 0 || a < 0 || a >= numClusters_) return nullptr;
+    return bsp_.visibility.data() + 8 + size_t(a) * size_t(bytesPerCluster_);
+}
+
 bool BspTree::clusterVisible(int a, int b) const {
     if (a < 0 || b < 0) return false;
     if (a == b || numClusters_ <= 0) return true;

@@ -18,6 +18,9 @@ public:
     // opaque brush of its leaf (within `epsilon` of its faces counts as inside).
     int clusterForPoint(const float p[3], float epsilon = 0.125f) const;
     bool clusterVisible(int a, int b) const;
+    // Cluster a's row of the PVS (bit b set: b is visible), or nullptr when
+    // a sees everything (no vis data, or a cluster past the table).
+    const uint8_t* visibilityRow(int a) const;
     int clusterCount() const { return numClusters_; }
 
     // Marks which brushes block light (solid contents, no translucent side).

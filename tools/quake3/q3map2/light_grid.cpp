@@ -130,8 +130,16 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     std::vector<GridSample> out(grid.points());
     Progress progress(log, "light grid", out.size());
     const int bx = grid.bounds[0], by = grid.bounds[1];
-    const std::vector<std::vector<uint32_t>> byCluster = illum.gridLightsByCluster(tree.clusterCount());
-    pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned) {
+    // The grid lights the tree does not hold, in light order.
+    std::vector<uint32_t> untreed;
+    for (uint32_t li = 0; li < illum.lights().size(); ++li)
+        if (illum.lights()[li].grid && (illum.lightTree().empty() || illum.lightTree().position()[li] == ~0u))
+            untreed.push_back(li);
+    // The PVS cluster of each of the tree's lights, in tree order.
+    std::vector<int> treeClusters;
+    for (uint32_t li : illum.lightTree().order()) treeClusters.push_back(illum.lights()[li].cluster);
+    std::vector<std::vector<CutCandidates>> seenBy(pool.size());
+    pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned thread) {
         Illuminator::PointScratch scratch;
         std::vector<glm::vec3> origins(end - begin);
         std::vector<int> clusters(end - begin, -1);
@@ -198,26 +206,53 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 mins = glm::min(mins, origins[i]);
                 maxs = glm::max(maxs, origins[i]);
             }
+        // Each cluster's lights for this block: the ones the tree does not
+        // hold that may reach the block, in light order, and the tree's ones
+        // the cluster sees (kept by the worker for the next blocks).
+        const LightTree& lightTree = illum.lightTree();
         std::vector<std::pair<int, std::vector<uint32_t>>> blockLists;
         auto listFor = [&](int cluster) -> const std::vector<uint32_t>& {
             for (const auto& [c, list] : blockLists)
                 if (c == cluster) return list;
             std::vector<uint32_t> list;
-            for (uint32_t li : byCluster[size_t(cluster)])
-                if (gridLightMayReachBox(illum.lights()[li], mins, maxs, opt.faster)) list.push_back(li);
+            for (uint32_t li : untreed) {
+                const Light& l = illum.lights()[li];
+                if (l.type != LightType::Sun && !tree.clusterVisible(cluster, l.cluster)) continue;
+                if (gridLightMayReachBox(l, mins, maxs, opt.faster)) list.push_back(li);
+            }
             blockLists.emplace_back(cluster, std::move(list));
             return blockLists.back().second;
         };
+        std::vector<CutCandidates>& seen = seenBy[thread];
+        auto treeVisible = [&](int cluster) -> const CutCandidates& {
+            for (const CutCandidates& c : seen)
+                if (c.cluster == cluster) return c;
+            if (seen.size() >= 16) seen.erase(seen.begin());
+            CutCandidates& c = seen.emplace_back();
+            c.cluster = cluster;
+            c.prefix.resize(treeClusters.size() + 1);
+            c.prefix[0] = 0;
+            const uint8_t* row = tree.visibilityRow(cluster);
+            for (size_t k = 0; k < treeClusters.size(); ++k) {
+                const int lc = treeClusters[k];
+                const bool visible = lc >= 0 && (!row || lc == cluster || lc >= tree.clusterCount() ||
+                                                 (row[lc >> 3] & (1 << (lc & 7))) != 0);
+                c.prefix[k + 1] = c.prefix[k] + (visible ? 1 : 0);
+            }
+            return c;
+        };
         // Runs of up to four points in one cluster share the light list and
-        // take their area-light form factors together.
+        // take their area-light form factors together; the tree's lights
+        // then come through each point's own cut.
         std::vector<Illuminator::PointContribution> contribs[4];
+        CutScratch cutScratch;
         for (size_t i = 0; i < origins.size();) {
             const int cluster = clusters[i];
             if (cluster < 0) {
                 ++i;
                 continue;
             }
-            if (size_t(cluster) >= byCluster.size()) {
+            if (cluster >= tree.clusterCount()) {
                 illum.pointContributions(origins[i], cluster, contribs[0]);
                 finish(begin + i, contribs[0]);
                 ++i;
@@ -225,9 +260,17 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             }
             size_t run = 1;
             while (run < 4 && i + run < origins.size() && clusters[i + run] == cluster) ++run;
-            illum.pointContributions4({&origins[i], run}, {&clusters[i], run}, listFor(cluster),
-                                      {contribs, run}, scratch);
-            for (size_t k = 0; k < run; ++k) finish(begin + i + k, contribs[k]);
+            illum.pointContributions4({&origins[i], run}, {&clusters[i], run}, listFor(cluster), {contribs, run},
+                                      scratch);
+            for (size_t k = 0; k < run; ++k) {
+                if (!lightTree.empty()) {
+                    const CutCandidates& cand = treeVisible(cluster);
+                    float known = 0;
+                    for (const auto& c : contribs[k]) known += lightGray(c.color);
+                    illum.pointCut(origins[i + k], cluster, cand, known, contribs[k], cutScratch);
+                }
+                finish(begin + i + k, contribs[k]);
+            }
             i += run;
         }
         progress.advance(end - begin);

@@ -83,6 +83,12 @@ std::vector<Setting> buildTable() {
     add(S(kQuality, {"-faster"}, Flag, "off", "", "area lights as points (no form factor); implies -fast",
           [](LightOptions& o, const Args&) { o.faster = o.fast = true; }));
     add(S(kQuality, {"-fastgrid"}, Flag, "off", "", "-fast for the light grid", SET_TRUE(fastGrid)));
+    add(S(kQuality, {"-nolighttree"}, Flag, "off", "",
+          "light the grid with every area light exhaustively, not through a cut of the light tree",
+          SET_FALSE(lightTree)));
+    add(S(kQuality, {"-lighttreeerror"}, Num, "0.01", "fraction",
+          "a light tree node is split while the bound of its light passes this fraction of a grid point's light (0: exact)",
+          SET_FLOAT(lightTreeError)));
     add(S(kQuality, {"-nofastpoint"}, Flag, "off", "", "point lights are not culled by falloff", SET_TRUE(noFastPoint)));
     add(S(kQuality, {"-notrace"}, Flag, "off", "", "no shadows", SET_TRUE(notrace)));
     add(S(kQuality, {"-patchshadows"}, Flag, "off", "", "patches cast shadows", SET_TRUE(patchShadows))

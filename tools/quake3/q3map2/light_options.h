@@ -23,6 +23,11 @@ struct LightOptions {
     float extraDist = 0;
     bool wolfLinear = false;     // -wolf: linear falloff by default
     bool fast = false, faster = false, fastGrid = false;
+    // Many lights: the light grid takes area lights through a cut of the
+    // light tree, each node's bound at most this fraction of a point's light
+    // (-nolighttree: every light exhaustively).
+    bool lightTree = true;
+    float lightTreeError = 0.01f;
     bool noFastPoint = false;
     bool oneSky = false;
     bool debugSampleSize = false;

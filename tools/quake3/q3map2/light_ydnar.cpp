@@ -37,7 +37,9 @@ void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up) {
 
 Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
                          const LightOptions& opt)
-    : scene_(scene), tree_(tree), lights_(lights), opt_(opt), model_(tree, opt.faster) {}
+    : scene_(scene), tree_(tree), lights_(lights), opt_(opt), model_(tree, opt.faster) {
+    if (opt.lightTree) lightTree_ = LightTree(lights, opt.faster);
+}
 
 std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::vec3& maxs,
                                               const std::vector<int>& clusters) const {

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "bsp/bsp_tree.h"
+#include "light_cuts.h"
 #include "light_model.h"
 #include "light_options.h"
 #include "light_sources.h"
@@ -127,6 +128,15 @@ public:
     // Per PVS cluster, the grid lights it can see (suns always), in light order.
     std::vector<std::vector<uint32_t>> gridLightsByCluster(int clusterCount) const;
 
+    // The hierarchy of the area lights (empty with -nolighttree or none).
+    const LightTree& lightTree() const { return lightTree_; }
+    // The light a point in space gets from the tree's candidate lights
+    // through a cut (light_cuts.h), appended to `out` with directions;
+    // `known` is the luminance it already has from the other lights, which
+    // counts towards the whole its error bound is a fraction of.
+    void pointCut(const glm::vec3& p, int cluster, const CutCandidates& cand, float known,
+                  std::vector<PointContribution>& out, CutScratch& scratch) const;
+
     uint64_t raysTraced() const { return rays_.load(); }
     const std::vector<Light>& lights() const { return lights_; }
 
@@ -157,6 +167,7 @@ private:
     const std::vector<Light>& lights_;
     const LightOptions& opt_;
     LightModel model_;
+    LightTree lightTree_;
     mutable std::atomic<uint64_t> rays_{0};
 };
 

@@ -1,0 +1,210 @@
+#include "light_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+
+#include "light_model.h"
+
+namespace q3 {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+// The light model pushes a point up to 16 units off an emitter's plane
+// before it takes the form factor; bounds allow for that.
+constexpr float kPushMargin = 16.0f;
+
+// A reproducible value in [0,1) per node, to pick representatives.
+float nodeUnit(uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    return float(x >> 40) / float(1ull << 24);
+}
+
+}  // namespace
+
+LightTree::LightTree(const std::vector<Light>& lights, bool faster) {
+    position_.assign(lights.size(), ~0u);
+    for (uint32_t i = 0; i < lights.size(); ++i)
+        if (holds(lights[i], faster)) order_.push_back(i);
+    if (order_.empty()) return;
+
+    // Top-down: split each range at its median along the widest of six
+    // axes, the three of the lights' centres and the three of their normals
+    // (scaled by the range's size, so lights facing apart separate first
+    // only when that matters as much as distance).
+    struct Pending {
+        uint32_t node, first, count;
+    };
+    nodes_.reserve(order_.size() * 2 - 1);
+    nodes_.emplace_back();
+    std::vector<Pending> stack{{0, 0, uint32_t(order_.size())}};
+    while (!stack.empty()) {
+        Pending p = stack.back();
+        stack.pop_back();
+        nodes_[p.node].first = p.first;
+        nodes_[p.node].count = p.count;
+        if (p.count == 1) continue;
+        glm::vec3 pmin(std::numeric_limits<float>::max()), pmax(-std::numeric_limits<float>::max());
+        glm::vec3 nmin(2.0f), nmax(-2.0f);
+        for (uint32_t k = p.first; k < p.first + p.count; ++k) {
+            const Light& l = lights[order_[k]];
+            pmin = glm::min(pmin, l.origin);
+            pmax = glm::max(pmax, l.origin);
+            nmin = glm::min(nmin, l.normal);
+            nmax = glm::max(nmax, l.normal);
+        }
+        const glm::vec3 pext = pmax - pmin;
+        const float scale = 0.5f * glm::length(pext);
+        const glm::vec3 next = (nmax - nmin) * scale;
+        int axis = 0;
+        float best = -1;
+        for (int a = 0; a < 6; ++a) {
+            float e = a < 3 ? pext[a] : next[a - 3];
+            if (e > best) {
+                best = e;
+                axis = a;
+            }
+        }
+        auto key = [&](uint32_t li) { return axis < 3 ? lights[li].origin[axis] : lights[li].normal[axis - 3]; };
+        auto begin = order_.begin() + p.first, end = begin + p.count;
+        const uint32_t half = p.count / 2;
+        std::nth_element(begin, begin + half, end, [&](uint32_t a, uint32_t b) {
+            float ka = key(a), kb = key(b);
+            return ka < kb || (ka == kb && a < b);
+        });
+        uint32_t left = uint32_t(nodes_.size()), right = left + 1;
+        nodes_.emplace_back();
+        nodes_.emplace_back();
+        nodes_[p.node].child[0] = left;
+        nodes_[p.node].child[1] = right;
+        stack.push_back({right, p.first + half, p.count - half});
+        stack.push_back({left, p.first, half});
+    }
+    for (uint32_t k = 0; k < order_.size(); ++k) position_[order_[k]] = k;
+
+    // Bottom-up sums: children are created after their parent.
+    for (size_t ni = nodes_.size(); ni-- > 0;) {
+        LightTreeNode& n = nodes_[ni];
+        if (n.leaf()) {
+            const Light& l = lights[order_[n.first]];
+            glm::vec3 mins = l.origin, maxs = l.origin;
+            for (const glm::vec3& v : l.winding) {
+                mins = glm::min(mins, v);
+                maxs = glm::max(maxs, v);
+            }
+            n.mins = mins;
+            n.maxs = maxs;
+            n.axis = l.normal;
+            n.cosHalf = 1;
+            n.twoSided = l.twoSided;
+            n.allFast = l.fast;
+            n.intensity = l.color * (l.add * l.area);
+            n.intensityGray = lightGray(n.intensity);
+            n.addGray = l.add * lightGray(l.color);
+            n.maxFastRatio = l.falloffTolerance > 0 ? l.add * l.area / (kPi * l.falloffTolerance)
+                                                    : std::numeric_limits<float>::max();
+            n.envelope = l.envelope;
+            n.pvsMins = l.pvsMins;
+            n.pvsMaxs = l.pvsMaxs;
+            n.rep = order_[n.first];
+            continue;
+        }
+        const LightTreeNode& a = nodes_[n.child[0]];
+        const LightTreeNode& b = nodes_[n.child[1]];
+        n.mins = glm::min(a.mins, b.mins);
+        n.maxs = glm::max(a.maxs, b.maxs);
+        n.twoSided = a.twoSided || b.twoSided;
+        n.allFast = a.allFast && b.allFast;
+        n.intensity = a.intensity + b.intensity;
+        n.intensityGray = a.intensityGray + b.intensityGray;
+        n.addGray = a.addGray + b.addGray;
+        n.maxFastRatio = std::max(a.maxFastRatio, b.maxFastRatio);
+        n.envelope = std::max(a.envelope, b.envelope);
+        n.pvsMins = glm::min(a.pvsMins, b.pvsMins);
+        n.pvsMaxs = glm::max(a.pvsMaxs, b.pvsMaxs);
+        // The cone: the mean normal and the widest light from it.
+        glm::vec3 sum(0);
+        for (uint32_t k = n.first; k < n.first + n.count; ++k) sum += lights[order_[k]].normal;
+        float len = glm::length(sum);
+        if (len < 1e-4f) {
+            n.axis = glm::vec3(0, 0, 1);
+            n.cosHalf = -1;
+        } else {
+            n.axis = sum / len;
+            n.cosHalf = 1;
+            for (uint32_t k = n.first; k < n.first + n.count; ++k)
+                n.cosHalf = std::min(n.cosHalf, glm::dot(n.axis, lights[order_[k]].normal));
+        }
+        n.sinHalf = std::sqrt(std::max(0.0f, 1.0f - n.cosHalf * n.cosHalf));
+        const float total = a.intensityGray + b.intensityGray;
+        const float pickA = total > 0 ? a.intensityGray / total : 0.5f;
+        n.rep = nodeUnit(ni) < pickA ? a.rep : b.rep;
+    }
+}
+
+float LightTree::pointBound(const LightTreeNode& n, const glm::vec3& p, bool& exactZero) const {
+    exactZero = false;
+    if (glm::any(glm::lessThan(p, n.pvsMins)) || glm::any(glm::greaterThan(p, n.pvsMaxs))) {
+        exactZero = true;
+        return 0;
+    }
+    // The push moves a point along an emitter's normal to 8 units in front
+    // of its plane, never nearer to the emitter than it was: distances are
+    // taken from p itself.
+    const glm::vec3 gap = glm::max(glm::max(n.mins - p, p - n.maxs), glm::vec3(0));
+    const float r2 = glm::dot(gap, gap);
+    if (r2 > n.envelope * n.envelope) {
+        exactZero = true;
+        return 0;
+    }
+    if (n.allFast && n.maxFastRatio <= r2) {
+        exactZero = true;  // under the cut-off even facing the point
+        return 0;
+    }
+    // The emitter cosine: the largest over normals in the cone and
+    // directions to p from the box, widened by the push, with the angle
+    // differences taken on cosines and sines (no inverse trigonometry).
+    float cosBound = 1;
+    if (!n.twoSided && n.cosHalf > -1) {
+        const glm::vec3 emins = n.mins - glm::vec3(kPushMargin), emaxs = n.maxs + glm::vec3(kPushMargin);
+        const glm::vec3 centre = 0.5f * (emins + emaxs);
+        const float radius = 0.5f * glm::length(emaxs - emins);
+        const glm::vec3 toPoint = p - centre;
+        const float dist2 = glm::dot(toPoint, toPoint);
+        if (dist2 > radius * radius) {
+            const float dist = std::sqrt(dist2);
+            const float cosA = std::clamp(glm::dot(toPoint, n.axis) / dist, -1.0f, 1.0f);
+            if (cosA < n.cosHalf) {
+                // gamma = angle from the axis less the cone's half-angle, in (0, pi].
+                const float sinA = std::sqrt(std::max(0.0f, 1.0f - cosA * cosA));
+                const float cosG = cosA * n.cosHalf + sinA * n.sinHalf;
+                const float sinG = sinA * n.cosHalf - cosA * n.sinHalf;
+                // less the box's half-angle beta as seen from p.
+                const float sinB = radius / dist, cosB = std::sqrt(std::max(0.0f, 1.0f - sinB * sinB));
+                if (cosG < cosB) {
+                    cosBound = cosG * cosB + sinG * sinB;
+                    if (cosBound <= 0) {
+                        exactZero = true;
+                        return 0;
+                    }
+                }
+            }
+        }
+    }
+    if (r2 <= 0) return n.addGray;
+    if (n.allFast && n.maxFastRatio * cosBound <= r2) {
+        exactZero = true;
+        return 0;
+    }
+    return std::min(n.addGray, n.intensityGray * cosBound / (kPi * r2));
+}
+
+}  // namespace q3
