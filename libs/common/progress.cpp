@@ -46,6 +46,12 @@ void Progress::finish() {
 
 void RunSummary::addStage(const std::string& name, double seconds) { stages_.emplace_back(name, seconds); }
 
+uint64_t RunSummary::count(const std::string& name) const {
+    for (const auto& c : counts_)
+        if (c.first == name) return c.second;
+    return 0;
+}
+
 void RunSummary::addCount(const std::string& name, uint64_t value) {
     for (auto& c : counts_)
         if (c.first == name) {

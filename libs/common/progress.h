@@ -41,6 +41,8 @@ class RunSummary {
 public:
     void addStage(const std::string& name, double seconds);
     void addCount(const std::string& name, uint64_t value);
+    // A counter's value (0 when it was never added).
+    uint64_t count(const std::string& name) const;
     std::string text() const;
 
 private:

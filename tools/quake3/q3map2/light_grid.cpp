@@ -252,7 +252,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 ++i;
                 continue;
             }
-            if (cluster >= tree.clusterCount()) {
+            if (tree.clusterCount() > 0 && cluster >= tree.clusterCount()) {
                 illum.pointContributions(origins[i], cluster, contribs[0]);
                 finish(begin + i, contribs[0]);
                 ++i;

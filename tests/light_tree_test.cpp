@@ -1,0 +1,239 @@
+// The light tree and the grid's light cuts: every node's bound holds the
+// light model's exact light from its lights at points near and far (and a
+// node it calls empty gives nothing), a cut with error 0 is the exhaustive
+// answer, and on a room lit by hundreds of area lights, with pillars casting
+// shadows, the default cut stays within 1% mean and 5% largest of the
+// exhaustive light at every grid point while tracing far fewer rays, the
+// same at one and two threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "common/strings.h"
+#include "form_factor.h"
+#include "light_grid.h"
+#include "light_model.h"
+#include "light_tree.h"
+#include "support/box_map.h"
+#include "support/light_probe.h"
+#include "support/test_support.h"
+
+using namespace q3;
+using namespace q3test;
+
+namespace {
+
+Light squareLight(const glm::vec3& centre, const glm::vec3& normal, float half, float value, bool fast, bool twoSided) {
+    Light l;
+    l.type = LightType::Area;
+    l.origin = centre;
+    l.normal = glm::normalize(normal);
+    glm::vec3 u = std::fabs(l.normal.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+    u = glm::normalize(glm::cross(l.normal, u));
+    const glm::vec3 v = glm::cross(l.normal, u);
+    // Counter-clockwise seen from the front, as the form factor wants.
+    l.winding = {centre + (-u - v) * half, centre + (u - v) * half, centre + (u + v) * half, centre + (-u + v) * half};
+    l.area = 4 * half * half;
+    l.radius = half * std::sqrt(2.0f);
+    l.add = value * kFormFactorValueScale * kAreaScale;
+    l.photons = l.add * l.area;
+    l.planeDist = glm::dot(centre, l.normal);
+    l.fast = fast;
+    l.twoSided = twoSided;
+    l.cluster = 0;
+    return l;
+}
+
+// The light model's luminance from one light at a point in space.
+float exactGray(const LightModel& model, const Light& l, const glm::vec3& p) {
+    Receiver r;
+    r.origin = p;
+    r.cluster = 0;
+    r.surface = false;
+    LightArrival a;
+    FormFactorQuery q;
+    Reach step = model.reach(l, r, a, q);
+    if (step == Reach::None) return 0;
+    if (step == Reach::NeedsFormFactor) {
+        const float f = pointToPolygonFormFactor(q.point, q.normal, l.winding);
+        if (!model.finishArea(l, r, q, f, a)) return 0;
+    }
+    return lightGray(a.color);
+}
+
+const char* kShaders = R"(
+textures/test/wall
+{
+	{
+		map $lightmap
+	}
+}
+
+textures/test/panel
+{
+	q3map_surfacelight 400
+	q3map_lightRGB 1 0.9 0.8
+	q3map_lightSubdivide 48
+	{
+		map $lightmap
+	}
+}
+
+textures/test/strip
+{
+	q3map_surfacelight 1500
+	q3map_lightRGB 0.6 0.8 1
+	q3map_lightSubdivide 32
+	{
+		map $lightmap
+	}
+}
+)";
+
+// A 2048 x 2048 x 384 hall: a ceiling of light panels, glowing strips low
+// on two walls, and pillars between them.
+BoxMap hall() {
+    BoxMap m;
+    m.mins = {-1024, -1024, 0};
+    m.maxs = {1024, 1024, 384};
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j) {
+            const float x = -832.0f + 416.0f * float(i), y = -832.0f + 416.0f * float(j), z = 383.0f;
+            m.quads.push_back({{{x - 96, y - 96, z}, {x - 96, y + 96, z}, {x + 96, y + 96, z}, {x + 96, y - 96, z}},
+                               "textures/test/panel"});
+        }
+    for (float side : {-1023.0f, 1023.0f}) {
+        const float s = side < 0 ? 1.0f : -1.0f;
+        // Facing into the room (+x on the -x wall, -x on the +x wall).
+        if (s > 0)
+            m.quads.push_back({{{side, -960, 40}, {side, 960, 40}, {side, 960, 72}, {side, -960, 72}}, "textures/test/strip"});
+        else
+            m.quads.push_back({{{side, -960, 40}, {side, -960, 72}, {side, 960, 72}, {side, 960, 40}}, "textures/test/strip"});
+    }
+    for (float x : {-624.0f, -208.0f, 208.0f, 624.0f})
+        for (float y : {-416.0f, 0.0f, 416.0f}) m.solids.push_back({{x - 32, y - 32, 0}, {x + 32, y + 32, 300}});
+    return m;
+}
+
+// The light arriving at a grid point: the sum of its cube's faces' luminance.
+float cubeTotal(const GridSample& g) {
+    float t = 0;
+    for (const glm::vec3& f : g.cube) t += lightGray(f);
+    return t;
+}
+
+}  // namespace
+
+TEST(LightTree, EveryNodesBoundHoldsTheExactLightOfItsLights) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    const Bsp bsp = m.build();
+    const BspTree bspTree(bsp);
+    const LightModel model(bspTree, false);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1, 1);
+    std::vector<Light> lights;
+    for (int i = 0; i < 300; ++i) {
+        const glm::vec3 c(400 * u(rng), 400 * u(rng), 200 + 150 * u(rng));
+        const glm::vec3 n(u(rng), u(rng), u(rng) - 0.5f);
+        lights.push_back(squareLight(c, glm::length(n) > 0.1f ? n : glm::vec3(0, 0, -1), 4 + 12 * (u(rng) + 1),
+                                     100 + 400 * (u(rng) + 1), i % 3 != 0, i % 7 == 0));
+    }
+    const LightTree tree(lights, false);
+    ASSERT_EQ(tree.size(), 2 * lights.size() - 1);
+    size_t checked = 0, zeros = 0;
+    for (int k = 0; k < 200; ++k) {
+        // Points among the lights, a few units from them, and far away.
+        glm::vec3 p(400 * u(rng), 400 * u(rng), 200 + 150 * u(rng));
+        if (k % 4 == 1) p = lights[size_t(k) % lights.size()].origin + lights[size_t(k) % lights.size()].normal * (2.0f + 6 * (u(rng) + 1));
+        if (k % 4 == 2) p *= 6.0f;
+        std::vector<float> exact(lights.size());
+        for (size_t i = 0; i < lights.size(); ++i) exact[i] = exactGray(model, lights[i], p);
+        for (uint32_t ni = 0; ni < tree.size(); ++ni) {
+            const LightTreeNode& n = tree.node(ni);
+            double sum = 0;
+            for (uint32_t j = n.first; j < n.first + n.count; ++j) sum += exact[tree.order()[j]];
+            bool zero = false;
+            const float bound = tree.pointBound(n, p, zero);
+            if (zero) {
+                ++zeros;
+                EXPECT_EQ(sum, 0.0) << "node " << ni << " called empty at point " << k;
+            } else {
+                EXPECT_GE(double(bound) * 1.0001 + 1e-6, sum) << "node " << ni << " (" << n.count << " lights) at point " << k;
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(zeros, checked / 20) << "the bounds find nodes that give nothing";
+}
+
+TEST(LightTree, ACutWithErrorZeroIsTheExhaustiveAnswer) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const auto bsp = hall().write(t.path(), "hall");
+    LitMap exhaustive = lightMap(bsp, "-fast -nolighttree");
+    LitMap exact = lightMap(bsp, "-fast -lighttreeerror 0");
+    ASSERT_EQ(exhaustive.run.grid.size(), exact.run.grid.size());
+    size_t lit = 0;
+    for (size_t i = 0; i < exact.run.grid.size(); ++i) {
+        const GridSample& a = exhaustive.run.grid[i];
+        const GridSample& b = exact.run.grid[i];
+        ASSERT_EQ(a.valid, b.valid);
+        if (!a.valid) continue;
+        ++lit;
+        const float ta = cubeTotal(a);
+        EXPECT_NEAR(cubeTotal(b), ta, 1e-4f * ta + 1e-4f) << "cell " << i;
+        EXPECT_NEAR(lightGray(b.ambient + b.directed), lightGray(a.ambient + a.directed),
+                    1e-4f * lightGray(a.ambient + a.directed) + 1e-4f)
+            << "cell " << i;
+    }
+    EXPECT_GT(lit, 100u);
+}
+
+TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const auto bsp = hall().write(t.path(), "hall");
+    LitMap exhaustive = lightMap(bsp, "-fast -nolighttree -nogrid");
+    const uint64_t luxelRays = exhaustive.run.summary.count("rays traced");
+    exhaustive = lightMap(bsp, "-fast -nolighttree");
+    LitMap cut = lightMap(bsp, "-fast");
+    LitMap cut1 = lightMap(bsp, "-fast", 1);
+    const uint64_t lights = cut.run.summary.count("lights");
+    EXPECT_GT(lights, 300u) << "the hall has hundreds of area lights";
+    const uint64_t exhaustiveRays = exhaustive.run.summary.count("rays traced") - luxelRays;
+    const uint64_t cutRays = cut.run.summary.count("rays traced") - luxelRays;
+    EXPECT_LT(cutRays * 3, exhaustiveRays) << "grid rays: cut " << cutRays << ", exhaustive " << exhaustiveRays;
+    std::printf("%llu lights; grid rays: cut %llu, exhaustive %llu\n", (unsigned long long)lights,
+                (unsigned long long)cutRays, (unsigned long long)exhaustiveRays);
+    double diff = 0, total = 0, worst = 0;
+    size_t lit = 0;
+    for (size_t i = 0; i < cut.run.grid.size(); ++i) {
+        const GridSample& a = exhaustive.run.grid[i];
+        const GridSample& b = cut.run.grid[i];
+        ASSERT_EQ(a.valid, b.valid);
+        if (!a.valid) continue;
+        const float ta = cubeTotal(a), tb = cubeTotal(b);
+        diff += std::fabs(tb - ta);
+        total += ta;
+        if (ta >= 1.0f) {
+            worst = std::max(worst, double(std::fabs(tb - ta) / ta));
+            ++lit;
+        }
+        // Thread count does not change a cut.
+        const GridSample& c = cut1.run.grid[i];
+        EXPECT_EQ(c.ambient, b.ambient);
+        EXPECT_EQ(c.directed, b.directed);
+        EXPECT_EQ(c.cube, b.cube);
+    }
+    ASSERT_GT(lit, 100u);
+    std::printf("mean difference %.3f%%, largest %.2f%% over %zu cells\n", 100 * diff / total, 100 * worst, lit);
+    EXPECT_LT(diff / total, 0.01) << "mean difference";
+    EXPECT_LT(worst, 0.05) << "largest difference";
+    EXPECT_GT(diff, 0.0) << "the cut is an approximation, not the exhaustive sum";
+}
