@@ -51,9 +51,8 @@ bool representativeGeometry(const Light& l, const glm::vec3& p, bool exact, floa
 
 }  // namespace
 
-void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates& cand, float known,
+void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
                            std::vector<PointContribution>& out, CutScratch& sc) const {
-    (void)cluster;
     const LightTree& tree = lightTree_;
     if (tree.empty()) return;
     const float nodeEps = std::max(0.0f, opt_.lightTreeError);
@@ -111,8 +110,14 @@ void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates&
     // inner node of the largest bound is split while its bound passes the
     // error allowed a node. (A node's true light and its estimate both lie
     // between 0 and its bound.)
-    CutEntry root;
-    if (!evaluate(tree.root(), nullptr, root)) return;
+    // From the root, or from the last point's cut (every node it ended
+    // with, those that gave that point nothing included).
+    std::vector<uint32_t>& start = sc.start;
+    start.clear();
+    if (fromLast && !sc.frontier.empty()) start.swap(sc.frontier);
+    else start.push_back(tree.root());
+    sc.frontier.clear();
+    std::vector<uint32_t>& culled = sc.frontier;
     std::vector<uint32_t>& heap = sc.heap;
     heap.clear();
     std::vector<CutEntry>& open = sc.next;
@@ -129,7 +134,11 @@ void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates&
             std::push_heap(heap.begin(), heap.end(), byBound);
         }
     };
-    place(root);
+    for (uint32_t ni : start) {
+        CutEntry e;
+        if (evaluate(ni, nullptr, e)) place(e);
+        else culled.push_back(ni);
+    }
     while (!heap.empty() && open[heap.front()].bound > nodeEps * total) {
         const uint32_t top = heap.front();
         std::pop_heap(heap.begin(), heap.end(), byBound);
@@ -139,6 +148,7 @@ void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates&
         for (uint32_t c : tree.node(parent.node).child) {
             CutEntry e;
             if (evaluate(c, &parent, e)) place(e);
+            else culled.push_back(c);
         }
     }
     for (uint32_t h : heap) entries.push_back(open[h]);
@@ -193,9 +203,14 @@ void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates&
             // other goes to the end; a parent with neither is left as a leaf
             // that gives nothing.
             bool placed = false;
+            uint32_t gaveNothing[2];
+            int nothing = 0;
             for (uint32_t c : tree.node(parent.node).child) {
                 CutEntry child;
-                if (!evaluate(c, &parent, child)) continue;
+                if (!evaluate(c, &parent, child)) {
+                    gaveNothing[nothing++] = c;
+                    continue;
+                }
                 if (!placed) {
                     entries[i] = child;
                     fresh.push_back(uint32_t(i));
@@ -209,6 +224,10 @@ void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates&
                 entries[i].leaf = true;
                 entries[i].factor = 0;
                 entries[i].color = glm::vec3(0);
+            } else {
+                // (The cut's nodes must hold every light exactly once: a
+                // parent left in place stands for its children.)
+                for (int k = 0; k < nothing; ++k) culled.push_back(gaveNothing[k]);
             }
         }
         if (fresh.empty()) break;
@@ -216,6 +235,7 @@ void Illuminator::pointCut(const glm::vec3& p, int cluster, const CutCandidates&
         for (uint32_t i : fresh) shadowed += gray(entries[i]);
     }
 
+    for (const CutEntry& e : entries) sc.frontier.push_back(e.node);
     for (const CutEntry& e : entries) {
         if (e.factor <= 0 || (e.trans.x <= 0 && e.trans.y <= 0 && e.trans.z <= 0)) continue;
         out.push_back({e.color * e.trans, e.dir});

@@ -50,6 +50,9 @@ struct CutScratch {
     std::vector<Transmission> trans;
     std::vector<uint32_t> which;
     std::vector<uint32_t> fresh;
+    // The nodes the last cut ended with (all of the tree's lights), where
+    // the next point's may start.
+    std::vector<uint32_t> frontier, start;
 };
 
 }  // namespace q3

@@ -267,7 +267,9 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                     const CutCandidates& cand = treeVisible(cluster);
                     float known = 0;
                     for (const auto& c : contribs[k]) known += lightGray(c.color);
-                    illum.pointCut(origins[i + k], cluster, cand, known, contribs[k], cutScratch);
+                    // A run's points are neighbours in one cluster: each
+                    // cut starts from the one before.
+                    illum.pointCut(origins[i + k], cand, known, k > 0, contribs[k], cutScratch);
                 }
                 finish(begin + i + k, contribs[k]);
             }

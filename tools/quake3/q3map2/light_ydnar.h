@@ -133,8 +133,10 @@ public:
     // The light a point in space gets from the tree's candidate lights
     // through a cut (light_cuts.h), appended to `out` with directions;
     // `known` is the luminance it already has from the other lights, which
-    // counts towards the whole its error bound is a fraction of.
-    void pointCut(const glm::vec3& p, int cluster, const CutCandidates& cand, float known,
+    // counts towards the whole its error bound is a fraction of. With
+    // `fromLast` the cut starts from the one the scratch's last point ended
+    // with (a neighbour's, so fewer nodes are visited on the way down).
+    void pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
                   std::vector<PointContribution>& out, CutScratch& scratch) const;
 
     uint64_t raysTraced() const { return rays_.load(); }
