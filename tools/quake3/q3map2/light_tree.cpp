@@ -36,10 +36,10 @@ LightTree::LightTree(const std::vector<Light>& lights, bool faster) {
         if (holds(lights[i], faster)) order_.push_back(i);
     if (order_.empty()) return;
 
-    // Top-down: split each range at its median along the widest of six
-    // axes, the three of the lights' centres and the three of their normals
-    // (scaled by the range's size, so lights facing apart separate first
-    // only when that matters as much as distance).
+    // Top-down: split each range along the widest of six axes, the three
+    // of the lights' centres and the three of their normals (scaled by the
+    // range's size, so lights facing apart separate first only when that
+    // matters as much as distance).
     struct Pending {
         uint32_t node, first, count;
     };
@@ -75,11 +75,21 @@ LightTree::LightTree(const std::vector<Light>& lights, bool faster) {
         }
         auto key = [&](uint32_t li) { return axis < 3 ? lights[li].origin[axis] : lights[li].normal[axis - 3]; };
         auto begin = order_.begin() + p.first, end = begin + p.count;
-        const uint32_t half = p.count / 2;
-        std::nth_element(begin, begin + half, end, [&](uint32_t a, uint32_t b) {
+        std::sort(begin, end, [&](uint32_t a, uint32_t b) {
             float ka = key(a), kb = key(b);
             return ka < kb || (ka == kb && a < b);
         });
+        // Split where the summed intensity along the axis reaches half, so a
+        // few strong lights part from many weak ones early.
+        double all = 0;
+        for (auto it = begin; it != end; ++it) all += double(lights[*it].add) * lights[*it].area;
+        double run = 0;
+        uint32_t half = 1;
+        for (uint32_t k = 0; k + 1 < p.count; ++k) {
+            run += double(lights[*(begin + k)].add) * lights[*(begin + k)].area;
+            half = k + 1;
+            if (run >= 0.5 * all) break;
+        }
         uint32_t left = uint32_t(nodes_.size()), right = left + 1;
         nodes_.emplace_back();
         nodes_.emplace_back();
