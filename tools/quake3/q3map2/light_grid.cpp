@@ -246,6 +246,9 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
         // then come through each point's own cut.
         std::vector<Illuminator::PointContribution> contribs[4];
         CutScratch cutScratch;
+        constexpr int kMaxChain = 16;
+        size_t lastCut = ~size_t(0);
+        int chain = 0;
         for (size_t i = 0; i < origins.size();) {
             const int cluster = clusters[i];
             if (cluster < 0) {
@@ -267,9 +270,14 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                     const CutCandidates& cand = treeVisible(cluster);
                     float known = 0;
                     for (const auto& c : contribs[k]) known += lightGray(c.color);
-                    // A run's points are neighbours in one cluster: each
-                    // cut starts from the one before.
-                    illum.pointCut(origins[i + k], cand, known, k > 0, contribs[k], cutScratch);
+                    // Each cut starts from the one before when that was the
+                    // point's neighbour along x, for up to 16 points (a
+                    // cut is never coarsened, so a long chain would grow).
+                    const size_t num = begin + i + k;
+                    const bool fromLast = lastCut + 1 == num && num % size_t(bx) != 0 && chain < kMaxChain;
+                    chain = fromLast ? chain + 1 : 0;
+                    lastCut = num;
+                    illum.pointCut(origins[i + k], cand, known, fromLast, contribs[k], cutScratch);
                 }
                 finish(begin + i + k, contribs[k]);
             }
