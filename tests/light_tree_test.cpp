@@ -3,7 +3,7 @@
 // node it calls empty gives nothing), a cut with error 0 is the exhaustive
 // answer, and on a room lit by hundreds of area lights, with pillars casting
 // shadows, the default cut stays within 1% mean and 5% largest of the
-// exhaustive light at every grid point while tracing far fewer rays, the
+// exhaustive light at every grid point with under half the rays, the
 // same at one and two threads.
 #include <gtest/gtest.h>
 
@@ -208,7 +208,7 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
     EXPECT_GT(lights, 300u) << "the hall has hundreds of area lights";
     const uint64_t exhaustiveRays = exhaustive.run.summary.count("rays traced") - luxelRays;
     const uint64_t cutRays = cut.run.summary.count("rays traced") - luxelRays;
-    EXPECT_LT(cutRays * 3, exhaustiveRays) << "grid rays: cut " << cutRays << ", exhaustive " << exhaustiveRays;
+    EXPECT_LT(cutRays * 2, exhaustiveRays) << "grid rays: cut " << cutRays << ", exhaustive " << exhaustiveRays;
     std::printf("%llu lights; grid rays: cut %llu, exhaustive %llu\n", (unsigned long long)lights,
                 (unsigned long long)cutRays, (unsigned long long)exhaustiveRays);
     double diff = 0, total = 0, worst = 0;

@@ -139,7 +139,12 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     std::vector<int> treeClusters;
     for (uint32_t li : illum.lightTree().order()) treeClusters.push_back(illum.lights()[li].cluster);
     std::vector<std::vector<CutCandidates>> seenBy(pool.size());
-    pool.parallelFor(out.size(), 64, [&](size_t begin, size_t end, unsigned thread) {
+    // Points go in blocks of kBlock, the same blocks at any thread count
+    // (a single thread is handed the whole range at once): what a point's
+    // light depends on (runs that share form factors, the cut it starts
+    // from) never crosses a block.
+    constexpr size_t kBlock = 64;
+    auto lightBlock = [&](size_t begin, size_t end, unsigned thread) {
         Illuminator::PointScratch scratch;
         std::vector<glm::vec3> origins(end - begin);
         std::vector<int> clusters(end - begin, -1);
@@ -284,6 +289,10 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             i += run;
         }
         progress.advance(end - begin);
+    };
+    pool.parallelFor(out.size(), kBlock, [&](size_t begin, size_t end, unsigned thread) {
+        for (size_t b = begin; b < end; b = std::min(end, (b / kBlock + 1) * kBlock))
+            lightBlock(b, std::min(end, (b / kBlock + 1) * kBlock), thread);
     });
     fillSolidCubes(grid, out);
     return out;
