@@ -2,6 +2,7 @@
 // (shared vertices, radial normals) under a point light; each vertex facing
 // the light gets I 7500 cos / d^2 at its position within 3% (q3map2's rule
 // samples 1 unit out along the normal, nearer the light: about 2/d brighter).
+// The same soup casts its umbra on the lightmapped floor below it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,26 +82,61 @@ void addSphere(Bsp& b, const glm::vec3& c, float r, int level, int shader) {
 
 }  // namespace
 
-TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVertex) {
-    TempDir t;
-    writeShaders(t.path(), kShaders);
+// The sphere soup of the test below in a box room under a point light,
+// written as <t>/baseq3/maps/<name>.bsp; returns the path and the sphere's
+// surface index.
+std::pair<std::filesystem::path, size_t> sphereRoom(const TempDir& t, const char* name) {
     BoxMap m;
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 230\"\n\"light\" \"300\"\n}\n";
     Bsp b = m.build();
-    const glm::vec3 centre(0, 0, 110);
-    addSphere(b, centre, 40, 3, b.surfaces[0].shaderNum);
+    addSphere(b, glm::vec3(0, 0, 110), 40, 3, b.surfaces[0].shaderNum);
     const size_t sphere = b.surfaces.size() - 1;
-    // The sphere's surface must be in the world model's range and a leaf.
     for (BspLeaf& l : b.leafs)
         if (l.cluster >= 0) {
             b.leafSurfaces.push_back(int32_t(sphere));
             l.numLeafSurfaces += 1;
-            // (leaf surfaces of the one open leaf are its last block)
             break;
         }
-    std::filesystem::path path = t / "baseq3" / "maps" / "sphere.bsp";
+    std::filesystem::path path = t / "baseq3" / "maps" / (std::string(name) + ".bsp");
     std::filesystem::create_directories(path.parent_path());
     writeFile(path, serializeBsp(b));
+    return {path, sphere};
+}
+
+TEST(ModelShadow, AModelSoupShadowsTheLightmappedFloorWhereItsUmbraFalls) {
+    // Light at height 230 over a sphere of radius 40 centred at height 110:
+    // the sphere covers 19.5 degrees around the downward axis as seen from
+    // the light, so the floor is in umbra out to 230 tan(19.5) = 81 units
+    // from the axis and lit by the inverse square and cosine beyond it.
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    auto [path, sphere] = sphereRoom(t, "shadow");
+    LitMap lit = lightMap(path, "");
+    const float photons = 300.0f * 7500.0f;
+    for (const glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(40, 16, 0), glm::vec3(-24, -56, 0)}) {
+        auto probe = probeLuxel(lit.run, lit.run.bsp, p, {0, 0, 1});
+        ASSERT_TRUE(probe.has_value());
+        EXPECT_LT(probe->value.x, 0.5f) << "in the sphere's shadow at " << p.x << " " << p.y;
+    }
+    for (const glm::vec3 p : {glm::vec3(160, 0, 0), glm::vec3(0, -200, 0), glm::vec3(-150, 120, 0)}) {
+        auto probe = probeLuxel(lit.run, lit.run.bsp, p, {0, 0, 1});
+        ASSERT_TRUE(probe.has_value());
+        const glm::vec3 toLight = glm::vec3(0, 0, 230) - probe->origin;
+        const float d = glm::length(toLight);
+        const float expected = photons / (d * d) * (toLight.z / d);
+        EXPECT_NEAR(probe->value.x, expected, 0.01f * expected) << "outside the shadow at " << p.x << " " << p.y;
+    }
+    // The sphere's own lit side is not shadowed by its own triangles.
+    const BspSurface& s = lit.run.bsp.surfaces[sphere];
+    float top = 0;
+    for (int k = 0; k < s.numVerts; ++k) top = std::max(top, lit.run.vertexes.light[size_t(s.firstVert + k)].x);
+    EXPECT_GT(top, 0.9f * photons / (80.0f * 80.0f));
+}
+
+TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVertex) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    auto [path, sphere] = sphereRoom(t, "sphere");
     const float photons = 300.0f * 7500.0f;
     for (const char* opts : {""}) {
         LitMap lit = lightMap(path, opts);
