@@ -109,9 +109,9 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
     // First the cut against the light before shadows, with no rays: the
     // inner node of the largest bound is split while its bound passes the
     // error allowed a node. (A node's true light and its estimate both lie
-    // between 0 and its bound.)
-    // From the root, or from the last point's cut (every node it ended
-    // with, those that gave that point nothing included).
+    // between 0 and its bound.) It starts from the root, or from the last
+    // point's cut (every node that cut ended with, those that gave that
+    // point nothing included).
     std::vector<uint32_t>& start = sc.start;
     start.clear();
     if (fromLast && !sc.frontier.empty()) start.swap(sc.frontier);
@@ -155,8 +155,8 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
 
     // Then against the shadowed light: trace the cut; split the inner nodes
     // whose bound passes the error allowed of what got through, trace the
-    // new nodes, again until none passes.
-    // Traces the entries listed that give light and have no ray yet.
+    // new nodes, again until none passes. traceList traces the listed
+    // entries that give light and have no ray yet.
     auto traceList = [&](const std::vector<uint32_t>& list) {
         sc.rays.clear();
         sc.which.clear();

@@ -5,8 +5,9 @@
 // split while the bound of what its lights can give the point is more than
 // a fraction (-lighttreeerror) of the point's whole light: first against the
 // light before shadows, with no rays, then against the shadowed light, node
-// rays traced in batches. Leaves are lit exactly as the light model lights
-// them, so an error bound of 0 gives the exhaustive answer.
+// rays traced in batches. A point may start from its neighbour's cut. Leaves
+// are lit exactly as the light model lights them, so an error bound of 0
+// gives the exhaustive answer.
 #pragma once
 
 #include <cstdint>

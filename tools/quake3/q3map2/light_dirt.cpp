@@ -1,5 +1,7 @@
 #include "light_dirt.h"
 
+#include "common/hash_unit.h"
+
 #include "luxel_neighbours.h"
 #include "sample_cone.h"
 
@@ -14,15 +16,8 @@ namespace {
 constexpr int kAngleSteps = 16, kElevationSteps = 3;
 constexpr float kConeDegrees = 88.0f;
 
-uint64_t mix(uint64_t x) {
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-}
-
 float unit(uint64_t& state) {
-    state = mix(state);
+    state = splitMix64(state);
     return float(state >> 40) / float(1ull << 24);
 }
 
@@ -41,7 +36,7 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
         if (s.cluster < 0) continue;
         std::span<const glm::vec3> local = ordered;
         if (opt.dirtMode == 1) {
-            uint64_t state = mix(seed ^ (uint64_t(i) * 0x100000001b3ull));
+            uint64_t state = splitMix64(seed ^ (uint64_t(i) * 0x100000001b3ull));
             randomDirs.resize(ordered.size());
             for (glm::vec3& t : randomDirs) {
                 float a = unit(state) * 6.28318530718f, e = unit(state) * coneRadians;

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "common/hash_unit.h"
 #include "common/progress.h"
 #include "common/strings.h"
 
@@ -86,19 +87,6 @@ void normalToLatLong(const glm::vec3& n, uint8_t out[2]) {
     out[0] = uint8_t(b & 0xff);
     out[1] = uint8_t(a & 0xff);
 }
-
-namespace {
-
-// A reproducible pseudo-random value in [0,1) per grid point and try.
-float hashUnit(uint64_t x) {
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    x ^= x >> 31;
-    return float(x >> 40) / float(1ull << 24);
-}
-
-}  // namespace
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "common/hash_unit.h"
 #include "light_model.h"
 
 namespace q3 {
@@ -18,15 +19,6 @@ constexpr float kPi = 3.14159265358979323846f;
 // The light model pushes a point up to 16 units off an emitter's plane
 // before it takes the form factor; bounds allow for that.
 constexpr float kPushMargin = 16.0f;
-
-// A reproducible value in [0,1) per node, to pick representatives.
-float nodeUnit(uint64_t x) {
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    x ^= x >> 31;
-    return float(x >> 40) / float(1ull << 24);
-}
 
 }  // namespace
 
@@ -156,7 +148,7 @@ LightTree::LightTree(const std::vector<Light>& lights, bool faster) {
         n.sinHalf = std::sqrt(std::max(0.0f, 1.0f - n.cosHalf * n.cosHalf));
         const float total = a.intensityGray + b.intensityGray;
         const float pickA = total > 0 ? a.intensityGray / total : 0.5f;
-        n.rep = nodeUnit(ni) < pickA ? a.rep : b.rep;
+        n.rep = hashUnit(ni) < pickA ? a.rep : b.rep;
     }
 }
 
