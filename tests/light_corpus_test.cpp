@@ -6,14 +6,11 @@
 // the floors in the same commit and say why.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstring>
 #include <set>
 
 #include "bsp/bsp_file.h"
 #include "bsp/lightmap_metrics.h"
-#include "light_grid.h"
-#include "light_model.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "surface_settings.h"
@@ -125,24 +122,11 @@ TEST(LightCorpus, TheLightTreeGridStaysWithinItsErrorOnOaCtf2) {
     q3test::LitMap cut = q3test::lightMap(bsp, "-fast", 2, q3test::openArenaBasePath());
     EXPECT_GT(cut.run.summary.count("lights"), 1000u);
     EXPECT_LT(cut.run.summary.count("rays traced"), exhaustive.run.summary.count("rays traced") / 2);
-    ASSERT_EQ(cut.run.grid.size(), exhaustive.run.grid.size());
-    double diff = 0, total = 0, worst = 0;
-    for (size_t i = 0; i < cut.run.grid.size(); ++i) {
-        const GridSample& a = exhaustive.run.grid[i];
-        const GridSample& b = cut.run.grid[i];
-        ASSERT_EQ(a.valid, b.valid);
-        if (!a.valid) continue;
-        float ta = 0, tb = 0;
-        for (size_t f = 0; f < 6; ++f) {
-            ta += lightGray(a.cube[f]);
-            tb += lightGray(b.cube[f]);
-        }
-        diff += std::fabs(tb - ta);
-        total += ta;
-        if (ta >= 1.0f) worst = std::max(worst, double(std::fabs(tb - ta) / ta));
-    }
-    EXPECT_LT(diff / total, 0.01);
-    EXPECT_LT(worst, 0.05);
+    q3test::GridLightError err;
+    ASSERT_TRUE(q3test::gridLightError(exhaustive.run.grid, cut.run.grid, err));
+    EXPECT_GT(err.cells, 1000u);
+    EXPECT_LT(err.mean, 0.01);
+    EXPECT_LT(err.largest, 0.05);
     EXPECT_TRUE(cut.run.stored.pages == exhaustive.run.stored.pages) << "lightmaps are the same";
 }
 

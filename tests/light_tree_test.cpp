@@ -119,12 +119,6 @@ BoxMap hall() {
     return m;
 }
 
-// The light arriving at a grid point: the sum of its cube's faces' luminance.
-float cubeTotal(const GridSample& g) {
-    float t = 0;
-    for (const glm::vec3& f : g.cube) t += lightGray(f);
-    return t;
-}
 
 }  // namespace
 
@@ -178,21 +172,14 @@ TEST(LightTree, ACutWithErrorZeroIsTheExhaustiveAnswer) {
     const auto bsp = hall().write(t.path(), "hall");
     LitMap exhaustive = lightMap(bsp, "-fast -nolighttree");
     LitMap exact = lightMap(bsp, "-fast -lighttreeerror 0");
-    ASSERT_EQ(exhaustive.run.grid.size(), exact.run.grid.size());
-    size_t lit = 0;
+    GridLightError err;
+    ASSERT_TRUE(gridLightError(exhaustive.run.grid, exact.run.grid, err));
+    EXPECT_GT(err.cells, 100u);
+    EXPECT_LT(err.largest, 1e-4);
     for (size_t i = 0; i < exact.run.grid.size(); ++i) {
-        const GridSample& a = exhaustive.run.grid[i];
-        const GridSample& b = exact.run.grid[i];
-        ASSERT_EQ(a.valid, b.valid);
-        if (!a.valid) continue;
-        ++lit;
-        const float ta = cubeTotal(a);
-        EXPECT_NEAR(cubeTotal(b), ta, 1e-4f * ta + 1e-4f) << "cell " << i;
-        EXPECT_NEAR(lightGray(b.ambient + b.directed), lightGray(a.ambient + a.directed),
-                    1e-4f * lightGray(a.ambient + a.directed) + 1e-4f)
-            << "cell " << i;
+        const float a = lightGray(exhaustive.run.grid[i].ambient + exhaustive.run.grid[i].directed);
+        EXPECT_NEAR(lightGray(exact.run.grid[i].ambient + exact.run.grid[i].directed), a, 1e-4f * a + 1e-4f) << "cell " << i;
     }
-    EXPECT_GT(lit, 100u);
 }
 
 TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays) {
@@ -211,29 +198,19 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
     EXPECT_LT(cutRays * 2, exhaustiveRays) << "grid rays: cut " << cutRays << ", exhaustive " << exhaustiveRays;
     std::printf("%llu lights; grid rays: cut %llu, exhaustive %llu\n", (unsigned long long)lights,
                 (unsigned long long)cutRays, (unsigned long long)exhaustiveRays);
-    double diff = 0, total = 0, worst = 0;
-    size_t lit = 0;
+    GridLightError err;
+    ASSERT_TRUE(gridLightError(exhaustive.run.grid, cut.run.grid, err));
+    ASSERT_GT(err.cells, 100u);
+    std::printf("mean difference %.3f%%, largest %.2f%% over %zu cells\n", 100 * err.mean, 100 * err.largest, err.cells);
+    EXPECT_LT(err.mean, 0.01) << "mean difference";
+    EXPECT_LT(err.largest, 0.05) << "largest difference";
+    // Thread count does not change a cut.
     for (size_t i = 0; i < cut.run.grid.size(); ++i) {
-        const GridSample& a = exhaustive.run.grid[i];
         const GridSample& b = cut.run.grid[i];
-        ASSERT_EQ(a.valid, b.valid);
-        if (!a.valid) continue;
-        const float ta = cubeTotal(a), tb = cubeTotal(b);
-        diff += std::fabs(tb - ta);
-        total += ta;
-        if (ta >= 1.0f) {
-            worst = std::max(worst, double(std::fabs(tb - ta) / ta));
-            ++lit;
-        }
-        // Thread count does not change a cut.
         const GridSample& c = cut1.run.grid[i];
         EXPECT_EQ(c.ambient, b.ambient);
         EXPECT_EQ(c.directed, b.directed);
         EXPECT_EQ(c.cube, b.cube);
     }
-    ASSERT_GT(lit, 100u);
-    std::printf("mean difference %.3f%%, largest %.2f%% over %zu cells\n", 100 * diff / total, 100 * worst, lit);
-    EXPECT_LT(diff / total, 0.01) << "mean difference";
-    EXPECT_LT(worst, 0.05) << "largest difference";
-    EXPECT_GT(diff, 0.0) << "the cut is an approximation, not the exhaustive sum";
+    EXPECT_GT(err.mean, 0.0) << "the cut is an approximation, not the exhaustive sum";
 }

@@ -1,10 +1,12 @@
 #include "support/light_probe.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <sstream>
 
 #include "common/log.h"
+#include "light_model.h"
 #include "luxel_locator.h"
 
 namespace q3test {
@@ -40,6 +42,31 @@ LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options
     ThreadPool pool(threads);
     m.run = runLight(m.inputs, parsed.options, pool, log);
     return m;
+}
+
+bool gridLightError(const std::vector<q3::GridSample>& ref, const std::vector<q3::GridSample>& test,
+                    GridLightError& out) {
+    out = GridLightError{};
+    if (ref.size() != test.size()) return false;
+    auto total = [](const q3::GridSample& g) {
+        float t = 0;
+        for (const glm::vec3& f : g.cube) t += q3::lightGray(f);
+        return t;
+    };
+    double diff = 0, sum = 0;
+    for (size_t i = 0; i < ref.size(); ++i) {
+        if (ref[i].valid != test[i].valid) return false;
+        if (!ref[i].valid) continue;
+        const float a = total(ref[i]), b = total(test[i]);
+        diff += std::fabs(b - a);
+        sum += a;
+        if (a >= 1.0f) {
+            out.largest = std::max(out.largest, double(std::fabs(b - a) / a));
+            ++out.cells;
+        }
+    }
+    out.mean = sum > 0 ? diff / sum : 0;
+    return true;
 }
 
 }  // namespace q3test

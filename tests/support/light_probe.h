@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "light.h"
+#include "light_grid.h"
 
 namespace q3test {
 
@@ -34,5 +36,17 @@ struct LitMap {
 // that replace the base path with their own.
 LitMap lightMap(const std::filesystem::path& bsp, const std::string& options, unsigned threads = 2,
                 const std::filesystem::path& basePath = {}, const std::vector<std::string>& gameArgs = {});
+
+// The light arriving at grid points of a run under test against a reference
+// run of the same map (the sum of each cube's six faces' luminance): the
+// mean difference (sum |test - ref| / sum ref) and the largest relative one
+// over cells whose reference light is at least 1, with that cell count.
+// Both runs must have the same lit cells (false otherwise).
+struct GridLightError {
+    double mean = 0, largest = 0;
+    size_t cells = 0;
+};
+bool gridLightError(const std::vector<q3::GridSample>& ref, const std::vector<q3::GridSample>& test,
+                    GridLightError& out);
 
 }  // namespace q3test
