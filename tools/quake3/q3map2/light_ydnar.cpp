@@ -203,15 +203,4 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     rays_.fetch_add(traced, std::memory_order_relaxed);
 }
 
-std::vector<std::vector<uint32_t>> Illuminator::gridLightsByCluster(int clusterCount) const {
-    std::vector<std::vector<uint32_t>> out(size_t(std::max(1, clusterCount)));
-    for (size_t c = 0; c < out.size(); ++c)
-        for (uint32_t i = 0; i < lights_.size(); ++i) {
-            const Light& l = lights_[i];
-            if (!l.grid) continue;
-            if (l.type == LightType::Sun || tree_.clusterVisible(int(c), l.cluster)) out[c].push_back(i);
-        }
-    return out;
-}
-
 }  // namespace q3

@@ -125,8 +125,6 @@ public:
     void pointContributions4(std::span<const glm::vec3> points, std::span<const int> clusters,
                              const std::vector<uint32_t>& lights, std::span<std::vector<PointContribution>> out,
                              PointScratch& scratch) const;
-    // Per PVS cluster, the grid lights it can see (suns always), in light order.
-    std::vector<std::vector<uint32_t>> gridLightsByCluster(int clusterCount) const;
 
     // The hierarchy of the area lights (empty with -nolighttree or none).
     const LightTree& lightTree() const { return lightTree_; }
