@@ -135,3 +135,37 @@ TEST(FormFactor, FourLaneVersionMatchesTheReferenceAndTheSquareFormula) {
     EXPECT_NEAR(std::fabs(got), want, 1e-5 * want);
     EXPECT_FLOAT_EQ(got, gotRef);
 }
+
+TEST(FormFactor, AFarSliverGetsItsSmallFormFactorNotAnOpenContoursError) {
+    // A 24 x 0.15 unit triangle 2200 units away: its short edge's sine is
+    // under 1e-4 there. Facing the element, the far-field value
+    // area / (pi d^2) holds within a fraction of a percent.
+    const float d = 2200;
+    std::vector<glm::vec3> facing = {{0, 0, d}, {0.15f, 0, d}, {0, 24, d}};
+    const double area = 0.5 * 0.15 * 24;
+    const double farField = area / (3.14159265358979 * double(d) * d);
+    for (auto* f : {&q3::pointToPolygonFormFactor, &q3::pointToPolygonFormFactorReference}) {
+        const float got = std::fabs((*f)({0, 0, 0}, {0, 0, 1}, facing));
+        EXPECT_NEAR(got, farField, 0.02 * farField);
+    }
+    // A ceiling light strip's sliver seen from a floor 2270 units off and 18
+    // below (both cosines under 0.01; its 0.25-unit edge points almost at
+    // the element): the true factor is about 1e-11; the contour's float
+    // rounding may leave 1e-9, where dropping the short edge left 5e-6.
+    const glm::vec3 p(4592, -256, -55);
+    std::vector<glm::vec3> ceiling = {{2437.12f, 465.781f, -37}, {2437.12f, 489.875f, -37}, {2437.37f, 465.781f, -37}};
+    for (auto* f : {&q3::pointToPolygonFormFactor, &q3::pointToPolygonFormFactorReference})
+        EXPECT_LT(std::fabs((*f)(p, {0, 0, 1}, ceiling)), 1e-8f);
+    // The four-lane batch gives the single-element bits here too.
+    std::vector<glm::vec3> pts, nrms;
+    for (int i = 0; i < 8; ++i) {
+        pts.push_back(p + glm::vec3(float(i) * 100.0f, float(i) * 10.0f, 0));
+        nrms.push_back(glm::vec3(0, 0, 1));
+    }
+    std::vector<float> batch(pts.size());
+    q3::pointToPolygonFormFactors(pts, nrms, ceiling, batch);
+    for (size_t i = 0; i < pts.size(); ++i) {
+        float one = q3::pointToPolygonFormFactor(pts[i], nrms[i], ceiling);
+        EXPECT_EQ(std::memcmp(&one, &batch[i], sizeof(float)), 0) << i;
+    }
+}

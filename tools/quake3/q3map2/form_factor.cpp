@@ -21,11 +21,22 @@ constexpr float kHalfPi = 1.57079632679490f, kPi = 3.14159265358979f;
 // (shared by the angle's ratio and 1 / |a x b|). Returns 0 for edges whose
 // sine is below 1e-4. The lane version below repeats these operations in the
 // same order (as atanUnitPolynomial's), so both give the same bits.
+//
+// An edge whose sine is under 1e-4 (a short edge seen from far away) takes
+// the small-angle form angle = sine, that is n . (a x b) / (|a| |b|), with
+// no division by the tiny |a x b|. (Dropping such an edge, as q3map2 does,
+// leaves the contour open: a far sliver then gets a form factor thousands
+// of times its true one.) An edge seen from a point on it (cosine < 0)
+// gives nothing.
 inline float edgeTerm(float ax, float ay, float az, float bx, float by, float bz, const glm::vec3& n) {
     float cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
     float c2 = (cx * cx + cy * cy) + cz * cz;
     float a2 = (ax * ax + ay * ay) + az * az, b2 = (bx * bx + by * by) + bz * bz;
-    if (!(c2 >= 1e-8f * (a2 * b2))) return 0;
+    if (!(c2 >= 1e-8f * (a2 * b2))) {
+        float cosine = (ax * bx + ay * by) + az * bz;
+        if (!(cosine > 0.0f)) return 0;
+        return ((n.x * cx + n.y * cy) + n.z * cz) / std::sqrt(a2 * b2);
+    }
     float sine = std::sqrt(c2), cosine = (ax * bx + ay * by) + az * bz;
     float absCos = std::fabs(cosine);
     bool steep = sine > absCos;
@@ -114,7 +125,10 @@ void pointToPolygonFormFactors(std::span<const glm::vec3> points, std::span<cons
             angle = select(_mm_cmplt_ps(cosine, zero), _mm_sub_ps(_mm_set1_ps(kPi), angle), angle);
             __m128 ndot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, cx), _mm_mul_ps(ny, cy)), _mm_mul_ps(nz, cz));
             __m128 term = _mm_mul_ps(ndot, _mm_mul_ps(angle, _mm_mul_ps(den, inv)));
-            total = _mm_add_ps(total, _mm_and_ps(ok, term));
+            // The small-angle form where the sine is tiny (edgeTerm).
+            __m128 small = _mm_div_ps(ndot, _mm_sqrt_ps(select(ok, one, _mm_mul_ps(a2, b2))));
+            small = _mm_and_ps(_mm_cmpgt_ps(cosine, zero), small);
+            total = _mm_add_ps(total, select(ok, term, small));
             ax = bx, ay = by, az = bz;
         }
         __m128 result = _mm_mul_ps(_mm_xor_ps(total, signMask), _mm_set1_ps(kInvTwoPi));
@@ -141,7 +155,11 @@ float pointToPolygonFormFactorReference(const glm::vec3& point, const glm::vec3&
     for (size_t i = 0; i < n; ++i) {
         glm::vec3 tri = glm::cross(dirs[i], dirs[i + 1]);
         float tl = glm::length(tri);
-        if (tl < 1e-4f) continue;
+        if (tl < 1e-4f) {
+            // angle = sine for a tiny edge; nothing from a point on it.
+            if (glm::dot(dirs[i], dirs[i + 1]) > 0) total += double(glm::dot(normal, tri));
+            continue;
+        }
         double angle = std::atan2(double(tl), double(glm::dot(dirs[i], dirs[i + 1])));
         total += double(glm::dot(normal, tri)) * (angle / tl);
     }
