@@ -3,7 +3,8 @@
 light grid (lightgrid.raw, ambient + directed per cell), the faces of its
 ambient cubes (lightgrid_cube.q3lf, the light arriving through each axis
 direction; cells lit where they stand) and the lightmaps
-(lm_NNNN.hdr pages), of a run under test against a reference run (for the
+(lm_NNNN.hdr pages, each surface's rectangle texel by texel when the
+BSPs sit beside the folders), of a run under test against a reference run (for the
 light tree, the exhaustive -nolighttree run).
 
   scripts/light-error.py REFERENCE_DIR TEST_DIR [--floor F]
@@ -68,6 +69,71 @@ def lightmap_values(folder):
     return vals
 
 
+def surface_rects(bsp, width=128):
+    # Each lightmapped surface's page (lump 13: the eighth int32 of its
+    # 104 bytes) and the texel box its drawverts' lightmap st span (lump 10,
+    # 44 bytes a vertex, lightmap st at byte 20).
+    data = open(bsp, "rb").read()
+
+    def lump(i):
+        return struct.unpack("<ii", data[8 + 8 * i:16 + 8 * i])
+
+    soff, slen = lump(13)
+    voff, _ = lump(10)
+    rects = []
+    for k in range(slen // 104):
+        f = struct.unpack("<12i", data[soff + 104 * k:soff + 104 * k + 48])
+        first, count, page = f[3], f[4], f[7]
+        if page < 0 or count <= 0:
+            rects.append((-1, 0, 0, 0, 0))
+            continue
+        us, vs = [], []
+        for v in range(first, first + count):
+            u, w = struct.unpack("<2f", data[voff + 44 * v + 20:voff + 44 * v + 28])
+            us.append(u * width)
+            vs.append(w * width)
+        x0, y0 = int(min(us)), int(min(vs))
+        x1, y1 = max(x0 + 1, int(-(-max(us) // 1))), max(y0 + 1, int(-(-max(vs) // 1)))
+        rects.append((page, x0, y0, min(width, x1) - x0, min(width, y1) - y0))
+    return rects
+
+
+def luxel_values(ref, test):
+    # The lightmaps texel by texel of each surface's own rectangle, so that
+    # a different page layout (packing, uniform and shared lightmaps) does
+    # not count as a difference: each reference texel is compared with the
+    # texel at the same place, in proportion, of the test's rectangle.
+    pages = {}
+
+    def page(folder, n):
+        key = (folder, n)
+        if key not in pages:
+            path = os.path.join(folder, "lm_%04d.hdr" % n)
+            vals = read_page(path) if os.path.exists(path) else []
+            width = int(round((len(vals) + 1) ** 0.5)) if vals else 0
+            pages[key] = (vals, width)
+        return pages[key]
+
+    ra, ta = [], []
+    for (rn, rx, ry, rw, rh), (tn, tx, ty, tw, th) in zip(surface_rects(ref + ".bsp"), surface_rects(test + ".bsp")):
+        if rn < 0 or tn < 0 or rw <= 0 or rh <= 0 or tw <= 0 or th <= 0:
+            continue
+        rv, rwid = page(ref, rn)
+        tv, twid = page(test, tn)
+        if not rv or not tv:
+            continue
+        for j in range(rh):
+            tj = min(th - 1, int((j + 0.5) * th / rh))
+            for i in range(rw):
+                ti = min(tw - 1, int((i + 0.5) * tw / rw))
+                a = (ry + j) * rwid + rx + i
+                b = (ty + tj) * twid + tx + ti
+                if a < len(rv) and b < len(tv):
+                    ra.append(rv[a])
+                    ta.append(tv[b])
+    return ra, ta
+
+
 def report(name, ref, test, floor, worst_count=0):
     if len(ref) != len(test) or not ref:
         print("%s: %d reference samples, %d test samples" % (name, len(ref), len(test)))
@@ -106,7 +172,11 @@ def main():
     report("cube totals", cube_totals(ref), cube_totals(test), floor, worst)
     report("cube faces", cube_values(ref), cube_values(test), floor, worst)
     if glob.glob(os.path.join(ref, "lm_*.hdr")):
-        report("lightmaps", lightmap_values(ref), lightmap_values(test), floor, worst)
+        if os.path.exists(ref.rstrip("/") + ".bsp") and os.path.exists(test.rstrip("/") + ".bsp"):
+            r, t = luxel_values(ref.rstrip("/"), test.rstrip("/"))
+            report("lightmaps", r, t, floor, worst)
+        else:
+            report("lightmap pages", lightmap_values(ref), lightmap_values(test), floor, worst)
 
 
 main()

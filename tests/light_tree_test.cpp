@@ -1,10 +1,10 @@
-// The light tree and the grid's light cuts: every node's bound holds the
-// light model's exact light from its lights at points near and far (and a
-// node it calls empty gives nothing), a cut with error 0 is the exhaustive
-// answer, and on a room lit by hundreds of area lights, with pillars casting
-// shadows, the default cut stays within 1% mean and 5% largest of the
-// exhaustive light at every grid point with under half the rays, the
-// same at one and two threads.
+// The light tree and its cuts for grid points and luxels: every node's bound
+// holds the light model's exact light from its lights at points and surface
+// samples near and far (and a node it calls empty gives nothing), a cut with
+// error 0 is the exhaustive answer, and on a room lit by hundreds of area
+// lights, with pillars casting shadows, the default cut stays within 1% mean
+// and 5% largest of the exhaustive light at every grid point and luxel with
+// under half the rays, the same at one and two threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,6 +63,35 @@ float exactGray(const LightModel& model, const Light& l, const glm::vec3& p) {
         if (!model.finishArea(l, r, q, f, a)) return 0;
     }
     return lightGray(a.color);
+}
+
+// The same at a surface sample with a normal, as illuminate() lights it.
+float exactSurfaceGray(const LightModel& model, const Light& l, const glm::vec3& p, const glm::vec3& normal,
+                       bool twoSided) {
+    Receiver r;
+    r.origin = p;
+    r.normal = normal;
+    r.cluster = 0;
+    r.surface = true;
+    r.twoSided = twoSided;
+    LightArrival a;
+    FormFactorQuery q;
+    if (!model.areaQuery(l, r, q)) return 0;
+    const float f = pointToPolygonFormFactor(q.point, q.normal, l.winding);
+    if (!model.finishArea(l, r, q, f, a)) return 0;
+    return lightGray(a.color);
+}
+
+std::vector<Light> scatteredLights(std::mt19937& rng) {
+    std::uniform_real_distribution<float> u(-1, 1);
+    std::vector<Light> lights;
+    for (int i = 0; i < 300; ++i) {
+        const glm::vec3 c(400 * u(rng), 400 * u(rng), 200 + 150 * u(rng));
+        const glm::vec3 n(u(rng), u(rng), u(rng) - 0.5f);
+        lights.push_back(squareLight(c, glm::length(n) > 0.1f ? n : glm::vec3(0, 0, -1), 4 + 12 * (u(rng) + 1),
+                                     100 + 400 * (u(rng) + 1), i % 3 != 0, i % 7 == 0));
+    }
+    return lights;
 }
 
 const char* kShaders = R"(
@@ -131,13 +160,7 @@ TEST(LightTree, EveryNodesBoundHoldsTheExactLightOfItsLights) {
     const LightModel model(bspTree, false);
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1, 1);
-    std::vector<Light> lights;
-    for (int i = 0; i < 300; ++i) {
-        const glm::vec3 c(400 * u(rng), 400 * u(rng), 200 + 150 * u(rng));
-        const glm::vec3 n(u(rng), u(rng), u(rng) - 0.5f);
-        lights.push_back(squareLight(c, glm::length(n) > 0.1f ? n : glm::vec3(0, 0, -1), 4 + 12 * (u(rng) + 1),
-                                     100 + 400 * (u(rng) + 1), i % 3 != 0, i % 7 == 0));
-    }
+    const std::vector<Light> lights = scatteredLights(rng);
     const LightTree tree(lights, false);
     ASSERT_EQ(tree.size(), 2 * lights.size() - 1);
     size_t checked = 0, zeros = 0;
@@ -166,6 +189,52 @@ TEST(LightTree, EveryNodesBoundHoldsTheExactLightOfItsLights) {
     EXPECT_GT(zeros, checked / 20) << "the bounds find nodes that give nothing";
 }
 
+TEST(LightTree, EveryNodesSurfaceBoundHoldsTheExactLightOfItsLights) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    const Bsp bsp = m.build();
+    const BspTree bspTree(bsp);
+    const LightModel model(bspTree, false);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1, 1);
+    const std::vector<Light> lights = scatteredLights(rng);
+    const LightTree tree(lights, false);
+    size_t checked = 0, zeros = 0;
+    for (int k = 0; k < 200; ++k) {
+        // Samples among the lights, a few units from them, far away, and on
+        // planes through a light (grazing); one in three two-sided.
+        glm::vec3 p(400 * u(rng), 400 * u(rng), 200 + 150 * u(rng));
+        const Light& near = lights[size_t(k) % lights.size()];
+        if (k % 4 == 1) p = near.origin + near.normal * (2.0f + 6 * (u(rng) + 1));
+        if (k % 4 == 2) p *= 6.0f;
+        glm::vec3 normal(u(rng), u(rng), u(rng));
+        normal = glm::length(normal) > 0.1f ? glm::normalize(normal) : glm::vec3(0, 0, 1);
+        if (k % 4 == 3) {
+            p = near.origin + glm::normalize(glm::cross(near.normal, normal)) * (8.0f + 40 * (u(rng) + 1));
+            normal = glm::normalize(glm::cross(p - near.origin, glm::vec3(u(rng), u(rng), u(rng))));
+        }
+        const bool twoSided = k % 3 == 0;
+        std::vector<float> exact(lights.size());
+        for (size_t i = 0; i < lights.size(); ++i) exact[i] = exactSurfaceGray(model, lights[i], p, normal, twoSided);
+        for (uint32_t ni = 0; ni < tree.size(); ++ni) {
+            const LightTreeNode& n = tree.node(ni);
+            double sum = 0;
+            for (uint32_t j = n.first; j < n.first + n.count; ++j) sum += exact[tree.order()[j]];
+            bool zero = false;
+            const float bound = tree.surfaceBound(n, p, normal, twoSided, zero);
+            if (zero) {
+                ++zeros;
+                EXPECT_EQ(sum, 0.0) << "node " << ni << " called empty at sample " << k;
+            } else {
+                EXPECT_GE(double(bound) * 1.0001 + 1e-6, sum) << "node " << ni << " (" << n.count << " lights) at sample " << k;
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(zeros, checked / 10) << "the bounds find nodes that give a surface nothing";
+}
+
 TEST(LightTree, ACutWithErrorZeroIsTheExhaustiveAnswer) {
     TempDir t;
     writeShaders(t.path(), kShaders);
@@ -186,9 +255,8 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
     TempDir t;
     writeShaders(t.path(), kShaders);
     const auto bsp = hall().write(t.path(), "hall");
-    LitMap exhaustive = lightMap(bsp, "-fast -nolighttree -nogrid");
-    const uint64_t luxelRays = exhaustive.run.summary.count("rays traced");
-    exhaustive = lightMap(bsp, "-fast -nolighttree");
+    const uint64_t luxelRays = lightMap(bsp, "-fast -nogrid").run.summary.count("rays traced");
+    LitMap exhaustive = lightMap(bsp, "-fast -nolighttree");
     LitMap cut = lightMap(bsp, "-fast");
     LitMap cut1 = lightMap(bsp, "-fast", 1);
     const uint64_t lights = cut.run.summary.count("lights");
@@ -201,9 +269,11 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
     GridLightError err;
     ASSERT_TRUE(gridLightError(exhaustive.run.grid, cut.run.grid, err));
     ASSERT_GT(err.cells, 100u);
-    std::printf("mean difference %.3f%%, largest %.2f%% over %zu cells\n", 100 * err.mean, 100 * err.largest, err.cells);
+    std::printf("grid: mean difference %.3f%%, largest %.2f%% over %zu cells\n", 100 * err.mean, 100 * err.largest,
+                err.cells);
     EXPECT_LT(err.mean, 0.01) << "mean difference";
     EXPECT_LT(err.largest, 0.05) << "largest difference";
+    EXPECT_GT(err.mean, 0.0) << "the cut is an approximation, not the exhaustive sum";
     // Thread count does not change a cut.
     for (size_t i = 0; i < cut.run.grid.size(); ++i) {
         const GridSample& b = cut.run.grid[i];
@@ -212,5 +282,33 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
         EXPECT_EQ(c.directed, b.directed);
         EXPECT_EQ(c.cube, b.cube);
     }
-    EXPECT_GT(err.mean, 0.0) << "the cut is an approximation, not the exhaustive sum";
+}
+
+// Luxels take cuts where many lights without the -fast cut-off reach them
+// (light_ydnar.cpp): the hall without -fast, at a coarse sample size.
+TEST(LightTree, TheLuxelsCutsOnHundredsOfLightsStayWithinTheirErrorWithFewerRays) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const auto bsp = hall().write(t.path(), "hall");
+    LitMap exhaustive = lightMap(bsp, "-nogrid -samplesize 48 -nolighttree");
+    LitMap cut = lightMap(bsp, "-nogrid -samplesize 48");
+    LitMap cut1 = lightMap(bsp, "-nogrid -samplesize 48", 1);
+    const uint64_t exhaustiveRays = exhaustive.run.summary.count("rays traced");
+    const uint64_t cutRays = cut.run.summary.count("rays traced");
+    std::printf("luxel rays: cut %llu, exhaustive %llu\n", (unsigned long long)cutRays,
+                (unsigned long long)exhaustiveRays);
+    EXPECT_LT(cutRays * 2, exhaustiveRays);
+    GridLightError luxels;
+    ASSERT_TRUE(luxelLightError(exhaustive.run, cut.run, luxels));
+    ASSERT_GT(luxels.cells, 1000u);
+    std::printf("luxels: mean difference %.3f%%, largest %.2f%% over %zu luxels\n", 100 * luxels.mean,
+                100 * luxels.largest, luxels.cells);
+    EXPECT_LT(luxels.mean, 0.01) << "mean luxel difference";
+    EXPECT_LT(luxels.largest, 0.05) << "largest luxel difference";
+    EXPECT_GT(luxels.mean, 0.0) << "the luxels' cuts are an approximation, not the exhaustive sum";
+    LitMap exact = lightMap(bsp, "-nogrid -samplesize 48 -lighttreeerror 0");
+    ASSERT_TRUE(luxelLightError(exhaustive.run, exact.run, luxels));
+    EXPECT_LT(luxels.largest, 1e-4) << "error 0: the exhaustive answer but for the order of the sums";
+    ASSERT_EQ(cut.run.stores.size(), cut1.run.stores.size());
+    for (size_t r = 0; r < cut.run.stores.size(); ++r) EXPECT_EQ(cut.run.stores[r].light, cut1.run.stores[r].light) << r;
 }

@@ -69,4 +69,26 @@ bool gridLightError(const std::vector<q3::GridSample>& ref, const std::vector<q3
     return true;
 }
 
+bool luxelLightError(const q3::LightRun& ref, const q3::LightRun& test, GridLightError& out) {
+    out = GridLightError{};
+    if (ref.stores.size() != test.stores.size()) return false;
+    double diff = 0, sum = 0;
+    for (size_t r = 0; r < ref.stores.size(); ++r) {
+        const std::vector<glm::vec3>& a = ref.stores[r].light;
+        const std::vector<glm::vec3>& b = test.stores[r].light;
+        if (a.size() != b.size()) return false;
+        for (size_t i = 0; i < a.size(); ++i) {
+            const float x = q3::lightGray(a[i]), y = q3::lightGray(b[i]);
+            diff += std::fabs(y - x);
+            sum += x;
+            if (x >= 1.0f) {
+                out.largest = std::max(out.largest, double(std::fabs(y - x) / x));
+                ++out.cells;
+            }
+        }
+    }
+    out.mean = sum > 0 ? diff / sum : 0;
+    return true;
+}
+
 }  // namespace q3test

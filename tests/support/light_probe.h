@@ -48,5 +48,9 @@ struct GridLightError {
 };
 bool gridLightError(const std::vector<q3::GridSample>& ref, const std::vector<q3::GridSample>& test,
                     GridLightError& out);
+// The same over the luxels of two runs with the same lightmap layout (each
+// raw lightmap's final light, luminance on the 0..255 scale); `cells`
+// counts the luxels of at least 1.
+bool luxelLightError(const q3::LightRun& ref, const q3::LightRun& test, GridLightError& out);
 
 }  // namespace q3test

@@ -14,93 +14,193 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// Where the representative lights p from: the light model's rules for a
-// point in space (PVS box, envelope, the back of a one-sided emitter, the
-// push off the emitter's plane) and the shadow ray to the light's centre.
-// The form factor of a differential area facing that centre is exact for a
-// leaf; for an inner node, whose light is an estimate anyway, a light more
-// than five of its radii away is taken as a small disc (area times emitter
-// cosine over pi d^2, within 4% of the exact factor there). False when the
-// light gives p nothing.
-bool representativeGeometry(const Light& l, const glm::vec3& p, bool exact, float& factor, glm::vec3& dir, float& rayLength) {
-    if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) return false;
-    const glm::vec3 toLight = l.origin - p;
-    const float dist2 = glm::dot(toLight, toLight);
-    if (dist2 > l.envelope * l.envelope || dist2 <= 0) return false;
-    const float d = glm::dot(p, l.normal) - l.planeDist;
-    if (!l.twoSided && d < -1.0f) return false;
-    const float dist = std::sqrt(dist2);
-    dir = toLight / dist;
-    const glm::vec3 q = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
-    float f;
-    const glm::vec3 fromLight = q - l.origin;
-    const float qd2 = glm::dot(fromLight, fromLight);
-    if (!exact && qd2 > 25.0f * l.radius * l.radius) {
-        f = l.area * glm::dot(fromLight, l.normal) / (kPi * qd2 * std::sqrt(qd2));
-    } else {
-        f = pointToPolygonFormFactor(q, dir, l.winding);
+// An inner node's light is an estimate anyway: a representative more than
+// five of its radii away is taken as a small disc (area times the cosines
+// over pi d^2, within 4% of the exact factor there).
+bool farEnough(const Light& l, float dist2) { return dist2 > 25.0f * l.radius * l.radius; }
+
+// A point in space (grid cell): the light model's rules for it (PVS box,
+// envelope, the back of a one-sided emitter, the push off the emitter's
+// plane), a differential area facing the light's centre, the shadow ray to
+// that centre.
+struct PointGeometry {
+    const LightTree& tree;
+    glm::vec3 p;
+
+    float bound(const LightTreeNode& n, bool& zero) const { return tree.pointBound(n, p, zero); }
+
+    bool place(const Light& l, bool exact, CutEntry& e) const {
+        if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) return false;
+        const glm::vec3 toLight = l.origin - p;
+        const float dist2 = glm::dot(toLight, toLight);
+        if (dist2 > l.envelope * l.envelope || dist2 <= 0) return false;
+        const float d = glm::dot(p, l.normal) - l.planeDist;
+        if (!l.twoSided && d < -1.0f) return false;
+        const float dist = std::sqrt(dist2);
+        e.dir = toLight / dist;
+        const glm::vec3 q = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
+        const glm::vec3 fromLight = q - l.origin;
+        const float qd2 = glm::dot(fromLight, fromLight);
+        float f = !exact && farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) / (kPi * qd2 * std::sqrt(qd2))
+                                             : pointToPolygonFormFactor(q, e.dir, l.winding);
+        if (f <= 0) {
+            if (f < 0 && l.twoSided) f = -f;
+            else return false;
+        }
+        e.factor = f;
+        e.cosine = 1;
+        e.ray = Ray{};
+        e.ray.origin = p;
+        e.ray.dir = e.dir;
+        e.ray.tmin = 0;
+        e.ray.tmax = dist;
+        return true;
     }
-    if (f <= 0) {
-        if (f < 0 && l.twoSided) f = -f;
-        else return false;
+    // Exactly the light model's arrival, with its cut-off.
+    bool leaf(const Light& l, CutEntry& e) const {
+        if (!place(l, true, e)) return false;
+        const float add = e.factor * l.add;
+        if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
+        e.color = l.color * add;
+        return true;
     }
-    factor = f;
-    rayLength = dist;
-    return true;
+    bool inner(const Light& l, CutEntry& e) const { return place(l, false, e); }
+};
+
+// A surface sample: a leaf is lit exactly as illuminate() lights it (the
+// light model's area query, form factor and finish); an inner node's
+// representative by the same rules without the falloff cut-off (which is
+// the single light's, not the node's).
+struct SurfaceGeometry {
+    const LightTree& tree;
+    const LightModel& model;
+    const BspTree& bsp;
+    Receiver r;
+
+    float bound(const LightTreeNode& n, bool& zero) const {
+        return tree.surfaceBound(n, r.origin, r.normal, r.twoSided, zero);
+    }
+    bool leaf(const Light& l, CutEntry& e) const {
+        FormFactorQuery q;
+        LightArrival a;
+        if (!model.areaQuery(l, r, q)) return false;
+        const float f = pointToPolygonFormFactor(q.point, q.normal, l.winding);
+        if (!model.finishArea(l, r, q, f, a)) return false;
+        e.factor = a.add;
+        e.color = a.color;
+        e.dir = a.dir;
+        e.cosine = a.cosine;
+        e.ray = a.shadow;
+        return true;
+    }
+    bool inner(const Light& l, CutEntry& e) const {
+        const float d = glm::dot(r.origin, l.normal) - l.planeDist;
+        const glm::vec3 toLight = l.origin - r.origin;
+        if (d < 3.0f) {
+            if (!l.twoSided && d < -1.0f) return false;
+            if (d > -3.0f && glm::dot(r.normal, l.normal) > 0.9f) return false;
+        }
+        if (!r.twoSided && glm::dot(toLight, r.normal) < 0) return false;
+        if (!bsp.clusterVisible(r.cluster, l.cluster)) return false;
+        const float dist2 = glm::dot(toLight, toLight);
+        if (dist2 <= 0 || dist2 >= l.envelope * l.envelope) return false;
+        const glm::vec3 q = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
+        const float dist = std::sqrt(dist2);
+        e.dir = toLight / dist;
+        const glm::vec3 fromLight = q - l.origin;
+        const float qd2 = glm::dot(fromLight, fromLight);
+        float f;
+        if (farEnough(l, qd2)) {
+            f = l.area * glm::dot(fromLight, l.normal) * glm::dot(-fromLight, r.normal) / (kPi * qd2 * qd2);
+        } else {
+            f = pointToPolygonFormFactor(q, r.normal, l.winding);
+        }
+        e.ray = Ray{};
+        e.ray.origin = r.origin;
+        e.ray.tmin = 0;
+        e.ray.dir = e.dir;
+        e.ray.tmax = dist;
+        if (f <= 0) {
+            if (!(f < 0 && (l.twoSided || r.twoSided))) return false;
+            f = -f;
+            // As the light model does: the ray ends just behind the emitter.
+            const glm::vec3 seg = l.origin - l.normal * 2.0f - r.origin;
+            const float len = glm::length(seg);
+            if (len > 0) e.ray.dir = seg / len;
+            e.ray.tmax = len;
+        }
+        e.factor = f;
+        e.cosine = std::max(0.1f, std::fabs(glm::dot(r.normal, e.dir)));
+        return true;
+    }
+};
+
+enum class Shadows { None, Occlusion, Transmission };
+
+struct CutContext {
+    const LightTree& tree;
+    const std::vector<Light>& lights;
+    const TraceScene& scene;
+    float nodeEps;
+    Shadows shadows;
+};
+
+bool sameRay(const Ray& a, const Ray& b) {
+    return a.tmax == b.tmax && a.dir == b.dir && a.origin == b.origin;
 }
 
-}  // namespace
-
-void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
-                           std::vector<PointContribution>& out, CutScratch& sc) const {
-    const LightTree& tree = lightTree_;
-    if (tree.empty()) return;
-    const float nodeEps = std::max(0.0f, opt_.lightTreeError);
+// The cut itself, for either kind of receiver; leaves the cut's nodes in
+// sc.entries and returns the rays it traced.
+template <class Geometry>
+uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidates& cand, float known, bool fromLast,
+                    CutScratch& sc) {
+    const LightTree& tree = ctx.tree;
+    const float nodeEps = ctx.nodeEps;
+    uint64_t traced = 0;
     std::vector<CutEntry>& entries = sc.entries;
     entries.clear();
 
-    // Fills e for node ni; false when the node gives p nothing (it then
-    // leaves the cut). A child whose representative is its parent's reuses
-    // the parent's form factor and shadow ray (an inner node's approximate
-    // factor is taken again exactly when the child is a leaf).
+    // Fills e for node ni; false when the node gives the receiver nothing
+    // (it then leaves the cut). A child whose representative is its
+    // parent's reuses the parent's geometry and shadow ray (a leaf takes
+    // its factor again exactly).
     auto evaluate = [&](uint32_t ni, const CutEntry* parent, CutEntry& e) -> bool {
         const LightTreeNode& n = tree.node(ni);
         e = CutEntry{};
         e.node = ni;
         e.leaf = n.leaf();
-        const Light& l = lights_[n.rep];
+        const Light& l = ctx.lights[n.rep];
+        const bool sameRep = parent && tree.node(parent->node).rep == n.rep;
         if (n.leaf()) {
             // A leaf is never split: no bound, only its exact light.
-            if (!cand.has(n.first) || !representativeGeometry(l, p, true, e.factor, e.dir, e.rayLength)) return false;
-            if (parent && tree.node(parent->node).rep == n.rep) {
+            if (!cand.has(n.first) || !g.leaf(l, e)) return false;
+            if (sameRep && parent->traced && sameRay(parent->ray, e.ray)) {
                 e.trans = parent->trans;
-                e.traced = parent->traced;
+                e.traced = true;
             }
-        } else {
-            if (!cand.any(n)) return false;
-            bool zero = false;
-            e.bound = tree.pointBound(n, p, zero);
-            if (zero) return false;
-            if (parent && tree.node(parent->node).rep == n.rep) {
-                e.factor = parent->factor;
-                e.dir = parent->dir;
-                e.rayLength = parent->rayLength;
-                e.trans = parent->trans;
-                e.traced = parent->traced;
-            } else if (!cand.has(tree.position()[n.rep]) ||
-                       !representativeGeometry(l, p, false, e.factor, e.dir, e.rayLength)) {
-                e.factor = 0;
-            }
+            return true;
+        }
+        if (!cand.any(n)) return false;
+        bool zero = false;
+        e.bound = g.bound(n, zero);
+        if (zero) return false;
+        if (sameRep) {
+            e.factor = parent->factor;
+            e.dir = parent->dir;
+            e.cosine = parent->cosine;
+            e.ray = parent->ray;
+            e.trans = parent->trans;
+            e.traced = parent->traced;
+        } else if (!cand.has(tree.position()[n.rep]) || !g.inner(l, e)) {
+            e.factor = 0;
         }
         if (e.factor > 0) {
-            if (n.leaf()) {
-                // Exactly the light model's arrival, with its cut-off.
-                const float add = e.factor * l.add;
-                if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
-                e.color = l.color * add;
-            } else {
-                e.color = n.intensity * (e.factor / l.area);
-            }
+            e.color = n.intensity * (e.factor / l.area);
+            // Near a small representative its factor over its area says
+            // more than the node's other lights can give: the estimate is
+            // held to the bound, so a node's error never passes its bound.
+            const float estimate = lightGray(e.color);
+            if (estimate > e.bound) e.color *= e.bound / estimate;
         }
         return true;
     };
@@ -110,8 +210,8 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
     // inner node of the largest bound is split while its bound passes the
     // error allowed a node. (A node's true light and its estimate both lie
     // between 0 and its bound.) It starts from the root, or from the last
-    // point's cut (every node that cut ended with, those that gave that
-    // point nothing included).
+    // receiver's cut (every node that cut ended with, those that gave that
+    // receiver nothing included).
     std::vector<uint32_t>& start = sc.start;
     start.clear();
     if (fromLast && !sc.frontier.empty()) start.swap(sc.frontier);
@@ -163,34 +263,38 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
         for (uint32_t i : list) {
             CutEntry& e = entries[i];
             if (e.traced || e.factor <= 0) continue;
-            if (opt_.notrace) {
+            if (ctx.shadows == Shadows::None) {
                 e.trans = glm::vec3(1);
                 e.traced = true;
                 continue;
             }
-            Ray& r = sc.rays.emplace_back();
-            r.origin = p;
-            r.dir = e.dir;
-            r.tmin = 0;
-            r.tmax = e.rayLength;
+            sc.rays.push_back(e.ray);
             sc.which.push_back(i);
         }
         if (sc.rays.empty()) return;
-        sc.trans.assign(sc.rays.size(), Transmission{});
-        scene_.transmissionBatch(sc.rays, sc.trans);
-        for (size_t k = 0; k < sc.which.size(); ++k) {
-            entries[sc.which[k]].trans = sc.trans[k].color;
-            entries[sc.which[k]].traced = true;
+        if (ctx.shadows == Shadows::Occlusion) {
+            sc.occluded.assign(sc.rays.size(), 0);
+            ctx.scene.occludedBatch(sc.rays, sc.occluded);
+            for (size_t k = 0; k < sc.which.size(); ++k) {
+                entries[sc.which[k]].trans = glm::vec3(sc.occluded[k] ? 0.0f : 1.0f);
+                entries[sc.which[k]].traced = true;
+            }
+        } else {
+            sc.trans.assign(sc.rays.size(), Transmission{});
+            ctx.scene.transmissionBatch(sc.rays, sc.trans);
+            for (size_t k = 0; k < sc.which.size(); ++k) {
+                entries[sc.which[k]].trans = sc.trans[k].color;
+                entries[sc.which[k]].traced = true;
+            }
         }
-        rays_.fetch_add(sc.rays.size(), std::memory_order_relaxed);
+        traced += sc.rays.size();
     };
-    std::vector<uint32_t>& fresh0 = sc.fresh;
-    fresh0.resize(entries.size());
-    for (uint32_t i = 0; i < entries.size(); ++i) fresh0[i] = i;
-    traceList(fresh0);
+    std::vector<uint32_t>& fresh = sc.fresh;
+    fresh.resize(entries.size());
+    for (uint32_t i = 0; i < entries.size(); ++i) fresh[i] = i;
+    traceList(fresh);
     float shadowed = known;
     for (const CutEntry& e : entries) shadowed += gray(e);
-    std::vector<uint32_t>& fresh = sc.fresh;
     for (;;) {
         const float allowed = nodeEps * shadowed;
         fresh.clear();
@@ -234,12 +338,35 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
         traceList(fresh);
         for (uint32_t i : fresh) shadowed += gray(entries[i]);
     }
-
     for (const CutEntry& e : entries) sc.frontier.push_back(e.node);
-    for (const CutEntry& e : entries) {
-        if (e.factor <= 0 || (e.trans.x <= 0 && e.trans.y <= 0 && e.trans.z <= 0)) continue;
-        out.push_back({e.color * e.trans, e.dir});
-    }
+    return traced;
+}
+
+}  // namespace
+
+void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
+                           std::vector<PointContribution>& out, CutScratch& sc) const {
+    if (lightTree_.empty()) return;
+    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, opt_.lightTreeError),
+                         opt_.notrace ? Shadows::None : Shadows::Transmission};
+    rays_.fetch_add(cutThrough(ctx, PointGeometry{lightTree_, p}, cand, known, fromLast, sc), std::memory_order_relaxed);
+    for (const CutEntry& e : sc.entries)
+        if (e.gives()) out.push_back({e.color * e.trans, e.dir});
+}
+
+void Illuminator::surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
+                             bool fromLast, CutScratch& sc) const {
+    Receiver r;
+    r.origin = s.origin;
+    r.normal = s.normal;
+    r.cluster = s.cluster;
+    r.surface = true;
+    r.twoSided = flags.twoSided;
+    const bool trace = !opt_.notrace && flags.receiveShadows;
+    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, opt_.lightTreeError),
+                         !trace ? Shadows::None : scene_.hasSpecial() ? Shadows::Transmission : Shadows::Occlusion};
+    rays_.fetch_add(cutThrough(ctx, SurfaceGeometry{lightTree_, model_, tree_, r}, cand, known, fromLast, sc),
+                    std::memory_order_relaxed);
 }
 
 }  // namespace q3

@@ -1,5 +1,5 @@
-// Light cuts for points in space (light grid cells): instead of tracing
-// every area light, a point takes a cut through the light tree
+// Light cuts for points in space (light grid cells) and surface samples
+// (luxels, vertexes): instead of tracing every area light, a point takes a cut through the light tree
 // (light_tree.h), each node of the cut lit by its representative light
 // with one shadow ray and scaled to the node's whole intensity. A node is
 // split while the bound of what its lights can give the point is more than
@@ -29,19 +29,21 @@ struct CutCandidates {
     bool has(uint32_t position) const { return prefix[position + 1] > prefix[position]; }
 };
 
-// One node of a point's cut: its bound, the representative's form factor
-// and shadow ray, the unshadowed estimate and, once traced, what the ray let
-// through.
+// One node of a cut: its bound, the representative's form factor and
+// shadow ray, the estimate before shadows and, once traced, what the ray
+// let through.
 struct CutEntry {
     uint32_t node = 0;
     float bound = 0;         // inner nodes only
     float factor = 0;        // the representative's form factor (0: it gives nothing here)
-    float rayLength = 0;     // of the shadow ray from the point along dir
     glm::vec3 color{0};      // the node's light before shadows
-    glm::vec3 dir{0, 0, 1};
+    glm::vec3 dir{0, 0, 1};  // unit vector towards the representative
+    float cosine = 1;        // the receiver cosine `color` holds (surfaces; RNM divides it out)
+    Ray ray;                 // the shadow ray
     glm::vec3 trans{1};      // what the shadow ray let through, once traced
     bool traced = false;
     bool leaf = false;       // a single light (or a split node that gave nothing): never split
+    bool gives() const { return factor > 0 && (trans.x > 0 || trans.y > 0 || trans.z > 0); }
 };
 
 struct CutScratch {
@@ -49,6 +51,7 @@ struct CutScratch {
     std::vector<uint32_t> heap;
     std::vector<Ray> rays;
     std::vector<Transmission> trans;
+    std::vector<uint8_t> occluded;
     std::vector<uint32_t> which;
     std::vector<uint32_t> fresh;
     // The nodes the last cut ended with (all of the tree's lights), where

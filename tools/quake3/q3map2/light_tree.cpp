@@ -158,6 +158,47 @@ float LightTree::pointBound(const LightTreeNode& n, const glm::vec3& p, bool& ex
         exactZero = true;
         return 0;
     }
+    return emitterBound(n, p, exactZero);
+}
+
+float LightTree::surfaceBound(const LightTreeNode& n, const glm::vec3& p, const glm::vec3& normal, bool twoSided,
+                              bool& exactZero) const {
+    exactZero = false;
+    if (!twoSided) {
+        // A surface takes no light whose centre lies behind it, and every
+        // centre lies in the node's box.
+        const glm::vec3 far(normal.x > 0 ? n.maxs.x : n.mins.x, normal.y > 0 ? n.maxs.y : n.mins.y,
+                            normal.z > 0 ? n.maxs.z : n.mins.z);
+        if (glm::dot(far - p, normal) < 0) {
+            exactZero = true;
+            return 0;
+        }
+    }
+    const float emitter = emitterBound(n, p, exactZero);
+    if (exactZero || emitter <= 0) return emitter;
+    // The receiver's cosine: the form factor is at most the largest |cos|
+    // between the normal and a direction from the (pushed) point to the
+    // node's box, here the box's bounding sphere widened by the push.
+    const glm::vec3 emins = n.mins - glm::vec3(kPushMargin), emaxs = n.maxs + glm::vec3(kPushMargin);
+    const glm::vec3 toBox = 0.5f * (emins + emaxs) - p;
+    const float radius = 0.5f * glm::length(emaxs - emins);
+    const float dist2 = glm::dot(toBox, toBox);
+    if (dist2 <= radius * radius) return emitter;
+    const float dist = std::sqrt(dist2);
+    const float cosA = std::clamp(glm::dot(toBox, normal) / dist, -1.0f, 1.0f);
+    const float sinA = std::sqrt(std::max(0.0f, 1.0f - cosA * cosA));
+    const float sinB = radius / dist, cosB = std::sqrt(std::max(0.0f, 1.0f - sinB * sinB));
+    // The angle from the normal runs over [a - b, a + b]; |cos| is largest
+    // at one of its ends unless the range holds 0 or pi.
+    const float cosLow = cosA * cosB + sinA * sinB;   // cos(a - b)
+    const float cosHigh = cosA * cosB - sinA * sinB;  // cos(a + b)
+    const float sinLow = sinA * cosB - cosA * sinB;   // sin(a - b) < 0: the range holds 0
+    const float sinHigh = sinA * cosB + cosA * sinB;  // sin(a + b) < 0: the range holds pi
+    if (sinLow <= 0 || sinHigh <= 0) return emitter;
+    return emitter * std::max(std::fabs(cosLow), std::fabs(cosHigh));
+}
+
+float LightTree::emitterBound(const LightTreeNode& n, const glm::vec3& p, bool& exactZero) const {
     // The push moves a point along an emitter's normal to 8 units in front
     // of its plane, never nearer to the emitter than it was: distances are
     // taken from p itself.

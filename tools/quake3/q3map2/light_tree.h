@@ -66,8 +66,15 @@ public:
     // the light model's own rules (behind one-sided emitters, beyond every
     // envelope or PVS box, or every light under its falloff cut-off).
     float pointBound(const LightTreeNode& n, const glm::vec3& p, bool& exactZero) const;
+    // The same for a surface sample at p with `normal` (one-sided unless
+    // `twoSided`): no PVS box (surfaces take the light's cluster), the
+    // centres behind the surface give nothing, and the receiver's cosine
+    // bounds the form factor further.
+    float surfaceBound(const LightTreeNode& n, const glm::vec3& p, const glm::vec3& normal, bool twoSided,
+                       bool& exactZero) const;
 
 private:
+    float emitterBound(const LightTreeNode& n, const glm::vec3& p, bool& exactZero) const;
     std::vector<LightTreeNode> nodes_;
     std::vector<uint32_t> order_, position_;
 };

@@ -81,7 +81,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
     std::optional<IlluminateScratch> ownScratch;
     if (!scratch) scratch = &ownScratch.emplace();
     auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors, dists, units, cosines,
-           frames] = *scratch;
+           frames, reachCount, cutBlocks, cutLights, cut] = *scratch;
     const bool bumped = flags.bumped;
     if (bumped) {
         frames.resize(samples.size());
@@ -119,8 +119,40 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
         if (l.type == LightType::Area) return areaLightMayReachBox(l, mn, mx, 16.0f, opt_.faster);
         return true;
     };
+    // Runs of samples that enough of the tree's lights without a falloff
+    // cut-off may reach take the tree's lights through one cut per sample
+    // (after the others are lit); the rest take them one by one. (Lights
+    // with the -fast cut-off reach few luxels each: tracing each costs less
+    // than a cut, measured on oa_ctf2, oa_minia and oa_thor.)
+    bool cuts = false;
+    const std::vector<uint32_t>& position = lightTree_.position();
+    if (!lightTree_.empty() && lights.size() >= kMinCutLights) {
+        size_t held = 0;
+        for (uint32_t li : lights) held += position[li] != ~0u;
+        if (held >= kMinCutLights) {
+            reachCount.assign(blockMins.size(), 0);
+            for (uint32_t li : lights) {
+                if (position[li] == ~0u || lights_[li].fast) continue;
+                for (size_t b = 0; b < blockMins.size(); ++b) reachCount[b] += blockMayReach(lights_[li], b);
+            }
+            cutBlocks.assign(blockMins.size(), 0);
+            for (size_t b = 0; b < blockMins.size(); ++b) {
+                cutBlocks[b] = reachCount[b] >= kMinCutLights;
+                cuts |= cutBlocks[b] != 0;
+            }
+        }
+        if (cuts) {
+            std::vector<uint32_t>& prefix = cutLights.prefix;
+            prefix.assign(lightTree_.order().size() + 1, 0);
+            for (uint32_t li : lights)
+                if (position[li] != ~0u) prefix[position[li] + 1] = 1;
+            for (size_t k = 1; k < prefix.size(); ++k) prefix[k] += prefix[k - 1];
+        }
+    }
     for (uint32_t li : lights) {
         const Light& l = lights_[li];
+        const bool cutHere = cuts && position[li] != ~0u;
+        auto skipBlock = [&](size_t b) { return !blockMayReach(l, b) || (cutHere && cutBlocks[b]); };
         idx.clear();
         rays.clear();
         colors.clear();
@@ -148,7 +180,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             toLight.clear();
             dists.clear();
             for (uint32_t i = 0; i < samples.size(); ++i) {
-                if (i % kBlock == 0 && !blockMayReach(l, i / kBlock)) {
+                if (i % kBlock == 0 && skipBlock(i / kBlock)) {
                     i += kBlock - 1;
                     continue;
                 }
@@ -171,7 +203,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             }
         } else {
             for (uint32_t i = 0; i < samples.size(); ++i) {
-                if (i % kBlock == 0 && !blockMayReach(l, i / kBlock)) {
+                if (i % kBlock == 0 && skipBlock(i / kBlock)) {
                     i += kBlock - 1;
                     continue;
                 }
@@ -201,6 +233,34 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             if (!trans[k].blocked()) deposit(k, colors[k] * trans[k].color);
     }
     rays_.fetch_add(traced, std::memory_order_relaxed);
+    if (!cuts) return;
+
+    // A sample's cut starts from the one before it (its neighbour on the
+    // lightmap row), in chains of up to 16 samples.
+    constexpr uint32_t kChain = 16;
+    uint32_t last = ~0u;
+    for (uint32_t i = 0; i < samples.size(); ++i) {
+        if (i % kBlock == 0 && !cutBlocks[i / kBlock]) {
+            i += kBlock - 1;
+            continue;
+        }
+        const SurfaceSample& s = samples[i];
+        if (s.cluster < 0) continue;
+        SampleLight& o = out[i];
+        const bool fromLast = last + 1 == i && i % kChain != 0;
+        surfaceCut(s, flags, cutLights, lightGray(o.color), fromLast, cut);
+        last = i;
+        bool gotLight = false;
+        for (const CutEntry& e : cut.entries) {
+            if (!e.gives()) continue;
+            const glm::vec3 c = e.color * e.trans;
+            o.color += c;
+            o.dir += e.dir * lightGray(e.color);
+            if (bumped) addToBasis(frames[i], s.normal, e.dir, c, e.cosine, o.basis);
+            gotLight = true;
+        }
+        if (touched && gotLight) touched->push_back(i);
+    }
 }
 
 }  // namespace q3

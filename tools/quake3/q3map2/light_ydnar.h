@@ -93,6 +93,12 @@ struct IlluminateScratch {
     std::vector<glm::vec3> units;  // bumped samples: unit directions to the light
     std::vector<float> cosines;    // and the receiver cosine each colour holds
     std::vector<std::array<glm::vec3, 3>> frames;  // each sample's RNM basis
+    // Per run of samples: how many of the tree's lights may reach it, and
+    // whether it takes them through cuts.
+    std::vector<uint32_t> reachCount;
+    std::vector<uint8_t> cutBlocks;
+    CutCandidates cutLights;
+    CutScratch cut;
 };
 
 class Illuminator {
@@ -105,6 +111,8 @@ public:
 
     // Adds every candidate light's contribution to out[i] for samples[i].
     // Lights are taken in index order, so results do not depend on threads.
+    // Where many of them held by the light tree may reach a run of samples,
+    // those go through one cut per sample (light_cuts.h) after the others.
     // `touched` (optional) receives the indices that got light, in order.
     void illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
                     const std::vector<uint32_t>& lights, std::span<SampleLight> out,
@@ -136,6 +144,14 @@ public:
     // with (a neighbour's, so fewer nodes are visited on the way down).
     void pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
                   std::vector<PointContribution>& out, CutScratch& scratch) const;
+
+    // The same for a surface sample; the cut's nodes are left in
+    // scratch.entries (CutEntry::gives() those that light it).
+    void surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
+                    bool fromLast, CutScratch& scratch) const;
+    // Fewest tree-held lights that may reach a run of samples for which
+    // illuminate() takes cuts there.
+    static constexpr size_t kMinCutLights = 32;
 
     uint64_t raysTraced() const { return rays_.load(); }
     const std::vector<Light>& lights() const { return lights_; }
