@@ -2,7 +2,8 @@
 """Luminance difference between two light stage outputs of the same map: the
 light grid (lightgrid.raw, ambient + directed per cell), the faces of its
 ambient cubes (lightgrid_cube.q3lf, the light arriving through each axis
-direction; cells lit where they stand) and the lightmaps
+direction; cells lit where they stand), vertex light (vertlight.raw, every
+drawvert; lightmapped ones hold their vertex colour) and the lightmaps
 (lm_NNNN.hdr pages, each surface's rectangle texel by texel when the
 BSPs sit beside the folders), of a run under test against a reference run (for the
 light tree, the exhaustive -nolighttree run).
@@ -52,6 +53,17 @@ def grid_values(folder):
     vals = struct.unpack("<%df" % (6 * n), data[: 24 * n])
     return [gray(vals[6 * i] + vals[6 * i + 3], vals[6 * i + 1] + vals[6 * i + 4], vals[6 * i + 2] + vals[6 * i + 5])
             for i in range(n)]
+
+
+def vertex_values(folder):
+    # vertlight.raw: per drawvert float32 RGB on the byte scale.
+    path = os.path.join(folder, "vertlight.raw")
+    if not os.path.exists(path):
+        return []
+    data = open(path, "rb").read()
+    n = len(data) // 12
+    vals = struct.unpack("<%df" % (3 * n), data[: 12 * n])
+    return [gray(vals[3 * i], vals[3 * i + 1], vals[3 * i + 2]) for i in range(n)]
 
 
 def read_page(path):
@@ -171,6 +183,8 @@ def main():
     report("grid", grid_values(ref), grid_values(test), floor, worst)
     report("cube totals", cube_totals(ref), cube_totals(test), floor, worst)
     report("cube faces", cube_values(ref), cube_values(test), floor, worst)
+    if os.path.exists(os.path.join(ref, "vertlight.raw")):
+        report("vertex light", vertex_values(ref), vertex_values(test), floor, worst)
     if glob.glob(os.path.join(ref, "lm_*.hdr")):
         if os.path.exists(ref.rstrip("/") + ".bsp") and os.path.exists(test.rstrip("/") + ".bsp"):
             r, t = luxel_values(ref.rstrip("/"), test.rstrip("/"))

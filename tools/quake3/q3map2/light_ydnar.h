@@ -150,8 +150,12 @@ public:
     void surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
                     bool fromLast, CutScratch& scratch) const;
     // Fewest tree-held lights that may reach a run of samples for which
-    // illuminate() takes cuts there.
-    static constexpr size_t kMinCutLights = 32;
+    // illuminate() takes cuts there. Below a few hundred, tracing each light
+    // (four form factors at a time) is as fast as a cut: measured without
+    // -fast, oa_minia (684 lights) took 15% longer through cuts from 32
+    // lights on, the same from 512; oa_ctf2 (1,148) and oa_thor (36,536)
+    // gain as much from 512 as from 32.
+    static constexpr size_t kMinCutLights = 512;
 
     uint64_t raysTraced() const { return rays_.load(); }
     const std::vector<Light>& lights() const { return lights_; }
