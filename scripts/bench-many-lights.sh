@@ -25,6 +25,9 @@ rows=(
     "oa_minia|-fast -samples 2 -patchshadows|5.3"
     "oa_minia|-fast -filter -patchshadows -dirty -samples 3|20.3"
     "oa_minia|-samples 2 -patchshadows|109"
+    # Without -fast (q3map2's default): luxels take cuts too; no upstream figure.
+    "oa_ctf2||-"
+    "oa_thor||-"
 )
 run() {  # map, options -> "wall KB"
     cp "$work/orig/$1.bsp" "$work/baseoa/maps/$1.bsp"
@@ -43,11 +46,12 @@ for row in "${rows[@]}"; do
         done
     fi
     read -r wall kb <<< "$(run "$m" "$opts")"
-    ratio=$(echo "scale=2; $wall / $up" | bc)
+    ratio="-"
+    [[ "$up" != "-" ]] && ratio=$(echo "scale=2; $wall / $up" | bc)
     ex="-"; exmb="-"
     if [[ $exhaustive -eq 1 ]]; then
         read -r exw exkb <<< "$(run "$m" "$opts -nolighttree")"
         ex=$exw; exmb=$((exkb / 1024))
     fi
-    echo "| $m | \`$opts\` | $up | $wall | $ratio | $((kb / 1024)) | $ex | $exmb |"
+    echo "| $m | \`${opts:-(none)}\` | $up | $wall | $ratio | $((kb / 1024)) | $ex | $exmb |"
 done

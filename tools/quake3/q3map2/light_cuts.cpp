@@ -363,7 +363,10 @@ void Illuminator::surfaceCut(const SurfaceSample& s, const SampleFlags& flags, c
     r.surface = true;
     r.twoSided = flags.twoSided;
     const bool trace = !opt_.notrace && flags.receiveShadows;
-    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, opt_.lightTreeError),
+    // Luxels and vertexes take half the grid's error: neighbouring luxels'
+    // differences show on a wall, where the grid is blended between cells
+    // and lights only models.
+    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, 0.5f * opt_.lightTreeError),
                          !trace ? Shadows::None : scene_.hasSpecial() ? Shadows::Transmission : Shadows::Occlusion};
     rays_.fetch_add(cutThrough(ctx, SurfaceGeometry{lightTree_, model_, tree_, r}, cand, known, fromLast, sc),
                     std::memory_order_relaxed);

@@ -86,8 +86,8 @@ std::vector<Setting> buildTable() {
     add(S(kQuality, {"-nolighttree"}, Flag, "off", "",
           "light the grid and luxels with every area light exhaustively, not through cuts of the light tree",
           SET_FALSE(lightTree)));
-    add(S(kQuality, {"-lighttreeerror"}, Num, "0.005", "fraction",
-          "a light tree node is split while the bound of its light passes this fraction of a grid point's or luxel's light (0: exact)",
+    add(S(kQuality, {"-lighttreeerror"}, Num, "0.01", "fraction",
+          "a light tree node is split while the bound of its light passes this fraction of a grid point's light, half of it for luxels and vertexes (0: exact)",
           SET_FLOAT(lightTreeError)));
     add(S(kQuality, {"-nofastpoint"}, Flag, "off", "", "point lights are not culled by falloff", SET_TRUE(noFastPoint)));
     add(S(kQuality, {"-notrace"}, Flag, "off", "", "no shadows", SET_TRUE(notrace)));

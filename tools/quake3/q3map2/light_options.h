@@ -27,7 +27,7 @@ struct LightOptions {
     // light tree, each node's bound at most this fraction of a point's light
     // (-nolighttree: every light exhaustively).
     bool lightTree = true;
-    float lightTreeError = 0.005f;
+    float lightTreeError = 0.01f;
     bool noFastPoint = false;
     bool oneSky = false;
     bool debugSampleSize = false;
