@@ -5,9 +5,14 @@
 // (sample points, the float store, encoded pages) and touches every byte
 // once. With 4 KiB pages the first touches cost more than a tenth of a
 // -fast run in page faults on a virtual machine; jemalloc backing its
-// extents with transparent huge pages removes most of them. jemalloc reads
-// this symbol at start-up; MALLOC_CONF in the environment still overrides it.
+// extents with transparent huge pages removes most of them. Freed memory is
+// kept rather than handed back to the kernel (no dirty or muzzy decay): each
+// raw lightmap's buffers are freed and allocated again, and pages handed
+// back fault and are cleared again on reuse (a tenth of an oa_minia -fast
+// run was the kernel clearing pages; 1.48-1.52 s instead of 1.59-1.88 s,
+// oa_thor's peak 216 MB instead of 201). jemalloc reads this symbol at
+// start-up; MALLOC_CONF in the environment still overrides it.
 extern "C" {
 // NOLINTNEXTLINE(readability-identifier-naming): the name jemalloc looks up
-const char* malloc_conf = "thp:always,metadata_thp:auto";
+const char* malloc_conf = "thp:always,metadata_thp:auto,dirty_decay_ms:-1,muzzy_decay_ms:-1";
 }
