@@ -130,6 +130,27 @@ TEST(LightCorpus, TheLightTreeGridStaysWithinItsErrorOnOaCtf2) {
     EXPECT_TRUE(cut.run.stored.pages == exhaustive.run.stored.pages) << "lightmaps are the same";
 }
 
+// Without -fast (q3map2's default) the luxels that hundreds of oa_ctf2's
+// lights reach take cuts too: within 1% mean and 5% largest of every light
+// traced, with fewer rays, and the same at one and two threads.
+TEST(LightCorpus, TheLightTreeLuxelsStayWithinTheirErrorOnOaCtf2) {
+    SKIP_WITHOUT_CORPUS();
+    q3test::TempDir t;
+    std::filesystem::path bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
+    q3test::LitMap exhaustive = q3test::lightMap(bsp, "-nogrid -nolighttree", 2, q3test::openArenaBasePath());
+    q3test::LitMap cut = q3test::lightMap(bsp, "-nogrid", 2, q3test::openArenaBasePath());
+    q3test::LitMap cut1 = q3test::lightMap(bsp, "-nogrid", 1, q3test::openArenaBasePath());
+    EXPECT_LT(cut.run.summary.count("rays traced") * 4, exhaustive.run.summary.count("rays traced") * 3);
+    q3test::GridLightError err;
+    ASSERT_TRUE(q3test::luxelLightError(exhaustive.run, cut.run, err));
+    EXPECT_GT(err.cells, 10000u);
+    EXPECT_LT(err.mean, 0.01);
+    EXPECT_LT(err.largest, 0.05);
+    EXPECT_GT(err.mean, 0.0) << "the luxels took cuts";
+    ASSERT_EQ(cut.run.stores.size(), cut1.run.stores.size());
+    for (size_t r = 0; r < cut.run.stores.size(); ++r) EXPECT_EQ(cut.run.stores[r].light, cut1.run.stores[r].light) << r;
+}
+
 // The lighting kind of every surface (lightmap, vertex, none) is decided as
 // q3map2's light stage decides it, from the surface type and the shader, not
 // from the BSP's own marks. Every shipped map was lit by q3map2 (or id's
