@@ -300,6 +300,8 @@ TEST(Dirt, AFloorSampleNearAWallGathersTheAnalyticOcclusion) {
         trace(0);  // the normal itself never meets the wall
         float want = float(1.0 - gather / 49.0);
         EXPECT_NEAR(dirt[0], want, 2e-3f) << "h=" << h;
-        if (h >= depth) EXPECT_EQ(dirt[0], 1.0f);
+        if (h >= depth) {
+            EXPECT_EQ(dirt[0], 1.0f);
+        }
     }
 }

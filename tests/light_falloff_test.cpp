@@ -175,7 +175,9 @@ TEST(FalloffMap, HardFalloffLightIsZeroPastItsZeroDistance) {
         EXPECT_NEAR(v, expected, 0.01f * expected + 1e-4f) << "d=" << d;
         zeros += d >= 900;
         fading += d > 687.5 && d < 900;
-        if (d >= 900) EXPECT_EQ(v, 0.0f) << "d=" << d;
+        if (d >= 900) {
+            EXPECT_EQ(v, 0.0f) << "d=" << d;
+        }
     }
     EXPECT_GT(zeros, 3);
     EXPECT_GT(fading, 3);

@@ -162,14 +162,14 @@ TEST(UnlitBsp, SoupsAndNolightmapShadersStayVertexLit) {
             // light over that part, found here by a fine grid over each triangle.
             double sum = 0;
             int n = 0;
-            for (int t = 0; t + 2 < s.numIndexes; t += 3) {
-                const int32_t* idx = &lit.run.bsp.drawIndexes[size_t(s.firstIndex + t)];
+            for (int tri = 0; tri + 2 < s.numIndexes; tri += 3) {
+                const int32_t* idx = &lit.run.bsp.drawIndexes[size_t(s.firstIndex + tri)];
                 int c = idx[0] == v ? 0 : idx[1] == v ? 1 : idx[2] == v ? 2 : -1;
                 if (c < 0) continue;
                 const int steps = 60;
                 for (int a = 0; a <= steps; ++a)
-                    for (int b = 0; a + b <= steps; ++b) {
-                        float w[3] = {float(a) / steps, float(b) / steps, float(steps - a - b) / steps};
+                    for (int bi = 0; a + bi <= steps; ++bi) {
+                        float w[3] = {float(a) / steps, float(bi) / steps, float(steps - a - bi) / steps};
                         if (w[c] < w[(c + 1) % 3] || w[c] < w[(c + 2) % 3]) continue;
                         sum += irradiance(pos(idx[0]) * w[0] + pos(idx[1]) * w[1] + pos(idx[2]) * w[2]);
                         ++n;

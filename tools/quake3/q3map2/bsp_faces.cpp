@@ -136,11 +136,11 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
                 // The leak path for the editor: the straight line from the
                 // entity out through the gap it sees the void by.
                 glm::dvec3 mins(1e30), maxs(-1e30);
-                for (const BuildBrush& b : bm.brushes) mins = glm::min(mins, b.mins), maxs = glm::max(maxs, b.maxs);
-                glm::dvec3 out = o + dirs[k] * (glm::length(maxs - mins) + 64.0);
+                for (const BuildBrush& brush : bm.brushes) mins = glm::min(mins, brush.mins), maxs = glm::max(maxs, brush.maxs);
+                glm::dvec3 outside = o + dirs[k] * (glm::length(maxs - mins) + 64.0);
                 LogGeometry path;
                 path.kind = LogGeometry::Kind::Path;
-                path.points = {{float(o.x), float(o.y), float(o.z)}, {float(out.x), float(out.y), float(out.z)}};
+                path.points = {{float(o.x), float(o.y), float(o.z)}, {float(outside.x), float(outside.y), float(outside.z)}};
                 log.geometry(LogLevel::Warning,
                              format("map leaks: entity %zu (%s at %s) sees the void; faces on the outside of the "
                                     "map are kept",

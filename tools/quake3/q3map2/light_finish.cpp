@@ -108,9 +108,9 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
             const std::vector<glm::vec3>& bounced = store.basisIndirect[b];
             for (size_t i = 0; i < n; ++i) {
                 if (!valid[i]) continue;
-                glm::vec3 raw = ctx.bounceOnly ? glm::vec3(0) : basis[i];
-                if (!bounced.empty()) raw += bounced[i];
-                basis[i] = finishOne(raw, i);
+                glm::vec3 value = ctx.bounceOnly ? glm::vec3(0) : basis[i];
+                if (!bounced.empty()) value += bounced[i];
+                basis[i] = finishOne(value, i);
             }
             store.basisIndirect[b] = std::vector<glm::vec3>();
         }

@@ -15,7 +15,7 @@ namespace {
 // Raw lightmap r's luxels take `field` (one value per patch) interpolated
 // bilinearly between the centres of its own cells; `out` gets one value per
 // luxel (zero where none is mapped).
-void interpolateCells(const PatchSet& set, const std::vector<glm::vec3>& field, const RawLightmap& raw,
+void interpolateCells(const std::vector<glm::vec3>& field, const RawLightmap& raw,
                       const PatchSet::RawCells& cells, std::vector<glm::vec3>& out) {
     out.assign(raw.luxelCount(), glm::vec3(0));
     const float n = float(cells.size);
@@ -55,7 +55,7 @@ void interpolateCells(const PatchSet& set, const std::vector<glm::vec3>& field, 
 void gatherToLuxels(const PatchSet& set, const std::vector<glm::vec3>& patchLight, const LightmapLayout& layout,
                     std::vector<LuxelStore>& stores) {
     for (size_t r = 0; r < layout.raws.size(); ++r)
-        interpolateCells(set, patchLight, layout.raws[r], set.raws[r], stores[r].indirect);
+        interpolateCells(patchLight, layout.raws[r], set.raws[r], stores[r].indirect);
 }
 
 void gatherBasisToLuxels(const PatchSet& set, const Transfers& t, const std::vector<glm::vec3>& patchLight,
@@ -95,7 +95,7 @@ void gatherBasisToLuxels(const PatchSet& set, const Transfers& t, const std::vec
     }
     for (size_t r = 0; r < layout.raws.size(); ++r) {
         if (!stores[r].bumped()) continue;
-        for (size_t b = 0; b < 3; ++b) interpolateCells(set, field[b], layout.raws[r], set.raws[r], stores[r].basisIndirect[b]);
+        for (size_t b = 0; b < 3; ++b) interpolateCells(field[b], layout.raws[r], set.raws[r], stores[r].basisIndirect[b]);
     }
 }
 
