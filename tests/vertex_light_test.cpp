@@ -80,6 +80,43 @@ void addSphere(Bsp& b, const glm::vec3& c, float r, int level, int shader) {
     b.models[0].numSurfaces += 1;
 }
 
+// A box of flat-shaded faces (four vertices each, the face's normal) as one
+// triangle soup.
+void addCrate(Bsp& b, const glm::vec3& mins, const glm::vec3& maxs, int shader) {
+    BspSurface s{};
+    s.shaderNum = shader;
+    s.fogNum = -1;
+    s.surfaceType = SurfaceTriangles;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = kLightmapByVertex;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            glm::vec3 n(0);
+            n[axis] = side ? 1.0f : -1.0f;
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            const int base = int(b.drawVerts.size()) - s.firstVert;
+            for (int k = 0; k < 4; ++k) {
+                glm::vec3 p;
+                p[axis] = side ? maxs[axis] : mins[axis];
+                p[u] = (k == 1 || k == 2) ? maxs[u] : mins[u];
+                p[v] = (k >= 2) ? maxs[v] : mins[v];
+                BspDrawVert dv{};
+                dv.xyz = {p.x, p.y, p.z};
+                dv.normal = {n.x, n.y, n.z};
+                for (int c = 0; c < 4; ++c) dv.color[c] = 255;
+                b.drawVerts.push_back(dv);
+            }
+            // Clockwise seen from outside.
+            if (side) b.drawIndexes.insert(b.drawIndexes.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+            else b.drawIndexes.insert(b.drawIndexes.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+        }
+    s.numVerts = int(b.drawVerts.size()) - s.firstVert;
+    s.numIndexes = int(b.drawIndexes.size()) - s.firstIndex;
+    b.surfaces.push_back(s);
+    b.models[0].numSurfaces += 1;
+}
+
 }  // namespace
 
 // The sphere soup of the test below in a box room under a point light,
@@ -158,5 +195,59 @@ TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVert
         }
         EXPECT_GT(checked, 100u) << opts;
         std::printf("%zu vertices, largest relative difference %.4f\n", checked, worst);
+    }
+}
+
+// A crate soup in the corner of the room, touching the floor and a wall,
+// lit from in front at about 45 degrees. With -areavertex the vertices of
+// its lit faces that touch the floor are no darker than the floor's luxels
+// beside them by more than 10% (the front face and the floor there see the
+// light at nearly the same angle and distance). q3map2's one point per
+// vertex puts those vertices' samples on the floor, where the shadow ray
+// starts in the floor: they come out black, as in q3map2 (printed, not
+// asserted: the shipped maps' vertex colours follow that rule).
+TEST(VertexLight, ACrateTouchingTheFloorAndAWallHasNoDarkContactVerticesWithAreaVertex) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"-40 0 150\"\n\"light\" \"300\"\n}\n";
+    Bsp b = m.build();
+    const glm::vec3 mins(-256, -40, 0), maxs(-190, 40, 64);
+    addCrate(b, mins, maxs, b.surfaces[0].shaderNum);
+    const size_t crate = b.surfaces.size() - 1;
+    for (BspLeaf& l : b.leafs)
+        if (l.cluster >= 0) {
+            b.leafSurfaces.push_back(int32_t(crate));
+            l.numLeafSurfaces += 1;
+            break;
+        }
+    std::filesystem::path path = t / "baseq3" / "maps" / "crate.bsp";
+    std::filesystem::create_directories(path.parent_path());
+    writeFile(path, serializeBsp(b));
+    const glm::vec3 light(-40, 0, 150);
+    for (const char* opts : {"-areavertex", ""}) {
+        const bool area = *opts != 0;
+        LitMap lit = lightMap(path, opts);
+        const BspSurface& s = lit.run.bsp.surfaces[crate];
+        size_t checked = 0;
+        float lowest = 1e9f;
+        for (int k = 0; k < s.numVerts; ++k) {
+            const BspDrawVert& dv = lit.run.bsp.drawVerts[size_t(s.firstVert + k)];
+            glm::vec3 p(dv.xyz.x, dv.xyz.y, dv.xyz.z), n(dv.normal.x, dv.normal.y, dv.normal.z);
+            if (p.z > 0.5f || n.z != 0) continue;  // side faces' vertices on the floor
+            if (glm::dot(n, glm::normalize(light - p)) < 0.3f) continue;  // faces turned from the light
+            // The floor luxel beside the vertex, 12 units out from the face.
+            auto floor = probeLuxel(lit.run, lit.run.bsp, p + n * 12.0f, {0, 0, 1});
+            ASSERT_TRUE(floor) << opts << " vertex " << k;
+            const float got = lightGray(lit.run.vertexes.light[size_t(s.firstVert + k)]);
+            const float beside = lightGray(floor->value);
+            ASSERT_GT(beside, 10.0f);
+            if (area) EXPECT_GE(got, 0.9f * beside) << "vertex " << k << " at " << p.x << " " << p.y << " " << p.z;
+            lowest = std::min(lowest, got / beside);
+            ++checked;
+        }
+        EXPECT_EQ(checked, 2u) << opts << ": the front face's two floor vertices";
+        std::printf("%s: %zu contact vertices, lowest vertex / floor luxel %.3f\n", area ? opts : "one point (q3map2)",
+                    checked, lowest);
     }
 }
