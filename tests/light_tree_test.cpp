@@ -82,6 +82,29 @@ float exactSurfaceGray(const LightModel& model, const Light& l, const glm::vec3&
     return lightGray(a.color);
 }
 
+// Every node's bound against the sum of its lights' exact light at one
+// receiver (`exact`, per light): a node called empty gives nothing, any
+// other's bound holds the sum. Counts the nodes checked and the empty ones.
+template <class Bound>
+void checkBounds(const LightTree& tree, const std::vector<float>& exact, const Bound& bound, int receiver,
+                 size_t& checked, size_t& zeros) {
+    for (uint32_t ni = 0; ni < tree.size(); ++ni) {
+        const LightTreeNode& n = tree.node(ni);
+        double sum = 0;
+        for (uint32_t j = n.first; j < n.first + n.count; ++j) sum += exact[tree.order()[j]];
+        bool zero = false;
+        const float b = bound(n, zero);
+        if (zero) {
+            ++zeros;
+            EXPECT_EQ(sum, 0.0) << "node " << ni << " called empty at receiver " << receiver;
+        } else {
+            EXPECT_GE(double(b) * 1.0001 + 1e-6, sum) << "node " << ni << " (" << n.count << " lights) at receiver "
+                                                      << receiver;
+        }
+        ++checked;
+    }
+}
+
 std::vector<Light> scatteredLights(std::mt19937& rng) {
     std::uniform_real_distribution<float> u(-1, 1);
     std::vector<Light> lights;
@@ -171,20 +194,8 @@ TEST(LightTree, EveryNodesBoundHoldsTheExactLightOfItsLights) {
         if (k % 4 == 2) p *= 6.0f;
         std::vector<float> exact(lights.size());
         for (size_t i = 0; i < lights.size(); ++i) exact[i] = exactGray(model, lights[i], p);
-        for (uint32_t ni = 0; ni < tree.size(); ++ni) {
-            const LightTreeNode& n = tree.node(ni);
-            double sum = 0;
-            for (uint32_t j = n.first; j < n.first + n.count; ++j) sum += exact[tree.order()[j]];
-            bool zero = false;
-            const float bound = tree.pointBound(n, p, zero);
-            if (zero) {
-                ++zeros;
-                EXPECT_EQ(sum, 0.0) << "node " << ni << " called empty at point " << k;
-            } else {
-                EXPECT_GE(double(bound) * 1.0001 + 1e-6, sum) << "node " << ni << " (" << n.count << " lights) at point " << k;
-            }
-            ++checked;
-        }
+        checkBounds(tree, exact, [&](const LightTreeNode& n, bool& zero) { return tree.pointBound(n, p, zero); },
+                    k, checked, zeros);
     }
     EXPECT_GT(zeros, checked / 20) << "the bounds find nodes that give nothing";
 }
@@ -217,20 +228,9 @@ TEST(LightTree, EveryNodesSurfaceBoundHoldsTheExactLightOfItsLights) {
         const bool twoSided = k % 3 == 0;
         std::vector<float> exact(lights.size());
         for (size_t i = 0; i < lights.size(); ++i) exact[i] = exactSurfaceGray(model, lights[i], p, normal, twoSided);
-        for (uint32_t ni = 0; ni < tree.size(); ++ni) {
-            const LightTreeNode& n = tree.node(ni);
-            double sum = 0;
-            for (uint32_t j = n.first; j < n.first + n.count; ++j) sum += exact[tree.order()[j]];
-            bool zero = false;
-            const float bound = tree.surfaceBound(n, p, normal, twoSided, zero);
-            if (zero) {
-                ++zeros;
-                EXPECT_EQ(sum, 0.0) << "node " << ni << " called empty at sample " << k;
-            } else {
-                EXPECT_GE(double(bound) * 1.0001 + 1e-6, sum) << "node " << ni << " (" << n.count << " lights) at sample " << k;
-            }
-            ++checked;
-        }
+        checkBounds(tree, exact,
+                    [&](const LightTreeNode& n, bool& zero) { return tree.surfaceBound(n, p, normal, twoSided, zero); },
+                    k, checked, zeros);
     }
     EXPECT_GT(zeros, checked / 10) << "the bounds find nodes that give a surface nothing";
 }

@@ -242,7 +242,9 @@ TEST(VertexLight, ACrateTouchingTheFloorAndAWallHasNoDarkContactVerticesWithArea
             const float got = lightGray(lit.run.vertexes.light[size_t(s.firstVert + k)]);
             const float beside = lightGray(floor->value);
             ASSERT_GT(beside, 10.0f);
-            if (area) EXPECT_GE(got, 0.9f * beside) << "vertex " << k << " at " << p.x << " " << p.y << " " << p.z;
+            if (area) {
+                EXPECT_GE(got, 0.9f * beside) << "vertex " << k << " at " << p.x << " " << p.y << " " << p.z;
+            }
             lowest = std::min(lowest, got / beside);
             ++checked;
         }

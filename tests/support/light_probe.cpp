@@ -44,6 +44,25 @@ LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options
     return m;
 }
 
+namespace {
+
+// Sums of one comparison: the mean relative difference and the largest
+// over samples whose reference is at least 1.
+struct ErrorSum {
+    double diff = 0, sum = 0;
+    void add(float ref, float test, GridLightError& out) {
+        diff += std::fabs(test - ref);
+        sum += ref;
+        if (ref >= 1.0f) {
+            out.largest = std::max(out.largest, double(std::fabs(test - ref) / ref));
+            ++out.cells;
+        }
+    }
+    void finish(GridLightError& out) const { out.mean = sum > 0 ? diff / sum : 0; }
+};
+
+}  // namespace
+
 bool gridLightError(const std::vector<q3::GridSample>& ref, const std::vector<q3::GridSample>& test,
                     GridLightError& out) {
     out = GridLightError{};
@@ -53,41 +72,26 @@ bool gridLightError(const std::vector<q3::GridSample>& ref, const std::vector<q3
         for (const glm::vec3& f : g.cube) t += q3::lightGray(f);
         return t;
     };
-    double diff = 0, sum = 0;
+    ErrorSum e;
     for (size_t i = 0; i < ref.size(); ++i) {
         if (ref[i].valid != test[i].valid) return false;
-        if (!ref[i].valid) continue;
-        const float a = total(ref[i]), b = total(test[i]);
-        diff += std::fabs(b - a);
-        sum += a;
-        if (a >= 1.0f) {
-            out.largest = std::max(out.largest, double(std::fabs(b - a) / a));
-            ++out.cells;
-        }
+        if (ref[i].valid) e.add(total(ref[i]), total(test[i]), out);
     }
-    out.mean = sum > 0 ? diff / sum : 0;
+    e.finish(out);
     return true;
 }
 
 bool luxelLightError(const q3::LightRun& ref, const q3::LightRun& test, GridLightError& out) {
     out = GridLightError{};
     if (ref.stores.size() != test.stores.size()) return false;
-    double diff = 0, sum = 0;
+    ErrorSum e;
     for (size_t r = 0; r < ref.stores.size(); ++r) {
         const std::vector<glm::vec3>& a = ref.stores[r].light;
         const std::vector<glm::vec3>& b = test.stores[r].light;
         if (a.size() != b.size()) return false;
-        for (size_t i = 0; i < a.size(); ++i) {
-            const float x = q3::lightGray(a[i]), y = q3::lightGray(b[i]);
-            diff += std::fabs(y - x);
-            sum += x;
-            if (x >= 1.0f) {
-                out.largest = std::max(out.largest, double(std::fabs(y - x) / x));
-                ++out.cells;
-            }
-        }
+        for (size_t i = 0; i < a.size(); ++i) e.add(q3::lightGray(a[i]), q3::lightGray(b[i]), out);
     }
-    out.mean = sum > 0 ? diff / sum : 0;
+    e.finish(out);
     return true;
 }
 

@@ -94,43 +94,19 @@ struct SurfaceGeometry {
         return true;
     }
     bool inner(const Light& l, CutEntry& e) const {
-        const float d = glm::dot(r.origin, l.normal) - l.planeDist;
-        const glm::vec3 toLight = l.origin - r.origin;
-        if (d < 3.0f) {
-            if (!l.twoSided && d < -1.0f) return false;
-            if (d > -3.0f && glm::dot(r.normal, l.normal) > 0.9f) return false;
-        }
-        if (!r.twoSided && glm::dot(toLight, r.normal) < 0) return false;
-        if (!bsp.clusterVisible(r.cluster, l.cluster)) return false;
-        const float dist2 = glm::dot(toLight, toLight);
-        if (dist2 <= 0 || dist2 >= l.envelope * l.envelope) return false;
-        const glm::vec3 q = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
-        const float dist = std::sqrt(dist2);
-        e.dir = toLight / dist;
-        const glm::vec3 fromLight = q - l.origin;
+        FormFactorQuery q;
+        LightArrival a;
+        if (!model.areaQuery(l, r, q, false)) return false;
+        const glm::vec3 fromLight = q.point - l.origin;
         const float qd2 = glm::dot(fromLight, fromLight);
-        float f;
-        if (farEnough(l, qd2)) {
-            f = l.area * glm::dot(fromLight, l.normal) * glm::dot(-fromLight, r.normal) / (kPi * qd2 * qd2);
-        } else {
-            f = pointToPolygonFormFactor(q, r.normal, l.winding);
-        }
-        e.ray = Ray{};
-        e.ray.origin = r.origin;
-        e.ray.tmin = 0;
-        e.ray.dir = e.dir;
-        e.ray.tmax = dist;
-        if (f <= 0) {
-            if (!(f < 0 && (l.twoSided || r.twoSided))) return false;
-            f = -f;
-            // As the light model does: the ray ends just behind the emitter.
-            const glm::vec3 seg = l.origin - l.normal * 2.0f - r.origin;
-            const float len = glm::length(seg);
-            if (len > 0) e.ray.dir = seg / len;
-            e.ray.tmax = len;
-        }
-        e.factor = f;
-        e.cosine = std::max(0.1f, std::fabs(glm::dot(r.normal, e.dir)));
+        const float f = farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) * glm::dot(-fromLight, r.normal) /
+                                                (kPi * qd2 * qd2)
+                                          : pointToPolygonFormFactor(q.point, q.normal, l.winding);
+        if (!model.finishArea(l, r, q, f, a, false)) return false;
+        e.factor = a.add / l.add;
+        e.dir = a.dir;
+        e.cosine = a.cosine;
+        e.ray = a.shadow;
         return true;
     }
 };
@@ -356,12 +332,7 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
 
 void Illuminator::surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
                              bool fromLast, CutScratch& sc) const {
-    Receiver r;
-    r.origin = s.origin;
-    r.normal = s.normal;
-    r.cluster = s.cluster;
-    r.surface = true;
-    r.twoSided = flags.twoSided;
+    const Receiver r = surfaceReceiver(s, flags);
     const bool trace = !opt_.notrace && flags.receiveShadows;
     // Luxels and vertexes take half the grid's error: neighbouring luxels'
     // differences show on a wall, where the grid is blended between cells

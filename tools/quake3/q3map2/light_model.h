@@ -76,16 +76,19 @@ public:
     template <bool Surface>
     Reach reachAt(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const;
     // The first rejections of an area light at a surface receiver and its
-    // form factor query (reach() for area lights calls this).
-    bool areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q) const;
-    bool finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor, LightArrival& out) const;
+    // form factor query (reach() for area lights calls this). Without
+    // `cutOff` a -fast light's falloff tolerance is not applied (a light
+    // tree node's representative stands for more light than its own).
+    bool areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff = true) const;
+    bool finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor, LightArrival& out,
+                    bool cutOff = true) const;
 
 private:
     // The cut-off, colour and shadow ray every light type shares. With
     // `targetDist` given, the shadow ray runs along `dir` for that length
     // (the caller's own direction to the target), else it is found here.
     bool finish(const Light& l, const Receiver& r, float add, const glm::vec3& dir, const glm::vec3& target,
-                LightArrival& out, float targetDist = -1) const;
+                LightArrival& out, float targetDist = -1, bool cutOff = true) const;
     const BspTree& tree_;
     bool faster_;
 };
@@ -129,8 +132,8 @@ inline bool areaLightMayReachBox(const Light& l, const glm::vec3& mins, const gl
 }
 
 inline bool LightModel::finish(const Light& l, const Receiver& r, float add, const glm::vec3& dir, const glm::vec3& target,
-                        LightArrival& out, float targetDist) const {
-    if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
+                        LightArrival& out, float targetDist, bool cutOff) const {
+    if (add <= 0 || (cutOff && l.fast && add <= l.falloffTolerance)) return false;
     out.color = l.color * add;
     out.add = add;
     out.dir = dir;
@@ -151,7 +154,7 @@ inline bool LightModel::finish(const Light& l, const Receiver& r, float add, con
     return true;
 }
 
-inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q) const {
+inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff) const {
     float d = glm::dot(r.origin, l.normal) - l.planeDist;
     glm::vec3 toLight = l.origin - r.origin;
     if (r.surface) {
@@ -166,7 +169,7 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
         float dist2 = glm::dot(toLight, toLight);
         if (dist2 <= 0 || dist2 >= l.envelope * l.envelope) return false;
         q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
-        if (l.fast && l.area > 0) {
+        if (cutOff && l.fast && l.area > 0) {
             glm::vec3 fromPushed = l.origin - q.point;
             if (areaLightBelowTolerance(l, std::sqrt(glm::dot(fromPushed, fromPushed)))) return false;
         }
@@ -185,7 +188,7 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
 }
 
 inline bool LightModel::finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor,
-                            LightArrival& out) const {
+                            LightArrival& out, bool cutOff) const {
     glm::vec3 target = l.origin;
     float targetDist = q.dist;
     if (factor <= 0) {
@@ -202,7 +205,7 @@ inline bool LightModel::finishArea(const Light& l, const Receiver& r, const Form
             return false;
         }
     }
-    if (!finish(l, r, factor * l.add, q.dir, target, out, targetDist)) return false;
+    if (!finish(l, r, factor * l.add, q.dir, target, out, targetDist, cutOff)) return false;
     // The form factor holds the receiver's cosine over the whole emitter; its
     // centre's direction stands for it (not below 0.1 near a grazing emitter).
     if (r.surface) out.cosine = std::max(0.1f, std::fabs(glm::dot(r.normal, q.dir)));

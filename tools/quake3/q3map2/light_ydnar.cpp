@@ -18,16 +18,6 @@ float distanceToBox(const glm::vec3& p, const glm::vec3& mins, const glm::vec3& 
     return glm::length(d);
 }
 
-Receiver surfaceReceiver(const SurfaceSample& s, const SampleFlags& f) {
-    Receiver r;
-    r.origin = s.origin;
-    r.normal = s.normal;
-    r.cluster = s.cluster;
-    r.surface = true;
-    r.twoSided = f.twoSided;
-    return r;
-}
-
 }  // namespace
 
 void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up) {

@@ -69,6 +69,17 @@ struct SampleFlags {
     glm::vec3 texS{1, 0, 0}, texT{0, 1, 0};
 };
 
+// The light model's receiver for a surface sample.
+inline Receiver surfaceReceiver(const SurfaceSample& s, const SampleFlags& f) {
+    Receiver r;
+    r.origin = s.origin;
+    r.normal = s.normal;
+    r.cluster = s.cluster;
+    r.surface = true;
+    r.twoSided = f.twoSided;
+    return r;
+}
+
 // Bounds of each run of SampleBlocks::kSize consecutive samples, so a light
 // that can reach none of a run (beyond its envelope, or the run wholly
 // behind an emitter) skips it in one test. Computed once per sample set when
