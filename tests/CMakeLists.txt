@@ -54,6 +54,7 @@ q3_test(trace_agreement_test LABEL corpus SOURCES trace_agreement_test.cpp LIBS 
 q3_test(light_analytic_test LABEL unit SOURCES light_analytic_test.cpp LIBS PkgConfig::STB)
 q3_test(light_corpus_test LABEL corpus SOURCES light_corpus_test.cpp)
 q3_test(light_falloff_test LABEL unit SOURCES light_falloff_test.cpp)
+q3_test(q3map2_rules_test LABEL unit SOURCES q3map2_rules_test.cpp)
 q3_test(hdr_test LABEL unit SOURCES hdr_test.cpp)
 set_tests_properties(hdr_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-HdrCorpus.*")
 add_test(NAME hdr_corpus_test COMMAND hdr_test --gtest_filter=HdrCorpus.*)

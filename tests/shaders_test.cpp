@@ -178,6 +178,48 @@ TEST(ShaderParser, ReadsHowEachStageIsDrawn) {
     EXPECT_EQ(si.stages[2].rgbGen, (std::vector<std::string>{"const", "(", "0.5", "0.25", "1", ")"}));
 }
 
+// A lone CR is white space, not a line end, to q3map2 and to the engine.
+// q3map2 ignores what follows a directive's arguments or a stage's closing
+// brace on the same line; the engine reads on. OpenArena's
+// textures/cosmo_sfx/dm17_jpad is written this way: its surface light is
+// never read, and q3map2 sees one stage where the engine draws three.
+TEST(ShaderParser, ALoneCarriageReturnDoesNotEndALineAndQ3map2IgnoresTheRestOfALine) {
+    const char* script =
+        "textures/test/jpad\r\n{\n"
+        "\tsurfaceparm nomarks\n"
+        "\tsurfaceparm metalsteps\r    q3map_surfacelight 15000\n"
+        "\t{\r\t\tclampmap textures/sfx/jc2.jpg\r\t\trgbGen wave square .5 .5 .25 1.5\n"
+        "\t}\r    {\n"
+        "\t\tmap textures/test/pad.tga\n"
+        "\t\tblendfunc blend\n"
+        "\t\trgbGen identity\r\t}\r\t{\r\t\tmap $lightmap \r\t\tblendfunc gl_dst_color gl_zero\r\t}\n"
+        "}\n"
+        "textures/test/lamp\r{\r\tq3map_surfacelight 500\n\tq3map_lightRGB 1 0.5 0.25\n}\n";
+    CaptureLog log;
+    auto shaders = parseShaderScript(script, "scripts/cr.shader", log);
+    ASSERT_EQ(shaders.size(), 2u);
+    const ShaderInfo& pad = shaders[0];
+    EXPECT_EQ(pad.name, "textures/test/jpad");
+    EXPECT_TRUE(pad.has(ParmMetalSteps));
+    EXPECT_TRUE(pad.has(ParmNoMarks));
+    EXPECT_EQ(pad.surfaceLight, 0.0f) << "q3map_surfacelight shares a line with surfaceparm";
+    // The stages the engine draws: the CRs separate the stage keywords.
+    ASSERT_EQ(pad.stages.size(), 3u);
+    EXPECT_EQ(pad.stages[0].map, "textures/sfx/jc2.jpg");
+    EXPECT_TRUE(pad.stages[0].clampMap);
+    EXPECT_EQ(pad.stages[0].rgbGen, (std::vector<std::string>{"wave", "square", ".5", ".5", ".25", "1.5"}));
+    EXPECT_EQ(pad.stages[1].map, "textures/test/pad.tga");
+    EXPECT_EQ(pad.stages[1].blendFunc, "blend");
+    EXPECT_TRUE(pad.stages[2].lightmapStage);
+    EXPECT_EQ(pad.stages[2].blendFunc, "gl_dst_color gl_zero");
+    // A shader whose name line ends in a lone CR still parses.
+    EXPECT_EQ(shaders[1].name, "textures/test/lamp");
+    EXPECT_EQ(shaders[1].surfaceLight, 500.0f);
+    ASSERT_TRUE(shaders[1].lightRGB.has_value());
+    EXPECT_EQ((*shaders[1].lightRGB)[1], 0.5f);
+    EXPECT_EQ(log.count(LogLevel::Warning), 0u);
+}
+
 TEST(ShaderParser, MalformedScriptsWarnWithFileAndLineAndContinue) {
     CaptureLog log;
     auto shaders = parseShaderScript("textures/a/one\n{\n q3map_surfacelight lots\n}\n"

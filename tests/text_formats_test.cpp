@@ -29,10 +29,14 @@ TEST(Tokenizer, WordsQuotesCommentsAndLines) {
     EXPECT_EQ(s, "}");
     t.next(s);
     EXPECT_EQ(s, "f");
-    EXPECT_FALSE(t.tokenOnLine());  // a lone CR ends the line
+    EXPECT_TRUE(t.tokenOnLine());  // a lone CR is white space, as to q3map2 and the engine
+    Tokenizer::Mark m = t.mark();
+    t.nextOnLine(s);
+    EXPECT_EQ(s, "g");
+    t.reset(m);  // back before "g"
     t.next(s);
     EXPECT_EQ(s, "g");
-    EXPECT_EQ(t.line(), 5);
+    EXPECT_EQ(t.line(), 4);
     EXPECT_FALSE(t.next(s));
 }
 

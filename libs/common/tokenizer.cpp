@@ -6,19 +6,18 @@ bool Tokenizer::skipSpace(bool& crossedNewline) {
     crossedNewline = false;
     while (pos_ < text_.size()) {
         char c = text_[pos_];
-        // A lone CR (old Mac line ends, common in shipped shader files) ends
-        // a line too, so "{\r map x" is two lines as its author meant.
-        bool loneCR = c == '\r' && (pos_ + 1 >= text_.size() || text_[pos_ + 1] != '\n');
-        if (c == '\n' || loneCR) {
+        // Only LF ends a line. A lone CR (old Mac line ends, common in shipped
+        // shader files) is plain white space, as it is to q3map2's and the
+        // engine's parsers: "surfaceparm nomarks\r q3map_surfacelight 100" is
+        // one line to them, and the surface light is never read.
+        if (c == '\n') {
             crossedNewline = true;
             ++line_;
             ++pos_;
         } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v' || c == '\0') {
             ++pos_;
         } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
-            while (pos_ < text_.size() && text_[pos_] != '\n' &&
-                   !(text_[pos_] == '\r' && (pos_ + 1 >= text_.size() || text_[pos_ + 1] != '\n')))
-                ++pos_;
+            while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
         } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '*') {
             pos_ += 2;
             while (pos_ < text_.size() && !(text_[pos_] == '*' && pos_ + 1 < text_.size() &&

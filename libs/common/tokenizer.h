@@ -1,7 +1,7 @@
 // Tokenizer for id-style text (shader scripts, .srf files, entity text):
 // whitespace-separated words, "quoted strings", // and /* */ comments,
 // with line tracking so parsers can honour "rest of this line" rules and
-// report file:line in warnings.
+// report file:line in warnings. Lines end at LF only (CR is white space).
 #pragma once
 
 #include <string>
@@ -23,6 +23,19 @@ public:
     void skipRestOfLine();
     // Skips a { ... } block whose opening brace was already consumed.
     void skipBlock();
+
+    // A place in the text to come back to (one token of look-ahead).
+    struct Mark {
+        size_t pos;
+        int line;
+        bool quoted;
+    };
+    Mark mark() const { return {pos_, line_, quoted_}; }
+    void reset(const Mark& m) {
+        pos_ = m.pos;
+        line_ = m.line;
+        quoted_ = m.quoted;
+    }
 
     int line() const { return line_; }
     bool lastWasQuoted() const { return quoted_; }

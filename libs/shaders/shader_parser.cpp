@@ -28,10 +28,18 @@ const ParmName kParms[] = {
     {"slick", ParmSlick},       {"dust", ParmDust},
 };
 
+// Two readers of one script. q3map2's (whose light directives, surface
+// parameters and stages the light stage follows) ignores every token after a
+// directive's arguments or after a stage's closing brace up to the end of the
+// line; the engine's (whose stages are what gets drawn) reads on. They see
+// different shaders only in scripts with several stages or directives on a
+// line, such as "}\r{" between two stages (a lone CR is not a line end).
+enum class Dialect { Q3map2, Engine };
+
 class Parser {
 public:
-    Parser(const std::string& text, const std::string& file, const std::string& where, Log& log)
-        : tok_(text), file_(file), where_(where.empty() ? file : where), log_(log) {}
+    Parser(const std::string& text, const std::string& file, const std::string& where, Log& log, Dialect dialect)
+        : tok_(text), file_(file), where_(where.empty() ? file : where), log_(log), dialect_(dialect) {}
 
     std::vector<ShaderInfo> run();
 
@@ -39,13 +47,25 @@ private:
     void warn(const std::string& msg) {
         log_.warning(format("%s:%d: %s", where_.c_str(), tok_.line(), msg.c_str()));
     }
-    // Reads the rest of the line as arguments.
-    std::vector<std::string> args() {
+    // Reads the rest of the line as arguments; with `stopAtBrace` only up to
+    // an unquoted brace, which is left to be read next.
+    std::vector<std::string> args(bool stopAtBrace) {
         std::vector<std::string> out;
         std::string t;
-        while (tok_.nextOnLine(t)) out.push_back(t);
+        for (Tokenizer::Mark m = tok_.mark(); tok_.nextOnLine(t); m = tok_.mark()) {
+            if (stopAtBrace && !tok_.lastWasQuoted() && (t == "{" || t == "}")) {
+                tok_.reset(m);
+                break;
+            }
+            out.push_back(t);
+        }
         return out;
     }
+    // A stage keyword's arguments: both readers take a fixed number of
+    // tokens after most keywords (the rest of the line after tcMod, animMap
+    // and unknown ones), so "map $lightmap\r blendfunc filter" on one line is
+    // two keywords.
+    std::vector<std::string> stageArgs(const std::string& key);
     std::optional<float> num(const std::vector<std::string>& a, size_t i, const std::string& key) {
         if (i >= a.size()) {
             warn(format("%s: missing argument %zu", key.c_str(), i + 1));
@@ -63,6 +83,7 @@ private:
     const std::string& file_;
     std::string where_;
     Log& log_;
+    Dialect dialect_;
 };
 
 std::vector<ShaderInfo> Parser::run() {
@@ -111,11 +132,47 @@ bool Parser::parseBody(ShaderInfo& si) {
         if (!tok_.lastWasQuoted() && t == "}") return true;
         if (!tok_.lastWasQuoted() && t == "{") {
             if (!parseStage(si)) return false;
+            if (dialect_ == Dialect::Q3map2) tok_.skipRestOfLine();
             continue;
         }
         directive(si, toLower(t));
     }
     return false;
+}
+
+std::vector<std::string> Parser::stageArgs(const std::string& key) {
+    constexpr size_t kRest = size_t(-1);
+    std::vector<std::string> out;
+    std::string t;
+    // One token on this line that is not a brace, or none.
+    auto take = [&]() {
+        Tokenizer::Mark m = tok_.mark();
+        if (!tok_.nextOnLine(t)) return false;
+        if (!tok_.lastWasQuoted() && (t == "{" || t == "}")) {
+            tok_.reset(m);
+            return false;
+        }
+        out.push_back(t);
+        return true;
+    };
+    size_t count = kRest;
+    if (key == "detail" || key == "depthwrite") return out;
+    if (key == "map" || key == "clampmap" || key == "videomap" || key == "alphafunc" || key == "depthfunc" ||
+        key == "normalmap" || key == "bumpmap" || key == "stage") {
+        count = 1;
+    } else if (key == "blendfunc" || key == "rgbgen" || key == "alphagen" || key == "tcgen" || key == "texgen") {
+        if (!take()) return out;
+        const std::string first = toLower(out[0]);
+        if (key == "blendfunc") count = first == "add" || first == "filter" || first == "blend" ? 1 : 2;
+        else if (key == "tcgen" || key == "texgen") count = first == "vector" ? 11 : 1;  // vector ( x y z ) ( x y z )
+        else if (first == "wave") count = 6;                                           // wave func base amp phase freq
+        else if (first == "const") count = key == "rgbgen" ? 6 : 2;                    // const ( r g b ) | const a
+        else if (first == "portal") count = 2;
+        else count = 1;
+    }
+    while (out.size() < count && take()) {
+    }
+    return out;
 }
 
 bool Parser::parseStage(ShaderInfo& si) {
@@ -132,7 +189,7 @@ bool Parser::parseStage(ShaderInfo& si) {
             continue;
         }
         std::string key = toLower(t);
-        std::vector<std::string> a = args();
+        std::vector<std::string> a = stageArgs(key);
         if ((key == "map" || key == "clampmap") && !a.empty()) {
             if (st.map.empty()) {
                 st.map = a[0];
@@ -147,7 +204,11 @@ bool Parser::parseStage(ShaderInfo& si) {
         } else if (key == "stage" && !a.empty()) {
             if (iequals(a[0], "normalmap") || iequals(a[0], "bumpmap")) st.normalMap = true;
         } else if (key == "blendfunc") {
-            for (const auto& s : a) st.blendFunc += (st.blendFunc.empty() ? "" : " ") + toLower(s);
+            st.blendFunc.clear();
+            for (const auto& s : a) {
+                if (!st.blendFunc.empty()) st.blendFunc += ' ';
+                st.blendFunc += toLower(s);
+            }
         } else if (key == "rgbgen") {
             st.rgbGen.clear();
             for (const auto& s : a) st.rgbGen.push_back(toLower(s));
@@ -162,7 +223,7 @@ bool Parser::parseStage(ShaderInfo& si) {
 }
 
 void Parser::directive(ShaderInfo& si, const std::string& key) {
-    std::vector<std::string> a = args();
+    std::vector<std::string> a = args(dialect_ == Dialect::Engine);
     if (istartsWith(key, "q3map_") || istartsWith(key, "qer_")) si.keys.emplace(key, a);
 
     if (key == "surfaceparm") {
@@ -300,8 +361,16 @@ std::string ShaderInfo::normalMapPath() const {
 
 std::vector<ShaderInfo> parseShaderScript(const std::string& text, const std::string& file, Log& log,
                                           const std::string& where) {
-    Parser p(text, file, where, log);
-    return p.run();
+    std::vector<ShaderInfo> shaders = Parser(text, file, where, log, Dialect::Q3map2).run();
+    // The stages the engine draws, where its reading of the file gives the
+    // same shaders; q3map2's otherwise.
+    Log quiet(false, nullptr, nullptr);
+    std::vector<ShaderInfo> drawn = Parser(text, file, where, quiet, Dialect::Engine).run();
+    bool same = drawn.size() == shaders.size();
+    for (size_t i = 0; same && i < shaders.size(); ++i) same = drawn[i].name == shaders[i].name;
+    if (same)
+        for (size_t i = 0; i < shaders.size(); ++i) shaders[i].stages = std::move(drawn[i].stages);
+    return shaders;
 }
 
 }  // namespace q3

@@ -3,13 +3,18 @@
 // at each lightmapped drawvert's lightmap st, and the Rec. 709 luminance of
 // the bytes is compared over vertices where either value exceeds 2.
 //
-//   lightmap_compare reference.bsp relit.bsp [-png prefix]
+//   lightmap_compare reference.bsp relit.bsp [-bins | -worst N | -shaders N | -png prefix]
+//
+// -shaders N lists the N shaders whose vertices differ most in summed light
+// (count, mean reference, mean relit), the quickest way to see which kind of
+// surface or surface light two light stages treat differently.
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,7 +27,7 @@ using namespace q3;
 
 int main(int argc, char** argv) {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: lightmap_compare reference.bsp relit.bsp [-png prefix]\n");
+        std::fprintf(stderr, "usage: lightmap_compare reference.bsp relit.bsp [-bins | -worst N | -shaders N | -png prefix]\n");
         return 2;
     }
     // Read without the semantic checks: upstream q3map2 writes the odd
@@ -71,6 +76,28 @@ int main(int argc, char** argv) {
             std::printf("  surf %5u %-40s at (%7.1f %7.1f %7.1f) n(%.2f %.2f %.2f) ref %6.1f relit %6.1f\n", m.surface[i],
                         a.shaders[size_t(s.shaderNum)].nameString().c_str(), double(v.xyz.x), double(v.xyz.y),
                         double(v.xyz.z), double(v.normal.x), double(v.normal.y), double(v.normal.z), ra[i], rb[i]);
+        }
+    }
+    if (argc >= 5 && std::string(argv[3]) == "-shaders") {
+        struct Sums {
+            size_t count = 0;
+            double ref = 0, relit = 0;
+        };
+        std::map<std::string, Sums> byShader;
+        for (size_t i = 0; i < n; ++i) {
+            Sums& sums = byShader[a.shaders[size_t(a.surfaces[m.surface[i]].shaderNum)].nameString()];
+            ++sums.count;
+            sums.ref += ra[i];
+            sums.relit += rb[i];
+        }
+        std::vector<std::pair<std::string, Sums>> rows(byShader.begin(), byShader.end());
+        std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+            return std::fabs(x.second.relit - x.second.ref) > std::fabs(y.second.relit - y.second.ref);
+        });
+        for (size_t k = 0; k < std::min<size_t>(rows.size(), size_t(std::atoi(argv[4]))); ++k) {
+            const Sums& sums = rows[k].second;
+            std::printf("  %-48s %6zu vertices  ref %6.1f  relit %6.1f\n", rows[k].first.c_str(), sums.count,
+                        sums.ref / double(sums.count), sums.relit / double(sums.count));
         }
     }
     if (argc >= 5 && std::string(argv[3]) == "-png") {

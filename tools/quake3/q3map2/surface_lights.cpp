@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <map>
 #include <random>
 
 #include "bsp/patch_mesh.h"
@@ -192,6 +193,10 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
     bool noShaderSun = !in.entities.empty() && in.entities[0].number("_noshadersun").value_or(0) != 0;
     std::vector<bool> sunDone(b.shaders.size(), false);
     size_t areaSurfaces = 0, fromPatches = 0;
+    struct Emitted {
+        size_t surfaces = 0, lights = 0;
+    };
+    std::map<int, Emitted> byShader;  // for the verbose listing, in shader order
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
         const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
@@ -257,8 +262,16 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
                              v[b.drawIndexes[size_t(s.firstIndex + k + 2)]]);
         }
         if (s.surfaceType == SurfacePatch) fromPatches += out.size() - before;
+        Emitted& e = byShader[s.shaderNum];
+        ++e.surfaces;
+        e.lights += out.size() - before;
     }
     log.verbose(format("%zu surfaces emit area light (%zu of the area lights from patches)", areaSurfaces, fromPatches));
+    for (const auto& [shader, e] : byShader) {
+        const ShaderInfo& si = in.surfaceShaders[size_t(shader)];
+        log.verbose(format("  %s: surfacelight %g, %zu surfaces, %zu area lights (%s:%d)", si.name.c_str(),
+                           double(si.surfaceLight), e.surfaces, e.lights, si.file.c_str(), si.line));
+    }
     return out;
 }
 
