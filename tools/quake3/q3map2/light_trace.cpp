@@ -61,6 +61,10 @@ public:
 private:
     std::optional<uint32_t> make(int shaderNum, bool brushSide) {
         const ShaderInfo& si = in_.surfaceShaders[size_t(shaderNum)];
+        // A surface whose shader lump entry the BSP stage flagged nodraw (the
+        // collision-only copies of patches -patchmeta keeps) casts no shadow,
+        // whatever the script says today.
+        if (!brushSide && (in_.bsp.shaders[size_t(shaderNum)].surfaceFlags & flags::SurfNoDraw)) return std::nullopt;
         bool sky = si.has(ParmSky) || (in_.bsp.shaders[size_t(shaderNum)].surfaceFlags & kSurfSky);
         if (sky) {
             TraceMaterial m;
