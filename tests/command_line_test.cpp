@@ -179,7 +179,8 @@ TEST(LightOptions, DocsListEverySettingAsTheTableDeclaresIt) {
         EXPECT_TRUE(*s.help && *s.group);
         EXPECT_FALSE(s.options.empty() && s.worldKeys.empty() && s.entityKeys.empty() && s.shaderKeys.empty());
         if (s.status == OptionStatus::Implemented && !s.options.empty() && s.options[0][0] == '-' &&
-            std::string(s.options[0]) != "-trace")
+            std::string(s.options[0]) != "-trace") {
             EXPECT_TRUE(s.apply) << s.options[0] << " is implemented but sets nothing";
+        }
     }
 }

@@ -505,6 +505,9 @@ TEST(LightFeatures, DarkSeamsCountTheAmbientTwice) {
     size_t seams = 0;
     for (size_t r = 0; r < plain.run.layout.raws.size(); ++r) {
         const RawLightmap& raw = plain.run.layout.raws[r];
+        // The triangle's lightmap only: -dark also leaves the room's corner
+        // luxels in solid instead of nudging them out (q3map2_rules_test).
+        if (raw.mins.z < 60.0f || raw.maxs.z > 70.0f) continue;
         const auto& a = plain.run.stores[r].light;
         const auto& b = dark.run.stores[r].light;
         for (size_t i = 0; i < raw.luxelCount(); ++i) {

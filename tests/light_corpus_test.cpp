@@ -61,12 +61,12 @@ void expectSameExceptLight(const Bsp& in, const Bsp& out, const char* map) {
 
 TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     SKIP_WITHOUT_CORPUS();
-    // Floors: what this light stage reaches today (oa_ctf2 with its -bounce 8
-    // 0.911 / 95.4% / 1.000, oa_minia 0.851 / 19.6% / 0.583, aggressor 0.947 / 76.6% / 0.988,
-    // kaos 0.762 / 57.6% / 0.942, q3dm6ish 0.878 / 88.8% / 1.000), less what
-    // Embree's code paths on another CPU may move: a regression fails.
+    // Floors: what this light stage reaches today over the surfaces the engine
+    // draws (oa_ctf2 with its -bounce 8 0.935 / 96.1% / 1.000, oa_minia 0.851 / 19.6% / 0.583,
+    // aggressor 0.946 / 76.4% / 0.990, kaos 0.761 / 57.6% / 0.945, q3dm6ish 0.878 / 88.8% / 1.000),
+    // less what Embree's code paths on another CPU may move: a regression fails.
     const Case cases[] = {
-        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -bounce 8 -samples 3 -gamma 1", 0.90, 0.945, 0.99,
+        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -bounce 8 -samples 3 -gamma 1", 0.925, 0.95, 0.99,
          1.01},
         // Darker than shipped at the median vertex (0.58): so is upstream q3map2
         // relighting it with the same options (0.878 / 22.6% / 0.594, see

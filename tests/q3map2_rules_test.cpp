@@ -3,6 +3,8 @@
 // it, with a control that differs only in what the rule is about.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "support/box_map.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
@@ -69,5 +71,102 @@ TEST(Q3map2Rules, ASurfaceFlaggedNodrawInTheBspCastsNoShadow) {
             EXPECT_NEAR(under->value.x, open, 0.02f * open) << "the nodraw slab casts no shadow";
         else
             EXPECT_EQ(under->value.x, 0.0f) << "the drawn slab shadows the floor under it";
+    }
+}
+
+// A sun's rays reach any sky surface, not only the sky shader that declares
+// the sun: in a map with two skies, each sun shines through both (oasago1's
+// nitesky and tim_dm14red).
+TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
+    const std::string walls = "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
+    auto sky = [](const char* name, const char* suns) {
+        return std::string(name) + "\n{\n\tsurfaceparm sky\n\tsurfaceparm noimpact\n\tsurfaceparm nolightmap\n" + suns +
+               "\tq3map_lightRGB 1 1 1\n}\n";
+    };
+    const char* sunA = "\tq3map_sun 1 1 1 100 0 90\n";   // straight down
+    const char* sunB = "\tq3map_sun 1 1 1 100 0 60\n";   // from +x, 60 degrees up
+    float floorLight[2] = {0, 0};
+    for (int twoSkies = 0; twoSkies < 2; ++twoSkies) {
+        TempDir t;
+        // One sky with both suns over the room and a sunless one on a wall,
+        // or a sky with sun A over the room and a second sky with sun B on
+        // the wall.
+        writeShaders(t.path(), walls + sky("textures/test/skya", twoSkies ? sunA : (std::string(sunA) + sunB).c_str()) +
+                                   sky("textures/test/skyb", twoSkies ? sunB : ""));
+        BoxMap m;
+        m.ceilingShader = "textures/test/skya";
+        m.polygons.push_back({{{-255, -32, 32}, {-255, 32, 32}, {-255, 32, 96}, {-255, -32, 96}},
+                              {1, 0, 0},
+                              "textures/test/skyb"});
+        LitMap lit = lightMap(m.write(t.path(), twoSkies ? "two" : "one"), "-fast");
+        auto p = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(p.has_value());
+        floorLight[twoSkies] = p->value.x;
+    }
+    // Both suns reach the floor through the ceiling sky either way: 100 and
+    // 100 * sin(60 degrees).
+    EXPECT_NEAR(floorLight[0], 100.0f * (1.0f + std::sin(60.0f * 3.14159265f / 180.0f)), 2.0f);
+    EXPECT_NEAR(floorLight[1], floorLight[0], 0.01f * floorLight[0]) << "sun B shines through sky A";
+}
+
+// A planar surface's luxel sample sits on the plane pushed one unit along
+// the lightmap's projection axis (z for a 45 degree slope, ties going to z),
+// not along the normal: 0.707 units off the slope.
+TEST(Q3map2Rules, APlanarLuxelIsPushedOffItsPlaneAlongTheProjectionAxis) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    const float s = 0.70710678f;
+    m.polygons.push_back({{{0, -32, 100}, {64, -32, 36}, {64, 32, 36}, {0, 32, 100}}, {s, 0, s}, "textures/test/wall"});
+    LitMap lit = lightMap(m.write(t.path(), "slope"), "-fast");
+    auto p = probeLuxel(lit.run, lit.run.bsp, {32, 0, 68}, {s, 0, s});
+    ASSERT_TRUE(p.has_value());
+    EXPECT_NEAR(p->origin.x + p->origin.z - 100.0f, 1.0f, 0.01f) << "one unit up, not one unit along the normal";
+    EXPECT_NEAR(p->origin.z - (100.0f - p->origin.x), 1.0f, 0.01f);
+}
+
+// With -dark q3map2 leaves a luxel whose sample is in solid dark instead of
+// nudging it out, and fills the ring of luxels beyond a surface's edge only
+// from neighbours whose samples are out of solid. A floor luxel a quarter of
+// a luxel inside a block is lit only without -dark; a thin strip standing
+// half sunk in the floor (oa_ctf2's jump pads' sides) gets no light with
+// -dark at all.
+TEST(Q3map2Rules, WithDarkALuxelInSolidStaysDarkAndTheRingBeyondIsFedOnlyFromOpenLuxels) {
+    for (bool dark : {true, false}) {
+        TempDir t;
+        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                               "textures/test/strip\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+        BoxMap m;
+        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 -100 100\"\n\"light\" \"300\"\n}\n";
+        // A block whose face is 4 units short of the floor luxel centred at x = 112.
+        m.solids.push_back({{108, -64, 0}, {200, 64, 64}, "textures/test/wall", false});
+        // A strip 64 wide, 4 tall, 2 of them under the floor, facing -y.
+        m.polygons.push_back({{{-128, -40, -2}, {-64, -40, -2}, {-64, -40, 2}, {-128, -40, 2}}, {0, -1, 0},
+                              "textures/test/strip"});
+        LitMap lit = lightMap(m.write(t.path(), dark ? "dark" : "light"), dark ? "-fast -dark" : "-fast");
+        auto edge = probeLuxel(lit.run, lit.run.bsp, {112, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(edge.has_value());
+        // The strip's lightmap: the brightest of its luxels.
+        float strip = -1;
+        const Bsp& b = lit.run.bsp;
+        for (size_t i = 0; i < b.surfaces.size(); ++i) {
+            if (b.shaders[size_t(b.surfaces[i].shaderNum)].nameString() != "textures/test/strip") continue;
+            int r = lit.run.layout.surfaceRaw[i];
+            ASSERT_GE(r, 0);
+            for (const glm::vec3& v : lit.run.stores[size_t(r)].light) strip = std::max(strip, v.x);
+        }
+        ASSERT_GE(strip, 0.0f);
+        // The lit floor luxel nearest to x = 112: with -dark the one at 96
+        // (112's sample stays in the block), without it 112's own, nudged
+        // half a luxel out of the block.
+        if (dark) {
+            EXPECT_EQ(edge->origin.x, 96.0f) << "the luxel at 112 stays in the block";
+            EXPECT_EQ(strip, 0.0f) << "no luxel of the sunk strip is lit";
+        } else {
+            EXPECT_EQ(edge->origin.x, 104.0f) << "nudged out of the block";
+            EXPECT_GT(edge->value.x, 20.0f);
+            EXPECT_GT(strip, 20.0f);
+        }
     }
 }

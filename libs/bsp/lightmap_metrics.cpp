@@ -33,6 +33,9 @@ LightmapAgreement compareLightmaps(const Bsp& a, const Bsp& b) {
     for (size_t i = 0; i < a.surfaces.size(); ++i) {
         const BspSurface &sa = a.surfaces[i], &sb = b.surfaces[i];
         if (sa.lightmapNum < 0 || sb.lightmapNum < 0) continue;
+        if (sa.shaderNum >= 0 && size_t(sa.shaderNum) < a.shaders.size() &&
+            (a.shaders[size_t(sa.shaderNum)].surfaceFlags & flags::SurfNoDraw))
+            continue;
         for (int v = 0; v < sa.numVerts; ++v) {
             const BspDrawVert &va = a.drawVerts[size_t(sa.firstVert + v)], &vb = b.drawVerts[size_t(sb.firstVert + v)];
             double la = sampleLuma(a, sa.lightmapNum, va.lightmap[0], va.lightmap[1]);

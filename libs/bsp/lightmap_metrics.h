@@ -1,7 +1,9 @@
 // How closely two BSPs of the same map agree in their lightmaps: each BSP's
 // own lump 14 is sampled bilinearly at every lightmapped drawvert's
 // lightmap st, the Rec. 709 luminance of the bytes compared over vertices
-// where either value exceeds 2.
+// where either value exceeds 2. Surfaces the engine never draws (their
+// shader lump entry in the reference flagged nodraw: the collision-only
+// copies of patches that q3map2's -patchmeta keeps) are left out.
 #pragma once
 
 #include <cstddef>

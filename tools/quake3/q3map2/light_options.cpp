@@ -93,7 +93,8 @@ std::vector<Setting> buildTable() {
     add(S(kQuality, {"-notrace"}, Flag, "off", "", "no shadows", SET_TRUE(notrace)));
     add(S(kQuality, {"-patchshadows"}, Flag, "off", "", "patches cast shadows", SET_TRUE(patchShadows))
             .shader({"q3map_patchShadows"}));
-    add(S(kQuality, {"-onesky"}, Flag, "off", "", "every sky surface emits every sun", SET_TRUE(oneSky)));
+    add(S(kQuality, {"-onesky"}, Flag, "off", "", "every sky surface emits every sun (always so, as in q3map2)", nullptr,
+          Ignore));
     add(S(kQuality, {"-cheap"}, Flag, "off", "", "stop vertex light at white", nullptr, NotYet));
     add(S(kQuality, {"-cheapgrid"}, Flag, "off", "", "cheap light grid", nullptr, NotYet));
     add(S(kQuality, {"-lomem"}, Flag, "off", "", "low memory mode", nullptr, Ignore));

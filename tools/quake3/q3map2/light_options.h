@@ -29,7 +29,6 @@ struct LightOptions {
     bool lightTree = true;
     float lightTreeError = 0.01f;
     bool noFastPoint = false;
-    bool oneSky = false;
     bool debugSampleSize = false;
     // Sampling.
     int sampleSize = 16;

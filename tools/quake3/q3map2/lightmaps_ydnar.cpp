@@ -215,6 +215,7 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
     raw.flags.texS = ss.texS;
     raw.flags.texT = ss.texT;
     raw.collisionOnly = ss.collisionOnly;
+    raw.planeNormal = ss.planeNormal;
     if (raw.patch) return;
     for (uint32_t si : raw.surfaces) {
         const BspSurface& s = b.surfaces[si];
@@ -253,6 +254,7 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
         RawLightmap& raw = layout.raws[r];
         for (uint32_t si : raw.surfaces) layout.surfaceRaw[si] = int32_t(r);
         completeRaw(b, settings, normals, raw);
+        raw.nudgeOutOfSolid = !opt.dark;
     }
     return layout;
 }
@@ -293,13 +295,14 @@ void fromTriangle(const LightmapTriangle& t, float l0, float l1, float l2, glm::
     normal = l > 1e-6f ? n / l : glm::vec3(0, 0, 1);
 }
 
-// Offsets the point along the normal and out of solid, as q3map2 does:
-// first as is, then nudged half a luxel in the lightmap plane.
-int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& normal, const glm::vec3& sDir,
-                const glm::vec3& tDir, float luxelSize) {
+// Moves a sample out of solid, as q3map2 does: as placed, then (unless
+// `nudge` is off: q3map2's -dark leaves a luxel in solid dark) nudged half a
+// luxel each way in the lightmap plane, then at `lastResort`.
+int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastResort, const glm::vec3& sDir,
+                const glm::vec3& tDir, float luxelSize, bool nudge) {
     float p[3] = {origin.x, origin.y, origin.z};
     int c = tree.clusterForPoint(p, 0.125f);
-    if (c >= 0) return c;
+    if (c >= 0 || !nudge) return c;
     static const float nudges[8][2] = {{-0.5f, 0}, {0.5f, 0}, {0, 0.5f}, {0, -0.5f},
                                        {-0.5f, 0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, -0.5f}};
     for (const auto& n : nudges) {
@@ -311,10 +314,9 @@ int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& normal,
             return c;
         }
     }
-    glm::vec3 o = origin + normal;
-    float q[3] = {o.x, o.y, o.z};
+    float q[3] = {lastResort.x, lastResort.y, lastResort.z};
     c = tree.clusterForPoint(q, 0.125f);
-    if (c >= 0) origin = o;
+    if (c >= 0) origin = lastResort;
     return c;
 }
 
@@ -350,8 +352,18 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
         tDir = axisDir(raw.tAxis);
     }
     out.normal = normal;
-    out.origin = pos + normal * raw.sampleOffset;
-    out.cluster = placeSample(tree, out.origin, normal, sDir, tDir, float(raw.sampleSize));
+    // q3map2 pushes a planar surface's sample off the plane along the
+    // projection axis (towards the side the plane faces), a patch's along
+    // its normal; the last resort out of solid is the point pushed along
+    // the shading normal.
+    glm::vec3 push = normal;
+    if (!raw.patch) {
+        push = axisDir(raw.axis);
+        if (raw.planeNormal[raw.axis] < 0) push = -push;
+    }
+    out.origin = pos + push * raw.sampleOffset;
+    out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir, float(raw.sampleSize),
+                              raw.nudgeOutOfSolid);
     return true;
 }
 
@@ -359,8 +371,8 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
     size_t n = raw.luxelCount();
     raw.samples.assign(n, SurfaceSample{});
     raw.luxelTri.assign(n, -1);
+    std::vector<float> best(raw.patch ? 0 : n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
     if (!raw.patch) {
-        std::vector<float> best(n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
         std::vector<uint8_t> inside(n, 0);
         for (size_t ti = 0; ti < raw.tris.size(); ++ti) {
             const LightmapTriangle& t = raw.tris[ti];
@@ -392,6 +404,33 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
             raw.samples[i] = s;
             if (raw.patch) raw.luxelTri[i] = 0;
         }
+    if (!raw.patch) {
+        // Luxels the surface touches (centre within half a luxel) are
+        // mapped whatever their sample; the ring beyond them only next to a
+        // touched luxel whose sample is out of solid, as q3map2 fills it
+        // from such neighbours. A sliver in solid (a pad's side sunk into
+        // the floor) so gets no light from a sample placed off its face.
+        constexpr float kTouched = 0.5f + 1e-3f;
+        std::vector<size_t> drop;
+        for (int y = 0; y < raw.height; ++y)
+            for (int x = 0; x < raw.width; ++x) {
+                size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                if (raw.luxelTri[i] < 0 || best[i] <= kTouched) continue;
+                bool fed = false;
+                for (int dy = -1; dy <= 1 && !fed; ++dy)
+                    for (int dx = -1; dx <= 1 && !fed; ++dx) {
+                        int nx = x + dx, ny = y + dy;
+                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= raw.width || ny >= raw.height) continue;
+                        size_t j = size_t(ny) * size_t(raw.width) + size_t(nx);
+                        fed = raw.luxelTri[j] >= 0 && best[j] <= kTouched && raw.samples[j].cluster >= 0;
+                    }
+                if (!fed) drop.push_back(i);
+            }
+        for (size_t i : drop) {
+            raw.luxelTri[i] = -1;
+            raw.samples[i] = SurfaceSample{};
+        }
+    }
     raw.mins = glm::vec3(1e30f);
     raw.maxs = glm::vec3(-1e30f);
     raw.clusters.clear();

@@ -30,6 +30,7 @@ struct RawLightmap {
     std::vector<uint32_t> surfaces;
     int sampleSize = 16;
     int axis = 2;          // projection axis; unused for patches
+    glm::vec3 planeNormal{0, 0, 1};  // the surfaces' plane; unused for patches
     bool patch = false;
     int width = 0, height = 0;
     double baseS = 0, baseT = 0;  // luxel x = world[sAxis] / sampleSize - baseS
@@ -39,6 +40,7 @@ struct RawLightmap {
     std::vector<SurfaceSample> samples;  // per luxel, the sample point (cluster -1: unlit)
     SampleFlags flags;
     bool collisionOnly = false;  // see SurfaceSettings::collisionOnly
+    bool nudgeOutOfSolid = true;  // a luxel in solid is moved out (not with -dark)
     float sampleOffset = 1.0f;
     float brightness = 1.0f;
     const ShaderInfo* shader = nullptr;

@@ -202,7 +202,10 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
         const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
         if (!sunDone[size_t(s.shaderNum)] && (!si.suns.empty() || !si.skyLights.empty())) {
             sunDone[size_t(s.shaderNum)] = true;
-            int skyShader = opt.oneSky ? -1 : s.shaderNum;
+            // A sun's or sky dome's rays reach any sky, not only the sky
+            // shader that declares it (q3map2's rule: a map with two skies
+            // gets both suns through each).
+            const int skyShader = -1;
             std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
             if (!noShaderSun)
                 for (const SunParams& sun : si.suns) {
