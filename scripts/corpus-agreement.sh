@@ -3,7 +3,8 @@
 # light options (default -fast) and prints, per map, wall seconds and the
 # agreement with its shipped lightmaps (Pearson / within 25% / median ratio
 # at every lightmapped vertex, build/bin/lightmap_compare) next to upstream
-# q3map2's figures for -fast from ../shared/corpus-upstream-fast.md, then the
+# q3map2's figures for -fast (tests/baselines/corpus-upstream-fast.md, made
+# with scripts/ab-upstream.sh), then the
 # totals and the median Pearson. Common options (e.g. -shaderorder) go before
 # the light options after a --.
 #   scripts/corpus-agreement.sh [common options --] [light options]
@@ -11,7 +12,7 @@ set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${BUILD_DIR:-$root/build}/bin/q3map2"
 cmp="${BUILD_DIR:-$root/build}/bin/lightmap_compare"
-table="${UPSTREAM_TABLE:-$root/../shared/corpus-upstream-fast.md}"
+table="${UPSTREAM_TABLE:-$root/tests/baselines/corpus-upstream-fast.md}"
 base=/usr/share/games/openarena
 common=()
 if [[ " $* " == *" -- "* ]]; then
@@ -45,7 +46,7 @@ for f in "$work"/all/*.bsp; do
     fi
     row=$(grep "^| $m |" "$table" 2>/dev/null | head -1)
     us=$(echo "$row" | awk -F'|' '{gsub(/ /, "", $3); print $3}')
-    ua=$(echo "$row" | awk -F'|' '{gsub(/ /, "", $5); print $5}')
+    ua=$(echo "$row" | awk -F'|' '{gsub(/ /, "", $4); print $4}')
     printf "| %s | %s | %s | %s | %s |\n" "$m" "${us:--}" "$s" "${ua:--}" "$agree"
     total=$(echo "$total + $s" | bc)
     [[ -n "$us" ]] && utotal=$(echo "$utotal + $us" | bc)
