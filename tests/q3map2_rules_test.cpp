@@ -47,30 +47,41 @@ TEST(Q3map2Rules, ASurfaceLightAfterALoneCarriageReturnOnASurfaceparmLineIsNotRe
 }
 
 // q3map2 leaves out of its shadow casters every surface whose shader lump
-// entry the BSP stage flagged nodraw, whatever the script says: the
-// collision-only copies of patches that -patchmeta keeps (flags 0xc80) cast
-// no second shadow under -patchshadows.
-TEST(Q3map2Rules, ASurfaceFlaggedNodrawInTheBspCastsNoShadow) {
-    for (bool nodraw : {true, false}) {
+// entry the BSP stage flagged nodraw, whatever the script says (the
+// collision-only copies of patches that -patchmeta keeps, flags 0xc80, cast
+// no second shadow under -patchshadows), and every translucent one: trans,
+// and the liquids (water, slime, lava) even without trans; a fog volume's
+// surface without trans is opaque to it.
+TEST(Q3map2Rules, WhichSurfacesCastShadows) {
+    struct Case {
+        const char* parms;  // the slab's surfaceparms
+        bool nodrawInBsp;
+        bool casts;
+    };
+    const Case cases[] = {{"", true, false},          {"", false, true},
+                          {"\tsurfaceparm lava\n", false, false}, {"\tsurfaceparm water\n", false, false},
+                          {"\tsurfaceparm fog\n", false, true},   {"\tsurfaceparm fog\n\tsurfaceparm trans\n", false, false}};
+    for (const Case& c : cases) {
         TempDir t;
-        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
-                               "textures/test/slab\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+        writeShaders(t.path(), std::string("textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                                           "textures/test/slab\n{\n") +
+                                   c.parms + "\t{\n\t\tmap $lightmap\n\t}\n}\n");
         BoxMap m;
         m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
         m.polygons.push_back({square({0, 0, 100}, 48), {0, 0, 1}, "textures/test/slab"});
         Bsp b = m.build();
         for (BspShader& s : b.shaders)
-            if (nodraw && s.nameString() == "textures/test/slab") s.surfaceFlags |= flags::SurfNoDraw | flags::SurfNoLightmap;
+            if (c.nodrawInBsp && s.nameString() == "textures/test/slab") s.surfaceFlags |= flags::SurfNoDraw | flags::SurfNoLightmap;
         std::filesystem::path path = t.path() / "baseq3" / "maps" / "slab.bsp";
         writeFile(path, serializeBsp(b));
         LitMap lit = lightMap(path, "-fast");
         auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
         ASSERT_TRUE(under.has_value());
         const float open = 300.0f * 7500.0f / (200.0f * 200.0f);  // inverse square, straight down
-        if (nodraw)
-            EXPECT_NEAR(under->value.x, open, 0.02f * open) << "the nodraw slab casts no shadow";
+        if (c.casts)
+            EXPECT_EQ(under->value.x, 0.0f) << "slab \"" << c.parms << "\" shadows the floor under it";
         else
-            EXPECT_EQ(under->value.x, 0.0f) << "the drawn slab shadows the floor under it";
+            EXPECT_NEAR(under->value.x, open, 0.02f * open) << "slab \"" << c.parms << "\" casts no shadow";
     }
 }
 

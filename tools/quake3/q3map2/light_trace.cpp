@@ -91,7 +91,10 @@ private:
             g_.materials.push_back(m);
             return uint32_t(g_.materials.size() - 1);
         }
-        if (si.has(ParmNoDraw) || si.has(ParmTrans) || si.has(ParmFog)) return std::nullopt;
+        // q3map2's translucent surfaces (trans, and the liquids water, slime
+        // and lava) cast no shadow; a fog volume's surface without trans does.
+        if (si.has(ParmNoDraw) || si.has(ParmTrans) || si.has(ParmWater) || si.has(ParmSlime) || si.has(ParmLava))
+            return std::nullopt;
         return 0u;
     }
 
