@@ -2,7 +2,8 @@
 // (shared vertices, radial normals) under a point light; each vertex facing
 // the light gets I 7500 cos / d^2 at its position within 3% (q3map2's rule
 // samples 1 unit out along the normal, nearer the light: about 2/d brighter).
-// The same soup casts its umbra on the lightmapped floor below it.
+// The same soup casts its umbra on the lightmapped floor below it. A panel
+// lit per vertex and the same panel lightmapped agree over the surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,6 +116,47 @@ void addCrate(Bsp& b, const glm::vec3& mins, const glm::vec3& maxs, int shader) 
     s.numIndexes = int(b.drawIndexes.size()) - s.firstIndex;
     b.surfaces.push_back(s);
     b.models[0].numSurfaces += 1;
+}
+
+// A flat square panel of n x n quads (side `size`, centred at c, facing up)
+// as one surface: a triangle soup (vertex lit) or, with `lightmapped`, a
+// planar surface of the same triangles.
+size_t addPanel(Bsp& b, const glm::vec3& c, float size, int n, int shader, bool lightmapped) {
+    BspSurface s{};
+    s.shaderNum = shader;
+    s.fogNum = -1;
+    s.surfaceType = lightmapped ? SurfacePlanar : SurfaceTriangles;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = lightmapped ? 0 : kLightmapByVertex;
+    s.lightmapVecs[2] = {0, 0, 1};
+    for (int y = 0; y <= n; ++y)
+        for (int x = 0; x <= n; ++x) {
+            BspDrawVert dv{};
+            dv.xyz = {c.x + size * (float(x) / float(n) - 0.5f), c.y + size * (float(y) / float(n) - 0.5f), c.z};
+            dv.normal = {0, 0, 1};
+            dv.st[0] = float(x) / float(n);
+            dv.st[1] = float(y) / float(n);
+            for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+            b.drawVerts.push_back(dv);
+        }
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            int a = y * (n + 1) + x, r = a + 1, u = a + n + 1, ur = u + 1;
+            // Clockwise seen from above.
+            b.drawIndexes.insert(b.drawIndexes.end(), {a, u, r, r, u, ur});
+        }
+    s.numVerts = int(b.drawVerts.size()) - s.firstVert;
+    s.numIndexes = int(b.drawIndexes.size()) - s.firstIndex;
+    b.surfaces.push_back(s);
+    b.models[0].numSurfaces += 1;
+    for (BspLeaf& l : b.leafs)
+        if (l.cluster >= 0) {
+            b.leafSurfaces.push_back(int32_t(b.surfaces.size() - 1));
+            l.numLeafSurfaces += 1;
+            break;
+        }
+    return b.surfaces.size() - 1;
 }
 
 }  // namespace
@@ -251,5 +293,63 @@ TEST(VertexLight, ACrateTouchingTheFloorAndAWallHasNoDarkContactVerticesWithArea
         EXPECT_EQ(checked, 2u) << opts << ": the front face's two floor vertices";
         std::printf("%s: %zu contact vertices, lowest vertex / floor luxel %.3f\n", area ? opts : "one point (q3map2)",
                     checked, lowest);
+    }
+}
+
+// The same mesh (a 128-unit panel of 8 x 8 quads, 64 units under a point
+// light off to one side) lit per vertex as a model soup and lightmapped as a
+// planar surface: the light over the surface (the vertex colours
+// interpolated over each triangle, the luxels over the panel) agrees within
+// 5%, with q3map2's one point per vertex and with -areavertex.
+TEST(VertexLight, TheSameMeshLitPerVertexAndLightmappedAgreesOverTheSurface) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const glm::vec3 centre(0, 0, 64);
+    const float size = 128;
+    auto build = [&](bool lightmapped, const char* name) {
+        BoxMap m;
+        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"40 0 128\"\n\"light\" \"300\"\n}\n";
+        Bsp b = m.build();
+        size_t panel = addPanel(b, centre, size, 8, b.surfaces[0].shaderNum, lightmapped);
+        std::filesystem::path path = t / "baseq3" / "maps" / (std::string(name) + ".bsp");
+        std::filesystem::create_directories(path.parent_path());
+        writeFile(path, serializeBsp(b));
+        return std::make_pair(path, panel);
+    };
+    auto [lmPath, lmPanel] = build(true, "panel_lightmapped");
+    auto [vPath, vPanel] = build(false, "panel_vertex");
+    LitMap lm = lightMap(lmPath, "");
+    int raw = lm.run.layout.surfaceRaw[lmPanel];
+    ASSERT_GE(raw, 0);
+    // The lightmap's mean over the panel: its luxels interpolated
+    // bilinearly, so the luxels on the panel's edges count half (a quarter
+    // in the corners).
+    double luxelSum = 0, weights = 0;
+    size_t luxels = 0;
+    const RawLightmap& r = lm.run.layout.raws[size_t(raw)];
+    for (size_t i = 0; i < r.luxelCount(); ++i) {
+        const SurfaceSample& sm = r.samples[i];
+        const float dx = std::fabs(sm.origin.x - centre.x), dy = std::fabs(sm.origin.y - centre.y);
+        if (sm.cluster < 0 || dx > size / 2 + 0.01f || dy > size / 2 + 0.01f) continue;
+        const double w = (dx > size / 2 - 0.01f ? 0.5 : 1.0) * (dy > size / 2 - 0.01f ? 0.5 : 1.0);
+        luxelSum += w * lm.run.stores[size_t(raw)].light[i].x;
+        weights += w;
+        ++luxels;
+    }
+    ASSERT_GT(luxels, 40u);
+    const double luxelMean = luxelSum / weights;
+    for (const char* opts : {"", "-areavertex"}) {
+        LitMap v = lightMap(vPath, opts);
+        const BspSurface& s = v.run.bsp.surfaces[vPanel];
+        ASSERT_EQ(s.surfaceType, SurfaceTriangles);
+        // Gouraud shading's mean over each (equal-area) triangle is the mean
+        // of its three vertices.
+        double sum = 0;
+        for (int k = 0; k < s.numIndexes; ++k)
+            sum += v.run.vertexes.light[size_t(s.firstVert + v.run.bsp.drawIndexes[size_t(s.firstIndex + k)])].x;
+        const double vertexMean = sum / double(s.numIndexes);
+        std::printf("%s: lightmapped mean %.2f over %zu luxels, per-vertex mean %.2f (%.2f%%)\n", *opts ? opts : "one point",
+                    luxelMean, luxels, vertexMean, 100.0 * (vertexMean / luxelMean - 1.0));
+        EXPECT_NEAR(vertexMean, luxelMean, 0.05 * luxelMean) << opts;
     }
 }
