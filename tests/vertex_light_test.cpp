@@ -353,3 +353,46 @@ TEST(VertexLight, TheSameMeshLitPerVertexAndLightmappedAgreesOverTheSurface) {
         EXPECT_NEAR(vertexMean, luxelMean, 0.05 * luxelMean) << opts;
     }
 }
+
+// A model soup whose stage is alpha-tested (alphaFunc GE128) casts its
+// shadow only where its texture is drawn: a panel whose texture is opaque
+// on its -x half and clear on its +x half, under a point light, shadows the
+// floor under the opaque half only. Without the alpha test the whole panel
+// shadows.
+TEST(ModelShadow, AnAlphaTestedModelTextureCutsItsShadow) {
+    // 8 x 8 texels, BGRA, bottom row first: alpha 255 in columns 0-3, 0 in 4-7.
+    std::string tga(18, '\0');
+    tga[2] = 2;
+    tga[12] = 8;
+    tga[14] = 8;
+    tga[16] = 32;
+    tga[17] = 8;
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) tga += std::string{char(60), char(120), char(60), char(x < 4 ? 255 : 0)};
+    for (bool alphaTested : {true, false}) {
+        TempDir t;
+        writeFile(t / "baseq3" / "textures" / "test" / "leaves.tga", tga);
+        writeShaders(t.path(), std::string(kShaders) + "textures/test/leaves\n{\n\tcull none\n\t{\n\t\tmap textures/test/leaves.tga\n" +
+                                   (alphaTested ? "\t\talphaFunc GE128\n" : "") + "\t}\n}\n");
+        BoxMap m;
+        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 230\"\n\"light\" \"300\"\n}\n";
+        Bsp b = m.build();
+        BspShader leaves{};
+        std::snprintf(leaves.name, sizeof(leaves.name), "textures/test/leaves");
+        b.shaders.push_back(leaves);
+        addPanel(b, glm::vec3(0, 0, 100), 128, 8, int(b.shaders.size() - 1), false);
+        std::filesystem::path path = t / "baseq3" / "maps" / "leaves.bsp";
+        writeFile(path, serializeBsp(b));
+        LitMap lit = lightMap(path, "");
+        auto opaque = probeLuxel(lit.run, lit.run.bsp, {-32, 0, 0}, {0, 0, 1});
+        auto clear = probeLuxel(lit.run, lit.run.bsp, {32, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(opaque && clear);
+        glm::vec3 toLight = glm::vec3(0, 0, 230) - clear->origin;
+        const float d = glm::length(toLight), open = 300.0f * 7500.0f / (d * d) * (toLight.z / d);
+        EXPECT_EQ(opaque->value.x, 0.0f) << "under the drawn half";
+        if (alphaTested)
+            EXPECT_NEAR(clear->value.x, open, 0.01f * open) << "under the clear half";
+        else
+            EXPECT_EQ(clear->value.x, 0.0f) << "without the alpha test the panel is opaque";
+    }
+}

@@ -19,13 +19,21 @@ enum class TraceMaterialKind : uint8_t {
     AlphaShadow,  // transmits (1 - texture alpha) at the hit
     LightFilter,  // transmits the texture colour at the hit
     Sky,          // stops the ray and records that (which) sky was reached
+    AlphaTest,    // blocks where the texture alpha passes the stage's test, else lets through
 };
+
+// The engine's alphaFunc tests: where the texel is drawn (and so blocks).
+enum class AlphaFunc : uint8_t { None, Gt0, Lt128, Ge128 };
+inline bool alphaPasses(AlphaFunc t, uint8_t a) {
+    return t == AlphaFunc::Gt0 ? a > 0 : t == AlphaFunc::Lt128 ? a < 128 : t == AlphaFunc::Ge128 ? a >= 128 : true;
+}
 
 struct TraceMaterial {
     TraceMaterialKind kind = TraceMaterialKind::Opaque;
     bool alphaShadow = false;  // LightFilter surfaces may also be alphashadow
     std::shared_ptr<const Image> image;  // for alpha and filter lookups
     int skyShader = -1;                  // BSP shader index of a sky surface
+    AlphaFunc alphaTest = AlphaFunc::None;  // AlphaTest surfaces
 };
 
 struct TraceTriangle {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
+#include <tuple>
 
 #include "bsp/brush_winding.h"
 #include "bsp/patch_mesh.h"
@@ -49,17 +50,19 @@ public:
     MaterialTable(const LightInputs& in, TraceGeometry& g) : in_(in), g_(g) {}
 
     // Material for a shader, or nullopt when the shader lets light through.
-    std::optional<uint32_t> forShader(int shaderNum, bool brushSide) {
-        auto key = std::make_pair(shaderNum, brushSide);
+    // `modelSoup`: a misc_model's triangle soup, whose alpha-tested stages
+    // cut its shadow as they cut what is drawn.
+    std::optional<uint32_t> forShader(int shaderNum, bool brushSide, bool modelSoup = false) {
+        auto key = std::make_tuple(shaderNum, brushSide, modelSoup);
         auto it = cache_.find(key);
         if (it != cache_.end()) return it->second;
-        std::optional<uint32_t> r = make(shaderNum, brushSide);
+        std::optional<uint32_t> r = make(shaderNum, brushSide, modelSoup);
         cache_.emplace(key, r);
         return r;
     }
 
 private:
-    std::optional<uint32_t> make(int shaderNum, bool brushSide) {
+    std::optional<uint32_t> make(int shaderNum, bool brushSide, bool modelSoup) {
         const ShaderInfo& si = in_.surfaceShaders[size_t(shaderNum)];
         // A surface whose shader lump entry the BSP stage flagged nodraw (the
         // collision-only copies of patches -patchmeta keeps) casts no shadow,
@@ -91,6 +94,21 @@ private:
             g_.materials.push_back(m);
             return uint32_t(g_.materials.size() - 1);
         }
+        if (modelSoup)
+            for (const ShaderStage& st : si.stages) {
+                AlphaFunc test = st.alphaFunc == "gt0"     ? AlphaFunc::Gt0
+                                 : st.alphaFunc == "lt128" ? AlphaFunc::Lt128
+                                 : st.alphaFunc == "ge128" ? AlphaFunc::Ge128
+                                                           : AlphaFunc::None;
+                if (test == AlphaFunc::None || st.map.empty() || st.lightmapStage) continue;
+                TraceMaterial m;
+                m.kind = TraceMaterialKind::AlphaTest;
+                m.alphaTest = test;
+                m.image = in_.images->get(normalizeGamePath(st.map));
+                if (!m.image) break;  // no texture to test: opaque, as below
+                g_.materials.push_back(m);
+                return uint32_t(g_.materials.size() - 1);
+            }
         // q3map2's translucent surfaces (trans, and the liquids water, slime
         // and lava) cast no shadow; a fog volume's surface without trans does.
         if (si.has(ParmNoDraw) || si.has(ParmTrans) || si.has(ParmWater) || si.has(ParmSlime) || si.has(ParmLava))
@@ -100,7 +118,7 @@ private:
 
     const LightInputs& in_;
     TraceGeometry& g_;
-    std::map<std::pair<int, bool>, std::optional<uint32_t>> cache_;
+    std::map<std::tuple<int, bool, bool>, std::optional<uint32_t>> cache_;
 };
 
 glm::vec3 gv(const Vec3f& v) { return {v.x, v.y, v.z}; }
@@ -148,7 +166,7 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
             ++st.skippedSurfaces;
             continue;
         }
-        auto mat = mats.forShader(s.shaderNum, false);
+        auto mat = mats.forShader(s.shaderNum, false, s.surfaceType == SurfaceTriangles);
         if (!mat) {
             ++st.skippedSurfaces;
             continue;
@@ -196,7 +214,7 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
     for (const TraceTriangle& t : g->triangles) {
         TraceMaterialKind k = g->materials[t.material].kind;
         st.skyTriangles += k == TraceMaterialKind::Sky;
-        st.alphaTriangles += k == TraceMaterialKind::AlphaShadow;
+        st.alphaTriangles += k == TraceMaterialKind::AlphaShadow || k == TraceMaterialKind::AlphaTest;
         st.filterTriangles += k == TraceMaterialKind::LightFilter;
     }
     log.verbose(format("trace geometry: %zu surface, %zu patch, %zu brush triangles (%zu sky, %zu alpha, %zu filter); "
