@@ -1,6 +1,6 @@
 // Vertex light of a model soup against analytic values: an icosphere
 // (shared vertices, radial normals) under a point light; each vertex facing
-// the light gets I 7500 cos / d^2 at its position within 3% (q3map2's rule
+// the light gets I 7500 cos / d^2 at its position within 3% (the default
 // samples 1 unit out along the normal, nearer the light: about 2/d brighter).
 // The same soup casts its umbra on the lightmapped floor below it. A panel
 // lit per vertex and the same panel lightmapped agree over the surface.

@@ -21,9 +21,10 @@ void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& set
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];
         if (!vertexLightWanted(ss) || ss.lighting != SurfaceLighting::Vertex) return;
-        // As q3map2 does, each vertex is sampled at itself, pushed off along
-        // its normal (and out of solid). With -areavertex it stands for the
-        // part of its triangles nearer to it than to their other corners: it
+        // Each vertex is sampled at itself pushed off along its normal (and
+        // out of solid); q3map2 samples it where it lies and retries a dark
+        // one on a lattice around it (docs/models.md). With -areavertex it
+        // stands for the part of its triangles nearer to it than to their other corners: it
         // is sampled at the middle of that part (barycentric 11/18, 7/36,
         // 7/36) of its largest two triangles, with the normal interpolated
         // there, and the samples are averaged by triangle area (a vertex in
