@@ -75,7 +75,7 @@ float TraceScene::walkSpecialFrom(const Ray& ray, Hit h, Transmission& out, bool
                     out.color *= glm::vec3(texel[0], texel[1], texel[2]) / 255.0f;
                 if (m.kind == TraceMaterialKind::AlphaShadow || m.alphaShadow)
                     out.color *= 1.0f - float(texel[3]) / 255.0f;
-                if (m.kind == TraceMaterialKind::AlphaTest && alphaPasses(m.alphaTest, texel[3])) out.color = glm::vec3(0);
+                if (m.kind == TraceMaterialKind::AlphaTest && alphaPasses(m.alphaTest, float(texel[3]) / 255.0f)) out.color = glm::vec3(0);
             }
         }
         if (out.blocked()) return -1;

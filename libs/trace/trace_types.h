@@ -9,6 +9,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "image/alpha_func.h"
+
 namespace q3 {
 
 struct Image;
@@ -21,12 +23,6 @@ enum class TraceMaterialKind : uint8_t {
     Sky,          // stops the ray and records that (which) sky was reached
     AlphaTest,    // blocks where the texture alpha passes the stage's test, else lets through
 };
-
-// The engine's alphaFunc tests: where the texel is drawn (and so blocks).
-enum class AlphaFunc : uint8_t { None, Gt0, Lt128, Ge128 };
-inline bool alphaPasses(AlphaFunc t, uint8_t a) {
-    return t == AlphaFunc::Gt0 ? a > 0 : t == AlphaFunc::Lt128 ? a < 128 : t == AlphaFunc::Ge128 ? a >= 128 : true;
-}
 
 struct TraceMaterial {
     TraceMaterialKind kind = TraceMaterialKind::Opaque;

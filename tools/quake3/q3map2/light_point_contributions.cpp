@@ -26,7 +26,7 @@ void Illuminator::tracePending(const PointPending* pending, size_t count, PointS
     scene_.transmissionBatch(sc.rays, sc.traced);
     for (size_t k = 0; k < sc.which.size(); ++k) sc.trans[sc.which[k]] = sc.traced[k];
     for (size_t i = 0; i < count; ++i)
-        if (pending[i].arrival.sun) sc.trans[i] = scene_.toSky(pending[i].arrival.shadow, pending[i].skyShader);
+        if (pending[i].arrival.sun) sc.trans[i] = scene_.toSky(pending[i].arrival.shadow);
     rays_.fetch_add(count, std::memory_order_relaxed);
 }
 
@@ -58,10 +58,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         if (sc.pendingCount[k] == v.size()) v.resize(v.size() * 2 + 16);
         return v[sc.pendingCount[k]];
     };
-    auto accept = [&](size_t k, const Light& l) {
-        PointPending& p = sc.pendingOf[k][sc.pendingCount[k]++];
-        p.skyShader = p.arrival.sun ? l.skyShader : -1;
-    };
+    auto accept = [&](size_t k) { ++sc.pendingCount[k]; };
     for (uint32_t li : lightList) {
         const Light& l = lights_[li];
         if (!l.grid) continue;
@@ -69,7 +66,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         for (size_t k = 0; k < n; ++k) {
             FormFactorQuery& q = queries[needing];
             Reach step = model_.reachAt<false>(l, receivers[k], slot(k).arrival, q);
-            if (step == Reach::Arrives) accept(k, l);
+            if (step == Reach::Arrives) accept(k);
             else if (step == Reach::NeedsFormFactor) {
                 facPoints[needing] = q.point;
                 facDirs[needing] = q.normal;
@@ -81,7 +78,7 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         else pointToPolygonFormFactors({facPoints, needing}, {facDirs, needing}, l.winding, {factors, needing});
         for (size_t j = 0; j < needing; ++j) {
             size_t k = facOwner[j];
-            if (model_.finishArea(l, receivers[k], queries[j], factors[j], slot(k).arrival)) accept(k, l);
+            if (model_.finishArea(l, receivers[k], queries[j], factors[j], slot(k).arrival)) accept(k);
         }
     }
     for (size_t k = 0; k < n; ++k) {

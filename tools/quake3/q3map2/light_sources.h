@@ -51,7 +51,6 @@ struct Light {
     float area = 0;          // area lights: winding area
     float radius = 0;        // area lights: farthest winding point from origin
     int cluster = -1;
-    int skyShader = -1;         // sun: the BSP shader whose sky it must reach (-1: any sky)
     int32_t emitterSurface = -1;
     glm::vec3 pvsMins{-kWorldEnvelope}, pvsMaxs{kWorldEnvelope};
 

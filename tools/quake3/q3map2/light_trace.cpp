@@ -96,10 +96,7 @@ private:
         }
         if (modelSoup)
             for (const ShaderStage& st : si.stages) {
-                AlphaFunc test = st.alphaFunc == "gt0"     ? AlphaFunc::Gt0
-                                 : st.alphaFunc == "lt128" ? AlphaFunc::Lt128
-                                 : st.alphaFunc == "ge128" ? AlphaFunc::Ge128
-                                                           : AlphaFunc::None;
+                const AlphaFunc test = alphaFuncFromName(st.alphaFunc);
                 if (test == AlphaFunc::None || st.map.empty() || st.lightmapStage) continue;
                 TraceMaterial m;
                 m.kind = TraceMaterialKind::AlphaTest;

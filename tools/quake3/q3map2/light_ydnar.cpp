@@ -217,7 +217,10 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             continue;
         }
         trans.resize(rays.size());
-        if (isSun) scene_.toSkyBatch(rays, l.skyShader, trans);
+        // A sun's rays reach any sky, not only the sky shader that declares
+        // the sun (q3map2's rule: a map with two skies gets both suns
+        // through each).
+        if (isSun) scene_.toSkyBatch(rays, -1, trans);
         else scene_.transmissionBatch(rays, trans);
         for (size_t k = 0; k < idx.size(); ++k)
             if (!trans[k].blocked()) deposit(k, colors[k] * trans[k].color);

@@ -178,7 +178,6 @@ private:
     // what it has just written costs a store-forwarding stall per light).
     struct PointPending {
         LightArrival arrival;
-        int skyShader = -1;
     };
     // Shadow tests of `count` pending lights into scratch.trans.
     void tracePending(const PointPending* pending, size_t count, PointScratch& scratch) const;

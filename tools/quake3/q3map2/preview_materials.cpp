@@ -296,9 +296,7 @@ PreviewMaterial PreviewMaterials::build(const ShaderInfo& si, bool lightmapped) 
                 ps.color = StageColor::Identity;
             }
         }
-        if (st.alphaFunc == "gt0") ps.alphaTest = AlphaTest::Gt0;
-        else if (st.alphaFunc == "lt128") ps.alphaTest = AlphaTest::Lt128;
-        else if (st.alphaFunc == "ge128") ps.alphaTest = AlphaTest::Ge128;
+        ps.alphaTest = alphaFuncFromName(st.alphaFunc);
         m.stages.push_back(ps);
     }
     if (m.stages.empty()) {

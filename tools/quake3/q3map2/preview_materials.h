@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "image/alpha_func.h"
 #include "image/image.h"
 #include "vfs/vfs.h"
 #include "shaders/shader_info.h"
@@ -38,7 +39,6 @@ std::shared_ptr<const MipImage> makeMipImage(const Image& img, int picmip, bool 
 enum class BlendFactor { One, Zero, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor, SrcAlpha, OneMinusSrcAlpha,
                          DstAlpha, OneMinusDstAlpha };
 enum class StageColor { Identity, IdentityLighting, Vertex, ExactVertex, Constant };
-enum class AlphaTest { None, Gt0, Lt128, Ge128 };
 
 struct PreviewStage {
     std::shared_ptr<const MipImage> image;  // null with `lightmap` or for a white image
@@ -48,7 +48,7 @@ struct PreviewStage {
     BlendFactor srcFactor = BlendFactor::One, dstFactor = BlendFactor::Zero;
     StageColor color = StageColor::IdentityLighting;
     glm::vec3 constant{1};
-    AlphaTest alphaTest = AlphaTest::None;
+    AlphaFunc alphaTest = AlphaFunc::None;
 };
 
 struct PreviewMaterial {

@@ -133,10 +133,7 @@ private:
                 }
                 texel = s.image->sample(uv, s.environment ? 0.0f : footprint);
             }
-            if ((s.alphaTest == AlphaTest::Gt0 && !(texel.a > 0)) ||
-                (s.alphaTest == AlphaTest::Lt128 && !(texel.a < 0.5f)) ||
-                (s.alphaTest == AlphaTest::Ge128 && !(texel.a >= 0.5f)))
-                return false;
+            if (!alphaPasses(s.alphaTest, texel.a)) return false;
             glm::vec3 factor(1);
             switch (s.color) {
             case StageColor::Identity: break;

@@ -44,7 +44,7 @@ namespace {
 // One sun, or `samples` jittered within `deviance` radians, each with an
 // equal share of the light. The jitter is seeded by the caller.
 void addSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec3& color, float photons, float deviance,
-             int samples, int skyShader, std::mt19937& rng, float skyScale) {
+             int samples, std::mt19937& rng, float skyScale) {
     samples = std::max(1, samples);
     for (int i = 0; i < samples; ++i) {
         glm::vec3 dir = direction;
@@ -55,15 +55,13 @@ void addSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec
         l.origin = l.normal * kWorldEnvelope;
         l.color = color;
         l.photons = photons / float(samples) * skyScale;
-        l.skyShader = skyShader;
         out.push_back(l);
     }
 }
 
 // q3map2's sky dome: (iterations - 1) * 4 azimuths per elevation ring,
 // rings from half an elevation step up to the top, and one sun straight up.
-void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, int skyShader,
-                float skyScale) {
+void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale) {
     if (sky.value <= 0 || sky.iterations < 2) return;
     const int angleSteps = (sky.iterations - 1) * 4;
     const float eleStep = 90.0f / float(sky.iterations);
@@ -76,13 +74,13 @@ void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::v
     std::mt19937 unused(0);
     for (int i = 0; i < elevationSteps; ++i) {
         for (int j = 0; j < angleSteps; ++j) {
-            addSuns(out, sphericalDirection(angle, elevation), color, photons, 0, 1, skyShader, unused, skyScale);
+            addSuns(out, sphericalDirection(angle, elevation), color, photons, 0, 1, unused, skyScale);
             angle += angleStep;
         }
         elevation += elevationStep;
         angle += angleStep / float(elevationSteps);
     }
-    addSuns(out, glm::vec3(0, 0, 1), color, photons, 0, 1, skyShader, unused, skyScale);
+    addSuns(out, glm::vec3(0, 0, 1), color, photons, 0, 1, unused, skyScale);
 }
 
 using Polygon = std::vector<glm::vec3>;
@@ -202,21 +200,17 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
         const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
         if (!sunDone[size_t(s.shaderNum)] && (!si.suns.empty() || !si.skyLights.empty())) {
             sunDone[size_t(s.shaderNum)] = true;
-            // A sun's or sky dome's rays reach any sky, not only the sky
-            // shader that declares it (q3map2's rule: a map with two skies
-            // gets both suns through each).
-            const int skyShader = -1;
             std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
             if (!noShaderSun)
                 for (const SunParams& sun : si.suns) {
                     float yaw = sun.yawDegrees * kPi / 180.0f, el = sun.elevationDegrees * kPi / 180.0f;
                     addSuns(out, sphericalDirection(yaw, el), normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
-                            sun.intensity * opt.scale, sun.devianceDegrees * kPi / 180.0f, sun.samples, skyShader, rng,
+                            sun.intensity * opt.scale, sun.devianceDegrees * kPi / 180.0f, sun.samples, rng,
                             opt.skyScale);
                 }
             glm::vec3 skyColor = shaderLightColor(si, *in.images);
             for (const SkyLightParams& sky : si.skyLights)
-                addSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, skyShader, opt.skyScale);
+                addSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
         }
         if (si.surfaceLight <= 0) continue;
         if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
