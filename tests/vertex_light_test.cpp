@@ -1,9 +1,10 @@
 // Vertex light of a model soup against analytic values: an icosphere
 // (shared vertices, radial normals) under a point light; each vertex facing
-// the light gets I 7500 cos / d^2 at its position within 3% (the default
-// samples 1 unit out along the normal, nearer the light: about 2/d brighter).
-// The same soup casts its umbra on the lightmapped floor below it. A panel
-// lit per vertex and the same panel lightmapped agree over the surface.
+// the light gets I 7500 cos / d^2 at its position within 2% (q3map2's rule
+// lights the vertex where it lies). A vertex in a shadow or in solid follows
+// q3map2's retries on a 4-unit lattice and its surface mean. The same soup
+// casts its umbra on the lightmapped floor below it. A panel lit per vertex
+// and the same panel lightmapped agree over the surface.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -228,26 +229,89 @@ TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVert
             glm::vec3 p(dv.xyz.x, dv.xyz.y, dv.xyz.z), n(dv.normal.x, dv.normal.y, dv.normal.z);
             glm::vec3 toLight = glm::vec3(0, 0, 230) - p;
             float d = glm::length(toLight), cosine = glm::dot(n, toLight / d);
-            if (cosine < 0.3f) continue;  // near the terminator the sample's own offset matters
+            if (cosine < 0.05f) continue;
             float expected = photons / (d * d) * cosine;
             float got = lit.run.vertexes.light[size_t(s.firstVert + k)].x;
-            EXPECT_NEAR(got, expected, 0.03f * expected) << opts << " vertex " << k;
+            EXPECT_NEAR(got, expected, 0.02f * expected) << opts << " vertex " << k;
             worst = std::max(worst, std::fabs(got - expected) / expected);
             ++checked;
         }
-        EXPECT_GT(checked, 100u) << opts;
+        EXPECT_GT(checked, 190u) << opts;
         std::printf("%zu vertices, largest relative difference %.4f\n", checked, worst);
     }
+}
+
+// q3map2's rules for a vertex that its own point does not light. A soup of
+// two triangles (normals up) under a point light at height 200: vertex A
+// lies 2.5 units under a 2-unit slab, so its own point is in the slab's
+// shadow; of its lattice points 4 units up is inside the slab, 4 down is in
+// the shadow too, and 8 up is above the slab: A takes the light there.
+// Vertex D is 30 units deep in a solid block, as is every lattice point
+// around it: it takes the mean of the surface's lit vertices. B and C lie
+// in the open and are lit where they lie.
+TEST(VertexLight, ADarkVertexTakesTheFirstLitLatticePointAndOneInSolidItsSurfaceMean) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.solids.push_back({glm::vec3(-32, -32, 100), glm::vec3(32, 32, 102)});
+    m.solids.push_back({glm::vec3(-200, -50, 0), glm::vec3(-100, 50, 60)});
+    Bsp b = m.build();
+    const glm::vec3 a(0, 0, 97.5f), bv(128, 0, 97.5f), c(128, 64, 97.5f), d(-150, 0, 30);
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = SurfaceTriangles;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = kLightmapByVertex;
+    for (const glm::vec3& p : {a, bv, c, d}) {
+        BspDrawVert dv{};
+        dv.xyz = {p.x, p.y, p.z};
+        dv.normal = {0, 0, 1};
+        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+        b.drawVerts.push_back(dv);
+    }
+    b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1, 0, 3, 2});
+    s.numVerts = 4;
+    s.numIndexes = 6;
+    b.surfaces.push_back(s);
+    b.models[0].numSurfaces += 1;
+    const size_t soup = b.surfaces.size() - 1;
+    for (BspLeaf& l : b.leafs)
+        if (l.cluster >= 0) {
+            b.leafSurfaces.push_back(int32_t(soup));
+            l.numLeafSurfaces += 1;
+            break;
+        }
+    std::filesystem::path path = t / "baseq3" / "maps" / "lattice.bsp";
+    std::filesystem::create_directories(path.parent_path());
+    writeFile(path, serializeBsp(b));
+    LitMap lit = lightMap(path, "");
+    const float photons = 300.0f * 7500.0f;
+    auto direct = [&](const glm::vec3& p) {
+        const glm::vec3 toLight = glm::vec3(0, 0, 200) - p;
+        const float dist = glm::length(toLight);
+        return photons / (dist * dist) * (toLight.z / dist);
+    };
+    const int first = lit.run.bsp.surfaces[soup].firstVert;
+    auto got = [&](int k) { return lit.run.vertexes.light[size_t(first + k)].x; };
+    const float expectA = direct(a + glm::vec3(0, 0, 8)), expectB = direct(bv), expectC = direct(c);
+    EXPECT_NEAR(got(0), expectA, 0.01f * expectA) << "A: the lattice point 8 units up";
+    EXPECT_NEAR(got(1), expectB, 0.01f * expectB);
+    EXPECT_NEAR(got(2), expectC, 0.01f * expectC);
+    const float mean = (expectA + expectB + expectC) / 3.0f;
+    EXPECT_NEAR(got(3), mean, 0.01f * mean) << "D: the mean of A, B and C";
 }
 
 // A crate soup in the corner of the room, touching the floor and a wall,
 // lit from in front at about 45 degrees. With -areavertex the vertices of
 // its lit faces that touch the floor are no darker than the floor's luxels
 // beside them by more than 10% (the front face and the floor there see the
-// light at nearly the same angle and distance). q3map2's one point per
-// vertex puts those vertices' samples on the floor, where the shadow ray
-// starts in the floor: they come out black, as in q3map2 (printed, not
-// asserted: the shipped maps' vertex colours follow that rule).
+// light at nearly the same angle and distance). q3map2's rule lights those
+// vertices where they lie, on the floor, and the 1.5-unit inhibit radius
+// keeps the floor and the crate's own faces from shadowing them: they get
+// the light at the face's angle, 0.85 of the floor's (asked: above 0.8).
 TEST(VertexLight, ACrateTouchingTheFloorAndAWallHasNoDarkContactVerticesWithAreaVertex) {
     TempDir t;
     writeShaders(t.path(), kShaders);
@@ -284,9 +348,8 @@ TEST(VertexLight, ACrateTouchingTheFloorAndAWallHasNoDarkContactVerticesWithArea
             const float got = lightGray(lit.run.vertexes.light[size_t(s.firstVert + k)]);
             const float beside = lightGray(floor->value);
             ASSERT_GT(beside, 10.0f);
-            if (area) {
-                EXPECT_GE(got, 0.9f * beside) << "vertex " << k << " at " << p.x << " " << p.y << " " << p.z;
-            }
+            EXPECT_GE(got, (area ? 0.9f : 0.8f) * beside) << opts << " vertex " << k << " at " << p.x << " " << p.y
+                                                          << " " << p.z;
             lowest = std::min(lowest, got / beside);
             ++checked;
         }

@@ -418,7 +418,7 @@ void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     run.summary.addCount("luxels", luxels);
 }
 
-// Light from every light source on luxels and on vertex-lit vertices.
+// Light from every light source on luxels.
 void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
                 ThreadPool& pool, Log& log, LightRun& run) {
     const LightmapLayout& layout = run.layout;
@@ -436,6 +436,11 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
         for (size_t i = 0; i < layout.raws.size(); ++i)
             run.stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
     }
+}
+
+// Light from every light source on the vertices of vertex-lit surfaces.
+void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
+                ThreadPool& pool, LightRun& run) {
     run.vertexes.resize(in.bsp.drawVerts.size(), opt.rnm);
     VertexLightStats stats;
     lightVertexesDirect(in.bsp, run.settings, illum, tree, opt, pool, run.vertexes, &stats);
@@ -535,6 +540,8 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     Illuminator illum(*scene, tree, lights, opt);
     directPass(in, opt, tree, illum, pool, log, run);
     clock.end("direct light");
+    vertexPass(in, opt, tree, illum, pool, run);
+    clock.end("vertex light");
 
     std::unique_ptr<BouncedLight> bounced;
     if (std::optional<BounceSettings> bs = BounceSettings::from(opt)) {

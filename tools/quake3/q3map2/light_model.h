@@ -30,6 +30,7 @@ struct Receiver {
     int cluster = -1;
     bool surface = true;        // false: a point in space (no normal, no angle terms)
     bool twoSided = false;      // a surface lit from both sides
+    float inhibit = 0;          // shadow-ray hits nearer the origin than this are ignored
 };
 
 // What reaches a receiver from one light, before shadows.
@@ -141,7 +142,7 @@ inline bool LightModel::finish(const Light& l, const Receiver& r, float add, con
     out.cosine = 1;
     out.shadow = Ray{};
     out.shadow.origin = r.origin;
-    out.shadow.tmin = 0;
+    out.shadow.tmin = r.inhibit;
     if (targetDist > 0) {
         out.shadow.dir = dir;
         out.shadow.tmax = targetDist;
@@ -232,7 +233,7 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
         out.shadow = Ray{};
         out.shadow.origin = r.origin;
         out.shadow.dir = l.normal;
-        out.shadow.tmin = 0;
+        out.shadow.tmin = r.inhibit;
         out.shadow.tmax = kWorldEnvelope;
         return Reach::Arrives;
     }

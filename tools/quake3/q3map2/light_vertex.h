@@ -1,5 +1,5 @@
 // Vertex light. The direct pass lights the vertices of vertex-lit surfaces
-// (each at one point pushed off the surface, as q3map2 does); lightmapped
+// (each where it lies, with q3map2's lattice retries; -areavertex over its triangles); lightmapped
 // surfaces' vertices take their lightmap's light in the finishing pass
 // (light_finish.h), for renderers that fall back to vertex light. The
 // encoder turns the finished light into the drawverts' colour bytes.

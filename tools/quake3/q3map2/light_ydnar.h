@@ -67,6 +67,9 @@ struct SampleFlags {
     // world s and t axes, rnm_basis.h).
     bool bumped = false;
     glm::vec3 texS{1, 0, 0}, texT{0, 1, 0};
+    // Shadow-ray hits nearer the sample than this do not count (q3map2's
+    // 1.5-unit inhibit radius for samples that lie on their own surface).
+    float inhibitRadius = 0;
 };
 
 // The light model's receiver for a surface sample.
@@ -77,6 +80,7 @@ inline Receiver surfaceReceiver(const SurfaceSample& s, const SampleFlags& f) {
     r.cluster = s.cluster;
     r.surface = true;
     r.twoSided = f.twoSided;
+    r.inhibit = f.inhibitRadius;
     return r;
 }
 
