@@ -249,7 +249,8 @@ TEST(FalloffMap, LightEnvironmentSunAndSkyAmbient) {
 }
 
 TEST(FalloffMap, MapsWithoutTheKeysAreByteIdenticalToBefore) {
-    // The hash of this map's output before Source falloff existed.
+    // The hash of this map's output without Source falloff (re-taken when
+    // q3map2's own rules change the output: last for its seam fill).
     TempDir t;
     writeShaders(t.path(), "textures/test/wall\n{\n{\nmap $lightmap\n}\n}\n");
     BoxMap m;
@@ -267,7 +268,7 @@ TEST(FalloffMap, MapsWithoutTheKeysAreByteIdenticalToBefore) {
         h *= 1099511628211ull;
     }
     EXPECT_EQ(b.size(), 56968u);
-    EXPECT_EQ(h, 0x782469098a5d2424ull);
+    EXPECT_EQ(h, 0x6c72fed6aefa0180ull);
 }
 
 // Jittered suns (light_environment SunSpreadAngle, a spot with _sun and

@@ -181,3 +181,39 @@ TEST(Q3map2Rules, WithDarkALuxelInSolidStaysDarkAndTheRingBeyondIsFedOnlyFromOpe
         }
     }
 }
+
+// q3map2 fills a luxel without light of its own (its sample in solid) with
+// the mean of its lit neighbours only when it has one: the fill does not
+// spread, and a luxel deeper in solid keeps the ambient light. A block
+// stands on a lit floor; the floor luxel at its edge is nudged out and lit,
+// the next one in takes the mean of the lit ones beside it, and the ones
+// further in stay at the ambient light (none here).
+TEST(Q3map2Rules, ALuxelInSolidTakesItsLitNeighboursMeanOnlyNextToThem) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 -150 150\"\n\"light\" \"300\"\n}\n";
+    m.solids.push_back({{-64, -64, 0}, {64, 64, 64}, "textures/test/wall", false});
+    LitMap lit = lightMap(m.write(t.path(), "fill"), "-fast");
+    // The floor luxel whose sample lies at (0, y), one unit up.
+    auto floorLuxel = [&](float y) -> std::optional<std::pair<float, int>> {
+        for (size_t r = 0; r < lit.run.layout.raws.size(); ++r) {
+            const RawLightmap& raw = lit.run.layout.raws[r];
+            for (size_t i = 0; i < raw.luxelCount(); ++i) {
+                const SurfaceSample& s = raw.samples[i];
+                if (s.normal.z < 0.99f || std::fabs(s.origin.z - 1.0f) > 0.01f) continue;
+                if (std::fabs(s.origin.x) > 0.01f || std::fabs(s.origin.y - y) > 0.01f) continue;
+                return std::make_pair(lit.run.stores[r].light[i].x, s.cluster);
+            }
+        }
+        return std::nullopt;
+    };
+    auto lit72 = floorLuxel(-72), in48 = floorLuxel(-48), in32 = floorLuxel(-32), in0 = floorLuxel(0);
+    ASSERT_TRUE(lit72 && in48 && in32 && in0);
+    EXPECT_GE(lit72->second, 0) << "the edge luxel is nudged out of the block";
+    EXPECT_GT(lit72->first, 20.0f);
+    EXPECT_LT(in48->second, 0);
+    EXPECT_GT(in48->first, 0.5f * lit72->first) << "next to lit luxels: their mean";
+    EXPECT_EQ(in32->first, 0.0f) << "two luxels in: the ambient light";
+    EXPECT_EQ(in0->first, 0.0f);
+}

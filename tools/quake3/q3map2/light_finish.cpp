@@ -20,55 +20,59 @@ glm::vec3 sampleFinished(const LuxelStore& st, glm::vec2 p) {
     return (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
 }
 
-// Unmapped luxels take the average of mapped neighbours so the engine's
-// bilinear filter never pulls black into a surface edge. With -dark ("dark
-// lightmap seams", as q3map2) the average also counts the ambient light
-// twice, so seams darken towards ambient; minlight still holds.
-void fillSeams(LuxelStore& store, std::vector<uint8_t>& valid, const FinishContext& ctx) {
+// Luxels without light of their own, as q3map2 fills them: one next to a
+// lit luxel (in solid, or just off the surface) takes the mean of its lit
+// neighbours, so the engine's bilinear filter does not pull black into a
+// surface's edge; the fill does not spread further. A luxel on the surface
+// in solid and not next to a lit one gets the ambient light. One off the
+// surface and not next to a lit one takes the mean of its neighbours that
+// now have a value. With -dark ("dark lightmap seams") the first mean also
+// counts the ambient light twice, so seams darken towards ambient; minlight
+// still holds.
+void fillSeams(const RawLightmap& raw, LuxelStore& store, const std::vector<uint8_t>& lit, const FinishContext& ctx) {
     const size_t n = store.size();
     const bool directional = store.directional(), bumped = store.bumped();
-    auto seamValue = [&](const glm::vec3& sum, int count) {
-        if (ctx.opt.dark) return glm::max((sum + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight);
-        return sum / float(count);
-    };
-    for (int pass = 0; pass < 4; ++pass) {
-        std::vector<size_t> filled;
-        std::vector<glm::vec3> values, dirs, basisValues;
-        for (size_t i = 0; i < n; ++i) {
-            if (valid[i]) continue;
-            glm::vec3 sum(0), dsum(0), bsum[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};
-            int count = 0;
-            forEachNeighbour(store.width, store.height, i, [&](size_t j, int, int) {
-                if (!valid[j]) return;
-                sum += store.light[j];
-                if (directional) dsum += store.dir[j];
-                if (bumped)
-                    for (size_t b = 0; b < 3; ++b) bsum[b] += store.basis[b][j];
-                ++count;
-            });
-            if (count) {
-                filled.push_back(i);
-                values.push_back(seamValue(sum, count));
-                dirs.push_back(dsum);
-                if (bumped)
-                    for (size_t b = 0; b < 3; ++b) basisValues.push_back(seamValue(bsum[b], count));
-            }
-        }
-        if (filled.empty()) break;
-        for (size_t k = 0; k < filled.size(); ++k) {
-            store.light[filled[k]] = values[k];
-            if (directional) store.dir[filled[k]] = dirs[k];
-            if (bumped)
-                for (size_t b = 0; b < 3; ++b) store.basis[b][filled[k]] = basisValues[k * 3 + b];
-            valid[filled[k]] = 1;
-        }
-    }
+    const glm::vec3 fallback = glm::max(ctx.ambient, ctx.minLight);
+    enum : uint8_t { Lit, Filled, Solid, Off };
+    std::vector<uint8_t> state(n);
     for (size_t i = 0; i < n; ++i)
-        if (!valid[i]) {
-            store.light[i] = glm::max(ctx.ambient, ctx.minLight);
+        state[i] = lit[i] ? Lit : (raw.patch || raw.luxelTri[i] >= 0) ? Solid : Off;
+    // Averages the neighbours of i that `from` accepts into i.
+    auto average = [&](size_t i, auto&& from, bool dark) {
+        glm::vec3 sum(0), dsum(0), bsum[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};
+        int count = 0;
+        forEachNeighbour(store.width, store.height, i, [&](size_t j, int dx, int dy) {
+            if ((dx == 0 && dy == 0) || !from(j)) return;
+            sum += store.light[j];
+            if (directional) dsum += store.dir[j];
             if (bumped)
-                for (size_t b = 0; b < 3; ++b) store.basis[b][i] = store.light[i];
-        }
+                for (size_t b = 0; b < 3; ++b) bsum[b] += store.basis[b][j];
+            ++count;
+        });
+        if (count == 0) return false;
+        auto mean = [&](const glm::vec3& v) {
+            if (dark) return glm::max((v + 2.0f * ctx.ambient) / float(count + 2), ctx.minLight);
+            return v / float(count);
+        };
+        store.light[i] = mean(sum);
+        if (directional) store.dir[i] = dsum;
+        if (bumped)
+            for (size_t b = 0; b < 3; ++b) store.basis[b][i] = mean(bsum[b]);
+        return true;
+    };
+    // Lit luxels are the only sources here, so the order does not matter.
+    for (size_t i = 0; i < n; ++i)
+        if (state[i] != Lit && average(i, [&](size_t j) { return state[j] == Lit; }, ctx.opt.dark)) state[i] = Filled;
+    auto setFallback = [&](size_t i) {
+        store.light[i] = fallback;
+        if (bumped)
+            for (size_t b = 0; b < 3; ++b) store.basis[b][i] = fallback;
+    };
+    for (size_t i = 0; i < n; ++i)
+        if (state[i] == Solid) setFallback(i);
+    // Off-surface luxels read the values above, not each other's.
+    for (size_t i = 0; i < n; ++i)
+        if (state[i] == Off && !average(i, [&](size_t j) { return state[j] != Off; }, false)) setFallback(i);
 }
 
 }  // namespace
@@ -88,7 +92,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
     std::vector<glm::vec3> finished;
     if (ctx.keepStages) finished.assign(n, glm::vec3(0));
     std::vector<glm::vec3>& out = ctx.keepStages ? finished : store.direct;
-    std::vector<uint8_t> valid(n, 0);
+    std::vector<uint8_t> valid(n, 0);  // lit luxels
     // The same terms for a value of raw light (flat, or one basis direction).
     auto finishOne = [&](glm::vec3 c, size_t i) {
         c += ctx.ambient;
@@ -119,7 +123,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
         store.direct = std::vector<glm::vec3>();
         store.indirect = std::vector<glm::vec3>();
     }
-    fillSeams(store, valid, ctx);
+    fillSeams(raw, store, valid, ctx);
 }
 
 void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
