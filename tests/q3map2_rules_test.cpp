@@ -217,3 +217,65 @@ TEST(Q3map2Rules, ALuxelInSolidTakesItsLitNeighboursMeanOnlyNextToThem) {
     EXPECT_EQ(in32->first, 0.0f) << "two luxels in: the ambient light";
     EXPECT_EQ(in0->first, 0.0f);
 }
+
+// q3map2 nudges a patch luxel whose sample is in solid half a unit along
+// the patch's tangents (a planar luxel half a luxel): a flat patch on the
+// floor whose first column of luxels lies 4 units inside a block keeps
+// those samples in the block, where half a luxel (8 units) would have moved
+// them out.
+TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.solids.push_back({{-200, -100, 0}, {-60, 100, 64}, "textures/test/wall", false});
+    Bsp b = m.build();
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = SurfacePatch;
+    s.firstVert = int(b.drawVerts.size());
+    s.patchWidth = 3;
+    s.patchHeight = 3;
+    s.lightmapNum = 0;
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) {
+            BspDrawVert dv{};
+            dv.xyz = {-64.0f + 64.0f * float(x), -64.0f + 64.0f * float(y), 0.0f};
+            dv.normal = {0, 0, 1};
+            dv.st[0] = float(x) * 0.5f;
+            dv.st[1] = float(y) * 0.5f;
+            for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+            b.drawVerts.push_back(dv);
+        }
+    s.numVerts = 9;
+    b.surfaces.push_back(s);
+    b.models[0].numSurfaces += 1;
+    const size_t patch = b.surfaces.size() - 1;
+    for (BspLeaf& l : b.leafs)
+        if (l.cluster >= 0) {
+            b.leafSurfaces.push_back(int32_t(patch));
+            l.numLeafSurfaces += 1;
+            break;
+        }
+    std::filesystem::path path = t / "baseq3" / "maps" / "patchnudge.bsp";
+    std::filesystem::create_directories(path.parent_path());
+    writeFile(path, serializeBsp(b));
+    LitMap lit = lightMap(path, "-fast");
+    const int r = lit.run.layout.surfaceRaw[patch];
+    ASSERT_GE(r, 0);
+    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+    ASSERT_TRUE(raw.patch);
+    size_t inSolid = 0, open = 0;
+    for (const SurfaceSample& smp : raw.samples) {
+        if (smp.cluster < 0) {
+            ++inSolid;
+            EXPECT_LT(smp.origin.x, -60.0f) << "a sample in solid stays inside the block";
+        } else {
+            ++open;
+            EXPECT_GT(smp.origin.x, -60.0f);
+        }
+    }
+    EXPECT_GT(inSolid, 0u) << "the column 4 units inside the block";
+    EXPECT_GT(open, inSolid);
+}

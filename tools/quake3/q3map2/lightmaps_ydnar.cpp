@@ -296,8 +296,8 @@ void fromTriangle(const LightmapTriangle& t, float l0, float l1, float l2, glm::
 }
 
 // Moves a sample out of solid, as q3map2 does: as placed, then (unless
-// `nudge` is off: q3map2's -dark leaves a luxel in solid dark) nudged half a
-// luxel each way in the lightmap plane, then at `lastResort`.
+// `nudge` is off: q3map2's -dark leaves a luxel in solid dark) nudged half
+// of `luxelSize` each way along sDir and tDir, then at `lastResort`.
 int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastResort, const glm::vec3& sDir,
                 const glm::vec3& tDir, float luxelSize, bool nudge) {
     float p[3] = {origin.x, origin.y, origin.z};
@@ -362,8 +362,10 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
         if (raw.planeNormal[raw.axis] < 0) push = -push;
     }
     out.origin = pos + push * raw.sampleOffset;
-    out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir, float(raw.sampleSize),
-                              raw.nudgeOutOfSolid);
+    // The nudges out of solid are half a luxel on a planar surface, half a
+    // unit on a patch (q3map2 steps along unit tangents there).
+    out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir,
+                              raw.patch ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid);
     return true;
 }
 
