@@ -250,7 +250,7 @@ TEST(FalloffMap, LightEnvironmentSunAndSkyAmbient) {
 
 TEST(FalloffMap, MapsWithoutTheKeysAreByteIdenticalToBefore) {
     // The hash of this map's output without Source falloff (re-taken when
-    // q3map2's own rules change the output: last for its seam fill).
+    // q3map2's own rules or the test maps' layout change the output).
     TempDir t;
     writeShaders(t.path(), "textures/test/wall\n{\n{\nmap $lightmap\n}\n}\n");
     BoxMap m;
@@ -267,8 +267,8 @@ TEST(FalloffMap, MapsWithoutTheKeysAreByteIdenticalToBefore) {
         h ^= c;
         h *= 1099511628211ull;
     }
-    EXPECT_EQ(b.size(), 56968u);
-    EXPECT_EQ(h, 0x6c72fed6aefa0180ull);
+    EXPECT_EQ(b.size(), 56992u);
+    EXPECT_EQ(h, 0xdcfee2aea01607afull);
 }
 
 // Jittered suns (light_environment SunSpreadAngle, a spot with _sun and

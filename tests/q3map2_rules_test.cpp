@@ -279,3 +279,25 @@ TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
     EXPECT_GT(inSolid, 0u) << "the column 4 units inside the block";
     EXPECT_GT(open, inSolid);
 }
+
+// Besides drawn surfaces only the BSP's solid leaves block q3map2's light: a
+// brush whose sides are all caulk shadows the floor when it is structural
+// (it fills a solid leaf) and lets the light through when it is detail.
+TEST(Q3map2Rules, ACaulkedDetailBrushCastsNoShadowAStructuralOneDoes) {
+    for (bool structural : {false, true}) {
+        TempDir t;
+        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                               "textures/common/caulk\n{\n\tsurfaceparm nodraw\n\tsurfaceparm nolightmap\n}\n");
+        BoxMap m;
+        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        BoxSolid slab{{-48, -48, 120}, {48, 48, 136}, "textures/common/caulk", false};
+        slab.structural = structural;
+        m.solids.push_back(slab);
+        LitMap lit = lightMap(m.write(t.path(), structural ? "structural" : "detail"), "-fast");
+        auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(under.has_value());
+        const float d = 200.0f - under->origin.z, open = 300.0f * 7500.0f / (d * d);
+        if (structural) EXPECT_LT(under->value.x, 0.01f * open) << "in the slab's shadow";
+        else EXPECT_NEAR(under->value.x, open, 0.01f * open) << "light passes the caulked detail brush";
+    }
+}

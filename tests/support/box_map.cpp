@@ -156,6 +156,14 @@ Bsp BoxMap::build() const {
     room.numLeafBrushes = int(b.brushes.size());
     for (int i = 0; i < room.numLeafBrushes; ++i) b.leafBrushes.push_back(i);
     b.leafs.push_back(room);
+    // The solid leaf holds the walls and the structural solids, as a BSP
+    // stage files brushes that fill opaque leaves.
+    BspLeaf& solid = b.leafs[1];
+    solid.firstLeafBrush = int(b.leafBrushes.size());
+    for (int i = 0; i < 6; ++i) b.leafBrushes.push_back(i);
+    for (size_t i = 0; i < solids.size(); ++i)
+        if (solids[i].structural) b.leafBrushes.push_back(int32_t(6 + i));
+    solid.numLeafBrushes = int(b.leafBrushes.size()) - solid.firstLeafBrush;
     for (int f = 0; f < 6; ++f) {
         int axis = f / 2;
         glm::vec3 n(0);

@@ -19,6 +19,7 @@ struct BoxSolid {
     std::string shader = "textures/test/wall";
     bool drawn = true;     // its faces are surfaces (else only a brush)
     int skipFace = -1;     // face index not drawn (0..5: -x +x -y +y -z +z)
+    bool structural = false;  // also filed in the solid leaf (else only in the room's, like a detail brush)
 };
 
 struct BoxMap {

@@ -184,12 +184,26 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
         }
     }
 
+    // World brushes stand for the BSP's solid leaves, which block light in
+    // q3map2 besides the drawn surfaces: only brushes that fill an opaque
+    // leaf (structural ones) count, so a detail brush shadows only through
+    // its drawn faces (its caulked sides let light through, as in q3map2).
+    std::vector<uint8_t> fillsSolidLeaf(b.brushes.size(), 0);
+    for (const BspLeaf& l : b.leafs) {
+        if (l.cluster >= 0) continue;
+        for (int k = 0; k < l.numLeafBrushes; ++k) {
+            const size_t at = size_t(l.firstLeafBrush + k);
+            if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size())
+                fillsSolidLeaf[size_t(b.leafBrushes[at])] = 1;
+        }
+    }
     uint32_t sideBase = brushSideSurfaceBase(b);
     for (size_t bi = 0; bi < b.brushes.size(); ++bi) {
         const BspBrush& br = b.brushes[bi];
         int model = mc.brushModel[bi];
         if (model < 0 || !mc.modelCasts[size_t(model)]) continue;
         if (!(b.shaders[size_t(br.shaderNum)].contentFlags & flags::ContentsSolid)) continue;
+        if (model == 0 && !fillsSolidLeaf[bi]) continue;
         for (int k = 0; k < br.numSides; ++k) {
             const BspBrushSide& side = b.brushSides[size_t(br.firstSide + k)];
             int shader = side.shaderNum >= 0 ? side.shaderNum : br.shaderNum;

@@ -19,7 +19,8 @@ struct TraceGeometryStats {
 // brushSideSurfaceBase(bsp) + brush side index for brush faces.
 uint32_t brushSideSurfaceBase(const Bsp& bsp);
 
-// World surfaces and solid world brushes always; brush entities only with
+// World surfaces and the world's structural brushes (those filling the BSP's
+// solid leaves) always; brush entities only with
 // _castShadows/_cs (or the .srf's castShadows); patches only with
 // -patchshadows or q3map_patchShadows; no nodraw, fog or translucent
 // surfaces unless alphashadow or lightfilter; sky surfaces as sky.
