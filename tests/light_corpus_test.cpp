@@ -62,21 +62,21 @@ void expectSameExceptLight(const Bsp& in, const Bsp& out, const char* map) {
 TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     SKIP_WITHOUT_CORPUS();
     // Floors: what this light stage reaches today over the surfaces the engine
-    // draws (oa_ctf2 with its -bounce 8 0.935 / 96.1% / 1.000, oa_minia 0.851 / 19.6% / 0.583,
-    // aggressor 0.946 / 76.4% / 0.990, kaos 0.761 / 57.6% / 0.945, q3dm6ish 0.878 / 88.8% / 1.000),
+    // draws (oa_ctf2 with its -bounce 8 0.944 / 96.3% / 1.000, oa_minia 0.864 / 22.7% / 0.612,
+    // aggressor 0.949 / 76.6% / 0.989, kaos 0.768 / 57.1% / 0.941, q3dm6ish 0.883 / 88.9% / 1.000),
     // less what Embree's code paths on another CPU may move: a regression fails.
     const Case cases[] = {
-        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -bounce 8 -samples 3 -gamma 1", 0.925, 0.95, 0.99,
+        {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -bounce 8 -samples 3 -gamma 1", 0.935, 0.955, 0.99,
          1.01},
-        // Darker than shipped at the median vertex (0.58): so is upstream q3map2
+        // Darker than shipped at the median vertex (0.61): so is upstream q3map2
         // relighting it with the same options (0.878 / 22.6% / 0.594, see
         // docs/light-quality.md); the shipped lightmaps have less dirt than
         // -dirty gives.
-        {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.84, 0.19, 0.57, 0.60},
+        {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.855, 0.22, 0.59, 0.63},
         // openarena-081-maps versions that keep their light entities (no cmdline recorded).
-        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.94, 0.76, 0.98, 1.00},
+        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.945, 0.76, 0.98, 1.00},
         {"pak1-maps.pk3", "kaos", "-fast -patchshadows", 0.755, 0.57, 0.93, 0.955},
-        {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.87, 0.88, 0.99, 1.01},
+        {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.875, 0.88, 0.99, 1.01},
     };
     q3test::TempDir t;
     for (const Case& c : cases) {

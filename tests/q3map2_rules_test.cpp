@@ -9,6 +9,7 @@
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
+#include "surface_settings.h"
 
 using namespace q3;
 using namespace q3test;
@@ -300,4 +301,51 @@ TEST(Q3map2Rules, ACaulkedDetailBrushCastsNoShadowAStructuralOneDoes) {
         if (structural) EXPECT_LT(under->value.x, 0.01f * open) << "in the slab's shadow";
         else EXPECT_NEAR(under->value.x, open, 0.01f * open) << "light passes the caulked detail brush";
     }
+}
+
+// q3map2 starts a planar lightmap's luxel grid at its surfaces' lowest
+// corner, so that corner's vertex sits on a luxel centre, not on the world's
+// sample grid: a 32-unit square from (8, 8) maps its corners to luxels
+// (0, 0) and (2, 2) at sample size 16.
+TEST(Q3map2Rules, APlanarLightmapGridStartsAtItsSurfacesLowestCorner) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{8, 8, 32}, {40, 8, 32}, {40, 40, 32}, {8, 40, 32}}, {0, 0, 1}, "textures/test/wall"});
+    LitMap lit = lightMap(m.write(t.path(), "grid"), "-fast");
+    const Bsp& b = lit.run.bsp;
+    bool found = false;
+    for (size_t si = 0; si < b.surfaces.size(); ++si) {
+        const BspSurface& s = b.surfaces[si];
+        const Vec3f& p0 = b.drawVerts[size_t(s.firstVert)].xyz;
+        if (s.surfaceType != SurfacePlanar || std::fabs(p0.z - 32.0f) > 0.01f) continue;
+        const int r = lit.run.layout.surfaceRaw[si];
+        ASSERT_GE(r, 0);
+        const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+        ASSERT_EQ(raw.sampleSize, 16);
+        for (int k = 0; k < s.numVerts; ++k) {
+            const Vec3f& p = b.drawVerts[size_t(s.firstVert + k)].xyz;
+            const glm::vec2 l = raw.vertexLuxel(b, uint32_t(si), k);
+            EXPECT_FLOAT_EQ(l.x, (p.x - 8.0f) / 16.0f);
+            EXPECT_FLOAT_EQ(l.y, (p.y - 8.0f) / 16.0f);
+        }
+        EXPECT_GE(raw.width, 3);
+        EXPECT_GE(raw.height, 3);
+        found = true;
+    }
+    EXPECT_TRUE(found);
+}
+
+// q3map2's lightmap axis: within 0.0001 the z axis wins, then x, then y, so
+// a wall at 45 degrees between x and y is projected along x.
+TEST(Q3map2Rules, ALightmapAxisTieGoesToZThenX) {
+    const float h = 0.70710678f;
+    EXPECT_EQ(dominantAxis({h, -h, 0}), 0);
+    EXPECT_EQ(dominantAxis({-h, h, 0}), 0);
+    EXPECT_EQ(dominantAxis({0, h, h}), 2);
+    EXPECT_EQ(dominantAxis({h, 0, -h}), 2);
+    EXPECT_EQ(dominantAxis({0.6f, 0.8f, 0}), 1);
+    EXPECT_EQ(dominantAxis({0.70712f, 0.70709f, 0}), 0);
+    EXPECT_EQ(dominantAxis({0.70709f, 0.70712f, 0}), 0) << "within the tolerance x still wins";
 }

@@ -204,7 +204,9 @@ TEST(RnmLight, AMirroredMappingKeepsTheBasisFacingTheLight) {
     // and the one facing the light is still the brightest.
     TempDir t;
     writeShaders(t.path(), kShaders);
-    const glm::vec3 lightPos(100, 180, 128);  // level with the probe, off to +y
+    // Level with a row of the wall's luxels (its grid starts at its lowest
+    // corner, z = 20), off to +y.
+    const glm::vec3 lightPos(100, 180, 132);
     BoxMap m = bumpedRoom(lightPos);
     auto run = [&](bool mirror) {
         Bsp b = m.build();
@@ -218,8 +220,8 @@ TEST(RnmLight, AMirroredMappingKeepsTheBasisFacingTheLight) {
         return lightMap(p, "-rnm");
     };
     LitMap plain = run(false), mirrored = run(true);
-    BasisProbe a = probeBasis(plain, {200, 0, 128}, {-1, 0, 0});
-    BasisProbe b = probeBasis(mirrored, {200, 0, 128}, {-1, 0, 0});
+    BasisProbe a = probeBasis(plain, {200, 0, 132}, {-1, 0, 0});
+    BasisProbe b = probeBasis(mirrored, {200, 0, 132}, {-1, 0, 0});
     EXPECT_NEAR(a.flat.x, b.flat.x, 1e-3f * a.flat.x);
     // s reversed: b0 leans the other way (towards -y), and b1/b2 keep one
     // on each side; whichever faces +y (the light) is the brightest.

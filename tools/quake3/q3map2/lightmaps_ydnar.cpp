@@ -100,11 +100,23 @@ void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
     }
 }
 
-void finishRaw(RawLightmap& raw, const Extent& e) {
-    raw.baseS = std::floor(e.minS / raw.sampleSize);
-    raw.baseT = std::floor(e.minT / raw.sampleSize);
-    raw.width = e.width(raw.sampleSize);
-    raw.height = e.height(raw.sampleSize);
+// A planar raw lightmap's luxel grid starts at its surfaces' lowest corner,
+// as q3map2 places it (the corner vertex on a luxel centre), and spans the
+// world-aligned cells its bounds touch; a non-planar one's starts on the
+// world grid.
+void finishRaw(RawLightmap& raw, const Extent& e, bool planar) {
+    const double ss = raw.sampleSize;
+    if (planar) {
+        raw.baseS = e.minS / ss;
+        raw.baseT = e.minT / ss;
+        raw.width = std::max(2, int(std::ceil(e.maxS / ss) - std::floor(e.minS / ss)) + 1);
+        raw.height = std::max(2, int(std::ceil(e.maxT / ss) - std::floor(e.minT / ss)) + 1);
+        return;
+    }
+    raw.baseS = std::floor(e.minS / ss);
+    raw.baseT = std::floor(e.minT / ss);
+    raw.width = e.width(ss);
+    raw.height = e.height(ss);
 }
 
 // Grows `sampleSize` until the lightmap `size(sampleSize)` gives fits the
@@ -165,7 +177,7 @@ void mergeTouching(const Bsp& b, const std::vector<SurfaceSettings>& settings, c
                 added = true;
             }
         }
-        finishRaw(raw, extent);
+        finishRaw(raw, extent, true);
         layout.raws.push_back(std::move(raw));
     }
 }
@@ -195,7 +207,7 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
         Extent e = surfaceExtent(b, s, raw.sAxis, raw.tAxis);
         if (growToFit(raw.sampleSize, maxSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
             ++layout.grownSurfaces;
-        finishRaw(raw, e);
+        finishRaw(raw, e, s.surfaceType == SurfacePlanar);
     }
     return raw;
 }

@@ -12,10 +12,12 @@
 namespace q3 {
 
 int dominantAxis(const glm::vec3& n) {
-    float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
-    if (az >= ax && az >= ay) return 2;
-    if (ay >= ax) return 1;
-    return 0;
+    // q3map2's order within a 0.0001 tolerance: z, then x, then y (a wall
+    // at 45 degrees between x and y is projected along x).
+    const float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z), e = 0.0001f;
+    if (az > ax - e && az > ay - e) return 2;
+    if (ax > ay - e && ax > az - e) return 0;
+    return 1;
 }
 
 SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noLightmaps) {

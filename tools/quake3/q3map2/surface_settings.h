@@ -53,7 +53,8 @@ SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noL
 std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt,
                                                    double worldSampleSize, Log& log);
 
-// 0, 1 or 2: the largest component of n (ties prefer z, then y, like q3map2).
+// 0, 1 or 2: the largest component of n; within 0.0001 z wins, then x, then y
+// (q3map2's lightmap axis).
 int dominantAxis(const glm::vec3& n);
 
 }  // namespace q3
