@@ -65,10 +65,10 @@ std::string RunSummary::text() const {
     std::string s = "Summary:\n";
     double total = 0;
     for (const auto& st : stages_) {
-        s += format("  %-28s %9.2f s\n", st.first.c_str(), st.second);
+        s += format("  %-28s %9.3f s\n", st.first.c_str(), st.second);
         total += st.second;
     }
-    s += format("  %-28s %9.2f s\n", "total", total);
+    s += format("  %-28s %9.3f s\n", "total", total);
     for (const auto& c : counts_) s += format("  %-28s %12llu\n", c.first.c_str(), (unsigned long long)c.second);
     return s;
 }
