@@ -31,6 +31,10 @@ LitMap lightMap(const std::filesystem::path& bspPath, const std::string& options
     for (size_t i = 0; i + 1 < gameArgs.size(); i += 2) {
         if (gameArgs[i] == "-fs_basepath") common.game.basePaths.emplace_back(gameArgs[i + 1]);
         else if (gameArgs[i] == "-fs_game") common.game.fsGames.push_back(gameArgs[i + 1]);
+        else if (gameArgs[i] == "-shaderorder")
+            common.shaderOrder = gameArgs[i + 1] == "alphabetical" ? ShaderOrder::Alphabetical
+                                 : gameArgs[i + 1] == "engine"     ? ShaderOrder::Engine
+                                                                   : ShaderOrder::ShaderList;
     }
     m.inputs = loadLightInputs(bspPath, common, log);
     std::vector<std::string> args;

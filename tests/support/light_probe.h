@@ -32,7 +32,7 @@ struct LitMap {
     q3::LightInputs inputs;
     q3::LightRun run;
 };
-// `gameArgs`: "-fs_basepath DIR" and "-fs_game NAME" pairs (sampleMapGameArgs)
+// `gameArgs`: "-fs_basepath DIR", "-fs_game NAME" and "-shaderorder ORDER" pairs (sampleMapGameArgs)
 // that replace the base path with their own.
 LitMap lightMap(const std::filesystem::path& bsp, const std::string& options, unsigned threads = 2,
                 const std::filesystem::path& basePath = {}, const std::vector<std::string>& gameArgs = {});
