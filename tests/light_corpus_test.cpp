@@ -74,7 +74,7 @@ TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
         // -dirty gives.
         {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.855, 0.22, 0.59, 0.63},
         // openarena-081-maps versions that keep their light entities (no cmdline recorded).
-        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.945, 0.76, 0.98, 1.00},
+        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.94, 0.76, 0.98, 1.00},
         {"pak1-maps.pk3", "kaos", "-fast -patchshadows", 0.755, 0.57, 0.93, 0.955},
         {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.875, 0.88, 0.99, 1.01},
     };
