@@ -250,19 +250,8 @@ TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
             b.drawVerts.push_back(dv);
         }
     s.numVerts = 9;
-    b.surfaces.push_back(s);
-    b.models[0].numSurfaces += 1;
-    const size_t patch = b.surfaces.size() - 1;
-    for (BspLeaf& l : b.leafs)
-        if (l.cluster >= 0) {
-            b.leafSurfaces.push_back(int32_t(patch));
-            l.numLeafSurfaces += 1;
-            break;
-        }
-    std::filesystem::path path = t / "baseq3" / "maps" / "patchnudge.bsp";
-    std::filesystem::create_directories(path.parent_path());
-    writeFile(path, serializeBsp(b));
-    LitMap lit = lightMap(path, "-fast");
+    const size_t patch = addRoomSurface(b, s);
+    LitMap lit = lightMap(writeMap(t.path(), "patchnudge", b), "-fast");
     const int r = lit.run.layout.surfaceRaw[patch];
     ASSERT_GE(r, 0);
     const RawLightmap& raw = lit.run.layout.raws[size_t(r)];

@@ -33,7 +33,7 @@ textures/test/wall
 )";
 
 // An icosphere of `level` subdivisions, radius r at c, as one triangle soup.
-void addSphere(Bsp& b, const glm::vec3& c, float r, int level, int shader) {
+size_t addSphere(Bsp& b, const glm::vec3& c, float r, int level, int shader) {
     const float t = (1 + std::sqrt(5.0f)) / 2;
     std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
                                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
@@ -78,13 +78,12 @@ void addSphere(Bsp& b, const glm::vec3& c, float r, int level, int shader) {
     }
     // Clockwise seen from outside, as the engine winds a front face.
     for (size_t i = 0; i < f.size(); i += 3) b.drawIndexes.insert(b.drawIndexes.end(), {f[i], f[i + 2], f[i + 1]});
-    b.surfaces.push_back(s);
-    b.models[0].numSurfaces += 1;
+    return addRoomSurface(b, s);
 }
 
 // A box of flat-shaded faces (four vertices each, the face's normal) as one
 // triangle soup.
-void addCrate(Bsp& b, const glm::vec3& mins, const glm::vec3& maxs, int shader) {
+size_t addCrate(Bsp& b, const glm::vec3& mins, const glm::vec3& maxs, int shader) {
     BspSurface s{};
     s.shaderNum = shader;
     s.fogNum = -1;
@@ -115,8 +114,7 @@ void addCrate(Bsp& b, const glm::vec3& mins, const glm::vec3& maxs, int shader) 
         }
     s.numVerts = int(b.drawVerts.size()) - s.firstVert;
     s.numIndexes = int(b.drawIndexes.size()) - s.firstIndex;
-    b.surfaces.push_back(s);
-    b.models[0].numSurfaces += 1;
+    return addRoomSurface(b, s);
 }
 
 // A flat square panel of n x n quads (side `size`, centred at c, facing up)
@@ -149,15 +147,7 @@ size_t addPanel(Bsp& b, const glm::vec3& c, float size, int n, int shader, bool 
         }
     s.numVerts = int(b.drawVerts.size()) - s.firstVert;
     s.numIndexes = int(b.drawIndexes.size()) - s.firstIndex;
-    b.surfaces.push_back(s);
-    b.models[0].numSurfaces += 1;
-    for (BspLeaf& l : b.leafs)
-        if (l.cluster >= 0) {
-            b.leafSurfaces.push_back(int32_t(b.surfaces.size() - 1));
-            l.numLeafSurfaces += 1;
-            break;
-        }
-    return b.surfaces.size() - 1;
+    return addRoomSurface(b, s);
 }
 
 }  // namespace
@@ -169,18 +159,8 @@ std::pair<std::filesystem::path, size_t> sphereRoom(const TempDir& t, const char
     BoxMap m;
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 230\"\n\"light\" \"300\"\n}\n";
     Bsp b = m.build();
-    addSphere(b, glm::vec3(0, 0, 110), 40, 3, b.surfaces[0].shaderNum);
-    const size_t sphere = b.surfaces.size() - 1;
-    for (BspLeaf& l : b.leafs)
-        if (l.cluster >= 0) {
-            b.leafSurfaces.push_back(int32_t(sphere));
-            l.numLeafSurfaces += 1;
-            break;
-        }
-    std::filesystem::path path = t / "baseq3" / "maps" / (std::string(name) + ".bsp");
-    std::filesystem::create_directories(path.parent_path());
-    writeFile(path, serializeBsp(b));
-    return {path, sphere};
+    const size_t sphere = addSphere(b, glm::vec3(0, 0, 110), 40, 3, b.surfaces[0].shaderNum);
+    return {writeMap(t.path(), name, b), sphere};
 }
 
 TEST(ModelShadow, AModelSoupShadowsTheLightmappedFloorWhereItsUmbraFalls) {
@@ -275,19 +255,8 @@ TEST(VertexLight, ADarkVertexTakesTheFirstLitLatticePointAndOneInSolidItsSurface
     b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1, 0, 3, 2});
     s.numVerts = 4;
     s.numIndexes = 6;
-    b.surfaces.push_back(s);
-    b.models[0].numSurfaces += 1;
-    const size_t soup = b.surfaces.size() - 1;
-    for (BspLeaf& l : b.leafs)
-        if (l.cluster >= 0) {
-            b.leafSurfaces.push_back(int32_t(soup));
-            l.numLeafSurfaces += 1;
-            break;
-        }
-    std::filesystem::path path = t / "baseq3" / "maps" / "lattice.bsp";
-    std::filesystem::create_directories(path.parent_path());
-    writeFile(path, serializeBsp(b));
-    LitMap lit = lightMap(path, "");
+    const size_t soup = addRoomSurface(b, s);
+    LitMap lit = lightMap(writeMap(t.path(), "lattice", b), "");
     const float photons = 300.0f * 7500.0f;
     auto direct = [&](const glm::vec3& p) {
         const glm::vec3 toLight = glm::vec3(0, 0, 200) - p;
@@ -302,6 +271,43 @@ TEST(VertexLight, ADarkVertexTakesTheFirstLitLatticePointAndOneInSolidItsSurface
     EXPECT_NEAR(got(2), expectC, 0.01f * expectC);
     const float mean = (expectA + expectB + expectC) / 3.0f;
     EXPECT_NEAR(got(3), mean, 0.01f * mean) << "D: the mean of A, B and C";
+}
+
+// q3map2 ignores shadow-ray hits within 1.5 units of a vertex: a vertex 1
+// unit under a small drawn panel is lit by the light straight above it as
+// if the panel were not there (without the rule it would be dark there and
+// take the light of its lattice point above the panel, 4 units higher).
+TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAVertex) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{-16, -16, 101}, {16, -16, 101}, {16, 16, 101}, {-16, 16, 101}}, {0, 0, -1},
+                          "textures/test/wall"});
+    Bsp b = m.build();
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = SurfaceTriangles;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = kLightmapByVertex;
+    const glm::vec3 under(0, 0, 100);
+    for (const glm::vec3& p : {under, glm::vec3(128, 0, 100), glm::vec3(128, 64, 100)}) {
+        BspDrawVert dv{};
+        dv.xyz = {p.x, p.y, p.z};
+        dv.normal = {0, 0, 1};
+        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+        b.drawVerts.push_back(dv);
+    }
+    b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1});
+    s.numVerts = 3;
+    s.numIndexes = 3;
+    const size_t soup = addRoomSurface(b, s);
+    LitMap lit = lightMap(writeMap(t.path(), "inhibit", b), "");
+    const float d = 200.0f - under.z, expected = 300.0f * 7500.0f / (d * d);
+    const float got = lit.run.vertexes.light[size_t(lit.run.bsp.surfaces[soup].firstVert)].x;
+    EXPECT_NEAR(got, expected, 0.01f * expected);
 }
 
 // A crate soup in the corner of the room, touching the floor and a wall,
@@ -319,17 +325,8 @@ TEST(VertexLight, ACrateTouchingTheFloorAndAWallHasNoDarkContactVerticesWithArea
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"-40 0 150\"\n\"light\" \"300\"\n}\n";
     Bsp b = m.build();
     const glm::vec3 mins(-256, -40, 0), maxs(-190, 40, 64);
-    addCrate(b, mins, maxs, b.surfaces[0].shaderNum);
-    const size_t crate = b.surfaces.size() - 1;
-    for (BspLeaf& l : b.leafs)
-        if (l.cluster >= 0) {
-            b.leafSurfaces.push_back(int32_t(crate));
-            l.numLeafSurfaces += 1;
-            break;
-        }
-    std::filesystem::path path = t / "baseq3" / "maps" / "crate.bsp";
-    std::filesystem::create_directories(path.parent_path());
-    writeFile(path, serializeBsp(b));
+    const size_t crate = addCrate(b, mins, maxs, b.surfaces[0].shaderNum);
+    const std::filesystem::path path = writeMap(t.path(), "crate", b);
     const glm::vec3 light(-40, 0, 150);
     for (const char* opts : {"-areavertex", ""}) {
         const bool area = *opts != 0;
@@ -374,10 +371,7 @@ TEST(VertexLight, TheSameMeshLitPerVertexAndLightmappedAgreesOverTheSurface) {
         m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"40 0 128\"\n\"light\" \"300\"\n}\n";
         Bsp b = m.build();
         size_t panel = addPanel(b, centre, size, 8, b.surfaces[0].shaderNum, lightmapped);
-        std::filesystem::path path = t / "baseq3" / "maps" / (std::string(name) + ".bsp");
-        std::filesystem::create_directories(path.parent_path());
-        writeFile(path, serializeBsp(b));
-        return std::make_pair(path, panel);
+        return std::make_pair(writeMap(t.path(), name, b), panel);
     };
     auto [lmPath, lmPanel] = build(true, "panel_lightmapped");
     auto [vPath, vPanel] = build(false, "panel_vertex");
@@ -444,9 +438,7 @@ TEST(ModelShadow, AnAlphaTestedModelTextureCutsItsShadow) {
         std::snprintf(leaves.name, sizeof(leaves.name), "textures/test/leaves");
         b.shaders.push_back(leaves);
         addPanel(b, glm::vec3(0, 0, 100), 128, 8, int(b.shaders.size() - 1), false);
-        std::filesystem::path path = t / "baseq3" / "maps" / "leaves.bsp";
-        writeFile(path, serializeBsp(b));
-        LitMap lit = lightMap(path, "");
+        LitMap lit = lightMap(writeMap(t.path(), "leaves", b), "");
         auto opaque = probeLuxel(lit.run, lit.run.bsp, {-32, 0, 0}, {0, 0, 1});
         auto clear = probeLuxel(lit.run, lit.run.bsp, {32, 0, 0}, {0, 0, 1});
         ASSERT_TRUE(opaque && clear);

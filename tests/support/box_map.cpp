@@ -184,6 +184,25 @@ std::filesystem::path BoxMap::write(const std::filesystem::path& dir, const std:
     return p;
 }
 
+size_t addRoomSurface(Bsp& b, const BspSurface& s) {
+    b.surfaces.push_back(s);
+    b.models[0].numSurfaces += 1;
+    const size_t index = b.surfaces.size() - 1;
+    for (BspLeaf& l : b.leafs)
+        if (l.cluster >= 0) {
+            b.leafSurfaces.push_back(int32_t(index));
+            l.numLeafSurfaces += 1;
+            break;
+        }
+    return index;
+}
+
+std::filesystem::path writeMap(const std::filesystem::path& dir, const std::string& name, const Bsp& b) {
+    std::filesystem::path p = dir / "baseq3" / "maps" / (name + ".bsp");
+    writeFile(p, serializeBsp(b));
+    return p;
+}
+
 void writeShaders(const std::filesystem::path& dir, const std::string& text) {
     writeFile(dir / "baseq3" / "scripts" / "test.shader", text);
 }

@@ -49,6 +49,12 @@ struct BoxMap {
     std::filesystem::path write(const std::filesystem::path& dir, const std::string& name) const;
 };
 
+// Appends surface `s` (built after BoxMap::build) to the world model and to
+// the room's leaf; returns its index.
+size_t addRoomSurface(q3::Bsp& b, const q3::BspSurface& s);
+// Writes `b` as <dir>/baseq3/maps/<name>.bsp and returns its path.
+std::filesystem::path writeMap(const std::filesystem::path& dir, const std::string& name, const q3::Bsp& b);
+
 // Writes scripts/test.shader under <dir>/baseq3.
 void writeShaders(const std::filesystem::path& dir, const std::string& text);
 
