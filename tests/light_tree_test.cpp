@@ -7,16 +7,19 @@
 // under half the rays, the same at one and two threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "common/strings.h"
 #include "form_factor.h"
 #include "light_grid.h"
 #include "light_model.h"
+#include "light_reach_index.h"
 #include "light_tree.h"
 #include "support/box_map.h"
 #include "support/light_probe.h"
@@ -311,4 +314,55 @@ TEST(LightTree, TheLuxelsCutsOnHundredsOfLightsStayWithinTheirErrorWithFewerRays
     EXPECT_LT(luxels.largest, 1e-4) << "error 0: the exhaustive answer but for the order of the sums";
     ASSERT_EQ(cut.run.stores.size(), cut1.run.stores.size());
     for (size_t r = 0; r < cut.run.stores.size(); ++r) EXPECT_EQ(cut.run.stores[r].light, cut1.run.stores[r].light) << r;
+}
+
+// The reach index that candidate lists start from: for random boxes among
+// thousands of lights of random reach, it returns every light whose envelope
+// reaches the box (the brute-force answer), suns and lights without an
+// envelope always, lights that light no surface never, in index order and
+// without repeats.
+TEST(LightReachIndex, ReturnsEveryLightWhoseEnvelopeReachesTheBoxInOrder) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> pos(-4096, 4096), reach(16, 700), size(0, 300);
+    std::vector<Light> lights(5000);
+    for (size_t i = 0; i < lights.size(); ++i) {
+        Light& l = lights[i];
+        l.type = i % 97 == 0 ? LightType::Sun : (i % 3 ? LightType::Area : LightType::Point);
+        l.origin = glm::vec3(pos(rng), pos(rng), pos(rng) * 0.25f);
+        l.envelope = i % 211 == 0 ? kWorldEnvelope : reach(rng);
+        l.surfaces = i % 13 != 0;
+    }
+    const LightReachIndex index(lights);
+    size_t found = 0;
+    for (int q = 0; q < 300; ++q) {
+        const glm::vec3 mins(pos(rng), pos(rng), pos(rng) * 0.25f);
+        const glm::vec3 maxs = mins + glm::vec3(size(rng), size(rng), size(rng));
+        std::vector<uint32_t> got;
+        index.query(mins, maxs, got);
+        ASSERT_TRUE(std::is_sorted(got.begin(), got.end()));
+        ASSERT_EQ(std::adjacent_find(got.begin(), got.end()), got.end());
+        std::vector<uint8_t> in(lights.size(), 0);
+        for (uint32_t i : got) in[i] = 1;
+        for (uint32_t i = 0; i < lights.size(); ++i) {
+            const Light& l = lights[i];
+            const glm::vec3 d = glm::max(glm::max(mins - l.origin, l.origin - maxs), glm::vec3(0));
+            const bool must = l.surfaces && (l.type == LightType::Sun || glm::length(d) < l.envelope);
+            if (!l.surfaces) {
+                ASSERT_FALSE(in[i]) << "light " << i << " lights no surface";
+            }
+            if (must) {
+                ASSERT_TRUE(in[i]) << "query " << q << ": light " << i << " reaches the box";
+            }
+            found += must && l.type != LightType::Sun && l.envelope < kWorldEnvelope;
+        }
+        // A superset, but a tight one: nothing beyond the cube of its envelope.
+        for (uint32_t i : got) {
+            const Light& l = lights[i];
+            if (l.type == LightType::Sun || l.envelope >= kWorldEnvelope) continue;
+            const glm::vec3 d = glm::max(glm::max(mins - l.origin, l.origin - maxs), glm::vec3(0));
+            ASSERT_LE(std::max({d.x, d.y, d.z}), l.envelope) << "light " << i;
+        }
+    }
+    std::printf("bounded lights reaching the boxes: %zu\n", found);
+    EXPECT_GT(found, 300u);  // the boxes do meet lights of finite reach
 }

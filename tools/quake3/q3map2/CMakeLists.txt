@@ -3,7 +3,7 @@
 add_library(q3light STATIC
   command_line.cpp light_options.cpp world_settings.cpp map_paths.cpp fixaas.cpp shader_usage.cpp info.cpp upstream.cpp
   light_inputs.cpp light_trace.cpp light.cpp color_convert.cpp surface_settings.cpp rnm_basis.cpp light_envelopes.cpp form_factor.cpp
-  surface_lights.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_grid.cpp light_point_contributions.cpp light_tree.cpp light_cuts.cpp light_dirt.cpp luxel_lighting.cpp adaptive_samples.cpp
+  surface_lights.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_grid.cpp light_point_contributions.cpp light_tree.cpp light_reach_index.cpp light_cuts.cpp light_dirt.cpp luxel_lighting.cpp adaptive_samples.cpp
   light_vertex.cpp light_finish.cpp luxel_locator.cpp light_bounce.cpp radiosity_patches.cpp radiosity_transfers.cpp
   radiosity_solver.cpp radiosity_gather.cpp light_falloff.cpp light_phong.cpp light_floodlight.cpp sample_cone.cpp light_filter.cpp
   bsp.cpp bsp_options.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp

@@ -27,16 +27,16 @@ void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up) {
 
 Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
                          const LightOptions& opt)
-    : scene_(scene), tree_(tree), lights_(lights), opt_(opt), model_(tree, opt.faster) {
+    : scene_(scene), tree_(tree), lights_(lights), opt_(opt), model_(tree, opt.faster), reach_(lights) {
     if (opt.lightTree) lightTree_ = LightTree(lights, opt.faster);
 }
 
 std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::vec3& maxs,
                                               const std::vector<int>& clusters) const {
-    std::vector<uint32_t> out;
-    for (uint32_t i = 0; i < lights_.size(); ++i) {
+    std::vector<uint32_t> near, out;
+    reach_.query(mins, maxs, near);
+    for (uint32_t i : near) {
         const Light& l = lights_[i];
-        if (!l.surfaces) continue;
         if (l.type != LightType::Sun) {
             if (distanceToBox(l.origin, mins, maxs) >= l.envelope) continue;
             bool visible = false;

@@ -12,6 +12,7 @@
 
 #include "bsp/bsp_tree.h"
 #include "light_cuts.h"
+#include "light_reach_index.h"
 #include "light_model.h"
 #include "light_options.h"
 #include "light_sources.h"
@@ -201,6 +202,7 @@ private:
     const std::vector<Light>& lights_;
     const LightOptions& opt_;
     LightModel model_;
+    LightReachIndex reach_;
     LightTree lightTree_;
     mutable std::atomic<uint64_t> rays_{0};
 };
