@@ -292,6 +292,36 @@ TEST(Q3map2Rules, ACaulkedDetailBrushCastsNoShadowAStructuralOneDoes) {
     }
 }
 
+// An opaque leaf blocks q3map2's light whatever fills it: a slab whose brush
+// is nonsolid today (its shader's contents 0, sides `trans`) but that the
+// BSP stage compiled into a solid leaf of its own shadows the floor; the same
+// slab filed only in the open room lets the light through.
+TEST(Q3map2Rules, AnOpaqueLeafThatNoSolidBrushFillsStillBlocksLight) {
+    for (bool ownLeaf : {false, true}) {
+        TempDir t;
+        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                               "textures/test/beam\n{\n\tsurfaceparm trans\n\tsurfaceparm nonsolid\n"
+                               "\tsurfaceparm nolightmap\n}\n");
+        BoxMap m;
+        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        m.solids.push_back(BoxSolid{{-48, -48, 120}, {48, 48, 136}, "textures/test/beam", false});
+        Bsp b = m.build();
+        const size_t slab = b.brushes.size() - 1;
+        b.shaders[size_t(b.brushes[slab].shaderNum)].contentFlags = 0;
+        if (ownLeaf) {
+            BspLeaf leaf{-1, -1, {-48, -48, 120}, {48, 48, 136}, 0, 0, int(b.leafBrushes.size()), 1};
+            b.leafBrushes.push_back(int32_t(slab));
+            b.leafs.push_back(leaf);
+        }
+        LitMap lit = lightMap(writeMap(t.path(), ownLeaf ? "leaf" : "open", b), "-fast");
+        auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(under.has_value());
+        const float d = 200.0f - under->origin.z, open = 300.0f * 7500.0f / (d * d);
+        if (ownLeaf) EXPECT_LT(under->value.x, 0.01f * open) << "in the opaque leaf's shadow";
+        else EXPECT_NEAR(under->value.x, open, 0.01f * open) << "light passes the nonsolid brush";
+    }
+}
+
 // q3map2 starts a planar lightmap's luxel grid at its surfaces' lowest
 // corner, so that corner's vertex sits on a luxel centre, not on the world's
 // sample grid: a 32-unit square from (8, 8) maps its corners to luxels

@@ -188,26 +188,43 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
     // q3map2 besides the drawn surfaces: only brushes that fill an opaque
     // leaf (structural ones) count, so a detail brush shadows only through
     // its drawn faces (its caulked sides let light through, as in q3map2).
-    std::vector<uint8_t> fillsSolidLeaf(b.brushes.size(), 0);
+    // An opaque leaf that no solid brush fills (a brush whose shader was
+    // solid when the map was compiled and is nonsolid or translucent today)
+    // still blocks: its brushes count whatever their shaders say.
+    std::vector<uint8_t> fillsSolidLeaf(b.brushes.size(), 0), onlyFills(b.brushes.size(), 0);
+    auto solidContents = [&](size_t bi) {
+        return (b.shaders[size_t(b.brushes[bi].shaderNum)].contentFlags & flags::ContentsSolid) != 0;
+    };
     for (const BspLeaf& l : b.leafs) {
         if (l.cluster >= 0) continue;
+        bool anySolid = false;
         for (int k = 0; k < l.numLeafBrushes; ++k) {
             const size_t at = size_t(l.firstLeafBrush + k);
-            if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size())
+            if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size()) {
                 fillsSolidLeaf[size_t(b.leafBrushes[at])] = 1;
+                anySolid |= solidContents(size_t(b.leafBrushes[at]));
+            }
         }
+        if (!anySolid)
+            for (int k = 0; k < l.numLeafBrushes; ++k) {
+                const size_t at = size_t(l.firstLeafBrush + k);
+                if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size())
+                    onlyFills[size_t(b.leafBrushes[at])] = 1;
+            }
     }
     uint32_t sideBase = brushSideSurfaceBase(b);
     for (size_t bi = 0; bi < b.brushes.size(); ++bi) {
         const BspBrush& br = b.brushes[bi];
         int model = mc.brushModel[bi];
         if (model < 0 || !mc.modelCasts[size_t(model)]) continue;
-        if (!(b.shaders[size_t(br.shaderNum)].contentFlags & flags::ContentsSolid)) continue;
+        const bool only = model == 0 && onlyFills[bi];
+        if (!only && !solidContents(bi)) continue;
         if (model == 0 && !fillsSolidLeaf[bi]) continue;
         for (int k = 0; k < br.numSides; ++k) {
             const BspBrushSide& side = b.brushSides[size_t(br.firstSide + k)];
             int shader = side.shaderNum >= 0 ? side.shaderNum : br.shaderNum;
             auto mat = mats.forShader(shader, true);
+            if (!mat && only) mat = 0u;
             if (!mat) continue;
             Winding w = brushSideWinding(b, br, k);
             if (w.size() < 3) continue;
