@@ -273,6 +273,75 @@ TEST(VertexLight, ADarkVertexTakesTheFirstLitLatticePointAndOneInSolidItsSurface
     EXPECT_NEAR(got(3), mean, 0.01f * mean) << "D: the mean of A, B and C";
 }
 
+// q3map2 takes a vertex's lattice point only in a cluster of the surface's
+// leaves or one that sees them. The room of the lattice test is split at
+// z = 101 into a lower leaf (cluster 0, which holds the soup) and an upper
+// one (cluster 1, the light's) whose PVS row lacks cluster 0: vertex A's
+// lattice points above the split no longer count, those below are in the
+// slab's shadow, so A stays dark; B and C (cluster 0, which sees the light)
+// are lit where they lie, and D in solid takes their mean.
+TEST(VertexLight, ALatticePointInAClusterThatCannotSeeTheSurfaceGivesItNoLight) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.solids.push_back({glm::vec3(-32, -32, 100), glm::vec3(32, 32, 102)});
+    m.solids.push_back({glm::vec3(-200, -50, 0), glm::vec3(-100, 50, 60)});
+    Bsp b = m.build();
+    // The room leaf (cluster 0) becomes the part below z = 101; a new leaf
+    // with the same brushes, cluster 1, takes the part above.
+    const int32_t roomRef = -3;
+    BspLeaf upper = b.leafs[2];
+    upper.cluster = 1;
+    upper.numLeafSurfaces = 0;
+    b.leafs.push_back(upper);
+    b.planes.push_back({{0, 0, 1}, 101});
+    BspNode split = b.nodes.back();
+    split.planeNum = int32_t(b.planes.size() - 1);
+    split.children[0] = -int32_t(b.leafs.size());  // the upper leaf
+    split.children[1] = roomRef;
+    b.nodes.push_back(split);
+    for (size_t n = 0; n + 1 < b.nodes.size(); ++n)
+        for (int32_t& c : b.nodes[n].children)
+            if (c == roomRef) c = int32_t(b.nodes.size() - 1);
+    // Cluster 0 sees both, cluster 1 only itself.
+    b.visibility = {2, 0, 0, 0, 1, 0, 0, 0, 0x3, 0x2};
+    const glm::vec3 a(0, 0, 97.5f), bv(128, 0, 97.5f), c(128, 64, 97.5f), d(-150, 0, 30);
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = SurfaceTriangles;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = kLightmapByVertex;
+    for (const glm::vec3& p : {a, bv, c, d}) {
+        BspDrawVert dv{};
+        dv.xyz = {p.x, p.y, p.z};
+        dv.normal = {0, 0, 1};
+        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+        b.drawVerts.push_back(dv);
+    }
+    b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1, 0, 3, 2});
+    s.numVerts = 4;
+    s.numIndexes = 6;
+    const size_t soup = addRoomSurface(b, s);
+    LitMap lit = lightMap(writeMap(t.path(), "clusters", b), "");
+    const float photons = 300.0f * 7500.0f;
+    auto direct = [&](const glm::vec3& p) {
+        const glm::vec3 toLight = glm::vec3(0, 0, 200) - p;
+        const float dist = glm::length(toLight);
+        return photons / (dist * dist) * (toLight.z / dist);
+    };
+    const int first = lit.run.bsp.surfaces[soup].firstVert;
+    auto got = [&](int k) { return lit.run.vertexes.light[size_t(first + k)].x; };
+    const float expectB = direct(bv), expectC = direct(c);
+    EXPECT_EQ(got(0), 0.0f) << "A: its lit lattice points are in cluster 1";
+    EXPECT_NEAR(got(1), expectB, 0.01f * expectB);
+    EXPECT_NEAR(got(2), expectC, 0.01f * expectC);
+    const float mean = (expectB + expectC) / 2.0f;
+    EXPECT_NEAR(got(3), mean, 0.01f * mean) << "D: the mean of B and C";
+}
+
 // q3map2 ignores shadow-ray hits within 1.5 units of a vertex: a vertex 1
 // unit under a small drawn panel is lit by the light straight above it as
 // if the panel were not there (without the rule it would be dark there and

@@ -34,8 +34,9 @@ glm::vec3 latticeStep(int k) {
 class SurfaceVertexLighter {
 public:
     SurfaceVertexLighter(const Bsp& bsp, const BspSurface& s, const SurfaceSettings& ss, const Illuminator& illum,
-                         const BspTree& tree, bool bumped)
-        : s_(s), ss_(ss), illum_(illum), tree_(tree), dv_(&bsp.drawVerts[size_t(s.firstVert)]), bsp_(bsp) {
+                         const BspTree& tree, const std::vector<int>& clusters, bool bumped)
+        : s_(s), ss_(ss), illum_(illum), tree_(tree), clusters_(clusters), dv_(&bsp.drawVerts[size_t(s.firstVert)]),
+          bsp_(bsp) {
         flags_.receiveShadows = ss.receiveShadows;
         flags_.twoSided = ss.shader && ss.shader->twoSided;
         flags_.forceSunlight = ss.shader && ss.shader->forceSunlight;
@@ -49,6 +50,17 @@ public:
         glm::vec3 n(dv_[k].normal.x, dv_[k].normal.y, dv_[k].normal.z);
         if (glm::length(n) < 0.5f) n = ss_.planeNormal;
         return glm::normalize(n);
+    }
+
+    // q3map2 takes a vertex's point only in a cluster of the surface's
+    // leaves or one they see (else as if in solid), so a lattice point
+    // behind a wall, in a part of the map the surface cannot see, gives it
+    // no light.
+    int seenFromSurface(int cluster) const {
+        if (cluster < 0 || clusters_.empty()) return cluster;
+        for (int c : clusters_)
+            if (c == cluster || tree_.clusterVisible(cluster, c)) return cluster;
+        return -1;
     }
 
     // The lights that may reach any of the samples (those in solid aside).
@@ -94,7 +106,7 @@ public:
             smp.origin = at;
             smp.normal = normal(k);
             const float p[3] = {at.x, at.y, at.z};
-            smp.cluster = tree_.clusterForPoint(p, kVertexEpsilon);
+            smp.cluster = seenFromSurface(tree_.clusterForPoint(p, kVertexEpsilon));
             return smp;
         };
         for (int k = 0; k < n; ++k) {
@@ -222,6 +234,7 @@ private:
     const SurfaceSettings& ss_;
     const Illuminator& illum_;
     const BspTree& tree_;
+    const std::vector<int>& clusters_;  // of the leaves that hold the surface
     const BspDrawVert* dv_;
     const Bsp& bsp_;
     SampleFlags flags_;
@@ -235,11 +248,25 @@ void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& set
     std::atomic<size_t> lit{0};
     if (opt.noVertex) return;
     const bool withBasis = !vertexes.basis[0].empty();
+    // Each vertex-lit surface's clusters: those of the leaves that list it.
+    std::vector<std::vector<int>> clusters(bsp.surfaces.size());
+    for (const BspLeaf& l : bsp.leafs) {
+        if (l.cluster < 0) continue;
+        for (int k = 0; k < l.numLeafSurfaces; ++k) {
+            const size_t at = size_t(l.firstLeafSurface + k);
+            if (at >= bsp.leafSurfaces.size()) break;
+            const int32_t si = bsp.leafSurfaces[at];
+            if (si < 0 || size_t(si) >= bsp.surfaces.size() || settings[size_t(si)].lighting != SurfaceLighting::Vertex)
+                continue;
+            std::vector<int>& list = clusters[size_t(si)];
+            if (std::find(list.begin(), list.end(), l.cluster) == list.end()) list.push_back(l.cluster);
+        }
+    }
     pool.forEach(bsp.surfaces.size(), [&](size_t si, unsigned) {
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];
         if (!vertexLightWanted(ss) || ss.lighting != SurfaceLighting::Vertex) return;
-        SurfaceVertexLighter lighter(bsp, s, ss, illum, tree, ss.bumped && withBasis);
+        SurfaceVertexLighter lighter(bsp, s, ss, illum, tree, clusters[si], ss.bumped && withBasis);
         const std::vector<SampleLight> out = opt.areaVertex ? lighter.overArea() : lighter.onePoint();
         for (int k = 0; k < s.numVerts; ++k) vertexes.direct[size_t(s.firstVert + k)] = out[size_t(k)].color;
         if (ss.bumped && withBasis)
