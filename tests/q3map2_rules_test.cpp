@@ -3,6 +3,8 @@
 // it, with a control that differs only in what the rule is about.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cmath>
 
 #include "support/box_map.h"
@@ -354,6 +356,62 @@ TEST(Q3map2Rules, APlanarLightmapGridStartsAtItsSurfacesLowestCorner) {
         found = true;
     }
     EXPECT_TRUE(found);
+}
+
+// A planar surface the BSP stage wrote without a plane (lightmapVecs[2] zero,
+// as lightmapped model triangles are) is non-planar to q3map2: it shares no
+// lightmap with a coplanar neighbour of the same shader, and its luxel grid
+// starts on the world's sample grid (x = 0 for a quad from x = 8), while the
+// neighbour's starts at its own lowest corner (x = 40).
+TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{8, 8, 32}, {40, 8, 32}, {40, 40, 32}, {8, 40, 32}}, {0, 0, 1}, "textures/test/wall"});
+    m.polygons.push_back({{{40, 8, 32}, {72, 8, 32}, {72, 40, 32}, {40, 40, 32}}, {0, 0, 1}, "textures/test/wall"});
+    Bsp b = m.build();
+    std::vector<size_t> quads;
+    for (size_t si = 0; si < b.surfaces.size(); ++si) {
+        const BspSurface& s = b.surfaces[si];
+        if (s.surfaceType == SurfacePlanar && std::fabs(b.drawVerts[size_t(s.firstVert)].xyz.z - 32.0f) < 0.01f)
+            quads.push_back(si);
+    }
+    ASSERT_EQ(quads.size(), 2u);
+    // No plane, and its triangles wound as a BSP stage winds them (clockwise
+    // seen from the front), which is where q3map2 takes their planes from.
+    BspSurface& planeless = b.surfaces[quads[0]];
+    planeless.lightmapVecs[2] = {0, 0, 0};
+    for (int k = 0; k + 2 < planeless.numIndexes; k += 3)
+        std::swap(b.drawIndexes[size_t(planeless.firstIndex + k + 1)], b.drawIndexes[size_t(planeless.firstIndex + k + 2)]);
+    LitMap lit = lightMap(writeMap(t.path(), "planeless", b), "-fast");
+    const int r0 = lit.run.layout.surfaceRaw[quads[0]], r1 = lit.run.layout.surfaceRaw[quads[1]];
+    ASSERT_GE(r0, 0);
+    ASSERT_GE(r1, 0);
+    EXPECT_NE(r0, r1) << "the plane-less quad shares its neighbour's lightmap";
+    const RawLightmap& alone = lit.run.layout.raws[size_t(r0)];
+    const RawLightmap& planar = lit.run.layout.raws[size_t(r1)];
+    EXPECT_TRUE(alone.planeless);
+    EXPECT_FALSE(planar.planeless);
+    EXPECT_EQ(alone.surfaces.size(), 1u);
+    for (auto [si, raw, x0] : {std::tuple{quads[0], &alone, 0.0f}, std::tuple{quads[1], &planar, 40.0f}}) {
+        const BspSurface& s = lit.run.bsp.surfaces[si];
+        for (int k = 0; k < s.numVerts; ++k) {
+            const Vec3f& p = lit.run.bsp.drawVerts[size_t(s.firstVert + k)].xyz;
+            const glm::vec2 l = raw->vertexLuxel(lit.run.bsp, uint32_t(si), k);
+            EXPECT_FLOAT_EQ(l.x, (p.x - x0) / 16.0f) << "surface " << si;
+            EXPECT_FLOAT_EQ(l.y, (p.y - (x0 > 0 ? 8.0f : 0.0f)) / 16.0f) << "surface " << si;
+        }
+    }
+    // Both are lit alike where they are the same distance from the light.
+    auto a = probeLuxel(lit.run, lit.run.bsp, {16, 16, 32}, {0, 0, 1});
+    auto c = probeLuxel(lit.run, lit.run.bsp, {48, 16, 32}, {0, 0, 1});
+    ASSERT_TRUE(a.has_value() && c.has_value());
+    for (const auto& q : {*a, *c}) {
+        const glm::vec3 toLight = glm::vec3(0, 0, 200) - q.origin;
+        const float d = glm::length(toLight), expected = 300.0f * 7500.0f / (d * d) * (toLight.z / d);
+        EXPECT_NEAR(q.value.x, expected, 0.01f * expected) << q.origin.x << " " << q.origin.y << " " << q.origin.z;
+    }
 }
 
 // q3map2's lightmap axis: within 0.0001 the z axis wins, then x, then y, so

@@ -77,9 +77,14 @@ glm::vec2 RawLightmap::vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) c
 
 namespace {
 
+bool hasPlane(const BspSurface& s) {
+    return s.lightmapVecs[2].x != 0 || s.lightmapVecs[2].y != 0 || s.lightmapVecs[2].z != 0;
+}
+
 // Planar surfaces grouped by what must agree to share a projection: shader,
 // sample size, axis, entity, shadow reception, plane and fog; the rest
-// (patches, non-planar) each alone.
+// (patches, non-planar, and planar surfaces written without a plane, which
+// q3map2 treats as non-planar) each alone.
 using PlaneKey = std::tuple<int, int, int, int, int, long, long, long, long, int>;
 void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
                    std::map<PlaneKey, std::vector<uint32_t>>& groups, std::vector<uint32_t>& singles) {
@@ -87,7 +92,7 @@ void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
         const SurfaceSettings& ss = settings[i];
         if (ss.lighting != SurfaceLighting::Lightmap) continue;
         const BspSurface& s = b.surfaces[i];
-        if (s.surfaceType == SurfacePlanar) {
+        if (s.surfaceType == SurfacePlanar && hasPlane(s)) {
             const Vec3f& p0 = b.drawVerts[size_t(s.firstVert)].xyz;
             float dist = glm::dot(ss.planeNormal, gv(p0));
             PlaneKey k{s.shaderNum, ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
@@ -207,7 +212,8 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
         Extent e = surfaceExtent(b, s, raw.sAxis, raw.tAxis);
         if (growToFit(raw.sampleSize, maxSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
             ++layout.grownSurfaces;
-        finishRaw(raw, e, s.surfaceType == SurfacePlanar);
+        raw.planeless = !hasPlane(s);
+        finishRaw(raw, e, !raw.planeless);
     }
     return raw;
 }
@@ -242,6 +248,11 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
                 t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
                 if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
             }
+            const glm::vec3 cr = glm::cross(t.w[2] - t.w[0], t.w[1] - t.w[0]);
+            if (glm::length(cr) > 0) t.plane = glm::normalize(cr);
+            // q3map2 maps no luxel from a plane-less surface's triangle
+            // without a plane, or whose plane contains the projection axis.
+            if (raw.planeless && (glm::length(cr) <= 0 || t.plane[raw.axis] == 0)) continue;
             raw.tris.push_back(t);
         }
     }
@@ -332,6 +343,16 @@ int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastRes
     return c;
 }
 
+// q3map2's two unit vectors completing a normal: the normal's components
+// rotated (so never along it), made perpendicular, and their cross product.
+void planeVectors(const glm::vec3& n, glm::vec3& right, glm::vec3& up) {
+    right = glm::vec3(n.z, -n.x, n.y);
+    right -= n * glm::dot(right, n);
+    const float l = glm::length(right);
+    right = l > 0 ? right / l : glm::vec3(1, 0, 0);
+    up = glm::cross(right, n);
+}
+
 glm::vec3 axisDir(int axis) {
     glm::vec3 d(0);
     d[axis] = 1;
@@ -342,7 +363,7 @@ glm::vec3 axisDir(int axis) {
 
 bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
                SurfaceSample& out) {
-    glm::vec3 pos, normal, sDir, tDir;
+    glm::vec3 pos, normal, sDir, tDir, facing = raw.planeNormal;
     if (raw.patch) {
         const BspSurface& s = bsp.surfaces[raw.surfaces.front()];
         float u = raw.width > 1 ? fx / float(raw.width - 1) : 0, v = raw.height > 1 ? fy / float(raw.height - 1) : 0;
@@ -360,8 +381,13 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
         float l0, l1, l2, outside;
         if (!barycentric(t, {fx, fy}, l0, l1, l2, outside)) return false;
         fromTriangle(t, l0, l1, l2, pos, normal);
-        sDir = axisDir(raw.sAxis);
-        tDir = axisDir(raw.tAxis);
+        if (raw.planeless) {
+            planeVectors(t.plane, sDir, tDir);
+            facing = t.plane;
+        } else {
+            sDir = axisDir(raw.sAxis);
+            tDir = axisDir(raw.tAxis);
+        }
     }
     out.normal = normal;
     // q3map2 pushes a planar surface's sample off the plane along the
@@ -371,13 +397,14 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
     glm::vec3 push = normal;
     if (!raw.patch) {
         push = axisDir(raw.axis);
-        if (raw.planeNormal[raw.axis] < 0) push = -push;
+        if (facing[raw.axis] < 0) push = -push;
     }
     out.origin = pos + push * raw.sampleOffset;
     // The nudges out of solid are half a luxel on a planar surface, half a
-    // unit on a patch (q3map2 steps along unit tangents there).
+    // unit on a patch or a plane-less surface (q3map2 steps along unit
+    // tangents there).
     out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir,
-                              raw.patch ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid);
+                              raw.patch || raw.planeless ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid);
     return true;
 }
 

@@ -23,6 +23,9 @@ struct LightmapTriangle {
     glm::vec2 p[3];   // luxel coordinates
     glm::vec3 w[3];   // world positions
     glm::vec3 n[3];   // vertex normals
+    // Its own plane's normal from its corners in q3map2's order (the face
+    // a plane-less surface's luxels are pushed and nudged from).
+    glm::vec3 plane{0};
     uint32_t surface = 0;
 };
 
@@ -32,6 +35,10 @@ struct RawLightmap {
     int axis = 2;          // projection axis; unused for patches
     glm::vec3 planeNormal{0, 0, 1};  // the surfaces' plane; unused for patches
     bool patch = false;
+    // Surfaces with no plane of their own (triangle soups, and the planar
+    // surfaces the BSP stage wrote without one, as from lightmapped models):
+    // each alone, luxels placed from each triangle's own plane.
+    bool planeless = false;
     int width = 0, height = 0;
     double baseS = 0, baseT = 0;  // luxel x = world[sAxis] / sampleSize - baseS
     int sAxis = 0, tAxis = 1;
