@@ -1,5 +1,6 @@
 #include "bsp/bsp_tree.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace q3 {
@@ -96,6 +97,29 @@ int BspTree::clusterForPoint(const float p[3], float epsilon) const {
         if (inside) return -1;
     }
     return l.cluster;
+}
+
+std::vector<std::vector<int>> surfaceClusters(const Bsp& bsp) {
+    std::vector<std::vector<int>> out(bsp.surfaces.size());
+    for (const BspLeaf& l : bsp.leafs) {
+        if (l.cluster < 0) continue;
+        for (int k = 0; k < l.numLeafSurfaces; ++k) {
+            const size_t at = size_t(l.firstLeafSurface) + size_t(k);
+            if (l.firstLeafSurface < 0 || at >= bsp.leafSurfaces.size()) break;
+            const int32_t si = bsp.leafSurfaces[at];
+            if (si < 0 || size_t(si) >= out.size()) continue;
+            std::vector<int>& list = out[size_t(si)];
+            if (std::find(list.begin(), list.end(), l.cluster) == list.end()) list.push_back(l.cluster);
+        }
+    }
+    return out;
+}
+
+int BspTree::seenFrom(int cluster, const std::vector<int>& among) const {
+    if (cluster < 0 || among.empty()) return cluster;
+    for (int c : among)
+        if (c == cluster || clusterVisible(cluster, c)) return cluster;
+    return -1;
 }
 
 const uint8_t* BspTree::visibilityRow(int a) const {

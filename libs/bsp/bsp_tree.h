@@ -9,6 +9,10 @@
 
 namespace q3 {
 
+// Each surface's clusters: those of the leaves that list it, in leaf order,
+// without repeats.
+std::vector<std::vector<int>> surfaceClusters(const Bsp& bsp);
+
 class BspTree {
 public:
     explicit BspTree(const Bsp& bsp);
@@ -25,6 +29,11 @@ public:
 
     // Marks which brushes block light (solid contents, no translucent side).
     void setOpaqueBrushes(const std::vector<bool>& opaque);
+
+    // `cluster` when it is one of `among` or sees one of them (or `among` is
+    // empty), else -1: q3map2 takes a sample point only where the surface
+    // it lights could be seen from.
+    int seenFrom(int cluster, const std::vector<int>& among) const;
 
 private:
     // The tree and the opaque brushes packed for point queries (the same

@@ -56,12 +56,7 @@ public:
     // leaves or one they see (else as if in solid), so a lattice point
     // behind a wall, in a part of the map the surface cannot see, gives it
     // no light.
-    int seenFromSurface(int cluster) const {
-        if (cluster < 0 || clusters_.empty()) return cluster;
-        for (int c : clusters_)
-            if (c == cluster || tree_.clusterVisible(cluster, c)) return cluster;
-        return -1;
-    }
+    int seenFromSurface(int cluster) const { return tree_.seenFrom(cluster, clusters_); }
 
     // The lights that may reach any of the samples (those in solid aside).
     std::vector<uint32_t> candidatesFor(const std::vector<SurfaceSample>& samples) const {
@@ -248,20 +243,7 @@ void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& set
     std::atomic<size_t> lit{0};
     if (opt.noVertex) return;
     const bool withBasis = !vertexes.basis[0].empty();
-    // Each vertex-lit surface's clusters: those of the leaves that list it.
-    std::vector<std::vector<int>> clusters(bsp.surfaces.size());
-    for (const BspLeaf& l : bsp.leafs) {
-        if (l.cluster < 0) continue;
-        for (int k = 0; k < l.numLeafSurfaces; ++k) {
-            const size_t at = size_t(l.firstLeafSurface + k);
-            if (at >= bsp.leafSurfaces.size()) break;
-            const int32_t si = bsp.leafSurfaces[at];
-            if (si < 0 || size_t(si) >= bsp.surfaces.size() || settings[size_t(si)].lighting != SurfaceLighting::Vertex)
-                continue;
-            std::vector<int>& list = clusters[size_t(si)];
-            if (std::find(list.begin(), list.end(), l.cluster) == list.end()) list.push_back(l.cluster);
-        }
-    }
+    const std::vector<std::vector<int>> clusters = surfaceClusters(bsp);
     pool.forEach(bsp.surfaces.size(), [&](size_t si, unsigned) {
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];
