@@ -414,6 +414,60 @@ TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
     }
 }
 
+// A plane-less surface's luxel with a triangle corner in it takes its normal
+// from the corners in it (q3map2 sums their normals), not from the normal
+// interpolated at the luxel's centre: a flat plane-less quad at z = 32 whose
+// corner (8, 8) has the normal (0.6, 0, 0.8) and the others (0, 0, 1) gets,
+// at the luxel of that corner, the light a receiver with (0.6, 0, 0.8) gets
+// from a light straight above it.
+TEST(Q3map2Rules, APlanelessLuxelWithACornerInItTakesTheCornersNormal) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"16 16 200\"\n\"light\" \"300\"\n}\n";
+    Bsp b = m.build();
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = SurfacePlanar;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = 0;
+    const glm::vec3 tilted = glm::normalize(glm::vec3(0.6f, 0, 0.8f));
+    const glm::vec3 corners[4] = {{8, 8, 32}, {8, 40, 32}, {40, 40, 32}, {40, 8, 32}};
+    for (int k = 0; k < 4; ++k) {
+        BspDrawVert dv{};
+        dv.xyz = {corners[k].x, corners[k].y, corners[k].z};
+        const glm::vec3 n = k == 0 ? tilted : glm::vec3(0, 0, 1);
+        dv.normal = {n.x, n.y, n.z};
+        for (int c = 0; c < 4; ++c) dv.color[c] = 255;
+        b.drawVerts.push_back(dv);
+    }
+    // Clockwise seen from above, as a BSP stage winds a face.
+    b.drawIndexes.insert(b.drawIndexes.end(), {0, 1, 2, 0, 2, 3});
+    s.numVerts = 4;
+    s.numIndexes = 6;
+    const size_t quad = addRoomSurface(b, s);
+    LitMap lit = lightMap(writeMap(t.path(), "corners", b), "-fast");
+    const int r = lit.run.layout.surfaceRaw[quad];
+    ASSERT_GE(r, 0);
+    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+    ASSERT_TRUE(raw.planeless);
+    // The corner (8, 8) is at luxel coordinates (0.5, 0.5) of the world
+    // grid, so in luxel (1, 1), whose centre is (16, 16).
+    const glm::vec2 at = raw.vertexLuxel(lit.run.bsp, uint32_t(quad), 0);
+    ASSERT_FLOAT_EQ(at.x, 0.5f);
+    ASSERT_FLOAT_EQ(at.y, 0.5f);
+    const size_t luxel = size_t(raw.width) + 1;
+    const SurfaceSample& smp = raw.samples[luxel];
+    ASSERT_GE(smp.cluster, 0);
+    EXPECT_NEAR(glm::dot(smp.normal, tilted), 1.0f, 1e-4f);
+    const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
+    const float d = glm::length(toLight);
+    const float expected = 300.0f * 7500.0f / (d * d) * glm::dot(tilted, toLight / d);
+    EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
+}
+
 // q3map2's lightmap axis: within 0.0001 the z axis wins, then x, then y, so
 // a wall at 45 degrees between x and y is projected along x.
 TEST(Q3map2Rules, ALightmapAxisTieGoesToZThenX) {

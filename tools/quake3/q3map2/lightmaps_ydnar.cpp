@@ -381,6 +381,10 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
         float l0, l1, l2, outside;
         if (!barycentric(t, {fx, fy}, l0, l1, l2, outside)) return false;
         fromTriangle(t, l0, l1, l2, pos, normal);
+        if (!raw.cornerNormals.empty()) {
+            const glm::vec3 sum = raw.cornerNormals[size_t(luxel)];
+            if (glm::length(sum) > 1e-6f) normal = glm::normalize(sum);
+        }
         if (raw.planeless) {
             planeVectors(t.plane, sDir, tDir);
             facing = t.plane;
@@ -433,6 +437,25 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
                         inside[i] = in;
                         raw.luxelTri[i] = int32_t(ti);
                     }
+                }
+        }
+        if (raw.planeless) {
+            // q3map2 places a plane-less surface's luxel with a triangle
+            // corner in it from the first such triangle (in index order),
+            // and takes the corners' normals together for its normal.
+            std::vector<uint8_t> claimed(n, 0);
+            raw.cornerNormals.assign(n, glm::vec3(0));
+            for (size_t ti = 0; ti < raw.tris.size(); ++ti)
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec2& c = raw.tris[ti].p[k];
+                    const int x = int(std::floor(c.x + 0.5f)), y = int(std::floor(c.y + 0.5f));
+                    if (x < 0 || y < 0 || x >= raw.width || y >= raw.height) continue;
+                    const size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                    raw.cornerNormals[i] += raw.tris[ti].n[k];
+                    if (claimed[i]) continue;
+                    claimed[i] = 1;
+                    raw.luxelTri[i] = int32_t(ti);
+                    best[i] = 0;
                 }
         }
     }

@@ -44,6 +44,9 @@ struct RawLightmap {
     int sAxis = 0, tAxis = 1;
     std::vector<LightmapTriangle> tris;
     std::vector<int32_t> luxelTri;  // per luxel: triangle that maps it, -1 unmapped
+    // Plane-less raws: per luxel, the sum of the normals of the triangle
+    // corners in it (zero where none is), which stands for its normal.
+    std::vector<glm::vec3> cornerNormals;
     std::vector<SurfaceSample> samples;  // per luxel, the sample point (cluster -1: unlit)
     SampleFlags flags;
     bool collisionOnly = false;  // see SurfaceSettings::collisionOnly
