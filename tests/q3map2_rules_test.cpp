@@ -3,14 +3,14 @@
 // it, with a control that differs only in what the rule is about.
 #include <gtest/gtest.h>
 
-#include <tuple>
-
 #include <cmath>
+#include <tuple>
 
 #include "support/box_map.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
+#include "light_sources.h"
 #include "surface_settings.h"
 
 using namespace q3;
@@ -121,6 +121,34 @@ TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
     // 100 * sin(60 degrees).
     EXPECT_NEAR(floorLight[0], 100.0f * (1.0f + std::sin(60.0f * 3.14159265f / 180.0f)), 2.0f);
     EXPECT_NEAR(floorLight[1], floorLight[0], 0.01f * floorLight[0]) << "sun B shines through sky A";
+}
+
+// q3map2 turns a sun's degrees into its direction in double precision: a
+// sun straight down is (6e-17, 0, 1), where single precision gives
+// (-4.4e-8, 0, 1), a tilt that sends a ray grazing a wall's plane (a luxel
+// on the corner where a floor meets a wall under an overhang) to the other
+// side of it. Both directions of the script are taken that way.
+TEST(Q3map2Rules, ASunsDirectionIsTakenFromItsDegreesInDoublePrecision) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                           "textures/test/sky\n{\n\tsurfaceparm sky\n\tsurfaceparm nolightmap\n"
+                           "\tq3map_sun 1 1 1 100 360 90\n\tq3map_sun 1 1 1 100 135 30\n}\n");
+    BoxMap m;
+    m.ceilingShader = "textures/test/sky";
+    LitMap lit = lightMap(m.write(t.path(), "suns"), "-fast");
+    Log log;
+    LightOptions opt;
+    std::vector<glm::vec3> suns;
+    for (const Light& l : createSurfaceLights(lit.inputs, opt, log))
+        if (l.type == LightType::Sun) suns.push_back(l.normal);
+    ASSERT_EQ(suns.size(), 2u);
+    const double pi = 3.14159265358979323846;
+    const double want[2][3] = {{std::cos(2 * pi) * std::cos(pi / 2), std::sin(2 * pi) * std::cos(pi / 2), 1},
+                               {std::cos(0.75 * pi) * std::cos(pi / 6), std::sin(0.75 * pi) * std::cos(pi / 6),
+                                std::sin(pi / 6)}};
+    for (int k = 0; k < 2; ++k)
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(suns[size_t(k)][c], float(want[k][c])) << "sun " << k << " axis " << c;
+    EXPECT_GT(suns[0].x, 0.0f) << "straight down leans to +x by 6e-17, as in q3map2";
 }
 
 // A planar surface's luxel sample sits on the plane pushed one unit along

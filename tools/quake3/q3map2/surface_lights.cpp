@@ -21,8 +21,22 @@ glm::vec3 normalizeColor(glm::vec3 c) {
     return m > 0 ? c / m : glm::vec3(1);
 }
 
-glm::vec3 sphericalDirection(float angle, float elevation) {
-    return {std::cos(angle) * std::cos(elevation), std::sin(angle) * std::cos(elevation), std::sin(elevation)};
+// The direction at an azimuth and elevation (radians), the cosines taken in
+// double precision as q3map2 takes them.
+glm::vec3 sphericalDirection(double angle, double elevation) {
+    return {float(std::cos(angle) * std::cos(elevation)), float(std::sin(angle) * std::cos(elevation)),
+            float(std::sin(elevation))};
+}
+
+float radiansOf(double degrees) { return float(degrees * 3.14159265358979323846 / 180.0); }
+
+// A sun's direction from its script's degrees, in double precision as q3map2
+// takes it: straight down (elevation 90) is then (6e-17, 0, 1), not the
+// (-4e-8, 0, 1) of single precision, which tilts a ray grazing a wall's
+// plane to the other side of it.
+glm::vec3 sunDirection(double yawDegrees, double elevationDegrees) {
+    const double pi = 3.14159265358979323846;
+    return sphericalDirection(yawDegrees * pi / 180.0, elevationDegrees * pi / 180.0);
 }
 
 }  // namespace
@@ -69,8 +83,8 @@ void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::v
     const int elevationSteps = int(1 + std::max(0.0f, (eleMax - eleMin) / eleStep));
     const int numSuns = angleSteps * elevationSteps + 1;
     const float photons = sky.value / float(numSuns);
-    const float angleStep = 2 * kPi / float(angleSteps), elevationStep = eleStep * kPi / 180.0f;
-    float elevation = eleMin * kPi / 180.0f, angle = 0;
+    const float angleStep = radiansOf(360.0f / float(angleSteps)), elevationStep = radiansOf(eleStep);
+    float elevation = radiansOf(eleMin), angle = 0;
     std::mt19937 unused(0);
     for (int i = 0; i < elevationSteps; ++i) {
         for (int j = 0; j < angleSteps; ++j) {
@@ -203,8 +217,7 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions
             std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
             if (!noShaderSun)
                 for (const SunParams& sun : si.suns) {
-                    float yaw = sun.yawDegrees * kPi / 180.0f, el = sun.elevationDegrees * kPi / 180.0f;
-                    addSuns(out, sphericalDirection(yaw, el), normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
+                    addSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees), normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
                             sun.intensity * opt.scale, sun.devianceDegrees * kPi / 180.0f, sun.samples, rng,
                             opt.skyScale);
                 }
