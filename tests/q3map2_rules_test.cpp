@@ -300,6 +300,20 @@ TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
     EXPECT_GT(open, inSolid);
 }
 
+namespace {
+
+// The floor luxel under the room's light (300 at height 200) and what it
+// gets unshadowed.
+std::pair<float, float> floorUnderTheLight(const LitMap& lit) {
+    auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+    EXPECT_TRUE(under.has_value());
+    if (!under) return {-1.0f, 0.0f};
+    const float d = 200.0f - under->origin.z;
+    return {under->value.x, 300.0f * 7500.0f / (d * d)};
+}
+
+}  // namespace
+
 // Besides drawn surfaces only the BSP's solid leaves block q3map2's light: a
 // brush whose sides are all caulk shadows the floor when it is structural
 // (it fills a solid leaf) and lets the light through when it is detail.
@@ -314,11 +328,9 @@ TEST(Q3map2Rules, ACaulkedDetailBrushCastsNoShadowAStructuralOneDoes) {
         slab.structural = structural;
         m.solids.push_back(slab);
         LitMap lit = lightMap(m.write(t.path(), structural ? "structural" : "detail"), "-fast");
-        auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
-        ASSERT_TRUE(under.has_value());
-        const float d = 200.0f - under->origin.z, open = 300.0f * 7500.0f / (d * d);
-        if (structural) EXPECT_LT(under->value.x, 0.01f * open) << "in the slab's shadow";
-        else EXPECT_NEAR(under->value.x, open, 0.01f * open) << "light passes the caulked detail brush";
+        const auto [under, open] = floorUnderTheLight(lit);
+        if (structural) EXPECT_LT(under, 0.01f * open) << "in the slab's shadow";
+        else EXPECT_NEAR(under, open, 0.01f * open) << "light passes the caulked detail brush";
     }
 }
 
@@ -344,11 +356,9 @@ TEST(Q3map2Rules, AnOpaqueLeafThatNoSolidBrushFillsStillBlocksLight) {
             b.leafs.push_back(leaf);
         }
         LitMap lit = lightMap(writeMap(t.path(), ownLeaf ? "leaf" : "open", b), "-fast");
-        auto under = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
-        ASSERT_TRUE(under.has_value());
-        const float d = 200.0f - under->origin.z, open = 300.0f * 7500.0f / (d * d);
-        if (ownLeaf) EXPECT_LT(under->value.x, 0.01f * open) << "in the opaque leaf's shadow";
-        else EXPECT_NEAR(under->value.x, open, 0.01f * open) << "light passes the nonsolid brush";
+        const auto [under, open] = floorUnderTheLight(lit);
+        if (ownLeaf) EXPECT_LT(under, 0.01f * open) << "in the opaque leaf's shadow";
+        else EXPECT_NEAR(under, open, 0.01f * open) << "light passes the nonsolid brush";
     }
 }
 
@@ -454,28 +464,11 @@ TEST(Q3map2Rules, APlanelessLuxelWithACornerInItTakesTheCornersNormal) {
     BoxMap m;
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"16 16 200\"\n\"light\" \"300\"\n}\n";
     Bsp b = m.build();
-    BspSurface s{};
-    s.shaderNum = b.surfaces[0].shaderNum;
-    s.fogNum = -1;
-    s.surfaceType = SurfacePlanar;
-    s.firstVert = int(b.drawVerts.size());
-    s.firstIndex = int(b.drawIndexes.size());
-    s.lightmapNum = 0;
-    const glm::vec3 tilted = glm::normalize(glm::vec3(0.6f, 0, 0.8f));
-    const glm::vec3 corners[4] = {{8, 8, 32}, {8, 40, 32}, {40, 40, 32}, {40, 8, 32}};
-    for (int k = 0; k < 4; ++k) {
-        BspDrawVert dv{};
-        dv.xyz = {corners[k].x, corners[k].y, corners[k].z};
-        const glm::vec3 n = k == 0 ? tilted : glm::vec3(0, 0, 1);
-        dv.normal = {n.x, n.y, n.z};
-        for (int c = 0; c < 4; ++c) dv.color[c] = 255;
-        b.drawVerts.push_back(dv);
-    }
-    // Clockwise seen from above, as a BSP stage winds a face.
-    b.drawIndexes.insert(b.drawIndexes.end(), {0, 1, 2, 0, 2, 3});
-    s.numVerts = 4;
-    s.numIndexes = 6;
-    const size_t quad = addRoomSurface(b, s);
+    const glm::vec3 tilted = glm::normalize(glm::vec3(0.6f, 0, 0.8f)), up(0, 0, 1);
+    // No plane (lightmapVecs[2] stays zero); clockwise seen from above, as a
+    // BSP stage winds a face.
+    const size_t quad = addRoomTriangles(b, SurfacePlanar, 0, {{8, 8, 32}, {8, 40, 32}, {40, 40, 32}, {40, 8, 32}},
+                                         {tilted, up, up, up}, {0, 1, 2, 0, 2, 3});
     LitMap lit = lightMap(writeMap(t.path(), "corners", b), "-fast");
     const int r = lit.run.layout.surfaceRaw[quad];
     ASSERT_GE(r, 0);

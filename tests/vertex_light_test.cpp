@@ -221,6 +221,31 @@ TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVert
     }
 }
 
+// The room of the lattice tests: a light at height 200, a 2-unit slab at
+// 100 over the origin and a solid block, and a soup of two triangles
+// (normals up) on the corners A (under the slab), B, C (in the open) and D
+// (30 units deep in the block), the last surface.
+const glm::vec3 kLatticeSoup[4] = {{0, 0, 97.5f}, {128, 0, 97.5f}, {128, 64, 97.5f}, {-150, 0, 30}};
+
+// The light of the lattice room's light (300 at height 200 over the origin)
+// on an upward-facing point, unshadowed.
+float directFromAbove(const glm::vec3& p) {
+    const glm::vec3 toLight = glm::vec3(0, 0, 200) - p;
+    const float dist = glm::length(toLight);
+    return 300.0f * 7500.0f / (dist * dist) * (toLight.z / dist);
+}
+
+Bsp latticeRoom() {
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.solids.push_back({glm::vec3(-32, -32, 100), glm::vec3(32, 32, 102)});
+    m.solids.push_back({glm::vec3(-200, -50, 0), glm::vec3(-100, 50, 60)});
+    Bsp b = m.build();
+    addRoomTriangles(b, SurfaceTriangles, kLightmapByVertex, {std::begin(kLatticeSoup), std::end(kLatticeSoup)},
+                     {{0, 0, 1}}, {0, 2, 1, 0, 3, 2});
+    return b;
+}
+
 // q3map2's rules for a vertex that its own point does not light. A soup of
 // two triangles (normals up) under a point light at height 200: vertex A
 // lies 2.5 units under a 2-unit slab, so its own point is in the slab's
@@ -232,37 +257,11 @@ TEST(VertexLight, ASphereUnderAPointLightGetsTheInverseSquareAndCosineAtEachVert
 TEST(VertexLight, ADarkVertexTakesTheFirstLitLatticePointAndOneInSolidItsSurfaceMean) {
     TempDir t;
     writeShaders(t.path(), kShaders);
-    BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
-    m.solids.push_back({glm::vec3(-32, -32, 100), glm::vec3(32, 32, 102)});
-    m.solids.push_back({glm::vec3(-200, -50, 0), glm::vec3(-100, 50, 60)});
-    Bsp b = m.build();
-    const glm::vec3 a(0, 0, 97.5f), bv(128, 0, 97.5f), c(128, 64, 97.5f), d(-150, 0, 30);
-    BspSurface s{};
-    s.shaderNum = b.surfaces[0].shaderNum;
-    s.fogNum = -1;
-    s.surfaceType = SurfaceTriangles;
-    s.firstVert = int(b.drawVerts.size());
-    s.firstIndex = int(b.drawIndexes.size());
-    s.lightmapNum = kLightmapByVertex;
-    for (const glm::vec3& p : {a, bv, c, d}) {
-        BspDrawVert dv{};
-        dv.xyz = {p.x, p.y, p.z};
-        dv.normal = {0, 0, 1};
-        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
-        b.drawVerts.push_back(dv);
-    }
-    b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1, 0, 3, 2});
-    s.numVerts = 4;
-    s.numIndexes = 6;
-    const size_t soup = addRoomSurface(b, s);
+    Bsp b = latticeRoom();
+    const size_t soup = b.surfaces.size() - 1;
+    const glm::vec3 a = kLatticeSoup[0], bv = kLatticeSoup[1], c = kLatticeSoup[2];
     LitMap lit = lightMap(writeMap(t.path(), "lattice", b), "");
-    const float photons = 300.0f * 7500.0f;
-    auto direct = [&](const glm::vec3& p) {
-        const glm::vec3 toLight = glm::vec3(0, 0, 200) - p;
-        const float dist = glm::length(toLight);
-        return photons / (dist * dist) * (toLight.z / dist);
-    };
+    auto direct = directFromAbove;
     const int first = lit.run.bsp.surfaces[soup].firstVert;
     auto got = [&](int k) { return lit.run.vertexes.light[size_t(first + k)].x; };
     const float expectA = direct(a + glm::vec3(0, 0, 8)), expectB = direct(bv), expectC = direct(c);
@@ -283,13 +282,11 @@ TEST(VertexLight, ADarkVertexTakesTheFirstLitLatticePointAndOneInSolidItsSurface
 TEST(VertexLight, ALatticePointInAClusterThatCannotSeeTheSurfaceGivesItNoLight) {
     TempDir t;
     writeShaders(t.path(), kShaders);
-    BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
-    m.solids.push_back({glm::vec3(-32, -32, 100), glm::vec3(32, 32, 102)});
-    m.solids.push_back({glm::vec3(-200, -50, 0), glm::vec3(-100, 50, 60)});
-    Bsp b = m.build();
-    // The room leaf (cluster 0) becomes the part below z = 101; a new leaf
-    // with the same brushes, cluster 1, takes the part above.
+    Bsp b = latticeRoom();
+    const size_t soup = b.surfaces.size() - 1;
+    // The room leaf (cluster 0, which holds the soup) becomes the part
+    // below z = 101; a new leaf with the same brushes, cluster 1, takes the
+    // part above.
     const int32_t roomRef = -3;
     BspLeaf upper = b.leafs[2];
     upper.cluster = 1;
@@ -306,32 +303,9 @@ TEST(VertexLight, ALatticePointInAClusterThatCannotSeeTheSurfaceGivesItNoLight) 
             if (c == roomRef) c = int32_t(b.nodes.size() - 1);
     // Cluster 0 sees both, cluster 1 only itself.
     b.visibility = {2, 0, 0, 0, 1, 0, 0, 0, 0x3, 0x2};
-    const glm::vec3 a(0, 0, 97.5f), bv(128, 0, 97.5f), c(128, 64, 97.5f), d(-150, 0, 30);
-    BspSurface s{};
-    s.shaderNum = b.surfaces[0].shaderNum;
-    s.fogNum = -1;
-    s.surfaceType = SurfaceTriangles;
-    s.firstVert = int(b.drawVerts.size());
-    s.firstIndex = int(b.drawIndexes.size());
-    s.lightmapNum = kLightmapByVertex;
-    for (const glm::vec3& p : {a, bv, c, d}) {
-        BspDrawVert dv{};
-        dv.xyz = {p.x, p.y, p.z};
-        dv.normal = {0, 0, 1};
-        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
-        b.drawVerts.push_back(dv);
-    }
-    b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1, 0, 3, 2});
-    s.numVerts = 4;
-    s.numIndexes = 6;
-    const size_t soup = addRoomSurface(b, s);
+    const glm::vec3 bv = kLatticeSoup[1], c = kLatticeSoup[2];
     LitMap lit = lightMap(writeMap(t.path(), "clusters", b), "");
-    const float photons = 300.0f * 7500.0f;
-    auto direct = [&](const glm::vec3& p) {
-        const glm::vec3 toLight = glm::vec3(0, 0, 200) - p;
-        const float dist = glm::length(toLight);
-        return photons / (dist * dist) * (toLight.z / dist);
-    };
+    auto direct = directFromAbove;
     const int first = lit.run.bsp.surfaces[soup].firstVert;
     auto got = [&](int k) { return lit.run.vertexes.light[size_t(first + k)].x; };
     const float expectB = direct(bv), expectC = direct(c);
@@ -354,25 +328,9 @@ TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAVertex) {
     m.polygons.push_back({{{-16, -16, 101}, {16, -16, 101}, {16, 16, 101}, {-16, 16, 101}}, {0, 0, -1},
                           "textures/test/wall"});
     Bsp b = m.build();
-    BspSurface s{};
-    s.shaderNum = b.surfaces[0].shaderNum;
-    s.fogNum = -1;
-    s.surfaceType = SurfaceTriangles;
-    s.firstVert = int(b.drawVerts.size());
-    s.firstIndex = int(b.drawIndexes.size());
-    s.lightmapNum = kLightmapByVertex;
     const glm::vec3 under(0, 0, 100);
-    for (const glm::vec3& p : {under, glm::vec3(128, 0, 100), glm::vec3(128, 64, 100)}) {
-        BspDrawVert dv{};
-        dv.xyz = {p.x, p.y, p.z};
-        dv.normal = {0, 0, 1};
-        for (int k = 0; k < 4; ++k) dv.color[k] = 255;
-        b.drawVerts.push_back(dv);
-    }
-    b.drawIndexes.insert(b.drawIndexes.end(), {0, 2, 1});
-    s.numVerts = 3;
-    s.numIndexes = 3;
-    const size_t soup = addRoomSurface(b, s);
+    const size_t soup = addRoomTriangles(b, SurfaceTriangles, kLightmapByVertex,
+                                         {under, glm::vec3(128, 0, 100), glm::vec3(128, 64, 100)}, {{0, 0, 1}}, {0, 2, 1});
     LitMap lit = lightMap(writeMap(t.path(), "inhibit", b), "");
     const float d = 200.0f - under.z, expected = 300.0f * 7500.0f / (d * d);
     const float got = lit.run.vertexes.light[size_t(lit.run.bsp.surfaces[soup].firstVert)].x;

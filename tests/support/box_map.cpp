@@ -197,6 +197,29 @@ size_t addRoomSurface(Bsp& b, const BspSurface& s) {
     return index;
 }
 
+size_t addRoomTriangles(Bsp& b, int surfaceType, int lightmapNum, const std::vector<glm::vec3>& points,
+                        const std::vector<glm::vec3>& normals, const std::vector<int32_t>& indexes) {
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = surfaceType;
+    s.firstVert = int(b.drawVerts.size());
+    s.firstIndex = int(b.drawIndexes.size());
+    s.lightmapNum = lightmapNum;
+    for (size_t k = 0; k < points.size(); ++k) {
+        BspDrawVert dv{};
+        const glm::vec3& n = normals[normals.size() == 1 ? 0 : k];
+        dv.xyz = {points[k].x, points[k].y, points[k].z};
+        dv.normal = {n.x, n.y, n.z};
+        for (int c = 0; c < 4; ++c) dv.color[c] = 255;
+        b.drawVerts.push_back(dv);
+    }
+    b.drawIndexes.insert(b.drawIndexes.end(), indexes.begin(), indexes.end());
+    s.numVerts = int(points.size());
+    s.numIndexes = int(indexes.size());
+    return addRoomSurface(b, s);
+}
+
 std::filesystem::path writeMap(const std::filesystem::path& dir, const std::string& name, const Bsp& b) {
     std::filesystem::path p = dir / "baseq3" / "maps" / (name + ".bsp");
     writeFile(p, serializeBsp(b));

@@ -52,6 +52,12 @@ struct BoxMap {
 // Appends surface `s` (built after BoxMap::build) to the world model and to
 // the room's leaf; returns its index.
 size_t addRoomSurface(q3::Bsp& b, const q3::BspSurface& s);
+// Appends a surface of the given type and lightmap number (a page, or
+// kLightmapByVertex) with the first surface's shader: its vertices at
+// `points` with `normals` (one for all when a single one is given), its
+// triangles `indexes`; returns its index (addRoomSurface).
+size_t addRoomTriangles(q3::Bsp& b, int surfaceType, int lightmapNum, const std::vector<glm::vec3>& points,
+                        const std::vector<glm::vec3>& normals, const std::vector<int32_t>& indexes);
 // Writes `b` as <dir>/baseq3/maps/<name>.bsp and returns its path.
 std::filesystem::path writeMap(const std::filesystem::path& dir, const std::string& name, const q3::Bsp& b);
 
