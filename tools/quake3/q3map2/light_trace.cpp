@@ -1,5 +1,6 @@
 #include "light_trace.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
@@ -195,22 +196,20 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
     auto solidContents = [&](size_t bi) {
         return (b.shaders[size_t(b.brushes[bi].shaderNum)].contentFlags & flags::ContentsSolid) != 0;
     };
+    std::vector<size_t> inLeaf;
     for (const BspLeaf& l : b.leafs) {
         if (l.cluster >= 0) continue;
-        bool anySolid = false;
+        inLeaf.clear();
         for (int k = 0; k < l.numLeafBrushes; ++k) {
             const size_t at = size_t(l.firstLeafBrush + k);
-            if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size()) {
-                fillsSolidLeaf[size_t(b.leafBrushes[at])] = 1;
-                anySolid |= solidContents(size_t(b.leafBrushes[at]));
-            }
+            if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size())
+                inLeaf.push_back(size_t(b.leafBrushes[at]));
         }
-        if (!anySolid)
-            for (int k = 0; k < l.numLeafBrushes; ++k) {
-                const size_t at = size_t(l.firstLeafBrush + k);
-                if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size())
-                    onlyFills[size_t(b.leafBrushes[at])] = 1;
-            }
+        const bool anySolid = std::any_of(inLeaf.begin(), inLeaf.end(), solidContents);
+        for (size_t bi : inLeaf) {
+            fillsSolidLeaf[bi] = 1;
+            if (!anySolid) onlyFills[bi] = 1;
+        }
     }
     uint32_t sideBase = brushSideSurfaceBase(b);
     for (size_t bi = 0; bi < b.brushes.size(); ++bi) {
