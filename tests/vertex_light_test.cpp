@@ -337,6 +337,34 @@ TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAVertex) {
     EXPECT_NEAR(got, expected, 0.01f * expected);
 }
 
+// With -areavertex the same holds for each sample, pushed 1 unit off its
+// triangle: a small soup 2 units under the panel has its samples 1 unit
+// under it, and they get the light above as if the panel were not there.
+TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAnAreaVertexSample) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{-16, -16, 102}, {16, -16, 102}, {16, 16, 102}, {-16, 16, 102}}, {0, 0, -1},
+                          "textures/test/wall"});
+    Bsp b = m.build();
+    const std::vector<glm::vec3> corners = {glm::vec3(0, 0, 100), glm::vec3(8, 0, 100), glm::vec3(8, 4, 100)};
+    const size_t soup = addRoomTriangles(b, SurfaceTriangles, kLightmapByVertex, corners, {{0, 0, 1}}, {0, 2, 1});
+    LitMap lit = lightMap(writeMap(t.path(), "inhibit_area", b), "-areavertex");
+    const glm::vec3 light(0, 0, 200);
+    const float w[3] = {11.0f / 18.0f, 7.0f / 36.0f, 7.0f / 36.0f};
+    for (int k = 0; k < 3; ++k) {
+        // The vertex's sample: the middle of its part of the triangle, 1 up.
+        const glm::vec3 at =
+            corners[size_t(k)] * w[0] + corners[size_t((k + 1) % 3)] * w[1] + corners[size_t((k + 2) % 3)] * w[2] +
+            glm::vec3(0, 0, 1);
+        const glm::vec3 to = light - at;
+        const float d = glm::length(to), expected = 300.0f * 7500.0f * (to.z / d) / (d * d);
+        const float got = lit.run.vertexes.light[size_t(lit.run.bsp.surfaces[soup].firstVert + k)].x;
+        EXPECT_NEAR(got, expected, 0.01f * expected) << "vertex " << k;
+    }
+}
+
 // A crate soup in the corner of the room, touching the floor and a wall,
 // lit from in front at about 45 degrees. With -areavertex the vertices of
 // its lit faces that touch the floor are no darker than the floor's luxels

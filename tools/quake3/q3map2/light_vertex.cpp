@@ -158,8 +158,10 @@ public:
     // part (barycentric 11/18, 7/36, 7/36) of its largest two triangles, with
     // the normal interpolated there, pushed off the surface, and the samples
     // are averaged by triangle area (a vertex in no triangle is sampled at
-    // itself, pushed).
-    std::vector<SampleLight> overArea() const {
+    // itself, pushed). Shadow hits within q3map2's vertex inhibit radius of
+    // a sample do not count, as for the one-point rule, so the model's own
+    // triangles and a wall it touches do not shadow it.
+    std::vector<SampleLight> overArea() {
         struct Tri {
             int k[3];
             float area;
@@ -211,6 +213,7 @@ public:
                 owner.emplace_back(k, 1.0f);
             }
         }
+        flags_.inhibitRadius = kVertexInhibit;
         std::vector<SampleLight> lit = light(samples, candidatesFor(samples));
         std::vector<SampleLight> out(static_cast<size_t>(n));
         std::vector<float> weight(size_t(n), 0.0f);
