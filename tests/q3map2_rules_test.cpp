@@ -10,6 +10,7 @@
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
+#include "bsp/bsp_tree.h"
 #include "light_sources.h"
 #include "surface_settings.h"
 
@@ -360,6 +361,48 @@ TEST(Q3map2Rules, AnOpaqueLeafThatNoSolidBrushFillsStillBlocksLight) {
         if (ownLeaf) EXPECT_LT(under, 0.01f * open) << "in the opaque leaf's shadow";
         else EXPECT_NEAR(under, open, 0.01f * open) << "light passes the nonsolid brush";
     }
+}
+
+// q3map2 puts a point within 0.1 unit of a node's plane in the front
+// side's leaf when that leaf is in a cluster, else in the back side's: a
+// point on a wall's face counts as in the room whichever way the plane
+// faces. q3map2 writes axial planes facing +x, so the room's +x wall has the
+// solid in front; the floor luxel whose centre lies on that wall's face
+// keeps its place, lit there (hydronex's water under its walkways). The
+// engine's own rule, on the plane to the front, would move it half a luxel
+// in.
+TEST(Q3map2Rules, APointOnAWallsFaceIsInTheRoomWhicheverWayTheNodesPlaneFaces) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"200 0 100\"\n\"light\" \"300\"\n}\n";
+    Bsp b = m.build();
+    // The +x wall's node (the second), its plane turned to face +x.
+    BspNode& wall = b.nodes[1];
+    ASSERT_EQ(b.planes[size_t(wall.planeNum)].normal.x, -1.0f);
+    b.planes.push_back({{1, 0, 0}, m.maxs.x});
+    wall.planeNum = int32_t(b.planes.size() - 1);
+    std::swap(wall.children[0], wall.children[1]);
+    // The room's leaf lists no wall brush (BoxMap files them all there; a
+    // BSP stage files a brush only in the leaves it reaches into).
+    BspLeaf& room = b.leafs[2];
+    ASSERT_EQ(room.cluster, 0);
+    room.numLeafBrushes = 0;
+    const BspTree tree(b);
+    const float onFace[3] = {m.maxs.x, 0, 1}, inWall[3] = {m.maxs.x + 0.2f, 0, 1};
+    EXPECT_GE(tree.clusterForPoint(onFace), 0);
+    EXPECT_EQ(tree.clusterForPoint(inWall), -1);
+    const int leafOnFace = tree.leafForPoint(onFace);
+    ASSERT_GE(leafOnFace, 0);
+    EXPECT_EQ(b.leafs[size_t(leafOnFace)].cluster, -1) << "the engine's rule: on the plane, the front (the wall)";
+
+    LitMap lit = lightMap(writeMap(t.path(), "face", b), "-fast");
+    auto edge = probeLuxel(lit.run, lit.run.bsp, {m.maxs.x, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(edge.has_value());
+    EXPECT_EQ(edge->origin.x, m.maxs.x) << "not nudged into the room";
+    const glm::vec3 to = glm::vec3(200, 0, 100) - edge->origin;
+    const float d = glm::length(to), expected = 300.0f * 7500.0f * (to.z / d) / (d * d);
+    EXPECT_NEAR(edge->value.x, expected, 0.01f * expected);
 }
 
 // q3map2 starts a planar lightmap's luxel grid at its surfaces' lowest

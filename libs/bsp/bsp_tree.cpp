@@ -82,8 +82,39 @@ int BspTree::leafForPoint(const float p[3]) const {
     return -node - 1;
 }
 
+int BspTree::openLeafForPoint(const float p[3]) const {
+    if (nodes_.empty()) return bsp_.leafs.empty() ? -1 : 0;
+    constexpr float kOnPlane = 0.1f;
+    // The back sides still to try, as a stack (a point near more planes
+    // than it holds tries only the nearest ones); `budget` bounds the walk
+    // in damaged files whose nodes form cycles.
+    size_t budget = 4 * nodes_.size() + 4;
+    int pending[64];
+    size_t pendingCount = 0;
+    int node = 0;
+    for (;;) {
+        while (node >= 0 && budget-- > 0) {
+            const Node& n = nodes_[size_t(node)];
+            const float d = n.nx * p[0] + n.ny * p[1] + n.nz * p[2] - n.dist;
+            if (d > kOnPlane) {
+                node = n.children[0];
+            } else if (d < -kOnPlane) {
+                node = n.children[1];
+            } else {
+                if (pendingCount < 64) pending[pendingCount++] = n.children[1];
+                node = n.children[0];
+            }
+        }
+        if (node >= 0) return -1;
+        const int leaf = -node - 1;
+        if (size_t(leaf) >= bsp_.leafs.size()) return -1;
+        if (bsp_.leafs[size_t(leaf)].cluster != -1 || pendingCount == 0) return leaf;
+        node = pending[--pendingCount];
+    }
+}
+
 int BspTree::clusterForPoint(const float p[3], float epsilon) const {
-    int leaf = leafForPoint(p);
+    int leaf = openLeafForPoint(p);
     if (leaf < 0) return -1;
     const BspLeaf& l = bsp_.leafs[size_t(leaf)];
     if (l.cluster < 0) return -1;

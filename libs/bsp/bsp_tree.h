@@ -18,8 +18,13 @@ public:
     explicit BspTree(const Bsp& bsp);
 
     int leafForPoint(const float p[3]) const;
-    // -1 when the point is outside the world (solid leaf) or inside an
-    // opaque brush of its leaf (within `epsilon` of its faces counts as inside).
+    // The leaf q3map2's light stage puts a point in: within 0.1 unit of a
+    // node's plane the front side's leaf if it lies in a cluster, else the
+    // back side's, so a point on a wall's face counts as in the room.
+    int openLeafForPoint(const float p[3]) const;
+    // -1 when the point is outside the world (its openLeafForPoint is a
+    // solid leaf) or inside an opaque brush of that leaf (within `epsilon`
+    // of its faces counts as inside).
     int clusterForPoint(const float p[3], float epsilon = 0.125f) const;
     bool clusterVisible(int a, int b) const;
     // Cluster a's row of the PVS (bit b set: b is visible), or nullptr when
