@@ -439,6 +439,38 @@ TEST(Q3map2Rules, APlanarLightmapGridStartsAtItsSurfacesLowestCorner) {
     EXPECT_TRUE(found);
 }
 
+// q3map2 merges coplanar surfaces of one sample size whose bounds touch
+// into one lightmap whatever the size of their union, and then grows the
+// sample size a unit at a time until the union fits a page: two 1100-unit
+// strips end to end, each 70 luxels at sample size 16, share one lightmap
+// at 18 (at 17 the union needs 131 luxels), where keeping each strip at 16
+// in a lightmap of its own would light them on a finer grid than q3map2
+// (am_galmevish's floors).
+TEST(Q3map2Rules, TouchingSurfacesTooLargeTogetherShareALightmapAtAGrownSampleSize) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.mins = {-1200, -300, 0};
+    m.maxs = {1200, 300, 300};
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{-1100, -64, 50}, {0, -64, 50}, {0, 64, 50}, {-1100, 64, 50}}, {0, 0, 1}, "textures/test/wall"});
+    m.polygons.push_back({{{0, -64, 50}, {1100, -64, 50}, {1100, 64, 50}, {0, 64, 50}}, {0, 0, 1}, "textures/test/wall"});
+    LitMap lit = lightMap(m.write(t.path(), "strips"), "-fast");
+    const Bsp& b = lit.run.bsp;
+    std::vector<int> raws;
+    for (size_t si = 0; si < b.surfaces.size(); ++si) {
+        const BspSurface& s = b.surfaces[si];
+        if (s.surfaceType != SurfacePlanar || std::fabs(b.drawVerts[size_t(s.firstVert)].xyz.z - 50.0f) > 0.01f) continue;
+        raws.push_back(lit.run.layout.surfaceRaw[si]);
+    }
+    ASSERT_EQ(raws.size(), 2u);
+    ASSERT_GE(raws[0], 0);
+    EXPECT_EQ(raws[0], raws[1]) << "one lightmap for both strips";
+    const RawLightmap& raw = lit.run.layout.raws[size_t(raws[0])];
+    EXPECT_EQ(raw.sampleSize, 18);
+    EXPECT_LE(raw.width, 128);
+}
+
 // A planar surface the BSP stage wrote without a plane (lightmapVecs[2] zero,
 // as lightmapped model triangles are) is non-planar to q3map2: it shares no
 // lightmap with a coplanar neighbour of the same shader, and its luxel grid

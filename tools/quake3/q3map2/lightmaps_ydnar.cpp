@@ -139,10 +139,12 @@ bool growToFit(int& sampleSize, int maxSize, const std::function<std::pair<int, 
 
 // One plane's surfaces into raw lightmaps, as q3map2 merges them: a raw
 // lightmap starts at the first surface not yet placed and takes every later
-// one whose bounds touch its own while the union fits, passing over the rest
-// again until none joins, so surfaces far apart on one plane do not share a
-// mostly empty rectangle. A surface that had to grow keeps its lightmap to
-// itself.
+// one of the same sample size whose bounds touch its own, passing over the
+// rest again until none joins, so surfaces far apart on one plane do not
+// share a mostly empty rectangle. When the union is too large for a page at
+// that sample size, the sample size grows a unit at a time until it fits
+// (q3map2's luxel count per axis: from the cell below the lowest corner to
+// the cell above the highest, plus one).
 void mergeTouching(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<uint32_t>& members,
                    int axis, int maxSize, const LightOptions& opt, Log& log, LightmapLayout& layout) {
     int sAxis, tAxis;
@@ -161,26 +163,27 @@ void mergeTouching(const Bsp& b, const std::vector<SurfaceSettings>& settings, c
         raw.tAxis = tAxis;
         raw.sampleSize = ss;
         Extent extent = ext[m];
-        if (growToFit(raw.sampleSize, maxSize,
-                      [&](int s2) { return std::make_pair(extent.width(s2), extent.height(s2)); })) {
-            ++layout.grownSurfaces;
-            if (opt.debugSampleSize || layout.grownSurfaces <= 3)
-                log.verbose(format("surface %u is too large for sample size %d and lightmap size %d: using %d", si, ss,
-                                   maxSize, raw.sampleSize));
-        }
         raw.surfaces.push_back(si);
-        for (bool added = raw.sampleSize == ss; added;) {
+        for (bool added = true; added;) {
             added = false;
             for (size_t k = m + 1; k < members.size(); ++k) {
                 if (placed[k] || settings[members[k]].sampleSize != ss || !extent.touches(ext[k])) continue;
-                Extent merged = extent;
-                merged.add(ext[k]);
-                if (merged.width(ss) > maxSize || merged.height(ss) > maxSize) continue;
-                extent = merged;
+                extent.add(ext[k]);
                 raw.surfaces.push_back(members[k]);
                 placed[k] = 1;
                 added = true;
             }
+        }
+        auto cells = [](double lo, double hi, int s2) { return int(std::ceil(hi / s2) - std::floor(lo / s2)) + 1; };
+        while (cells(extent.minS, extent.maxS, raw.sampleSize) > maxSize ||
+               cells(extent.minT, extent.maxT, raw.sampleSize) > maxSize)
+            ++raw.sampleSize;
+        if (raw.sampleSize != ss) {
+            layout.grownSurfaces += raw.surfaces.size();
+            if (opt.debugSampleSize || layout.grownSurfaces <= 3)
+                log.verbose(format("surface %u%s is too large for sample size %d and lightmap size %d: using %d", si,
+                                   raw.surfaces.size() > 1 ? format(" with %zu more", raw.surfaces.size() - 1).c_str() : "",
+                                   ss, maxSize, raw.sampleSize));
         }
         finishRaw(raw, extent, true);
         layout.raws.push_back(std::move(raw));
