@@ -11,6 +11,8 @@
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
 #include "bsp/bsp_tree.h"
+#include "bsp/srf_file.h"
+#include "common/safe_file.h"
 #include "light_sources.h"
 #include "surface_settings.h"
 
@@ -22,6 +24,58 @@ namespace {
 std::vector<glm::vec3> square(glm::vec3 centre, float half) {
     return {centre + glm::vec3(-half, -half, 0), centre + glm::vec3(half, -half, 0), centre + glm::vec3(half, half, 0),
             centre + glm::vec3(-half, half, 0)};
+}
+
+// A 3x3 patch over the square (x0, y0) - (x1, y1) at height z, its middle
+// control row and column raised by `bulge` (0: flat), normals `normal` (all
+// control points alike when given, else the bezier surface's), written with
+// `plane` as its lightmap plane (zero: none, as for a curved patch).
+BspSurface patchSurface(Bsp& b, float x0, float y0, float x1, float y1, float z, float bulge, glm::vec3 plane) {
+    BspSurface s{};
+    s.shaderNum = b.surfaces[0].shaderNum;
+    s.fogNum = -1;
+    s.surfaceType = SurfacePatch;
+    s.firstVert = int(b.drawVerts.size());
+    s.patchWidth = 3;
+    s.patchHeight = 3;
+    s.lightmapNum = 0;
+    s.lightmapVecs[2] = {plane.x, plane.y, plane.z};
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) {
+            BspDrawVert dv{};
+            const float h = (x == 1 || y == 1) ? bulge : 0.0f;
+            dv.xyz = {x0 + (x1 - x0) * 0.5f * float(x), y0 + (y1 - y0) * 0.5f * float(y), z + h};
+            // Normals leaning out from the middle as a bump's do, by at most
+            // about 45 degrees when bulging.
+            const float lean = bulge != 0 ? 1.0f : 0.0f;
+            dv.normal = {lean * float(x - 1) * 0.7f, lean * float(y - 1) * 0.7f, 1};
+            const float l = std::sqrt(dv.normal.x * dv.normal.x + dv.normal.y * dv.normal.y + 1);
+            dv.normal = {dv.normal.x / l, dv.normal.y / l, 1 / l};
+            dv.st[0] = float(x) * 0.5f;
+            dv.st[1] = float(y) * 0.5f;
+            for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+            b.drawVerts.push_back(dv);
+        }
+    s.numVerts = 9;
+    return s;
+}
+
+// Writes the .srf q3map2's BSP stage would write beside `bsp`, every
+// surface's lightmap axis left to the light stage (zero) but for those in
+// `axes`.
+void writeSrf(const std::filesystem::path& bsp, const Bsp& b, const std::vector<std::pair<size_t, Vec3f>>& axes) {
+    SurfaceExtras x;
+    for (size_t i = 0; i < b.surfaces.size(); ++i) {
+        SurfaceExtra e = x.defaults;
+        e.shader = b.shaders[size_t(b.surfaces[i].shaderNum)].nameString();
+        for (const auto& [si, axis] : axes)
+            if (si == i) e.lightmapAxis = axis;
+        x.surfaces.push_back(e);
+    }
+    const std::string text = formatSrf(x, "test");
+    std::filesystem::path srf = bsp;
+    srf.replace_extension(".srf");
+    writeFileAtomic(srf, std::vector<uint8_t>(text.begin(), text.end()));
 }
 
 }  // namespace
@@ -262,27 +316,12 @@ TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
     m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
     m.solids.push_back({{-200, -100, 0}, {-60, 100, 64}, "textures/test/wall", false});
     Bsp b = m.build();
-    BspSurface s{};
-    s.shaderNum = b.surfaces[0].shaderNum;
-    s.fogNum = -1;
-    s.surfaceType = SurfacePatch;
-    s.firstVert = int(b.drawVerts.size());
-    s.patchWidth = 3;
-    s.patchHeight = 3;
-    s.lightmapNum = 0;
-    for (int y = 0; y < 3; ++y)
-        for (int x = 0; x < 3; ++x) {
-            BspDrawVert dv{};
-            dv.xyz = {-64.0f + 64.0f * float(x), -64.0f + 64.0f * float(y), 0.0f};
-            dv.normal = {0, 0, 1};
-            dv.st[0] = float(x) * 0.5f;
-            dv.st[1] = float(y) * 0.5f;
-            for (int k = 0; k < 4; ++k) dv.color[k] = 255;
-            b.drawVerts.push_back(dv);
-        }
-    s.numVerts = 9;
-    const size_t patch = addRoomSurface(b, s);
-    LitMap lit = lightMap(writeMap(t.path(), "patchnudge", b), "-fast");
+    const size_t patch = addRoomSurface(b, patchSurface(b, -64, -64, 64, 64, 0, 0, glm::vec3(0)));
+    // The BSP stage gave the patch no lightmap axis (its .srf says so), so it
+    // is mapped by its rows and columns.
+    const std::filesystem::path path = writeMap(t.path(), "patchnudge", b);
+    writeSrf(path, b, {});
+    LitMap lit = lightMap(path, "-fast");
     const int r = lit.run.layout.surfaceRaw[patch];
     ASSERT_GE(r, 0);
     const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
@@ -299,6 +338,57 @@ TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
     }
     EXPECT_GT(inSolid, 0u) << "the column 4 units inside the block";
     EXPECT_GT(open, inSolid);
+}
+
+// q3map2 projects a patch that has a lightmap axis as it projects a face:
+// a flat one (its plane written) joins the lightmap of the floor it lies
+// on, its control points at their projected luxels; a bump whose normals
+// all face up (within 75 degrees) gets a lightmap of its own on the world
+// grid, its luxels placed on the curved surface from the tessellated mesh.
+// Without a .srf the axis is the one q3map2's BSP stage would have written.
+TEST(Q3map2Rules, APatchWithALightmapAxisIsProjectedLikeAFace) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    Bsp b = m.build();
+    const size_t flat = addRoomSurface(b, patchSurface(b, -160, -64, -32, 64, 0, 0, glm::vec3(0, 0, 1)));
+    const size_t bump = addRoomSurface(b, patchSurface(b, 32, -64, 160, 64, 0, 32, glm::vec3(0)));
+    size_t floor = b.surfaces.size();
+    for (size_t i = 0; i < b.surfaces.size(); ++i)
+        if (b.surfaces[i].surfaceType == SurfacePlanar && b.surfaces[i].lightmapVecs[2].z > 0.99f &&
+            std::fabs(b.drawVerts[size_t(b.surfaces[i].firstVert)].xyz.z) < 0.01f)
+            floor = i;
+    ASSERT_LT(floor, b.surfaces.size());
+    LitMap lit = lightMap(writeMap(t.path(), "projected", b), "-fast");
+    const LightmapLayout& layout = lit.run.layout;
+    ASSERT_GE(layout.surfaceRaw[flat], 0);
+    EXPECT_EQ(layout.surfaceRaw[flat], layout.surfaceRaw[floor]) << "the flat patch shares the floor's lightmap";
+    const RawLightmap& shared = layout.raws[size_t(layout.surfaceRaw[flat])];
+    EXPECT_FALSE(shared.patch);
+    const BspSurface& fs = lit.run.bsp.surfaces[flat];
+    for (int k = 0; k < fs.numVerts; ++k) {
+        const Vec3f& p = lit.run.bsp.drawVerts[size_t(fs.firstVert + k)].xyz;
+        const glm::vec2 l = shared.vertexLuxel(lit.run.bsp, uint32_t(flat), k);
+        EXPECT_FLOAT_EQ(l.x, float(p.x / shared.sampleSize - shared.baseS));
+        EXPECT_FLOAT_EQ(l.y, float(p.y / shared.sampleSize - shared.baseT));
+    }
+
+    ASSERT_GE(layout.surfaceRaw[bump], 0);
+    const RawLightmap& own = layout.raws[size_t(layout.surfaceRaw[bump])];
+    EXPECT_FALSE(own.patch);
+    EXPECT_EQ(own.surfaces.size(), 1u);
+    EXPECT_EQ(own.axis, 2);
+    EXPECT_EQ(own.baseS, std::floor(own.baseS)) << "on the world grid";
+    // The luxel over the bump's middle: on the curve (at the middle the
+    // raised control points weigh 1 - (1/4 + 1/4)^2 = 3/4 of the bezier, so
+    // its crest is at 24), pushed 1 unit up.
+    auto crest = probeLuxel(lit.run, lit.run.bsp, {96, 0, 24}, {0, 0, 1});
+    ASSERT_TRUE(crest.has_value());
+    EXPECT_EQ(crest->raw, size_t(layout.surfaceRaw[bump]));
+    EXPECT_NEAR(crest->origin.x, 96.0f, 0.01f);
+    EXPECT_NEAR(crest->origin.z, 25.0f, 0.1f);
+    EXPECT_GT(crest->value.x, 0.0f);
 }
 
 namespace {

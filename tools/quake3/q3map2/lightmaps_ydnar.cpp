@@ -72,7 +72,41 @@ glm::vec2 RawLightmap::vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) c
         return {float(i) / float(s.patchWidth - 1) * float(width - 1), float(j) / float(s.patchHeight - 1) * float(height - 1)};
     }
     const Vec3f& p = bsp.drawVerts[size_t(s.firstVert + vert)].xyz;
+    return pointLuxel(gv(p));
+}
+
+glm::vec2 RawLightmap::pointLuxel(const glm::vec3& p) const {
     return {float(double(p[sAxis]) / sampleSize - baseS), float(double(p[tAxis]) / sampleSize - baseT)};
+}
+
+PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height) {
+    PatchMesh mesh;
+    if (width < 3 || height < 3) return mesh;
+    // q3map2 subdivides each 3x3 piece into 2, 4, 8 or 16 rows and columns
+    // as the patch's longest curve is at most 128, 256, 512 units or longer
+    // (its light stage's patch subdivisions, 8), the points on the curve.
+    const float longest = std::max(patchLongestCurve(control, width, height, true),
+                                   patchLongestCurve(control, width, height, false));
+    int iterations = 0;
+    while (iterations < 3 && 128.0f * float(1 << iterations) < longest) ++iterations;
+    const int perPiece = 2 << iterations;
+    mesh.width = (width - 1) / 2 * perPiece + 1;
+    mesh.height = (height - 1) / 2 * perPiece + 1;
+    mesh.verts.reserve(size_t(mesh.width) * size_t(mesh.height));
+    for (int y = 0; y < mesh.height; ++y)
+        for (int x = 0; x < mesh.width; ++x)
+            mesh.verts.push_back(evaluatePatch(control, width, height, float(x) / float(mesh.width - 1),
+                                               float(y) / float(mesh.height - 1)));
+    // Each quad as two triangles, the diagonal alternating as q3map2 maps them.
+    for (int y = 0; y + 1 < mesh.height; ++y)
+        for (int x = 0; x + 1 < mesh.width; ++x) {
+            const uint32_t pw[5] = {uint32_t(y * mesh.width + x), uint32_t((y + 1) * mesh.width + x),
+                                    uint32_t((y + 1) * mesh.width + x + 1), uint32_t(y * mesh.width + x + 1),
+                                    uint32_t(y * mesh.width + x)};
+            const int r = (x + y) & 1;
+            for (uint32_t i : {pw[r], pw[r + 1], pw[r + 2], pw[r], pw[r + 2], pw[r + 3]}) mesh.indexes.push_back(i);
+        }
+    return mesh;
 }
 
 namespace {
@@ -83,8 +117,10 @@ bool hasPlane(const BspSurface& s) {
 
 // Planar surfaces grouped by what must agree to share a projection: shader,
 // sample size, axis, entity, shadow reception, plane and fog; the rest
-// (patches, non-planar, and planar surfaces written without a plane, which
-// q3map2 treats as non-planar) each alone.
+// (patches mapped by their rows and columns, non-planar surfaces, curved
+// patches projected along an axis, and planar surfaces written without a
+// plane, which q3map2 treats as non-planar) each alone. A flat patch with an
+// axis joins the faces of its plane, as in q3map2.
 using PlaneKey = std::tuple<int, int, int, int, int, long, long, long, long, int>;
 void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
                    std::map<PlaneKey, std::vector<uint32_t>>& groups, std::vector<uint32_t>& singles) {
@@ -92,7 +128,7 @@ void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
         const SurfaceSettings& ss = settings[i];
         if (ss.lighting != SurfaceLighting::Lightmap) continue;
         const BspSurface& s = b.surfaces[i];
-        if (s.surfaceType == SurfacePlanar && hasPlane(s)) {
+        if ((s.surfaceType == SurfacePlanar || (s.surfaceType == SurfacePatch && ss.projectedPatch)) && hasPlane(s)) {
             const Vec3f& p0 = b.drawVerts[size_t(s.firstVert)].xyz;
             float dist = glm::dot(ss.planeNormal, gv(p0));
             PlaneKey k{s.shaderNum, ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
@@ -198,7 +234,7 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
     RawLightmap raw;
     raw.sampleSize = settings[si].sampleSize;
     raw.surfaces.push_back(si);
-    if (s.surfaceType == SurfacePatch) {
+    if (s.surfaceType == SurfacePatch && !settings[si].projectedPatch) {
         raw.patch = true;
         const BspDrawVert* ctrl = &b.drawVerts[size_t(s.firstVert)];
         float lu = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, true);
@@ -241,15 +277,27 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
     for (uint32_t si : raw.surfaces) {
         const BspSurface& s = b.surfaces[si];
         const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
-        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+        // A projected patch maps luxels from its tessellated mesh.
+        const PatchMesh mesh = s.surfaceType == SurfacePatch ? lightmapPatchMesh(v, s.patchWidth, s.patchHeight)
+                                                             : PatchMesh{};
+        const size_t count = s.surfaceType == SurfacePatch ? mesh.indexes.size() : size_t(std::max(0, s.numIndexes));
+        for (size_t k = 0; k + 2 < count; k += 3) {
             LightmapTriangle t;
             t.surface = si;
             for (int c = 0; c < 3; ++c) {
-                int vi = b.drawIndexes[size_t(s.firstIndex + k + c)];
-                t.p[c] = raw.vertexLuxel(b, si, vi);
-                t.w[c] = gv(v[vi].xyz);
-                t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
+                if (s.surfaceType == SurfacePatch) {
+                    const BspDrawVert& mv = mesh.verts[mesh.indexes[k + size_t(c)]];
+                    t.w[c] = gv(mv.xyz);
+                    t.p[c] = raw.pointLuxel(t.w[c]);
+                    t.n[c] = gv(mv.normal);
+                } else {
+                    int vi = b.drawIndexes[size_t(s.firstIndex + int(k) + c)];
+                    t.p[c] = raw.vertexLuxel(b, si, vi);
+                    t.w[c] = gv(v[vi].xyz);
+                    t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
+                }
                 if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
+                else t.n[c] = glm::normalize(t.n[c]);
             }
             const glm::vec3 cr = glm::cross(t.w[2] - t.w[0], t.w[1] - t.w[0]);
             if (glm::length(cr) > 0) t.plane = glm::normalize(cr);

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "bsp/patch_mesh.h"
 #include "color_convert.h"
 #include "light_store.h"
 #include "light_ydnar.h"
@@ -60,7 +61,14 @@ struct RawLightmap {
     size_t luxelCount() const { return size_t(width) * size_t(height); }
     // Luxel coordinates of a drawvert of one of this lightmap's surfaces.
     glm::vec2 vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) const;
+    // Luxel coordinates of a point, projected (not for patch-mapped ones).
+    glm::vec2 pointLuxel(const glm::vec3& p) const;
 };
+
+// The mesh q3map2's light stage maps a projected patch's luxels from: each
+// 3x3 piece evaluated on a grid of 2, 4, 8 or 16 steps per side by the
+// patch's longest curve, each quad split in two along alternating diagonals.
+PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height);
 
 struct LightmapLayout {
     std::vector<RawLightmap> raws;

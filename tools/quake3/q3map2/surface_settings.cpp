@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "bsp/srf_file.h"
 #include "common/strings.h"
 #include "rnm_basis.h"
 
@@ -126,6 +127,22 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
         else if (extra && (extra->lightmapAxis.x != 0 || extra->lightmapAxis.y != 0 || extra->lightmapAxis.z != 0))
             axisVec = {extra->lightmapAxis.x, extra->lightmapAxis.y, extra->lightmapAxis.z};
         ss.axis = dominantAxis(axisVec);
+        if (s.surfaceType == SurfacePatch && ss.lighting == SurfaceLighting::Lightmap) {
+            // The axis q3map2's BSP stage records for the patch (the .srf's
+            // when there is one; a shader's q3map_lightmapAxis first).
+            const Vec3f& plane = s.lightmapVecs[2];
+            const bool flat = plane.x != 0 || plane.y != 0 || plane.z != 0;
+            Vec3f axis{0, 0, 0};
+            if (si.lightmapAxis) axis = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
+            else if (extra) axis = extra->lightmapAxis;
+            else if (flat) axis = srfPlaneAxis(plane);
+            else axis = srfCurvedPatchAxis(&b.drawVerts[size_t(s.firstVert)], size_t(s.numVerts));
+            ss.projectedPatch = axis.x != 0 || axis.y != 0 || axis.z != 0;
+            if (ss.projectedPatch) {
+                ss.axis = dominantAxis({axis.x, axis.y, axis.z});
+                if (flat) ss.planeNormal = glm::normalize(glm::vec3(plane.x, plane.y, plane.z));
+            }
+        }
 
         if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
         else if (opt.shade) ss.shadeAngleDegrees = opt.shadeAngle > 0 ? opt.shadeAngle : 80;

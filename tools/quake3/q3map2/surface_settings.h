@@ -20,6 +20,10 @@ struct SurfaceSettings {
     SurfaceLighting lighting = SurfaceLighting::None;
     int sampleSize = 16;    // world units per luxel
     int axis = 2;           // projection axis for planar lightmaps (0 x, 1 y, 2 z)
+    // A patch with a lightmap axis (a flat one's plane, or one all of whose
+    // normals face one axis), which q3map2 projects along that axis as it
+    // does a face, not by the patch's rows and columns.
+    bool projectedPatch = false;
     bool castShadows = true;
     bool receiveShadows = true;
     glm::vec3 planeNormal{0, 0, 1};  // average normal (the plane for planar surfaces)
