@@ -495,6 +495,62 @@ TEST(Q3map2Rules, APointOnAWallsFaceIsInTheRoomWhicheverWayTheNodesPlaneFaces) {
     EXPECT_NEAR(edge->value.x, expected, 0.01f * expected);
 }
 
+// q3map2 ignores a luxel's shadow-ray hits within 1.5 units of its sample
+// (as a vertex's): a floor luxel 1.2 units under a small drawn panel is lit
+// by the light straight above as if the panel were not there; one 2 units
+// under a panel stays in its shadow.
+TEST(Q3map2Rules, AHitWithinTheInhibitRadiusDoesNotShadowALuxel) {
+    for (float gap : {1.2f, 2.0f}) {
+        TempDir t;
+        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+        BoxMap m;
+        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        const float z = 1.0f + gap;  // the floor luxel's sample is 1 unit up
+        m.polygons.push_back({{{-4, -4, z}, {4, -4, z}, {4, 4, z}, {-4, 4, z}}, {0, 0, -1}, "textures/test/wall"});
+        LitMap lit = lightMap(m.write(t.path(), gap < 1.5f ? "near" : "far"), "-fast");
+        auto floor = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(floor.has_value());
+        ASSERT_NEAR(floor->origin.z, 1.0f, 0.01f);
+        ASSERT_NEAR(floor->origin.x, 0.0f, 0.01f);
+        const float d = 200.0f - floor->origin.z, expected = 300.0f * 7500.0f / (d * d);
+        if (gap < 1.5f) EXPECT_NEAR(floor->value.x, expected, 0.01f * expected) << "the panel 1.2 units up is ignored";
+        else EXPECT_LT(floor->value.x, 0.01f * expected) << "the panel 2 units up shadows";
+    }
+}
+
+// q3map2 moves a light whose origin is in solid by trying all 64 offsets
+// of 0, 0, +2 and -2 units per axis in turn (x slowest), each from the
+// origin as the last open one left it, and keeps the light only when the
+// last offset tried is open. A light 1 unit inside a slab's top climbs out
+// and is kept; one 1 unit inside the slab's side is dropped, its last try
+// (-2, -2, -2 from where it had got to) falling back into the slab, where
+// stopping at the first open offset would have kept it.
+TEST(Q3map2Rules, ALightInSolidIsNudgedThroughEveryOffsetAndKeptOnlyIfTheLastIsOpen) {
+    BoxMap m;
+    m.solids.push_back({{-64, -64, 0}, {64, 64, 32}, "textures/test/wall", false});
+    Bsp b = m.build();
+    BspTree tree(b);
+    tree.setOpaqueBrushes(std::vector<bool>(b.brushes.size(), true));
+    auto light = [](glm::vec3 at) {
+        Light l;
+        l.type = LightType::Point;
+        l.origin = at;
+        l.photons = 300;
+        return l;
+    };
+    const glm::vec3 top(0, 0, 31), side(63, 0, 16);
+    std::vector<Light> lights = {light(top), light(side)};
+    LightOptions opt;
+    LightCounts counts;
+    setupEnvelopes(lights, b, tree, false, opt, &counts);
+    ASSERT_EQ(lights.size(), 1u) << "the light inside the slab's side is dropped";
+    EXPECT_EQ(counts.culled, 1u);
+    const float at[3] = {lights[0].origin.x, lights[0].origin.y, lights[0].origin.z};
+    EXPECT_GE(tree.clusterForPoint(at), 0) << "moved out of the slab";
+    EXPECT_GT(lights[0].origin.z, 32.0f);
+    EXPECT_LE(glm::length(lights[0].origin - top), 8.0f);
+}
+
 // q3map2 starts a planar lightmap's luxel grid at its surfaces' lowest
 // corner, so that corner's vertex sits on a luxel centre, not on the world's
 // sample grid: a 32-unit square from (8, 8) maps its corners to luxels

@@ -259,6 +259,8 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
 
 // The per-lightmap settings from its first surface, and the triangles that
 // map luxels onto its (non-patch) surfaces.
+constexpr float kLuxelInhibitRadius = 1.5f;
+
 void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<Vec3f>* normals,
                  RawLightmap& raw) {
     const SurfaceSettings& ss = settings[raw.surfaces.front()];
@@ -268,6 +270,9 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
     raw.flags.receiveShadows = ss.receiveShadows;
     raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
     raw.flags.twoSided = ss.shader && ss.shader->twoSided;
+    // q3map2 ignores shadow hits within 1.5 units of a luxel's sample, as of
+    // a vertex's: the faces a sample sits on at a corner do not shadow it.
+    raw.flags.inhibitRadius = kLuxelInhibitRadius;
     raw.flags.bumped = ss.bumped;
     raw.flags.texS = ss.texS;
     raw.flags.texT = ss.texT;
