@@ -1,7 +1,6 @@
 // Light envelopes and the polygon form factor shared by every light type.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <glm/geometric.hpp>
 
 #include "form_factor.h"
@@ -23,20 +22,7 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
         }
         float p[3] = {l.origin.x, l.origin.y, l.origin.z};
         l.cluster = tree.clusterForPoint(p, 0.125f);
-        if (l.cluster < 0 && getenv("OLD_NUDGE")) {
-            static const int steps[4] = {0, 1, -1, 2};
-            for (int x = 0; x < 4 && l.cluster < 0; ++x)
-                for (int y = 0; y < 4 && l.cluster < 0; ++y)
-                    for (int z = 0; z < 4 && l.cluster < 0; ++z) {
-                        glm::vec3 o = l.origin + glm::vec3(float(steps[x]), float(steps[y]), float(steps[z])) * 2.0f;
-                        float q[3] = {o.x, o.y, o.z};
-                        int c = tree.clusterForPoint(q, 0.125f);
-                        if (c >= 0) {
-                            l.cluster = c;
-                            l.origin = o;
-                        }
-                    }
-        } else if (l.cluster < 0) {
+        if (l.cluster < 0) {
             // q3map2's nudge out of solid: all 64 offsets of 0, 0, 2 and -2
             // units per axis (x slowest) are tried in turn, each from the
             // origin as the last open one left it, and the light keeps the
