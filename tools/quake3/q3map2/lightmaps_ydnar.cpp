@@ -257,10 +257,12 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
     return raw;
 }
 
-// The per-lightmap settings from its first surface, and the triangles that
-// map luxels onto its (non-patch) surfaces.
+// How near a luxel's sample its shadow rays ignore what they meet (q3map2's
+// radius for luxels and vertexes alike).
 constexpr float kLuxelInhibitRadius = 1.5f;
 
+// The per-lightmap settings from its first surface, and the triangles that
+// map luxels onto its (non-patch-mapped) surfaces.
 void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<Vec3f>* normals,
                  RawLightmap& raw) {
     const SurfaceSettings& ss = settings[raw.surfaces.front()];
@@ -270,8 +272,7 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
     raw.flags.receiveShadows = ss.receiveShadows;
     raw.flags.forceSunlight = ss.shader && ss.shader->forceSunlight;
     raw.flags.twoSided = ss.shader && ss.shader->twoSided;
-    // q3map2 ignores shadow hits within 1.5 units of a luxel's sample, as of
-    // a vertex's: the faces a sample sits on at a corner do not shadow it.
+    // The faces a sample sits against in a corner do not shadow it.
     raw.flags.inhibitRadius = kLuxelInhibitRadius;
     raw.flags.bumped = ss.bumped;
     raw.flags.texS = ss.texS;
