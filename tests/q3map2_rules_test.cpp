@@ -21,6 +21,13 @@ using namespace q3test;
 
 namespace {
 
+// A lightmapped wall shader, and a light entity at `origin` ("x y z").
+constexpr const char* kWallShader = "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
+std::string pointLight(const char* origin, int value) {
+    return std::string("{\n\"classname\" \"light\"\n\"origin\" \"") + origin + "\"\n\"light\" \"" +
+           std::to_string(value) + "\"\n}\n";
+}
+
 std::vector<glm::vec3> square(glm::vec3 centre, float half) {
     return {centre + glm::vec3(-half, -half, 0), centre + glm::vec3(half, -half, 0), centre + glm::vec3(half, half, 0),
             centre + glm::vec3(-half, half, 0)};
@@ -84,7 +91,7 @@ void writeSrf(const std::filesystem::path& bsp, const Bsp& b, const std::vector<
 // after a directive's arguments: a surface light written after a surfaceparm
 // with only a CR between them (OpenArena's dm17_jpad) lights nothing.
 TEST(Q3map2Rules, ASurfaceLightAfterALoneCarriageReturnOnASurfaceparmLineIsNotRead) {
-    const char* walls = "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
+    const char* walls = kWallShader;
     for (bool loneCR : {true, false}) {
         TempDir t;
         writeShaders(t.path(), std::string(walls) + "textures/test/pad\n{\n\tsurfaceparm nomarks" +
@@ -121,11 +128,10 @@ TEST(Q3map2Rules, WhichSurfacesCastShadows) {
                           {"\tsurfaceparm fog\n", false, true},   {"\tsurfaceparm fog\n\tsurfaceparm trans\n", false, false}};
     for (const Case& c : cases) {
         TempDir t;
-        writeShaders(t.path(), std::string("textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
-                                           "textures/test/slab\n{\n") +
+        writeShaders(t.path(), std::string(kWallShader) + "textures/test/slab\n{\n" +
                                    c.parms + "\t{\n\t\tmap $lightmap\n\t}\n}\n");
         BoxMap m;
-        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        m.entities = pointLight("0 0 200", 300);
         m.polygons.push_back({square({0, 0, 100}, 48), {0, 0, 1}, "textures/test/slab"});
         Bsp b = m.build();
         for (BspShader& s : b.shaders)
@@ -147,7 +153,7 @@ TEST(Q3map2Rules, WhichSurfacesCastShadows) {
 // the sun: in a map with two skies, each sun shines through both (oasago1's
 // nitesky and tim_dm14red).
 TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
-    const std::string walls = "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
+    const std::string walls = kWallShader;
     auto sky = [](const char* name, const char* suns) {
         return std::string(name) + "\n{\n\tsurfaceparm sky\n\tsurfaceparm noimpact\n\tsurfaceparm nolightmap\n" + suns +
                "\tq3map_lightRGB 1 1 1\n}\n";
@@ -185,7 +191,7 @@ TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
 // side of it. Both directions of the script are taken that way.
 TEST(Q3map2Rules, ASunsDirectionIsTakenFromItsDegreesInDoublePrecision) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+    writeShaders(t.path(), std::string(kWallShader) +
                            "textures/test/sky\n{\n\tsurfaceparm sky\n\tsurfaceparm nolightmap\n"
                            "\tq3map_sun 1 1 1 100 360 90\n\tq3map_sun 1 1 1 100 135 30\n}\n");
     BoxMap m;
@@ -211,9 +217,9 @@ TEST(Q3map2Rules, ASunsDirectionIsTakenFromItsDegreesInDoublePrecision) {
 // not along the normal: 0.707 units off the slope.
 TEST(Q3map2Rules, APlanarLuxelIsPushedOffItsPlaneAlongTheProjectionAxis) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 0 200", 300);
     const float s = 0.70710678f;
     m.polygons.push_back({{{0, -32, 100}, {64, -32, 36}, {64, 32, 36}, {0, 32, 100}}, {s, 0, s}, "textures/test/wall"});
     LitMap lit = lightMap(m.write(t.path(), "slope"), "-fast");
@@ -232,10 +238,10 @@ TEST(Q3map2Rules, APlanarLuxelIsPushedOffItsPlaneAlongTheProjectionAxis) {
 TEST(Q3map2Rules, WithDarkALuxelInSolidStaysDarkAndTheRingBeyondIsFedOnlyFromOpenLuxels) {
     for (bool dark : {true, false}) {
         TempDir t;
-        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+        writeShaders(t.path(), std::string(kWallShader) +
                                "textures/test/strip\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
         BoxMap m;
-        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 -100 100\"\n\"light\" \"300\"\n}\n";
+        m.entities = pointLight("0 -100 100", 300);
         // A block whose face is 4 units short of the floor luxel centred at x = 112.
         m.solids.push_back({{108, -64, 0}, {200, 64, 64}, "textures/test/wall", false});
         // A strip 64 wide, 4 tall, 2 of them under the floor, facing -y.
@@ -276,9 +282,9 @@ TEST(Q3map2Rules, WithDarkALuxelInSolidStaysDarkAndTheRingBeyondIsFedOnlyFromOpe
 // further in stay at the ambient light (none here).
 TEST(Q3map2Rules, ALuxelInSolidTakesItsLitNeighboursMeanOnlyNextToThem) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 -150 150\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 -150 150", 300);
     m.solids.push_back({{-64, -64, 0}, {64, 64, 64}, "textures/test/wall", false});
     LitMap lit = lightMap(m.write(t.path(), "fill"), "-fast");
     // The floor luxel whose sample lies at (0, y), one unit up.
@@ -311,9 +317,9 @@ TEST(Q3map2Rules, ALuxelInSolidTakesItsLitNeighboursMeanOnlyNextToThem) {
 // them out.
 TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 0 200", 300);
     m.solids.push_back({{-200, -100, 0}, {-60, 100, 64}, "textures/test/wall", false});
     Bsp b = m.build();
     const size_t patch = addRoomSurface(b, patchSurface(b, -64, -64, 64, 64, 0, 0, glm::vec3(0)));
@@ -348,9 +354,9 @@ TEST(Q3map2Rules, APatchLuxelInSolidIsNudgedHalfAUnitNotHalfALuxel) {
 // Without a .srf the axis is the one q3map2's BSP stage would have written.
 TEST(Q3map2Rules, APatchWithALightmapAxisIsProjectedLikeAFace) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 0 200", 300);
     Bsp b = m.build();
     const size_t flat = addRoomSurface(b, patchSurface(b, -160, -64, -32, 64, 0, 0, glm::vec3(0, 0, 1)));
     const size_t bump = addRoomSurface(b, patchSurface(b, 32, -64, 160, 64, 0, 32, glm::vec3(0)));
@@ -411,10 +417,10 @@ std::pair<float, float> floorUnderTheLight(const LitMap& lit) {
 TEST(Q3map2Rules, ACaulkedDetailBrushCastsNoShadowAStructuralOneDoes) {
     for (bool structural : {false, true}) {
         TempDir t;
-        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+        writeShaders(t.path(), std::string(kWallShader) +
                                "textures/common/caulk\n{\n\tsurfaceparm nodraw\n\tsurfaceparm nolightmap\n}\n");
         BoxMap m;
-        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        m.entities = pointLight("0 0 200", 300);
         BoxSolid slab{{-48, -48, 120}, {48, 48, 136}, "textures/common/caulk", false};
         slab.structural = structural;
         m.solids.push_back(slab);
@@ -432,11 +438,11 @@ TEST(Q3map2Rules, ACaulkedDetailBrushCastsNoShadowAStructuralOneDoes) {
 TEST(Q3map2Rules, AnOpaqueLeafThatNoSolidBrushFillsStillBlocksLight) {
     for (bool ownLeaf : {false, true}) {
         TempDir t;
-        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+        writeShaders(t.path(), std::string(kWallShader) +
                                "textures/test/beam\n{\n\tsurfaceparm trans\n\tsurfaceparm nonsolid\n"
                                "\tsurfaceparm nolightmap\n}\n");
         BoxMap m;
-        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        m.entities = pointLight("0 0 200", 300);
         m.solids.push_back(BoxSolid{{-48, -48, 120}, {48, 48, 136}, "textures/test/beam", false});
         Bsp b = m.build();
         const size_t slab = b.brushes.size() - 1;
@@ -463,9 +469,9 @@ TEST(Q3map2Rules, AnOpaqueLeafThatNoSolidBrushFillsStillBlocksLight) {
 // in.
 TEST(Q3map2Rules, APointOnAWallsFaceIsInTheRoomWhicheverWayTheNodesPlaneFaces) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"200 0 100\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("200 0 100", 300);
     Bsp b = m.build();
     // The +x wall's node (the second), its plane turned to face +x.
     BspNode& wall = b.nodes[1];
@@ -502,9 +508,9 @@ TEST(Q3map2Rules, APointOnAWallsFaceIsInTheRoomWhicheverWayTheNodesPlaneFaces) {
 TEST(Q3map2Rules, AHitWithinTheInhibitRadiusDoesNotShadowALuxel) {
     for (float gap : {1.2f, 2.0f}) {
         TempDir t;
-        writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+        writeShaders(t.path(), kWallShader);
         BoxMap m;
-        m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+        m.entities = pointLight("0 0 200", 300);
         const float z = 1.0f + gap;  // the floor luxel's sample is 1 unit up
         m.polygons.push_back({{{-4, -4, z}, {4, -4, z}, {4, 4, z}, {-4, 4, z}}, {0, 0, -1}, "textures/test/wall"});
         LitMap lit = lightMap(m.write(t.path(), gap < 1.5f ? "near" : "far"), "-fast");
@@ -557,9 +563,9 @@ TEST(Q3map2Rules, ALightInSolidIsNudgedThroughEveryOffsetAndKeptOnlyIfTheLastIsO
 // (0, 0) and (2, 2) at sample size 16.
 TEST(Q3map2Rules, APlanarLightmapGridStartsAtItsSurfacesLowestCorner) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 0 200", 300);
     m.polygons.push_back({{{8, 8, 32}, {40, 8, 32}, {40, 40, 32}, {8, 40, 32}}, {0, 0, 1}, "textures/test/wall"});
     LitMap lit = lightMap(m.write(t.path(), "grid"), "-fast");
     const Bsp& b = lit.run.bsp;
@@ -594,11 +600,11 @@ TEST(Q3map2Rules, APlanarLightmapGridStartsAtItsSurfacesLowestCorner) {
 // (am_galmevish's floors).
 TEST(Q3map2Rules, TouchingSurfacesTooLargeTogetherShareALightmapAtAGrownSampleSize) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
     m.mins = {-1200, -300, 0};
     m.maxs = {1200, 300, 300};
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 0 200", 300);
     m.polygons.push_back({{{-1100, -64, 50}, {0, -64, 50}, {0, 64, 50}, {-1100, 64, 50}}, {0, 0, 1}, "textures/test/wall"});
     m.polygons.push_back({{{0, -64, 50}, {1100, -64, 50}, {1100, 64, 50}, {0, 64, 50}}, {0, 0, 1}, "textures/test/wall"});
     LitMap lit = lightMap(m.write(t.path(), "strips"), "-fast");
@@ -624,9 +630,9 @@ TEST(Q3map2Rules, TouchingSurfacesTooLargeTogetherShareALightmapAtAGrownSampleSi
 // neighbour's starts at its own lowest corner (x = 40).
 TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("0 0 200", 300);
     m.polygons.push_back({{{8, 8, 32}, {40, 8, 32}, {40, 40, 32}, {8, 40, 32}}, {0, 0, 1}, "textures/test/wall"});
     m.polygons.push_back({{{40, 8, 32}, {72, 8, 32}, {72, 40, 32}, {40, 40, 32}}, {0, 0, 1}, "textures/test/wall"});
     Bsp b = m.build();
@@ -681,9 +687,9 @@ TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
 // from a light straight above it.
 TEST(Q3map2Rules, APlanelessLuxelWithACornerInItTakesTheCornersNormal) {
     TempDir t;
-    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    writeShaders(t.path(), kWallShader);
     BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"16 16 200\"\n\"light\" \"300\"\n}\n";
+    m.entities = pointLight("16 16 200", 300);
     Bsp b = m.build();
     const glm::vec3 tilted = glm::normalize(glm::vec3(0.6f, 0, 0.8f)), up(0, 0, 1);
     // No plane (lightmapVecs[2] stays zero); clockwise seen from above, as a
