@@ -62,14 +62,18 @@ void expectSameExceptLight(const Bsp& in, const Bsp& out, const char* map) {
 TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
     SKIP_WITHOUT_CORPUS();
     // Floors: what this light stage reaches today over the surfaces the engine
-    // draws (oa_ctf2 with its -bounce 8 0.949 / 96.5% / 1.000, oa_minia 0.864 / 22.7% / 0.614,
-    // aggressor 0.945 / 76.4% / 0.968, kaos 0.750 / 56.6% / 0.919, q3dm6ish 0.880 / 90.0% / 1.000),
+    // draws (oa_ctf2 with its -bounce 8 0.954 / 97.1% / 1.000, oa_minia 0.872 / 22.6% / 0.618,
+    // aggressor 0.944 / 75.1% / 0.965, kaos 0.762 / 56.3% / 0.919, q3dm6ish 0.909 / 90.5% / 1.000),
     // less what Embree's code paths on another CPU may move: a regression fails.
     // aggressor and kaos moved down when points on a node's plane began to
     // count as in the open leaf, as in q3map2: relit by upstream q3map2 with
     // the same options, kaos agrees with the shipped map to 0.668 / 51.9% /
     // 0.905 and this stage 0.664 / 53.0% / 0.907 (both with every shader file
-    // read in alphabetical order, as upstream was given them).
+    // read in alphabetical order, as upstream was given them). aggressor's
+    // within-25% moved down again when lightmaps of at most 2 x 2 luxels
+    // took their dimmest colour as q3map2 stores them: against upstream's
+    // own relight it rose from 97.3% to 98.6% (against the shipped map
+    // upstream 0.795 / 46.8%, this stage 0.798 / 47.1%).
     const Case cases[] = {
         {nullptr, "oa_ctf2", "-dark -fast -filter -patchshadows -dirty -bounce 8 -samples 3 -gamma 1", 0.935, 0.955, 0.99,
          1.01},
@@ -79,7 +83,7 @@ TEST(LightCorpus, RelightsOpenArenaMapsCloseToTheShippedLightmaps) {
         // -dirty gives.
         {nullptr, "oa_minia", "-patchshadows -dirty -fast -filter -super 2", 0.855, 0.22, 0.59, 0.63},
         // openarena-081-maps versions that keep their light entities (no cmdline recorded).
-        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.935, 0.755, 0.955, 0.985},
+        {"pak1-maps.pk3", "aggressor", "-fast -patchshadows", 0.935, 0.745, 0.955, 0.985},
         {"pak1-maps.pk3", "kaos", "-fast -patchshadows", 0.74, 0.555, 0.905, 0.935},
         {"pak1-maps.pk3", "q3dm6ish", "-fast -patchshadows", 0.875, 0.88, 0.99, 1.01},
     };

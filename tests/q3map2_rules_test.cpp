@@ -501,6 +501,41 @@ TEST(Q3map2Rules, APointOnAWallsFaceIsInTheRoomWhicheverWayTheNodesPlaneFaces) {
     EXPECT_NEAR(edge->value.x, expected, 0.01f * expected);
 }
 
+// q3map2 stores a lightmap of at most 2 x 2 luxels as one colour, the least
+// of each channel over its luxels, unless -nocollapse: a 12-unit square
+// lit from one side, its four luxels' direct light differing, ends with the
+// dimmest of them in all four.
+TEST(Q3map2Rules, ALightmapOfAtMostTwoByTwoLuxelsTakesItsDimmestColour) {
+    for (bool collapse : {true, false}) {
+        TempDir t;
+        writeShaders(t.path(), kWallShader);
+        BoxMap m;
+        m.entities = pointLight("60 0 80", 300);
+        m.polygons.push_back({{{0, 0, 50}, {12, 0, 50}, {12, 12, 50}, {0, 12, 50}}, {0, 0, 1}, "textures/test/wall"});
+        LitMap lit = lightMap(m.write(t.path(), collapse ? "small" : "kept"), collapse ? "-fast" : "-fast -nocollapse");
+        const Bsp& b = lit.run.bsp;
+        int r = -1;
+        for (size_t i = 0; i < b.surfaces.size(); ++i)
+            if (b.surfaces[i].surfaceType == SurfacePlanar && std::fabs(b.drawVerts[size_t(b.surfaces[i].firstVert)].xyz.z - 50) < 0.01f)
+                r = lit.run.layout.surfaceRaw[i];
+        ASSERT_GE(r, 0);
+        const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+        ASSERT_EQ(raw.width, 2);
+        ASSERT_EQ(raw.height, 2);
+        const LuxelStore& st = lit.run.stores[size_t(r)];
+        float least = 1e30f, most = 0;
+        for (const glm::vec3& d : st.direct) {
+            least = std::min(least, d.x);
+            most = std::max(most, d.x);
+        }
+        ASSERT_GT(most, 1.05f * least) << "the luxels' own light differs";
+        for (size_t i = 0; i < raw.luxelCount(); ++i) {
+            if (collapse) EXPECT_EQ(st.light[i].x, least) << "luxel " << i;
+            else EXPECT_EQ(st.light[i].x, st.direct[i].x) << "luxel " << i;
+        }
+    }
+}
+
 // q3map2 ignores a luxel's shadow-ray hits within 1.5 units of its sample
 // (as a vertex's): a floor luxel 1.2 units under a small drawn panel is lit
 // by the light straight above as if the panel were not there; one 2 units

@@ -457,6 +457,8 @@ void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene
         finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
     }, 1);
     finishVertexes(in.bsp, run.settings, run.layout, run.stores, run.vertexes, world.ambient, world.minVertex, opt);
+    // q3map2's colour for the smallest lightmaps (-nocollapse keeps their luxels).
+    if (!opt.noCollapse) flattenSmallLightmaps(run.layout, run.stores);
 }
 
 // The light grid (lump 15) from its own copy of the lights, whose envelopes

@@ -161,4 +161,15 @@ void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings
     }
 }
 
+void flattenSmallLightmaps(const LightmapLayout& layout, std::vector<LuxelStore>& stores) {
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        const RawLightmap& raw = layout.raws[r];
+        LuxelStore& st = stores[r];
+        if (raw.width > 2 || raw.height > 2 || st.bumped() || st.light.size() < 2) continue;
+        glm::vec3 least = st.light[0];
+        for (const glm::vec3& v : st.light) least = glm::min(least, v);
+        for (glm::vec3& v : st.light) v = least;
+    }
+}
+
 }  // namespace q3

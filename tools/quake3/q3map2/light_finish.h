@@ -39,6 +39,11 @@ void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings
                     const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
                     const glm::vec3& minVertexLight, const LightOptions& opt);
 
+// q3map2 stores a lightmap of at most 2 x 2 luxels as one colour, the least
+// of each channel over its luxels: every luxel of such a raw lightmap takes
+// it (bumped ones keep their luxels, whose basis light varies).
+void flattenSmallLightmaps(const LightmapLayout& layout, std::vector<LuxelStore>& stores);
+
 // Direct plus indirect light, or with -bounceonly the indirect alone.
 inline glm::vec3 lightToFinish(const LuxelStore& st, size_t i, bool bounceOnly) {
     if (!bounceOnly) return st.raw(i);

@@ -192,7 +192,7 @@ std::vector<Setting> buildTable() {
           SET_TRUE(deluxe)));
     add(S(kFiles, {"-nodeluxe", "-nodeluxemap"}, Flag, "on", "", "no deluxe maps", SET_FALSE(deluxe)));
     add(S(kFiles, {"-deluxemode"}, Num, "0", "", "0 world-space, 1 tangent-space deluxe maps", nullptr, NotYet));
-    add(S(kFiles, {"-nocollapse"}, Flag, "off", "", "do not share identical lightmaps", SET_TRUE(noCollapse)));
+    add(S(kFiles, {"-nocollapse"}, Flag, "off", "", "do not share identical lightmaps or give those of at most 2 x 2 luxels one colour", SET_TRUE(noCollapse)));
     add(S(kFiles, {"-style", "-styles"}, Flag, "on", "", "light styles", nullptr, NotYet));
     add(S(kFiles, {"-nostyle", "-nostyles"}, Flag, "off", "", "no light styles", nullptr, NotYet));
     add(S(kFiles, {"-extlmhacksize"}, OptNum, "off", "", "external lightmap shader hack", nullptr, NotYet));
