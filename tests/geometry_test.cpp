@@ -74,6 +74,25 @@ TEST(PatchMesh, FlatPatchStaysFlatAndCurvedPatchFollowsTheCurve) {
     }
     EXPECT_NEAR(arch.verts[1].st[0], 1.0f, 1e-6);  // attributes interpolated
     EXPECT_TRUE(tessellatePatch(ctrl, 2, 3).verts.empty());
+
+    // Evenly: 4 steps a side whatever the curve, every vertex on it, the
+    // quads' diagonals alternating.
+    PatchMesh even = tessellatePatchEvenly(ctrl, 3, 3, 4);
+    ASSERT_EQ(even.width, 5);
+    ASSERT_EQ(even.height, 5);
+    ASSERT_EQ(even.indexes.size(), 4u * 4u * 6u);
+    for (const BspDrawVert& v : even.verts) {
+        float t = v.xyz.y / 128.0f;
+        EXPECT_NEAR(v.xyz.z, 2 * t * (1 - t) * 64, 1e-3);
+    }
+    // Quad (0, 0) splits along vertex (0, 0) to (1, 1); quad (1, 0) along
+    // the other diagonal, (1, 1) to (2, 0).
+    auto corner = [&](size_t k) { return even.indexes[k]; };
+    EXPECT_EQ(corner(0), 0u);
+    EXPECT_EQ(corner(2), uint32_t(even.width + 1));
+    EXPECT_EQ(corner(6), uint32_t(even.width + 1));
+    EXPECT_EQ(corner(8), 2u);
+    EXPECT_TRUE(tessellatePatchEvenly(ctrl, 2, 3, 4).verts.empty());
 }
 
 TEST(FastMath, AtanPolynomialMatchesLibmOnTheUnitInterval) {

@@ -21,6 +21,11 @@ struct PatchMesh {
 PatchMesh tessellatePatch(const BspDrawVert* control, int width, int height, float tolerance = 4.0f,
                           int maxLevel = 16);
 
+// Evaluates each 3x3 piece on an even grid of `stepsPerPiece` steps a side
+// (no flatness test), each quad split in two along diagonals that alternate
+// like a checkerboard, as q3map2 lays a patch's mesh over its lightmap.
+PatchMesh tessellatePatchEvenly(const BspDrawVert* control, int width, int height, int stepsPerPiece);
+
 // The patch surface at parameters (u, v) in [0,1] across the whole control
 // grid, each 3x3 piece taking an equal share (the engine's lightmap mapping).
 BspDrawVert evaluatePatch(const BspDrawVert* control, int width, int height, float u, float v);

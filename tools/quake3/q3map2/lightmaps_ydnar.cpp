@@ -80,8 +80,6 @@ glm::vec2 RawLightmap::pointLuxel(const glm::vec3& p) const {
 }
 
 PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height) {
-    PatchMesh mesh;
-    if (width < 3 || height < 3) return mesh;
     // q3map2 subdivides each 3x3 piece into 2, 4, 8 or 16 rows and columns
     // as the patch's longest curve is at most 128, 256, 512 units or longer
     // (its light stage's patch subdivisions, 8), the points on the curve.
@@ -89,24 +87,7 @@ PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height) {
                                    patchLongestCurve(control, width, height, false));
     int iterations = 0;
     while (iterations < 3 && 128.0f * float(1 << iterations) < longest) ++iterations;
-    const int perPiece = 2 << iterations;
-    mesh.width = (width - 1) / 2 * perPiece + 1;
-    mesh.height = (height - 1) / 2 * perPiece + 1;
-    mesh.verts.reserve(size_t(mesh.width) * size_t(mesh.height));
-    for (int y = 0; y < mesh.height; ++y)
-        for (int x = 0; x < mesh.width; ++x)
-            mesh.verts.push_back(evaluatePatch(control, width, height, float(x) / float(mesh.width - 1),
-                                               float(y) / float(mesh.height - 1)));
-    // Each quad as two triangles, the diagonal alternating as q3map2 maps them.
-    for (int y = 0; y + 1 < mesh.height; ++y)
-        for (int x = 0; x + 1 < mesh.width; ++x) {
-            const uint32_t pw[5] = {uint32_t(y * mesh.width + x), uint32_t((y + 1) * mesh.width + x),
-                                    uint32_t((y + 1) * mesh.width + x + 1), uint32_t(y * mesh.width + x + 1),
-                                    uint32_t(y * mesh.width + x)};
-            const int r = (x + y) & 1;
-            for (uint32_t i : {pw[r], pw[r + 1], pw[r + 2], pw[r], pw[r + 2], pw[r + 3]}) mesh.indexes.push_back(i);
-        }
-    return mesh;
+    return tessellatePatchEvenly(control, width, height, 2 << iterations);
 }
 
 namespace {
