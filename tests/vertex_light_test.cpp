@@ -316,6 +316,15 @@ TEST(VertexLight, ALatticePointInAClusterThatCannotSeeTheSurfaceGivesItNoLight) 
     EXPECT_NEAR(got(3), mean, 0.01f * mean) << "D: the mean of B and C";
 }
 
+// The lattice room's light over a 32-unit drawn panel facing down at
+// height z, centred over the origin.
+Bsp roomUnderPanel(float z) {
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{-16, -16, z}, {16, -16, z}, {16, 16, z}, {-16, 16, z}}, {0, 0, -1}, "textures/test/wall"});
+    return m.build();
+}
+
 // q3map2 ignores shadow-ray hits within 1.5 units of a vertex: a vertex 1
 // unit under a small drawn panel is lit by the light straight above it as
 // if the panel were not there (without the rule it would be dark there and
@@ -323,16 +332,12 @@ TEST(VertexLight, ALatticePointInAClusterThatCannotSeeTheSurfaceGivesItNoLight) 
 TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAVertex) {
     TempDir t;
     writeShaders(t.path(), kShaders);
-    BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
-    m.polygons.push_back({{{-16, -16, 101}, {16, -16, 101}, {16, 16, 101}, {-16, 16, 101}}, {0, 0, -1},
-                          "textures/test/wall"});
-    Bsp b = m.build();
+    Bsp b = roomUnderPanel(101);
     const glm::vec3 under(0, 0, 100);
     const size_t soup = addRoomTriangles(b, SurfaceTriangles, kLightmapByVertex,
                                          {under, glm::vec3(128, 0, 100), glm::vec3(128, 64, 100)}, {{0, 0, 1}}, {0, 2, 1});
     LitMap lit = lightMap(writeMap(t.path(), "inhibit", b), "");
-    const float d = 200.0f - under.z, expected = 300.0f * 7500.0f / (d * d);
+    const float expected = directFromAbove(under);
     const float got = lit.run.vertexes.light[size_t(lit.run.bsp.surfaces[soup].firstVert)].x;
     EXPECT_NEAR(got, expected, 0.01f * expected);
 }
@@ -343,23 +348,17 @@ TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAVertex) {
 TEST(VertexLight, AHitWithinTheInhibitRadiusDoesNotShadowAnAreaVertexSample) {
     TempDir t;
     writeShaders(t.path(), kShaders);
-    BoxMap m;
-    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
-    m.polygons.push_back({{{-16, -16, 102}, {16, -16, 102}, {16, 16, 102}, {-16, 16, 102}}, {0, 0, -1},
-                          "textures/test/wall"});
-    Bsp b = m.build();
+    Bsp b = roomUnderPanel(102);
     const std::vector<glm::vec3> corners = {glm::vec3(0, 0, 100), glm::vec3(8, 0, 100), glm::vec3(8, 4, 100)};
     const size_t soup = addRoomTriangles(b, SurfaceTriangles, kLightmapByVertex, corners, {{0, 0, 1}}, {0, 2, 1});
     LitMap lit = lightMap(writeMap(t.path(), "inhibit_area", b), "-areavertex");
-    const glm::vec3 light(0, 0, 200);
     const float w[3] = {11.0f / 18.0f, 7.0f / 36.0f, 7.0f / 36.0f};
     for (int k = 0; k < 3; ++k) {
         // The vertex's sample: the middle of its part of the triangle, 1 up.
         const glm::vec3 at =
             corners[size_t(k)] * w[0] + corners[size_t((k + 1) % 3)] * w[1] + corners[size_t((k + 2) % 3)] * w[2] +
             glm::vec3(0, 0, 1);
-        const glm::vec3 to = light - at;
-        const float d = glm::length(to), expected = 300.0f * 7500.0f * (to.z / d) / (d * d);
+        const float expected = directFromAbove(at);
         const float got = lit.run.vertexes.light[size_t(lit.run.bsp.surfaces[soup].firstVert + k)].x;
         EXPECT_NEAR(got, expected, 0.01f * expected) << "vertex " << k;
     }
