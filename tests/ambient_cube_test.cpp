@@ -17,6 +17,8 @@
 #include "hdr/hdr_files.h"
 #include "light_grid.h"
 #include "support/box_map.h"
+#include "grid_encode.h"
+#include "light_files.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
 

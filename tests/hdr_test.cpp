@@ -12,6 +12,7 @@
 #include "hdr/hdr_files.h"
 #include "hdr/rgbe.h"
 #include "support/box_map.h"
+#include "light_files.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
 

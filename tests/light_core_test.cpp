@@ -15,7 +15,7 @@
 #include "light_options.h"
 #include "light_dirt.h"
 #include "light_trace.h"
-#include "luxel_locator.h"
+#include "support/luxel_locator.h"
 #include "support/box_map.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"

@@ -10,9 +10,10 @@
 
 #include "bsp/bsp_file.h"
 #include "image/tga_write.h"
+#include "directions.h"
 #include "light_bounce.h"
 #include "light_trace.h"
-#include "luxel_locator.h"
+#include "support/luxel_locator.h"
 #include "radiosity_transfers.h"
 #include "support/box_map.h"
 #include "support/light_probe.h"

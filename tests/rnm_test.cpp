@@ -22,6 +22,7 @@
 #include "rnm_basis.h"
 #include "ssbump.h"
 #include "support/box_map.h"
+#include "light_files.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
 

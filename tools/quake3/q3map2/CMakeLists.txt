@@ -1,19 +1,81 @@
-# The light stage as a library (so tests can drive it in-process) and the
-# thin q3map2 executable.
+# The q3map2 stages, one library per stage folder. A library's include
+# directory is its own folder, and it sees only the headers of the libraries
+# it links, so the links below are the allowed dependencies: a header used
+# from a folder that may not depend on it does not compile.
+#
+#   settings   the options and keys every stage reads, declared once
+#   inputs     BSP, .srf, entities, shaders and images through the VFS
+#   sampling   direction sets, tangent frames, form factors, the RNM basis
+#   sources    light sources from entities and shaders, their envelopes
+#   model      one light at one receiver, what reaches a box, shadow rays,
+#              the light tree and its cuts
+#   surfaces   surface settings, raw lightmaps and luxel placement, the
+#              float stores, supersampling and filters, vertex samples
+#   grid       the light grid and its ambient cubes
+#   radiosity  patches, transfers, the solution, gathering
+#   output     finishing terms, encoders, the files a run writes
+#   (this folder) the light stage itself in q3map2's file roles
+#   bsp, preview, utilities: the other stages
+function(q3_stage_library name dir)
+  cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
+  list(TRANSFORM L_SOURCES PREPEND ${dir}/)
+  add_library(${name} STATIC ${L_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  target_link_libraries(${name} PUBLIC ${L_LINKS})
+endfunction()
+
+q3_stage_library(q3l_settings settings
+  SOURCES light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
+  LINKS q3bsp q3shaders q3trace)
+q3_stage_library(q3l_inputs inputs
+  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp
+  LINKS q3l_settings q3bsp q3shaders q3image q3vfs)
+q3_stage_library(q3l_sampling sampling
+  SOURCES directions.cpp tangent_frames.cpp form_factor.cpp rnm_basis.cpp
+  LINKS q3common glm::glm)
+q3_stage_library(q3l_sources sources
+  SOURCES entity_lights.cpp surface_lights.cpp light_falloff.cpp light_envelopes.cpp
+  LINKS q3l_inputs q3l_sampling q3bsp)
+q3_stage_library(q3l_model model
+  SOURCES illuminator.cpp point_contributions.cpp light_cuts.cpp light_tree.cpp light_reach_index.cpp
+  LINKS q3l_sources q3l_sampling q3trace)
+q3_stage_library(q3l_surfaces surfaces
+  SOURCES surface_settings.cpp light_phong.cpp raw_lightmap.cpp luxel_mapping.cpp
+          adaptive_samples.cpp light_filter.cpp vertex_samples.cpp
+  LINKS q3l_model q3l_inputs)
+q3_stage_library(q3l_grid grid
+  SOURCES light_grid.cpp
+  LINKS q3l_model q3threads)
+q3_stage_library(q3l_radiosity radiosity
+  SOURCES radiosity_patches.cpp radiosity_transfers.cpp radiosity_solver.cpp radiosity_gather.cpp
+  LINKS q3l_surfaces q3l_sampling q3threads)
+q3_stage_library(q3l_output output
+  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp
+          vertex_colors.cpp grid_encode.cpp light_files.cpp
+  LINKS q3l_surfaces q3l_grid q3hdr q3image)
+
+# The light stage: q3map2's file roles (light.cpp the pass order,
+# light_ydnar.cpp illumination of luxels and vertexes, lightmaps_ydnar.cpp
+# layout and storage, light_bounce.cpp bounced light, light_trace.cpp the
+# trace scene) and its command.
 add_library(q3light STATIC
-  command_line.cpp light_options.cpp world_settings.cpp map_paths.cpp fixaas.cpp shader_usage.cpp info.cpp upstream.cpp
-  light_inputs.cpp light_trace.cpp light.cpp color_convert.cpp surface_settings.cpp rnm_basis.cpp light_envelopes.cpp form_factor.cpp
-  surface_lights.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_grid.cpp light_point_contributions.cpp light_tree.cpp light_reach_index.cpp light_cuts.cpp light_dirt.cpp luxel_lighting.cpp adaptive_samples.cpp
-  light_vertex.cpp light_finish.cpp luxel_locator.cpp light_bounce.cpp radiosity_patches.cpp radiosity_transfers.cpp
-  radiosity_solver.cpp radiosity_gather.cpp light_falloff.cpp light_phong.cpp light_floodlight.cpp sample_cone.cpp light_filter.cpp
-  bsp.cpp bsp_options.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp
-  bsp_tree_build.cpp preview.cpp ssbump.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp)
+  light.cpp light_main.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_bounce.cpp light_trace.cpp)
 target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3light PUBLIC q3bsp q3map q3shaders q3image q3trace q3threads q3hdr q3net PkgConfig::STB)
-target_compile_definitions(q3light PUBLIC Q3LIGHT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(q3light PUBLIC q3l_output q3l_radiosity q3l_grid q3l_surfaces q3l_utilities q3threads q3net)
+
+q3_stage_library(q3l_bspstage bsp
+  SOURCES bsp.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp bsp_tree_build.cpp
+  LINKS q3l_inputs q3map q3shaders q3image)
+q3_stage_library(q3l_preview preview
+  SOURCES preview.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp
+  LINKS q3l_inputs q3l_sampling q3trace q3image q3hdr q3threads PkgConfig::STB)
+q3_stage_library(q3l_utilities utilities
+  SOURCES info.cpp fixaas.cpp ssbump.cpp upstream.cpp
+  LINKS q3l_inputs q3l_sampling q3threads q3image)
 
 add_executable(q3map2 main.cpp)
-target_link_libraries(q3map2 PRIVATE q3light)
+target_compile_definitions(q3map2 PRIVATE Q3LIGHT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(q3map2 PRIVATE q3light q3l_bspstage q3l_preview q3l_utilities)
 if(Q3L_WITH_JEMALLOC)
   target_sources(q3map2 PRIVATE allocator_settings.cpp)
   target_link_libraries(q3map2 PRIVATE PkgConfig::JEMALLOC)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/strings.h"
+#include "directions.h"
 #include "radiosity_gather.h"
 #include "radiosity_transfers.h"
 
@@ -25,20 +26,7 @@ std::optional<BounceSettings> BounceSettings::from(const LightOptions& opt) {
 
 GridBounceSample BouncedLight::atPoint(const glm::vec3& point, const LightmapLayout& layout, const Bsp& bsp,
                                 const TraceScene& scene) const {
-    static const std::vector<glm::vec3> directions = [] {
-        // 162 directions over the sphere (two hemispheres of 81).
-        std::vector<glm::vec3> d = cosineHemisphere(81);
-        std::vector<glm::vec3> all;
-        for (const glm::vec3& v : d) {
-            // Re-spread the cosine-weighted pattern uniformly: z = 1 - u.
-            float r = std::sqrt(v.x * v.x + v.y * v.y);
-            float z = 1 - r * r;
-            float s = std::sqrt(std::max(0.0f, 1 - z * z)) / std::max(r, 1e-6f);
-            all.push_back({v.x * s, v.y * s, z});
-            all.push_back({-v.x * s, v.y * s, -z});
-        }
-        return all;
-    }();
+    const std::vector<glm::vec3>& directions = uniformSphere162();
     GridBounceSample out;
     out.mean = gatherAtPoint(set, exitance, layout, bsp, scene, directions, point, &out.cube);
     return out;

@@ -1,259 +1,166 @@
+// Illumination of luxels and vertexes (q3map2's light_ydnar roles): the
+// direct light of every light source on each raw lightmap's luxels, with
+// supersampling, adaptive refinement and the per-light filter, and on the
+// vertexes of vertex-lit surfaces.
 #include "light_ydnar.h"
 
-#include "form_factor.h"
-#include "rnm_basis.h"
+#include <atomic>
+
+#include "adaptive_samples.h"
+#include "luxel_mapping.h"
+#include "vertex_samples.h"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
-#include <glm/geometric.hpp>
-#include <glm/vector_relational.hpp>
+#include <glm/common.hpp>
+
+#include "light_filter.h"
 
 namespace q3 {
 
 namespace {
 
-float distanceToBox(const glm::vec3& p, const glm::vec3& mins, const glm::vec3& maxs) {
-    glm::vec3 d = glm::max(glm::max(mins - p, p - maxs), glm::vec3(0));
-    return glm::length(d);
+float maxDiff(const glm::vec3& a, const glm::vec3& b) {
+    glm::vec3 d = glm::abs(a - b);
+    return std::max({d.x, d.y, d.z});
+}
+
+// Lights `count` sub-samples per luxel on an n x n grid inside the luxel and
+// returns their averages; luxels where no sub-sample maps keep `fallback`.
+void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
+                 const std::vector<size_t>& luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
+    std::vector<SurfaceSample> subs;
+    std::vector<size_t> owner;
+    std::vector<uint32_t> perLuxel(luxels.size(), 0);
+    for (size_t k = 0; k < luxels.size(); ++k) {
+        size_t i = luxels[k];
+        int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+        for (int sy = 0; sy < n; ++sy)
+            for (int sx = 0; sx < n; ++sx) {
+                float fx = float(x) + (float(sx) + 0.5f) / float(n) - 0.5f;
+                float fy = float(y) + (float(sy) + 0.5f) / float(n) - 0.5f;
+                SurfaceSample s;
+                if (!subSample(raw, ctx.bsp, ctx.tree, int(i), fx, fy, s) || s.cluster < 0) {
+                    if (darkOutside) ++perLuxel[k];  // counts as black
+                    continue;
+                }
+                subs.push_back(s);
+                owner.push_back(k);
+                ++perLuxel[k];
+            }
+    }
+    std::vector<SampleLight> lit(subs.size());
+    ctx.illum.illuminate(subs, raw.flags, lights, lit);
+    std::vector<SampleLight> sum(luxels.size());
+    for (size_t j = 0; j < subs.size(); ++j) sum[owner[j]] += lit[j];
+    for (size_t k = 0; k < luxels.size(); ++k)
+        if (perLuxel[k] != 0) result[luxels[k]] = sum[k] / float(perLuxel[k]);
 }
 
 }  // namespace
 
-void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up) {
-    right = std::fabs(n.z) > 0.999f ? glm::vec3(n.z > 0 ? 1 : -1, 0, 0) : glm::normalize(glm::cross(n, glm::vec3(0, 0, 1)));
-    up = glm::normalize(glm::cross(right, n));
-}
+void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx) {
+    const LightOptions& opt = ctx.opt;
+    store.resize(raw.width, raw.height, opt.deluxe, raw.flags.bumped);
+    const bool directional = store.directional();
+    const size_t n = raw.luxelCount();
+    std::vector<uint32_t> lights;
+    if (!raw.clusters.empty() && !raw.collisionOnly)
+        lights = ctx.illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
 
-Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
-                         const LightOptions& opt)
-    : scene_(scene), tree_(tree), lights_(lights), opt_(opt), model_(tree, opt.faster), reach_(lights) {
-    if (opt.lightTree) lightTree_ = LightTree(lights, opt.faster);
-}
+    std::vector<size_t> mapped;
+    for (size_t i = 0; i < n; ++i)
+        if (raw.samples[i].cluster >= 0) mapped.push_back(i);
 
-std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::vec3& maxs,
-                                              const std::vector<int>& clusters) const {
-    std::vector<uint32_t> near, out;
-    reach_.query(mins, maxs, near);
-    for (uint32_t i : near) {
-        const Light& l = lights_[i];
-        if (l.type != LightType::Sun) {
-            if (distanceToBox(l.origin, mins, maxs) >= l.envelope) continue;
-            bool visible = false;
-            for (int c : clusters)
-                if (tree_.clusterVisible(c, l.cluster)) {
-                    visible = true;
-                    break;
+    // Lights of one filter radius, lit together into `out`: refined by
+    // -samples only when unfiltered, then filtered (light_filter.h).
+    auto lightGroup = [&](const std::vector<uint32_t>& group, int radius, std::vector<SampleLight>& out) {
+        const bool refine = opt.samples > 1 && radius == 0;
+        if (opt.superSample > 1) {
+            superSample(raw, ctx, group, mapped, opt.superSample, out, opt.dark);
+            // With -super as well, luxels that differ from a neighbour are
+            // sampled again on a finer grid (all lights of the group).
+            if (refine && !group.empty()) {
+                const float threshold = 4.0f;
+                std::vector<size_t> redo;
+                for (size_t i : mapped) {
+                    int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+                    bool differs = false;
+                    for (int d = 0; d < 4 && !differs; ++d) {
+                        int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
+                        if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+                        size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+                        if (raw.samples[j].cluster < 0) continue;
+                        differs = maxDiff(out[i].color, out[j].color) > threshold;
+                    }
+                    if (differs) redo.push_back(i);
                 }
-            if (!visible) continue;
-            if (l.type == LightType::Area && !areaLightMayReachBox(l, mins, maxs, -1.0f, opt_.faster)) continue;
-        }
-        out.push_back(i);
-    }
-    return out;
-}
-
-SampleBlocks::SampleBlocks(std::span<const SurfaceSample> samples) {
-    size_t count = (samples.size() + kSize - 1) / kSize;
-    mins.assign(count, glm::vec3(1e30f));
-    maxs.assign(count, glm::vec3(-1e30f));
-    for (size_t i = 0; i < samples.size(); ++i) {
-        if (samples[i].cluster < 0) continue;
-        mins[i / kSize] = glm::min(mins[i / kSize], samples[i].origin);
-        maxs[i / kSize] = glm::max(maxs[i / kSize], samples[i].origin);
-    }
-}
-
-void Illuminator::illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
-                             const std::vector<uint32_t>& lights, std::span<SampleLight> out,
-                             const SampleBlocks* blocks, std::vector<uint32_t>* touched,
-                             IlluminateScratch* scratch) const {
-    std::optional<IlluminateScratch> ownScratch;
-    if (!scratch) scratch = &ownScratch.emplace();
-    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors, dists, units, cosines,
-           frames, reachCount, cutBlocks, cutLights, cut] = *scratch;
-    const bool bumped = flags.bumped;
-    if (bumped) {
-        frames.resize(samples.size());
-        for (size_t i = 0; i < samples.size(); ++i) {
-            const glm::vec3& n = samples[i].normal;
-            frames[i] = rnmWorldBasis(n, flags.texS, glm::dot(n, glm::cross(flags.texS, flags.texT)) < 0);
-        }
-    }
-    // Light `c` (after shadows) from arrival k into its sample.
-    auto deposit = [&](size_t k, const glm::vec3& c) {
-        SampleLight& o = out[idx[k]];
-        o.color += c;
-        o.dir += dirs[k];
-        if (bumped) addToBasis(frames[idx[k]], samples[idx[k]].normal, units[k], c, cosines[k], o.basis);
-        if (touched) touched->push_back(idx[k]);
-    };
-    bool trace = !opt_.notrace && flags.receiveShadows;
-    uint64_t traced = 0;
-    std::optional<SampleBlocks> ownBlocks;
-    if (!blocks) blocks = &ownBlocks.emplace(samples);
-    constexpr uint32_t kBlock = SampleBlocks::kSize;
-    const std::vector<glm::vec3>& blockMins = blocks->mins;
-    const std::vector<glm::vec3>& blockMaxs = blocks->maxs;
-    auto blockMayReach = [&](const Light& l, size_t b) {
-        const glm::vec3 &mn = blockMins[b], &mx = blockMaxs[b];
-        if (mn.x > mx.x) return false;  // no lit sample in the run
-        if (l.type == LightType::Sun) return true;
-        if (l.envelope < kWorldEnvelope) {
-            glm::vec3 nearest = glm::clamp(l.origin, mn, mx);
-            glm::vec3 d = l.origin - nearest;
-            if (glm::dot(d, d) >= l.envelope * l.envelope) return false;
-        }
-        // A sample's pushed point lies within 16 units of the sample, so the
-        // form-factor bound holds for the whole run with that margin.
-        if (l.type == LightType::Area) return areaLightMayReachBox(l, mn, mx, 16.0f, opt_.faster);
-        return true;
-    };
-    // Runs of samples that enough of the tree's lights without a falloff
-    // cut-off may reach take the tree's lights through one cut per sample
-    // (after the others are lit); the rest take them one by one. (Lights
-    // with the -fast cut-off reach few luxels each: tracing each costs less
-    // than a cut, measured on oa_ctf2, oa_minia and oa_thor.)
-    bool cuts = false;
-    const std::vector<uint32_t>& position = lightTree_.position();
-    if (!lightTree_.empty() && lights.size() >= kMinCutLights) {
-        size_t held = 0;
-        for (uint32_t li : lights) held += position[li] != ~0u;
-        if (held >= kMinCutLights) {
-            reachCount.assign(blockMins.size(), 0);
-            for (uint32_t li : lights) {
-                if (position[li] == ~0u || lights_[li].fast) continue;
-                for (size_t b = 0; b < blockMins.size(); ++b) reachCount[b] += blockMayReach(lights_[li], b);
-            }
-            cutBlocks.assign(blockMins.size(), 0);
-            for (size_t b = 0; b < blockMins.size(); ++b) {
-                cutBlocks[b] = reachCount[b] >= kMinCutLights;
-                cuts |= cutBlocks[b] != 0;
-            }
-        }
-        if (cuts) {
-            std::vector<uint32_t>& prefix = cutLights.prefix;
-            prefix.assign(lightTree_.order().size() + 1, 0);
-            for (uint32_t li : lights)
-                if (position[li] != ~0u) prefix[position[li] + 1] = 1;
-            for (size_t k = 1; k < prefix.size(); ++k) prefix[k] += prefix[k - 1];
-        }
-    }
-    for (uint32_t li : lights) {
-        const Light& l = lights_[li];
-        const bool cutHere = cuts && position[li] != ~0u;
-        auto skipBlock = [&](size_t b) { return !blockMayReach(l, b) || (cutHere && cutBlocks[b]); };
-        idx.clear();
-        rays.clear();
-        colors.clear();
-        dirs.clear();
-        units.clear();
-        cosines.clear();
-        const float weight = lightGray(l.color);
-        auto keep = [&](uint32_t i, const LightArrival& a) {
-            idx.push_back(i);
-            rays.push_back(a.shadow);
-            colors.push_back(a.color);
-            dirs.push_back(a.dir * (a.add * weight));
-            if (bumped) {
-                units.push_back(a.dir);
-                cosines.push_back(a.cosine);
-            }
-        };
-        LightArrival a;
-        FormFactorQuery q;
-        if (l.type == LightType::Area && !opt_.faster) {
-            // Form factors in batches: reach, then all factors, then finish.
-            cand.clear();
-            points.clear();
-            normals.clear();
-            toLight.clear();
-            dists.clear();
-            for (uint32_t i = 0; i < samples.size(); ++i) {
-                if (i % kBlock == 0 && skipBlock(i / kBlock)) {
-                    i += kBlock - 1;
-                    continue;
+                if (!redo.empty()) {
+                    std::vector<SampleLight> refined = out;
+                    superSample(raw, ctx, group, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
+                    out.swap(refined);
                 }
-                const SurfaceSample& s = samples[i];
-                if (s.cluster < 0 || !model_.areaQuery(l, surfaceReceiver(s, flags), q)) continue;
-                cand.push_back(i);
-                points.push_back(q.point);
-                normals.push_back(q.normal);
-                toLight.push_back(q.dir);
-                dists.push_back(q.dist);
             }
-            factors.resize(cand.size());
-            pointToPolygonFormFactors(points, normals, l.winding, factors);
-            for (size_t k = 0; k < cand.size(); ++k) {
-                q.point = points[k];
-                q.normal = normals[k];
-                q.dir = toLight[k];
-                q.dist = dists[k];
-                if (model_.finishArea(l, surfaceReceiver(samples[cand[k]], flags), q, factors[k], a)) keep(cand[k], a);
-            }
+        } else if (refine) {
+            illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, group, opt.samples, out);
         } else {
-            for (uint32_t i = 0; i < samples.size(); ++i) {
-                if (i % kBlock == 0 && skipBlock(i / kBlock)) {
-                    i += kBlock - 1;
-                    continue;
-                }
-                const SurfaceSample& s = samples[i];
-                if (s.cluster < 0) continue;
-                if (model_.reachAt<true>(l, surfaceReceiver(s, flags), a, q) == Reach::Arrives) keep(i, a);
+            ctx.illum.illuminate(raw.samples, raw.flags, group, out);
+        }
+        filterLight(raw, radius, out);
+    };
+    std::vector<SampleLight> lit(n);
+    {
+        // Group the lights by filter radius (light order kept within a group).
+        std::vector<std::pair<int, std::vector<uint32_t>>> groups;
+        for (uint32_t li : lights) {
+            int r = luxelFilterRadius(raw, ctx.illum.lights()[li], opt);
+            auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == r; });
+            if (g == groups.end()) groups.push_back({r, {li}});
+            else g->second.push_back(li);
+        }
+        std::sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        if (groups.size() <= 1) {
+            // One group (the usual case): lit in place.
+            lightGroup(lights, groups.empty() ? 0 : groups.front().first, lit);
+        } else {
+            std::vector<SampleLight> part(n);
+            for (const auto& [radius, group] : groups) {
+                std::fill(part.begin(), part.end(), SampleLight{});
+                lightGroup(group, radius, part);
+                for (size_t i : mapped) lit[i] += part[i];
             }
         }
-        if (idx.empty()) continue;
-        bool isSun = l.type == LightType::Sun;
-        if (!trace || (isSun && flags.forceSunlight)) {
-            for (size_t k = 0; k < idx.size(); ++k) deposit(k, colors[k]);
-            continue;
-        }
-        traced += idx.size();
-        if (!isSun && !scene_.hasSpecial()) {
-            occ.resize(rays.size());
-            scene_.occludedBatch(rays, occ);
-            for (size_t k = 0; k < idx.size(); ++k)
-                if (!occ[k]) deposit(k, colors[k]);
-            continue;
-        }
-        trans.resize(rays.size());
-        // A sun's rays reach any sky, not only the sky shader that declares
-        // the sun (q3map2's rule: a map with two skies gets both suns
-        // through each).
-        if (isSun) scene_.toSkyBatch(rays, -1, trans);
-        else scene_.transmissionBatch(rays, trans);
-        for (size_t k = 0; k < idx.size(); ++k)
-            if (!trans[k].blocked()) deposit(k, colors[k] * trans[k].color);
     }
-    rays_.fetch_add(traced, std::memory_order_relaxed);
-    if (!cuts) return;
 
-    // A sample's cut starts from the one before it (its neighbour on the
-    // lightmap row), in chains of up to 16 samples.
-    constexpr uint32_t kChain = 16;
-    uint32_t last = ~0u;
-    for (uint32_t i = 0; i < samples.size(); ++i) {
-        if (i % kBlock == 0 && !cutBlocks[i / kBlock]) {
-            i += kBlock - 1;
-            continue;
-        }
-        const SurfaceSample& s = samples[i];
-        if (s.cluster < 0) continue;
-        SampleLight& o = out[i];
-        const bool fromLast = last + 1 == i && i % kChain != 0;
-        surfaceCut(s, flags, cutLights, lightGray(o.color), fromLast, cut);
-        last = i;
-        bool gotLight = false;
-        for (const CutEntry& e : cut.entries) {
-            if (!e.gives()) continue;
-            const glm::vec3 c = e.color * e.trans;
-            o.color += c;
-            o.dir += e.dir * lightGray(e.color);
-            if (bumped) addToBasis(frames[i], s.normal, e.dir, c, e.cosine, o.basis);
-            gotLight = true;
-        }
-        if (touched && gotLight) touched->push_back(i);
+    const bool bumped = store.bumped();
+    for (size_t i : mapped) {
+        store.direct[i] = lit[i].color;
+        if (directional) store.dir[i] = lit[i].dir;
+        if (bumped)
+            for (int b = 0; b < 3; ++b) store.basis[size_t(b)][i] = lit[i].basis[b];
     }
+}
+
+void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
+                         const BspTree& tree, const LightOptions& opt, ThreadPool& pool, VertexStore& vertexes,
+                         VertexLightStats* stats) {
+    std::atomic<size_t> lit{0};
+    if (opt.noVertex) return;
+    const bool withBasis = !vertexes.basis[0].empty();
+    const std::vector<std::vector<int>> clusters = surfaceClusters(bsp);
+    pool.forEach(bsp.surfaces.size(), [&](size_t si, unsigned) {
+        const BspSurface& s = bsp.surfaces[si];
+        const SurfaceSettings& ss = settings[si];
+        if (!vertexLightWanted(ss) || ss.lighting != SurfaceLighting::Vertex) return;
+        const std::vector<SampleLight> out =
+            lightSurfaceVertexes(bsp, s, ss, illum, tree, clusters[si], ss.bumped && withBasis, opt.areaVertex);
+        for (int k = 0; k < s.numVerts; ++k) vertexes.direct[size_t(s.firstVert + k)] = out[size_t(k)].color;
+        if (ss.bumped && withBasis)
+            for (int k = 0; k < s.numVerts; ++k)
+                for (size_t b = 0; b < 3; ++b) vertexes.basis[b][size_t(s.firstVert + k)] = out[size_t(k)].basis[b];
+        lit += size_t(s.numVerts);
+    }, 16);
+    if (stats) stats->litVertexes = lit;
 }
 
 }  // namespace q3

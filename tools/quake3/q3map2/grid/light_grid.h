@@ -1,0 +1,67 @@
+// The light grid (lump 15): ambient, directed colour and direction at
+// points of a regular grid over the world model, for lighting entities.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "illuminator.h"
+#include "threads/thread_pool.h"
+
+namespace q3 {
+
+struct GridLayout {
+    glm::vec3 size{64, 64, 128};
+    glm::vec3 mins{0};
+    int bounds[3] = {0, 0, 0};
+    bool sizeChanged = false;  // grew to stay under the point limit
+    size_t points() const { return size_t(bounds[0]) * size_t(bounds[1]) * size_t(bounds[2]); }
+};
+
+inline constexpr size_t kMaxGridPoints = 1048576;
+
+// Cell size from worldspawn "gridsize" (default 64 64 128, at least 8),
+// bounds from the world model, growing the size by 16 units an axis in turn
+// until the grid has at most kMaxGridPoints points.
+GridLayout layoutGrid(const Bsp& bsp, const glm::vec3& requestedSize);
+
+// An ambient cube: the light a surface facing each axis direction receives,
+// in the order +X, -X, +Y, -Y, +Z, -Z (linear, the grid's 0..255 scale).
+using AmbientCube = std::array<glm::vec3, 6>;
+
+// The cube's light for a unit normal: sum over axes of n_axis^2 times the
+// face on n's side of that axis.
+glm::vec3 evaluateCube(const AmbientCube& cube, const glm::vec3& n);
+
+struct GridSample {
+    glm::vec3 ambient{0}, directed{0}, dir{0, 0, 1};
+    bool valid = false;  // false: in solid, stored as all zeros
+    // The cell's ambient cube from the same light: every light's arrival
+    // projected on the six faces, the ambient and minimum light on all six,
+    // bounced light gathered per face. Solid cells take their lit
+    // neighbours' mean (fillSolidCubes); `cubeFilled` says so.
+    AmbientCube cube{};
+    bool cubeFilled = false;
+};
+
+// Bounced light at a grid point: the mean over orientations (added to the
+// lump's ambient) and per cube face.
+struct GridBounceSample {
+    glm::vec3 mean{0};
+    AmbientCube cube{};
+};
+using GridBounce = std::function<GridBounceSample(const glm::vec3&)>;
+
+// Solid cells' cubes from their lit neighbours (the six around them, in
+// passes, up to `passes` cells away); cells with none stay black.
+void fillSolidCubes(const GridLayout& grid, std::vector<GridSample>& samples, int passes = 8);
+
+// Float grid values: what the lump encoder (grid_encode.h) and the HDR sidecars read.
+std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const BspTree& tree,
+                                    const glm::vec3& ambient, const glm::vec3& minGridLight, const LightOptions& opt,
+                                    ThreadPool& pool, Log& log, const GridBounce& bounce = {});
+
+}  // namespace q3

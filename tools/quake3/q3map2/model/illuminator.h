@@ -1,0 +1,146 @@
+// Illumination: how much of each light reaches a surface sample (luxel or
+// vertex) or a point in space (grid), with q3map2's light model, traced
+// through the shared scene. Used by lightmaps, vertex light and the grid.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "bsp/bsp_tree.h"
+#include "light_cuts.h"
+#include "light_reach_index.h"
+#include "light_model.h"
+#include "light_options.h"
+#include "light_sources.h"
+#include "surface_samples.h"
+#include "trace/trace_scene.h"
+
+namespace q3 {
+
+// Bounds of each run of SampleBlocks::kSize consecutive samples, so a light
+// that can reach none of a run (beyond its envelope, or the run wholly
+// behind an emitter) skips it in one test. Computed once per sample set when
+// it is lit light by light.
+struct SampleBlocks {
+    static constexpr uint32_t kSize = 64;
+    std::vector<glm::vec3> mins, maxs;
+    explicit SampleBlocks(std::span<const SurfaceSample> samples);
+};
+
+// Working buffers of Illuminator::illuminate, kept by a caller that lights
+// the same samples many times so they are not allocated on every call.
+struct IlluminateScratch {
+    std::vector<uint32_t> idx;
+    std::vector<Ray> rays;
+    std::vector<glm::vec3> colors, dirs;
+    std::vector<uint8_t> occ;
+    std::vector<Transmission> trans;
+    std::vector<uint32_t> cand;
+    std::vector<glm::vec3> points, normals, toLight;
+    std::vector<float> factors, dists;
+    std::vector<glm::vec3> units;  // bumped samples: unit directions to the light
+    std::vector<float> cosines;    // and the receiver cosine each colour holds
+    std::vector<std::array<glm::vec3, 3>> frames;  // each sample's RNM basis
+    // Per run of samples: how many of the tree's lights may reach it, and
+    // whether it takes them through cuts.
+    std::vector<uint32_t> reachCount;
+    std::vector<uint8_t> cutBlocks;
+    CutCandidates cutLights;
+    CutScratch cut;
+};
+
+class Illuminator {
+public:
+    Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights, const LightOptions& opt);
+
+    // Indices of the lights that may reach samples inside [mins, maxs] in any
+    // of `clusters` (envelope, PVS and plane culling).
+    std::vector<uint32_t> candidates(const glm::vec3& mins, const glm::vec3& maxs, const std::vector<int>& clusters) const;
+
+    // Adds every candidate light's contribution to out[i] for samples[i].
+    // Lights are taken in index order, so results do not depend on threads.
+    // Where many of them held by the light tree may reach a run of samples,
+    // those go through one cut per sample (light_cuts.h) after the others.
+    // `touched` (optional) receives the indices that got light, in order.
+    void illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
+                    const std::vector<uint32_t>& lights, std::span<SampleLight> out,
+                    const SampleBlocks* blocks = nullptr, std::vector<uint32_t>* touched = nullptr,
+                    IlluminateScratch* scratch = nullptr) const;
+
+    // Contributions of every grid light to a point in space (no surface
+    // normal), each with its direction; for the light grid.
+    struct PointContribution {
+        glm::vec3 color, dir;
+    };
+    void pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const;
+    // Buffers a worker reuses from point to point (defined below).
+    struct PointScratch;
+    // The same for up to four points over a light list they share (the
+    // lights their cluster can see), with the area-light form factors taken
+    // four at a time; each point's result does not depend on the others.
+    void pointContributions4(std::span<const glm::vec3> points, std::span<const int> clusters,
+                             const std::vector<uint32_t>& lights, std::span<std::vector<PointContribution>> out,
+                             PointScratch& scratch) const;
+
+    // The hierarchy of the area lights (empty with -nolighttree or none).
+    const LightTree& lightTree() const { return lightTree_; }
+    // The light a point in space gets from the tree's candidate lights
+    // through a cut (light_cuts.h), appended to `out` with directions;
+    // `known` is the luminance it already has from the other lights, which
+    // counts towards the whole its error bound is a fraction of. With
+    // `fromLast` the cut starts from the one the scratch's last point ended
+    // with (a neighbour's, so fewer nodes are visited on the way down).
+    void pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
+                  std::vector<PointContribution>& out, CutScratch& scratch) const;
+
+    // The same for a surface sample; the cut's nodes are left in
+    // scratch.entries (CutEntry::gives() those that light it).
+    void surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
+                    bool fromLast, CutScratch& scratch) const;
+    // Fewest tree-held lights that may reach a run of samples for which
+    // illuminate() takes cuts there. Below a few hundred, tracing each light
+    // (four form factors at a time) is as fast as a cut: measured without
+    // -fast, oa_minia (684 lights) took 15% longer through cuts from 32
+    // lights on, the same from 512; oa_ctf2 (1,148) and oa_thor (36,536)
+    // gain as much from 512 as from 32.
+    static constexpr size_t kMinCutLights = 512;
+
+    uint64_t raysTraced() const { return rays_.load(); }
+    const std::vector<Light>& lights() const { return lights_; }
+
+private:
+    // A grid point's pending light: what arrives and how to trace it.
+    // A light that reaches a point, before its shadow test. The light
+    // model writes straight into these slots (a copy through the stack of
+    // what it has just written costs a store-forwarding stall per light).
+    struct PointPending {
+        LightArrival arrival;
+    };
+    // Shadow tests of `count` pending lights into scratch.trans.
+    void tracePending(const PointPending* pending, size_t count, PointScratch& scratch) const;
+
+public:
+    struct PointScratch {
+        std::vector<PointPending> pendingOf[4];  // per point, the first pendingCount[k] in use
+        size_t pendingCount[4] = {0, 0, 0, 0};
+        std::vector<Transmission> trans, traced;
+        std::vector<Ray> rays;
+        std::vector<size_t> which;
+    };
+
+private:
+    const TraceScene& scene_;
+    const BspTree& tree_;
+    const std::vector<Light>& lights_;
+    const LightOptions& opt_;
+    LightModel model_;
+    LightReachIndex reach_;
+    LightTree lightTree_;
+    mutable std::atomic<uint64_t> rays_{0};
+};
+
+}  // namespace q3

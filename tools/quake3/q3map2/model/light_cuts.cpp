@@ -1,0 +1,346 @@
+// A point's cut through the light tree (light_cuts.h).
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+
+#include "form_factor.h"
+#include "illuminator.h"
+
+namespace q3 {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+// An inner node's light is an estimate anyway: a representative more than
+// five of its radii away is taken as a small disc (area times the cosines
+// over pi d^2, within 4% of the exact factor there).
+bool farEnough(const Light& l, float dist2) { return dist2 > 25.0f * l.radius * l.radius; }
+
+// A point in space (grid cell): the light model's rules for it (PVS box,
+// envelope, the back of a one-sided emitter, the push off the emitter's
+// plane), a differential area facing the light's centre, the shadow ray to
+// that centre.
+struct PointGeometry {
+    const LightTree& tree;
+    glm::vec3 p;
+
+    float bound(const LightTreeNode& n, bool& zero) const { return tree.pointBound(n, p, zero); }
+
+    bool place(const Light& l, bool exact, CutEntry& e) const {
+        if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) return false;
+        const glm::vec3 toLight = l.origin - p;
+        const float dist2 = glm::dot(toLight, toLight);
+        if (dist2 > l.envelope * l.envelope || dist2 <= 0) return false;
+        const float d = glm::dot(p, l.normal) - l.planeDist;
+        if (!l.twoSided && d < -1.0f) return false;
+        const float dist = std::sqrt(dist2);
+        e.dir = toLight / dist;
+        const glm::vec3 q = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
+        const glm::vec3 fromLight = q - l.origin;
+        const float qd2 = glm::dot(fromLight, fromLight);
+        float f = !exact && farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) / (kPi * qd2 * std::sqrt(qd2))
+                                             : pointToPolygonFormFactor(q, e.dir, l.winding);
+        if (f <= 0) {
+            if (f < 0 && l.twoSided) f = -f;
+            else return false;
+        }
+        e.factor = f;
+        e.cosine = 1;
+        e.ray = Ray{};
+        e.ray.origin = p;
+        e.ray.dir = e.dir;
+        e.ray.tmin = 0;
+        e.ray.tmax = dist;
+        return true;
+    }
+    // Exactly the light model's arrival, with its cut-off.
+    bool leaf(const Light& l, CutEntry& e) const {
+        if (!place(l, true, e)) return false;
+        const float add = e.factor * l.add;
+        if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
+        e.color = l.color * add;
+        return true;
+    }
+    bool inner(const Light& l, CutEntry& e) const { return place(l, false, e); }
+};
+
+// A surface sample: a leaf is lit exactly as illuminate() lights it (the
+// light model's area query, form factor and finish); an inner node's
+// representative by the same rules without the falloff cut-off (which is
+// the single light's, not the node's).
+struct SurfaceGeometry {
+    const LightTree& tree;
+    const LightModel& model;
+    const BspTree& bsp;
+    Receiver r;
+
+    float bound(const LightTreeNode& n, bool& zero) const {
+        return tree.surfaceBound(n, r.origin, r.normal, r.twoSided, zero);
+    }
+    bool leaf(const Light& l, CutEntry& e) const {
+        FormFactorQuery q;
+        LightArrival a;
+        if (!model.areaQuery(l, r, q)) return false;
+        const float f = pointToPolygonFormFactor(q.point, q.normal, l.winding);
+        if (!model.finishArea(l, r, q, f, a)) return false;
+        e.factor = a.add;
+        e.color = a.color;
+        e.dir = a.dir;
+        e.cosine = a.cosine;
+        e.ray = a.shadow;
+        return true;
+    }
+    bool inner(const Light& l, CutEntry& e) const {
+        FormFactorQuery q;
+        LightArrival a;
+        if (!model.areaQuery(l, r, q, false)) return false;
+        const glm::vec3 fromLight = q.point - l.origin;
+        const float qd2 = glm::dot(fromLight, fromLight);
+        const float f = farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) * glm::dot(-fromLight, r.normal) /
+                                                (kPi * qd2 * qd2)
+                                          : pointToPolygonFormFactor(q.point, q.normal, l.winding);
+        if (!model.finishArea(l, r, q, f, a, false)) return false;
+        e.factor = a.add / l.add;
+        e.dir = a.dir;
+        e.cosine = a.cosine;
+        e.ray = a.shadow;
+        return true;
+    }
+};
+
+enum class Shadows { None, Occlusion, Transmission };
+
+struct CutContext {
+    const LightTree& tree;
+    const std::vector<Light>& lights;
+    const TraceScene& scene;
+    float nodeEps;
+    Shadows shadows;
+};
+
+bool sameRay(const Ray& a, const Ray& b) {
+    return a.tmax == b.tmax && a.dir == b.dir && a.origin == b.origin;
+}
+
+// The cut itself, for either kind of receiver; leaves the cut's nodes in
+// sc.entries and returns the rays it traced.
+template <class Geometry>
+uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidates& cand, float known, bool fromLast,
+                    CutScratch& sc) {
+    const LightTree& tree = ctx.tree;
+    const float nodeEps = ctx.nodeEps;
+    uint64_t traced = 0;
+    std::vector<CutEntry>& entries = sc.entries;
+    entries.clear();
+
+    // Fills e for node ni; false when the node gives the receiver nothing
+    // (it then leaves the cut). A child whose representative is its
+    // parent's reuses the parent's geometry and shadow ray (a leaf takes
+    // its factor again exactly).
+    auto evaluate = [&](uint32_t ni, const CutEntry* parent, CutEntry& e) -> bool {
+        const LightTreeNode& n = tree.node(ni);
+        e = CutEntry{};
+        e.node = ni;
+        e.leaf = n.leaf();
+        const Light& l = ctx.lights[n.rep];
+        const bool sameRep = parent && tree.node(parent->node).rep == n.rep;
+        if (n.leaf()) {
+            // A leaf is never split: no bound, only its exact light.
+            if (!cand.has(n.first) || !g.leaf(l, e)) return false;
+            if (sameRep && parent->traced && sameRay(parent->ray, e.ray)) {
+                e.trans = parent->trans;
+                e.traced = true;
+            }
+            return true;
+        }
+        if (!cand.any(n)) return false;
+        bool zero = false;
+        e.bound = g.bound(n, zero);
+        if (zero) return false;
+        if (sameRep) {
+            e.factor = parent->factor;
+            e.dir = parent->dir;
+            e.cosine = parent->cosine;
+            e.ray = parent->ray;
+            e.trans = parent->trans;
+            e.traced = parent->traced;
+        } else if (!cand.has(tree.position()[n.rep]) || !g.inner(l, e)) {
+            e.factor = 0;
+        }
+        if (e.factor > 0) {
+            e.color = n.intensity * (e.factor / l.area);
+            // Near a small representative its factor over its area says
+            // more than the node's other lights can give: the estimate is
+            // held to the bound, so a node's error never passes its bound.
+            const float estimate = lightGray(e.color);
+            if (estimate > e.bound) e.color *= e.bound / estimate;
+        }
+        return true;
+    };
+    auto gray = [](const CutEntry& e) { return lightGray(e.color) * (e.traced ? lightGray(e.trans) : 1.0f); };
+
+    // First the cut against the light before shadows, with no rays: the
+    // inner node of the largest bound is split while its bound passes the
+    // error allowed a node. (A node's true light and its estimate both lie
+    // between 0 and its bound.) It starts from the root, or from the last
+    // receiver's cut (every node that cut ended with, those that gave that
+    // receiver nothing included).
+    std::vector<uint32_t>& start = sc.start;
+    start.clear();
+    if (fromLast && !sc.frontier.empty()) start.swap(sc.frontier);
+    else start.push_back(tree.root());
+    sc.frontier.clear();
+    std::vector<uint32_t>& culled = sc.frontier;
+    std::vector<uint32_t>& heap = sc.heap;
+    heap.clear();
+    std::vector<CutEntry>& open = sc.next;
+    open.clear();
+    float total = known;
+    auto byBound = [&](uint32_t a, uint32_t b) { return open[a].bound < open[b].bound; };
+    auto place = [&](const CutEntry& e) {
+        total += lightGray(e.color);
+        if (e.leaf) {
+            entries.push_back(e);
+        } else {
+            open.push_back(e);
+            heap.push_back(uint32_t(open.size() - 1));
+            std::push_heap(heap.begin(), heap.end(), byBound);
+        }
+    };
+    for (uint32_t ni : start) {
+        CutEntry e;
+        if (evaluate(ni, nullptr, e)) place(e);
+        else culled.push_back(ni);
+    }
+    while (!heap.empty() && open[heap.front()].bound > nodeEps * total) {
+        const uint32_t top = heap.front();
+        std::pop_heap(heap.begin(), heap.end(), byBound);
+        heap.pop_back();
+        const CutEntry parent = open[top];
+        total -= lightGray(parent.color);
+        for (uint32_t c : tree.node(parent.node).child) {
+            CutEntry e;
+            if (evaluate(c, &parent, e)) place(e);
+            else culled.push_back(c);
+        }
+    }
+    for (uint32_t h : heap) entries.push_back(open[h]);
+
+    // Then against the shadowed light: trace the cut; split the inner nodes
+    // whose bound passes the error allowed of what got through, trace the
+    // new nodes, again until none passes. traceList traces the listed
+    // entries that give light and have no ray yet.
+    auto traceList = [&](const std::vector<uint32_t>& list) {
+        sc.rays.clear();
+        sc.which.clear();
+        for (uint32_t i : list) {
+            CutEntry& e = entries[i];
+            if (e.traced || e.factor <= 0) continue;
+            if (ctx.shadows == Shadows::None) {
+                e.trans = glm::vec3(1);
+                e.traced = true;
+                continue;
+            }
+            sc.rays.push_back(e.ray);
+            sc.which.push_back(i);
+        }
+        if (sc.rays.empty()) return;
+        if (ctx.shadows == Shadows::Occlusion) {
+            sc.occluded.assign(sc.rays.size(), 0);
+            ctx.scene.occludedBatch(sc.rays, sc.occluded);
+            for (size_t k = 0; k < sc.which.size(); ++k) {
+                entries[sc.which[k]].trans = glm::vec3(sc.occluded[k] ? 0.0f : 1.0f);
+                entries[sc.which[k]].traced = true;
+            }
+        } else {
+            sc.trans.assign(sc.rays.size(), Transmission{});
+            ctx.scene.transmissionBatch(sc.rays, sc.trans);
+            for (size_t k = 0; k < sc.which.size(); ++k) {
+                entries[sc.which[k]].trans = sc.trans[k].color;
+                entries[sc.which[k]].traced = true;
+            }
+        }
+        traced += sc.rays.size();
+    };
+    std::vector<uint32_t>& fresh = sc.fresh;
+    fresh.resize(entries.size());
+    for (uint32_t i = 0; i < entries.size(); ++i) fresh[i] = i;
+    traceList(fresh);
+    float shadowed = known;
+    for (const CutEntry& e : entries) shadowed += gray(e);
+    for (;;) {
+        const float allowed = nodeEps * shadowed;
+        fresh.clear();
+        const size_t count = entries.size();
+        for (size_t i = 0; i < count; ++i) {
+            if (entries[i].leaf || entries[i].bound <= allowed) continue;
+            const CutEntry parent = entries[i];
+            shadowed -= gray(parent);
+            // The first child that gives light takes the parent's place, the
+            // other goes to the end; a parent with neither is left as a leaf
+            // that gives nothing.
+            bool placed = false;
+            uint32_t gaveNothing[2];
+            int nothing = 0;
+            for (uint32_t c : tree.node(parent.node).child) {
+                CutEntry child;
+                if (!evaluate(c, &parent, child)) {
+                    gaveNothing[nothing++] = c;
+                    continue;
+                }
+                if (!placed) {
+                    entries[i] = child;
+                    fresh.push_back(uint32_t(i));
+                    placed = true;
+                } else {
+                    fresh.push_back(uint32_t(entries.size()));
+                    entries.push_back(child);
+                }
+            }
+            if (!placed) {
+                entries[i].leaf = true;
+                entries[i].factor = 0;
+                entries[i].color = glm::vec3(0);
+            } else {
+                // (The cut's nodes must hold every light exactly once: a
+                // parent left in place stands for its children.)
+                for (int k = 0; k < nothing; ++k) culled.push_back(gaveNothing[k]);
+            }
+        }
+        if (fresh.empty()) break;
+        traceList(fresh);
+        for (uint32_t i : fresh) shadowed += gray(entries[i]);
+    }
+    for (const CutEntry& e : entries) sc.frontier.push_back(e.node);
+    return traced;
+}
+
+}  // namespace
+
+void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
+                           std::vector<PointContribution>& out, CutScratch& sc) const {
+    if (lightTree_.empty()) return;
+    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, opt_.lightTreeError),
+                         opt_.notrace ? Shadows::None : Shadows::Transmission};
+    rays_.fetch_add(cutThrough(ctx, PointGeometry{lightTree_, p}, cand, known, fromLast, sc), std::memory_order_relaxed);
+    for (const CutEntry& e : sc.entries)
+        if (e.gives()) out.push_back({e.color * e.trans, e.dir});
+}
+
+void Illuminator::surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
+                             bool fromLast, CutScratch& sc) const {
+    const Receiver r = surfaceReceiver(s, flags);
+    const bool trace = !opt_.notrace && flags.receiveShadows;
+    // Luxels and vertexes take half the grid's error: neighbouring luxels'
+    // differences show on a wall, where the grid is blended between cells
+    // and lights only models.
+    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, 0.5f * opt_.lightTreeError),
+                         !trace ? Shadows::None : scene_.hasSpecial() ? Shadows::Transmission : Shadows::Occlusion};
+    rays_.fetch_add(cutThrough(ctx, SurfaceGeometry{lightTree_, model_, tree_, r}, cand, known, fromLast, sc),
+                    std::memory_order_relaxed);
+}
+
+}  // namespace q3

@@ -1,0 +1,53 @@
+// The finishing pass: what q3map2 adds to light that is not light from a
+// source, applied once after every light pass (direct, and bounce when it
+// runs), in this order, for each mapped luxel:
+//   c = direct + indirect + ambient (+ floodlight)
+//   c = c * dirt                      (-dirty; -dirtdebug stores 255 * dirt instead)
+//   c = max(c, minimum light)         (worldspawn _minlight)
+// then unmapped luxels next to mapped ones take their average (with -dark
+// the ambient counts twice in it and the minimum holds), in up to four
+// rings, and the rest ambient or the minimum. Vertex-lit vertices get
+// max(direct + indirect + ambient, _minvertexlight); vertices of lightmapped
+// surfaces take their lightmap's finished light.
+#pragma once
+
+#include "light_store.h"
+#include "surface_settings.h"
+#include "raw_lightmap.h"
+
+namespace q3 {
+
+struct FinishContext {
+    const TraceScene& scene;  // dirt and floodlight rays
+    const LightOptions& opt;
+    glm::vec3 ambient{0};
+    glm::vec3 minLight{0};
+    const struct Floodlight* floodlight = nullptr;
+    // Keep `direct` and `indirect` after finishing (tests and tools that read
+    // them); otherwise the finished light takes the direct light's memory.
+    bool keepStages = false;
+    bool bounceOnly = false;  // -bounceonly: the indirect light alone
+};
+
+// Fills store.light from store.direct/indirect (and completes store.dir on
+// unmapped luxels). `rawIndex` seeds -dirtmode 1's random rays.
+void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const FinishContext& ctx);
+
+// Fills vertex light: vertex-lit surfaces from their direct light, lightmapped
+// ones sampled from their finished lightmap.
+void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                    const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
+                    const glm::vec3& minVertexLight, const LightOptions& opt);
+
+// q3map2 stores a lightmap of at most 2 x 2 luxels as one colour, the least
+// of each channel over its luxels: every luxel of such a raw lightmap takes
+// it (bumped ones keep their luxels, whose basis light varies).
+void flattenSmallLightmaps(const LightmapLayout& layout, std::vector<LuxelStore>& stores);
+
+// Direct plus indirect light, or with -bounceonly the indirect alone.
+inline glm::vec3 lightToFinish(const LuxelStore& st, size_t i, bool bounceOnly) {
+    if (!bounceOnly) return st.raw(i);
+    return st.indirect.empty() ? glm::vec3(0) : st.indirect[i];
+}
+
+}  // namespace q3

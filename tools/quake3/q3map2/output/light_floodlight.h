@@ -1,0 +1,33 @@
+// Floodlight (-floodlight, worldspawn _floodlight): cheap ambient light
+// that brightens open areas: per sample, the average openness over 64 rays
+// (16 azimuths x 4 elevations within 88 degrees of the normal), each ray
+// counting 1 when it escapes (or meets sky) and hit distance / range when it
+// hits, times the floodlight colour and intensity.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "bsp/entities.h"
+#include "light_options.h"
+#include "surface_samples.h"
+#include "trace/trace_scene.h"
+#include "world_settings.h"
+
+namespace q3 {
+
+struct Floodlight {
+    glm::vec3 color{0.94f, 0.94f, 1.0f};  // normalised so the largest channel is 1
+    float distance = 1024, intensity = 128;
+};
+
+// From -floodlight (`option`) or worldspawn "_floodlight" "r g b distance intensity".
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option);
+
+// The light floodlight adds to each sample (zero for unlit samples).
+std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
+                                            const Floodlight& f);
+
+}  // namespace q3

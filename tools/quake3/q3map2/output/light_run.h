@@ -1,0 +1,30 @@
+// Everything one light run computes: the relit BSP and the float data
+// behind it (the store per raw lightmap, grid and vertex light), what the
+// writers and tests read.
+#pragma once
+
+#include <vector>
+
+#include "common/progress.h"
+#include "light_grid.h"
+#include "raw_lightmap.h"
+#include "stored_lightmaps.h"
+#include "surface_settings.h"
+
+namespace q3 {
+
+struct LightRun {
+    Bsp bsp;
+    std::vector<Entity> entities;
+    std::vector<SurfaceSettings> settings;
+    LightmapLayout layout;
+    std::vector<LuxelStore> stores;
+    StoredLightmaps stored;
+    std::vector<GridSample> grid;
+    VertexStore vertexes;
+    RunSummary summary;
+    bool external_ = false;
+    bool external() const { return external_; }
+};
+
+}  // namespace q3

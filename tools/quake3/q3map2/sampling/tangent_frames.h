@@ -1,0 +1,24 @@
+// The tangent frames that complete a normal. They differ on purpose: each
+// reproduces the frame its q3map2 counterpart builds, so the rays or nudges
+// made with it land where q3map2's do.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace q3 {
+
+// Right-handed unit vectors completing n, right along n x z (x or -x when n
+// is vertical): the frame ray cones about a sample's normal are turned by
+// (dirt, floodlight, radiosity transfers).
+void tangentFrame(const glm::vec3& n, glm::vec3& right, glm::vec3& up);
+
+// q3map2's plane vectors: n's components rotated (so never along n), made
+// perpendicular to it, and their cross product. A plane-less surface's
+// luxels are nudged out of solid along them.
+void planeVectors(const glm::vec3& n, glm::vec3& right, glm::vec3& up);
+
+// A patch sample's tangents: s = normalize(ref x n) with ref z (x for a
+// normal within 26 degrees of z), t = n x s.
+void patchTangents(const glm::vec3& n, glm::vec3& s, glm::vec3& t);
+
+}  // namespace q3

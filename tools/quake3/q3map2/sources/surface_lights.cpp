@@ -1,0 +1,270 @@
+// Lights that shaders create: suns, sky domes and q3map_surfacelight areas.
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <map>
+#include <random>
+
+#include "bsp/patch_mesh.h"
+#include "common/strings.h"
+#include "directions.h"
+#include "light_sources.h"
+
+namespace q3 {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+glm::vec3 normalizeColor(glm::vec3 c) {
+    float m = std::max({c.x, c.y, c.z});
+    return m > 0 ? c / m : glm::vec3(1);
+}
+
+float radiansOf(double degrees) { return float(degrees * 3.14159265358979323846 / 180.0); }
+
+// A sun's direction from its script's degrees, in double precision as q3map2
+// takes it: straight down (elevation 90) is then (6e-17, 0, 1), not the
+// (-4e-8, 0, 1) of single precision, which tilts a ray grazing a wall's
+// plane to the other side of it.
+glm::vec3 sunDirection(double yawDegrees, double elevationDegrees) {
+    const double pi = 3.14159265358979323846;
+    return sphericalDirection(yawDegrees * pi / 180.0, elevationDegrees * pi / 180.0);
+}
+
+}  // namespace
+
+namespace {
+
+// One sun, or `samples` jittered within `deviance` radians, each with an
+// equal share of the light. The jitter is seeded by the caller.
+void addSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec3& color, float photons, float deviance,
+             int samples, std::mt19937& rng, float skyScale) {
+    samples = std::max(1, samples);
+    for (int i = 0; i < samples; ++i) {
+        glm::vec3 dir = direction;
+        if (i > 0 && deviance > 0) dir = jitteredDirection(direction, deviance, rng);
+        Light l;
+        l.type = LightType::Sun;
+        l.normal = glm::normalize(dir);
+        l.origin = l.normal * kWorldEnvelope;
+        l.color = color;
+        l.photons = photons / float(samples) * skyScale;
+        out.push_back(l);
+    }
+}
+
+// q3map2's sky dome: (iterations - 1) * 4 azimuths per elevation ring,
+// rings from half an elevation step up to the top, and one sun straight up.
+void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale) {
+    if (sky.value <= 0 || sky.iterations < 2) return;
+    const int angleSteps = (sky.iterations - 1) * 4;
+    const float eleStep = 90.0f / float(sky.iterations);
+    const float eleMin = eleStep * 0.5f, eleMax = 90.0f - eleStep * 1.5f;
+    const int elevationSteps = int(1 + std::max(0.0f, (eleMax - eleMin) / eleStep));
+    const int numSuns = angleSteps * elevationSteps + 1;
+    const float photons = sky.value / float(numSuns);
+    const float angleStep = radiansOf(360.0f / float(angleSteps)), elevationStep = radiansOf(eleStep);
+    float elevation = radiansOf(eleMin), angle = 0;
+    std::mt19937 unused(0);
+    for (int i = 0; i < elevationSteps; ++i) {
+        for (int j = 0; j < angleSteps; ++j) {
+            addSuns(out, sphericalDirection(angle, elevation), color, photons, 0, 1, unused, skyScale);
+            angle += angleStep;
+        }
+        elevation += elevationStep;
+        angle += angleStep / float(elevationSteps);
+    }
+    addSuns(out, glm::vec3(0, 0, 1), color, photons, 0, 1, unused, skyScale);
+}
+
+using Polygon = std::vector<glm::vec3>;
+
+// Splits `w` by the plane axis = dist into front (>=) and back parts.
+void clipAxial(const Polygon& w, int axis, float dist, Polygon& front, Polygon& back) {
+    const float eps = 0.125f;
+    front.clear();
+    back.clear();
+    for (size_t i = 0; i < w.size(); ++i) {
+        const glm::vec3 &a = w[i], &b = w[(i + 1) % w.size()];
+        float da = a[axis] - dist, db = b[axis] - dist;
+        if (da >= -eps) front.push_back(a);
+        if (da <= eps) back.push_back(a);
+        if ((da > eps && db < -eps) || (da < -eps && db > eps)) {
+            glm::vec3 m = a + (b - a) * (da / (da - db));
+            front.push_back(m);
+            back.push_back(m);
+        }
+    }
+}
+
+float polygonArea(const Polygon& w) {
+    glm::vec3 s(0);
+    for (size_t i = 2; i < w.size(); ++i) s += glm::cross(w[i - 1] - w[0], w[i] - w[0]);
+    return 0.5f * glm::length(s);
+}
+
+struct AreaSource {
+    const ShaderInfo* si;
+    glm::vec3 color;
+    float value;
+    float backsplashFraction, backsplashDistance;
+    int32_t surface;
+    bool twoSided;
+};
+
+void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, const glm::vec3& normalHint,
+              const LightOptions& opt, float subdivide, int depth) {
+    if (w.size() < 3) return;
+    glm::vec3 mins(1e30f), maxs(-1e30f);
+    for (const glm::vec3& p : w) {
+        mins = glm::min(mins, p);
+        maxs = glm::max(maxs, p);
+    }
+    if (depth < 24)
+        for (int axis = 0; axis < 3; ++axis)
+            if (maxs[axis] - mins[axis] > subdivide) {
+                Polygon f, b;
+                clipAxial(w, axis, (maxs[axis] + mins[axis]) * 0.5f, f, b);
+                emitArea(out, src, f, normalHint, opt, subdivide, depth + 1);
+                emitArea(out, src, b, normalHint, opt, subdivide, depth + 1);
+                return;
+            }
+    float area = polygonArea(w);
+    if (area < 1.0f || area > 20000000.0f) return;
+    glm::vec3 n = normalHint;
+    Light l;
+    l.type = LightType::Area;
+    // Store the winding with its right-hand normal along the facing.
+    l.winding = w;
+    if (glm::dot(glm::cross(w[1] - w[0], w[2] - w[0]), n) < 0) std::reverse(l.winding.begin(), l.winding.end());
+    l.photons = src.value * area * kAreaScale * opt.areaScale * opt.scale;
+    l.add = src.value * kFormFactorValueScale * kAreaScale * opt.areaScale * opt.scale;
+    l.color = src.color;
+    l.normal = n;
+    l.origin = (mins + maxs) * 0.5f + n;
+    l.planeDist = glm::dot(l.origin, n);
+    l.area = area;
+    for (const glm::vec3& p : w) l.radius = std::max(l.radius, glm::length(p - l.origin));
+    l.twoSided = src.twoSided;
+    l.emitterSurface = src.surface;
+    l.filterRadius = std::max(0.0f, src.si->lightFilterRadius.value_or(0.0f));
+    out.push_back(l);
+    if (src.backsplashFraction > 0 && !src.si->has(ParmSky)) {
+        Light s = l;
+        s.photons = l.photons * 7.0f * src.backsplashFraction;
+        s.add = l.add * 7.0f * src.backsplashFraction;
+        s.winding.clear();
+        for (auto it = w.rbegin(); it != w.rend(); ++it) s.winding.push_back(*it + n * src.backsplashDistance);
+        if (glm::dot(glm::cross(s.winding[1] - s.winding[0], s.winding[2] - s.winding[0]), -n) < 0)
+            std::reverse(s.winding.begin(), s.winding.end());
+        s.origin = l.origin + n * src.backsplashDistance;
+        s.radius = 0;
+        for (const glm::vec3& p : s.winding) s.radius = std::max(s.radius, glm::length(p - s.origin));
+        s.normal = -n;
+        s.planeDist = glm::dot(s.origin, s.normal);
+        s.twoSided = false;
+        s.emitterSurface = -1;
+        out.push_back(std::move(s));
+    }
+}
+
+glm::vec3 vec(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images) {
+    if (si.lightRGB) return normalizeColor({(*si.lightRGB)[0], (*si.lightRGB)[1], (*si.lightRGB)[2]});
+    for (const std::string& c : si.colorImageCandidates())
+        if (auto img = images.get(c)) return normalizeColor({img->averageColor[0], img->averageColor[1], img->averageColor[2]});
+    return glm::vec3(1);
+}
+
+std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions& opt, Log& log) {
+    std::vector<Light> out;
+    const Bsp& b = in.bsp;
+    bool noShaderSun = !in.entities.empty() && in.entities[0].number("_noshadersun").value_or(0) != 0;
+    std::vector<bool> sunDone(b.shaders.size(), false);
+    size_t areaSurfaces = 0, fromPatches = 0;
+    struct Emitted {
+        size_t surfaces = 0, lights = 0;
+    };
+    std::map<int, Emitted> byShader;  // for the verbose listing, in shader order
+    for (size_t i = 0; i < b.surfaces.size(); ++i) {
+        const BspSurface& s = b.surfaces[i];
+        const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
+        if (!sunDone[size_t(s.shaderNum)] && (!si.suns.empty() || !si.skyLights.empty())) {
+            sunDone[size_t(s.shaderNum)] = true;
+            std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
+            if (!noShaderSun)
+                for (const SunParams& sun : si.suns) {
+                    addSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees), normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
+                            sun.intensity * opt.scale, sun.devianceDegrees * kPi / 180.0f, sun.samples, rng,
+                            opt.skyScale);
+                }
+            glm::vec3 skyColor = shaderLightColor(si, *in.images);
+            for (const SkyLightParams& sky : si.skyLights)
+                addSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
+        }
+        if (si.surfaceLight <= 0) continue;
+        if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
+        if (si.autosprite) {
+            // Sprites (flames, coronas) light like a point light at their centre.
+            glm::vec3 mins(1e30f), maxs(-1e30f);
+            for (int k = 0; k < s.numVerts; ++k) {
+                glm::vec3 p = vec(b.drawVerts[size_t(s.firstVert + k)].xyz);
+                mins = glm::min(mins, p);
+                maxs = glm::max(maxs, p);
+            }
+            Light l;
+            l.type = LightType::Point;
+            l.origin = (mins + maxs) * 0.5f;
+            l.photons = si.surfaceLight * kPointScale * opt.pointScale * opt.scale;
+            l.color = shaderLightColor(si, *in.images);
+            l.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
+            out.push_back(l);
+            continue;
+        }
+        ++areaSurfaces;
+        AreaSource src{&si,
+                       shaderLightColor(si, *in.images),
+                       si.surfaceLight,
+                       si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
+                       si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,
+                       int32_t(i),
+                       si.has(ParmFog) || si.twoSided};
+        float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;
+        auto emitTriangle = [&](const BspDrawVert& a, const BspDrawVert& c, const BspDrawVert& d) {
+            Polygon w = {vec(a.xyz), vec(c.xyz), vec(d.xyz)};
+            glm::vec3 n = vec(a.normal) + vec(c.normal) + vec(d.normal);
+            float l = glm::length(n);
+            if (l < 1e-6f) return;
+            emitArea(out, src, w, n / l, opt, subdivide, 0);
+        };
+        const size_t before = out.size();
+        if (s.surfaceType == SurfacePatch) {
+            PatchMesh pm = tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f);
+            for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
+                emitTriangle(pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]], pm.verts[pm.indexes[k + 2]]);
+        } else {
+            const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+            for (int k = 0; k + 2 < s.numIndexes; k += 3)
+                emitTriangle(v[b.drawIndexes[size_t(s.firstIndex + k)]], v[b.drawIndexes[size_t(s.firstIndex + k + 1)]],
+                             v[b.drawIndexes[size_t(s.firstIndex + k + 2)]]);
+        }
+        if (s.surfaceType == SurfacePatch) fromPatches += out.size() - before;
+        Emitted& e = byShader[s.shaderNum];
+        ++e.surfaces;
+        e.lights += out.size() - before;
+    }
+    log.verbose(format("%zu surfaces emit area light (%zu of the area lights from patches)", areaSurfaces, fromPatches));
+    for (const auto& [shader, e] : byShader) {
+        const ShaderInfo& si = in.surfaceShaders[size_t(shader)];
+        log.verbose(format("  %s: surfacelight %g, %zu surfaces, %zu area lights (%s:%d)", si.name.c_str(),
+                           double(si.surfaceLight), e.surfaces, e.lights, si.file.c_str(), si.line));
+    }
+    return out;
+}
+
+}  // namespace q3

@@ -1,0 +1,233 @@
+#include "luxel_mapping.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "tangent_frames.h"
+
+namespace q3 {
+
+namespace {
+
+glm::vec3 gv(const Vec3f& v) { return {v.x, v.y, v.z}; }
+
+}  // namespace
+
+namespace {
+
+// Barycentric coordinates of p in the 2D triangle, and how far outside it
+// p lies (0 when inside), in luxels.
+bool barycentric(const LightmapTriangle& t, const glm::vec2& p, float& l0, float& l1, float& l2, float& outside) {
+    glm::vec2 e1 = t.p[1] - t.p[0], e2 = t.p[2] - t.p[0], d = p - t.p[0];
+    float det = e1.x * e2.y - e1.y * e2.x;
+    if (std::fabs(det) < 1e-8f) return false;
+    l1 = (d.x * e2.y - d.y * e2.x) / det;
+    l2 = (e1.x * d.y - e1.y * d.x) / det;
+    l0 = 1 - l1 - l2;
+    outside = 0;
+    const glm::vec2* P = t.p;
+    float ls[3] = {l0, l1, l2};
+    for (int k = 0; k < 3; ++k) {
+        if (ls[k] >= 0) continue;
+        // Distance to the edge opposite vertex k: the barycentric coordinate
+        // times the height of the triangle over that edge.
+        glm::vec2 a = P[(k + 1) % 3], b = P[(k + 2) % 3];
+        float len = glm::length(b - a);
+        if (len < 1e-6f) continue;
+        float height = std::fabs(det) / len;
+        outside = std::max(outside, -ls[k] * height);
+    }
+    return true;
+}
+
+void fromTriangle(const LightmapTriangle& t, float l0, float l1, float l2, glm::vec3& pos, glm::vec3& normal) {
+    pos = t.w[0] * l0 + t.w[1] * l1 + t.w[2] * l2;
+    float c0 = std::max(0.0f, l0), c1 = std::max(0.0f, l1), c2 = std::max(0.0f, l2), s = c0 + c1 + c2;
+    if (s <= 0) s = c0 = 1;
+    glm::vec3 n = (t.n[0] * c0 + t.n[1] * c1 + t.n[2] * c2) / s;
+    float l = glm::length(n);
+    normal = l > 1e-6f ? n / l : glm::vec3(0, 0, 1);
+}
+
+// Moves a sample out of solid, as q3map2 does: as placed, then (unless
+// `nudge` is off: q3map2's -dark leaves a luxel in solid dark) nudged half
+// of `luxelSize` each way along sDir and tDir, then at `lastResort`.
+int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastResort, const glm::vec3& sDir,
+                const glm::vec3& tDir, float luxelSize, bool nudge) {
+    float p[3] = {origin.x, origin.y, origin.z};
+    int c = tree.clusterForPoint(p, 0.125f);
+    if (c >= 0 || !nudge) return c;
+    static const float nudges[8][2] = {{-0.5f, 0}, {0.5f, 0}, {0, 0.5f}, {0, -0.5f},
+                                       {-0.5f, 0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, -0.5f}};
+    for (const auto& n : nudges) {
+        glm::vec3 o = origin + (sDir * n[0] + tDir * n[1]) * luxelSize;
+        float q[3] = {o.x, o.y, o.z};
+        c = tree.clusterForPoint(q, 0.125f);
+        if (c >= 0) {
+            origin = o;
+            return c;
+        }
+    }
+    float q[3] = {lastResort.x, lastResort.y, lastResort.z};
+    c = tree.clusterForPoint(q, 0.125f);
+    if (c >= 0) origin = lastResort;
+    return c;
+}
+
+glm::vec3 axisDir(int axis) {
+    glm::vec3 d(0);
+    d[axis] = 1;
+    return d;
+}
+
+}  // namespace
+
+bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
+               SurfaceSample& out) {
+    glm::vec3 pos, normal, sDir, tDir, facing = raw.planeNormal;
+    if (raw.patch) {
+        const BspSurface& s = bsp.surfaces[raw.surfaces.front()];
+        float u = raw.width > 1 ? fx / float(raw.width - 1) : 0, v = raw.height > 1 ? fy / float(raw.height - 1) : 0;
+        BspDrawVert dv = evaluatePatch(&bsp.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, u, v);
+        pos = gv(dv.xyz);
+        normal = gv(dv.normal);
+        if (glm::length(normal) < 0.5f) normal = glm::vec3(0, 0, 1);
+        patchTangents(normal, sDir, tDir);
+    } else {
+        int ti = raw.luxelTri[size_t(luxel)];
+        if (ti < 0) return false;
+        const LightmapTriangle& t = raw.tris[size_t(ti)];
+        float l0, l1, l2, outside;
+        if (!barycentric(t, {fx, fy}, l0, l1, l2, outside)) return false;
+        fromTriangle(t, l0, l1, l2, pos, normal);
+        if (!raw.cornerNormals.empty()) {
+            const glm::vec3 sum = raw.cornerNormals[size_t(luxel)];
+            if (glm::length(sum) > 1e-6f) normal = glm::normalize(sum);
+        }
+        if (raw.planeless) {
+            planeVectors(t.plane, sDir, tDir);
+            facing = t.plane;
+        } else {
+            sDir = axisDir(raw.sAxis);
+            tDir = axisDir(raw.tAxis);
+        }
+    }
+    out.normal = normal;
+    // q3map2 pushes a planar surface's sample off the plane along the
+    // projection axis (towards the side the plane faces), a patch's along
+    // its normal; the last resort out of solid is the point pushed along
+    // the shading normal.
+    glm::vec3 push = normal;
+    if (!raw.patch) {
+        push = axisDir(raw.axis);
+        if (facing[raw.axis] < 0) push = -push;
+    }
+    out.origin = pos + push * raw.sampleOffset;
+    // The nudges out of solid are half a luxel on a planar surface, half a
+    // unit on a patch or a plane-less surface (q3map2 steps along unit
+    // tangents there).
+    out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir,
+                              raw.patch || raw.planeless ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid);
+    return true;
+}
+
+void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
+    size_t n = raw.luxelCount();
+    raw.samples.assign(n, SurfaceSample{});
+    raw.luxelTri.assign(n, -1);
+    std::vector<float> best(raw.patch ? 0 : n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
+    if (!raw.patch) {
+        std::vector<uint8_t> inside(n, 0);
+        for (size_t ti = 0; ti < raw.tris.size(); ++ti) {
+            const LightmapTriangle& t = raw.tris[ti];
+            float minx = std::min({t.p[0].x, t.p[1].x, t.p[2].x}), maxx = std::max({t.p[0].x, t.p[1].x, t.p[2].x});
+            float miny = std::min({t.p[0].y, t.p[1].y, t.p[2].y}), maxy = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
+            int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(raw.width - 1, int(std::ceil(maxx)) + 1);
+            int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(raw.height - 1, int(std::ceil(maxy)) + 1);
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) {
+                    float l0, l1, l2, outside;
+                    if (!barycentric(t, {float(x), float(y)}, l0, l1, l2, outside)) continue;
+                    size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                    bool in = outside <= 1e-4f;
+                    if (inside[i] && !in) continue;
+                    if ((in && !inside[i]) || outside < best[i]) {
+                        best[i] = outside;
+                        inside[i] = in;
+                        raw.luxelTri[i] = int32_t(ti);
+                    }
+                }
+        }
+        if (raw.planeless) {
+            // q3map2 places a plane-less surface's luxel with a triangle
+            // corner in it from the first such triangle (in index order),
+            // and takes the corners' normals together for its normal.
+            std::vector<uint8_t> claimed(n, 0);
+            raw.cornerNormals.assign(n, glm::vec3(0));
+            for (size_t ti = 0; ti < raw.tris.size(); ++ti)
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec2& c = raw.tris[ti].p[k];
+                    const int x = int(std::floor(c.x + 0.5f)), y = int(std::floor(c.y + 0.5f));
+                    if (x < 0 || y < 0 || x >= raw.width || y >= raw.height) continue;
+                    const size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                    raw.cornerNormals[i] += raw.tris[ti].n[k];
+                    if (claimed[i]) continue;
+                    claimed[i] = 1;
+                    raw.luxelTri[i] = int32_t(ti);
+                    best[i] = 0;
+                }
+        }
+    }
+    for (int y = 0; y < raw.height; ++y)
+        for (int x = 0; x < raw.width; ++x) {
+            size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+            if (!raw.patch && raw.luxelTri[i] < 0) continue;
+            SurfaceSample s;
+            if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s)) continue;
+            raw.samples[i] = s;
+            if (raw.patch) raw.luxelTri[i] = 0;
+        }
+    if (!raw.patch) {
+        // Luxels the surface touches (centre within half a luxel) are
+        // mapped whatever their sample; the ring beyond them only next to a
+        // touched luxel whose sample is out of solid, as q3map2 fills it
+        // from such neighbours. A sliver in solid (a pad's side sunk into
+        // the floor) so gets no light from a sample placed off its face.
+        constexpr float kTouched = 0.5f + 1e-3f;
+        std::vector<size_t> drop;
+        for (int y = 0; y < raw.height; ++y)
+            for (int x = 0; x < raw.width; ++x) {
+                size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                if (raw.luxelTri[i] < 0 || best[i] <= kTouched) continue;
+                bool fed = false;
+                for (int dy = -1; dy <= 1 && !fed; ++dy)
+                    for (int dx = -1; dx <= 1 && !fed; ++dx) {
+                        int nx = x + dx, ny = y + dy;
+                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= raw.width || ny >= raw.height) continue;
+                        size_t j = size_t(ny) * size_t(raw.width) + size_t(nx);
+                        fed = raw.luxelTri[j] >= 0 && best[j] <= kTouched && raw.samples[j].cluster >= 0;
+                    }
+                if (!fed) drop.push_back(i);
+            }
+        for (size_t i : drop) {
+            raw.luxelTri[i] = -1;
+            raw.samples[i] = SurfaceSample{};
+        }
+    }
+    raw.mins = glm::vec3(1e30f);
+    raw.maxs = glm::vec3(-1e30f);
+    raw.clusters.clear();
+    for (const SurfaceSample& s : raw.samples) {
+        if (s.cluster < 0) continue;
+        raw.mins = glm::min(raw.mins, s.origin);
+        raw.maxs = glm::max(raw.maxs, s.origin);
+        raw.clusters.push_back(s.cluster);
+    }
+    std::sort(raw.clusters.begin(), raw.clusters.end());
+    raw.clusters.erase(std::unique(raw.clusters.begin(), raw.clusters.end()), raw.clusters.end());
+}
+
+}  // namespace q3

@@ -1,0 +1,172 @@
+#include "surface_settings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "bsp/srf_file.h"
+#include "common/strings.h"
+#include "bump_sources.h"
+
+namespace q3 {
+
+int dominantAxis(const glm::vec3& n) {
+    // q3map2's order within a 0.0001 tolerance: z, then x, then y (a wall
+    // at 45 degrees between x and y is projected along x).
+    const float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z), e = 0.0001f;
+    if (az > ax - e && az > ay - e) return 2;
+    if (ax > ay - e && ax > az - e) return 0;
+    return 1;
+}
+
+SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noLightmaps) {
+    if (s.surfaceType == SurfaceFlare || s.surfaceType == SurfaceBad) return SurfaceLighting::None;
+    if (s.surfaceType == SurfaceTriangles || s.surfaceType == SurfaceFoliage) return SurfaceLighting::Vertex;
+    if (si.has(ParmNoLightmap) || si.has(ParmPointLight) || noLightmaps) return SurfaceLighting::Vertex;
+    return SurfaceLighting::Lightmap;
+}
+
+namespace {
+
+std::optional<double> firstNumber(const Entity& e, std::initializer_list<const char*> keys) {
+    for (const char* k : keys)
+        if (auto v = e.number(k)) return v;
+    return std::nullopt;
+}
+
+glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
+    glm::vec3 n(0);
+    if (s.surfaceType == SurfacePlanar && s.numIndexes >= 3) {
+        // The plane of the first non-degenerate triangle.
+        const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+            const Vec3f& a = v[b.drawIndexes[size_t(s.firstIndex + k)]].xyz;
+            const Vec3f& c = v[b.drawIndexes[size_t(s.firstIndex + k + 1)]].xyz;
+            const Vec3f& d = v[b.drawIndexes[size_t(s.firstIndex + k + 2)]].xyz;
+            glm::vec3 e1(c.x - a.x, c.y - a.y, c.z - a.z), e2(d.x - a.x, d.y - a.y, d.z - a.z);
+            glm::vec3 cr = glm::cross(e1, e2);
+            if (glm::length(cr) > 1e-3f) {
+                n = glm::normalize(cr);
+                // Winding order varies; agree with the vertex normals.
+                const Vec3f& vn = v[b.drawIndexes[size_t(s.firstIndex + k)]].normal;
+                if (glm::dot(n, glm::vec3(vn.x, vn.y, vn.z)) < 0) n = -n;
+                return n;
+            }
+        }
+    }
+    for (int i = 0; i < s.numVerts; ++i) {
+        const Vec3f& vn = b.drawVerts[size_t(s.firstVert + i)].normal;
+        n += glm::vec3(vn.x, vn.y, vn.z);
+    }
+    float l = glm::length(n);
+    return l > 1e-6f ? n / l : glm::vec3(0, 0, 1);
+}
+
+}  // namespace
+
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt,
+                                                   double worldSampleSize, Log& log) {
+    const Bsp& b = in.bsp;
+    std::vector<SurfaceSettings> out(b.surfaces.size());
+    // Model -> entity.
+    std::vector<int> modelEntity(b.models.size(), 0);
+    for (size_t e = 0; e < in.entities.size(); ++e) {
+        std::string m = in.entities[e].value("model");
+        if (m.size() > 1 && m[0] == '*')
+            if (auto idx = parseInteger(m.substr(1)); idx && *idx > 0 && size_t(*idx) < modelEntity.size())
+                modelEntity[size_t(*idx)] = int(e);
+    }
+    for (size_t m = 0; m < b.models.size(); ++m)
+        for (int i = 0; i < b.models[m].numSurfaces; ++i) out[size_t(b.models[m].firstSurface + i)].model = int(m);
+
+    std::unordered_map<const ShaderInfo*, BumpSource> bumps;  // per shader, for -rnm
+    for (size_t i = 0; i < b.surfaces.size(); ++i) {
+        const BspSurface& s = b.surfaces[i];
+        SurfaceSettings& ss = out[i];
+        ss.shader = &in.surfaceShaders[size_t(s.shaderNum)];
+        const ShaderInfo& si = *ss.shader;
+        ss.entity = ss.model >= 0 ? modelEntity[size_t(ss.model)] : 0;
+        const Entity* ent = size_t(ss.entity) < in.entities.size() ? &in.entities[size_t(ss.entity)] : nullptr;
+        const SurfaceExtra* extra = in.haveSrf && i < in.extras.surfaces.size() ? &in.extras.surfaces[i] : nullptr;
+
+        ss.lighting = lightingKind(s, si, opt.noLightmaps);
+
+        ss.collisionOnly = (b.shaders[size_t(s.shaderNum)].surfaceFlags & flags::SurfNoDraw) != 0 &&
+                           ss.lighting == SurfaceLighting::Lightmap;
+
+        // Shadows.
+        if (extra) {
+            ss.castShadows = extra->castShadows > 0;
+            ss.receiveShadows = extra->receiveShadows > 0;
+        } else if (ent && ss.entity != 0) {
+            ss.castShadows = firstNumber(*ent, {"_castShadows", "_cs"}).value_or(0) > 0;
+            ss.receiveShadows = firstNumber(*ent, {"_receiveShadows", "_rs"}).value_or(1) > 0;
+        }
+
+        // Sample size.
+        double size = 0;
+        if (si.lightmapSampleSize > 0) size = si.lightmapSampleSize;
+        else if (extra && extra->sampleSize > 0) size = extra->sampleSize;
+        else {
+            if (ent) size = firstNumber(*ent, {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
+            if (size <= 0) size = worldSampleSize;
+            if (size <= 0) size = opt.sampleSize;
+            if (ent) {
+                double scale = firstNumber(*ent, {"_lightmapscale", "_ls"}).value_or(0);
+                if (scale > 0) size *= scale;
+            }
+        }
+        size *= opt.sampleScale > 0 ? opt.sampleScale : 1;
+        ss.sampleSize = std::max({1, opt.minSampleSize, static_cast<int>(std::lround(size))});
+
+        ss.planeNormal = averageNormal(b, s);
+        glm::vec3 axisVec = ss.planeNormal;
+        if (si.lightmapAxis) axisVec = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
+        else if (extra && (extra->lightmapAxis.x != 0 || extra->lightmapAxis.y != 0 || extra->lightmapAxis.z != 0))
+            axisVec = {extra->lightmapAxis.x, extra->lightmapAxis.y, extra->lightmapAxis.z};
+        ss.axis = dominantAxis(axisVec);
+        if (s.surfaceType == SurfacePatch && ss.lighting == SurfaceLighting::Lightmap) {
+            // The axis q3map2's BSP stage records for the patch (the .srf's
+            // when there is one; a shader's q3map_lightmapAxis first).
+            const Vec3f& plane = s.lightmapVecs[2];
+            const bool flat = plane.x != 0 || plane.y != 0 || plane.z != 0;
+            Vec3f axis{0, 0, 0};
+            if (si.lightmapAxis) axis = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
+            else if (extra) axis = extra->lightmapAxis;
+            else if (flat) axis = srfPlaneAxis(plane);
+            else axis = srfCurvedPatchAxis(&b.drawVerts[size_t(s.firstVert)], size_t(s.numVerts));
+            ss.projectedPatch = axis.x != 0 || axis.y != 0 || axis.z != 0;
+            if (ss.projectedPatch) {
+                ss.axis = dominantAxis({axis.x, axis.y, axis.z});
+                if (flat) ss.planeNormal = glm::normalize(glm::vec3(plane.x, plane.y, plane.z));
+            }
+        }
+
+        if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
+        else if (opt.shade) ss.shadeAngleDegrees = opt.shadeAngle > 0 ? opt.shadeAngle : 80;
+
+        if (opt.rnm && in.vfs && (ss.lighting == SurfaceLighting::Lightmap || ss.lighting == SurfaceLighting::Vertex)) {
+            auto found = bumps.find(&si);
+            if (found == bumps.end()) found = bumps.emplace(&si, bumpSource(si, *in.vfs)).first;
+            if (found->second.bumped) {
+                TextureAxes axes = textureAxes(b, s);
+                ss.bumped = true;
+                ss.ssbump = found->second.ssbump;
+                ss.bumpImage = found->second.image;
+                ss.texS = axes.s;
+                ss.texT = axes.t;
+            }
+        }
+    }
+    if (!in.haveSrf)
+        log.verbose(format("surface settings derived for %zu surfaces without a .srf", out.size()));
+    return out;
+}
+
+bool vertexLightWanted(const SurfaceSettings& ss) {
+    return ss.lighting != SurfaceLighting::None && !(ss.shader && ss.shader->noVertexLight);
+}
+
+}  // namespace q3
