@@ -183,7 +183,8 @@ TEST(LightTree, EveryNodesBoundHoldsTheExactLightOfItsLights) {
     BoxMap m;
     const Bsp bsp = m.build();
     const BspTree bspTree(bsp);
-    const LightModel model(bspTree, false);
+    const LightVisibility visibility(bspTree, nullptr, false);
+    const LightModel model(visibility);
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1, 1);
     const std::vector<Light> lights = scatteredLights(rng);
@@ -209,7 +210,8 @@ TEST(LightTree, EveryNodesSurfaceBoundHoldsTheExactLightOfItsLights) {
     BoxMap m;
     const Bsp bsp = m.build();
     const BspTree bspTree(bsp);
-    const LightModel model(bspTree, false);
+    const LightVisibility visibility(bspTree, nullptr, false);
+    const LightModel model(visibility);
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-1, 1);
     const std::vector<Light> lights = scatteredLights(rng);

@@ -37,7 +37,7 @@ q3_stage_library(q3l_sources sources
   SOURCES entity_lights.cpp surface_lights.cpp light_falloff.cpp light_envelopes.cpp
   LINKS q3l_inputs q3l_sampling q3bsp)
 q3_stage_library(q3l_model model
-  SOURCES illuminator.cpp point_contributions.cpp light_cuts.cpp light_tree.cpp light_reach_index.cpp
+  SOURCES light_visibility.cpp illuminator.cpp point_contributions.cpp light_cuts.cpp light_tree.cpp light_reach_index.cpp
   LINKS q3l_sources q3l_sampling q3trace)
 q3_stage_library(q3l_surfaces surfaces
   SOURCES surface_settings.cpp light_phong.cpp raw_lightmap.cpp luxel_mapping.cpp

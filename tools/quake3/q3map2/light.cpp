@@ -164,11 +164,12 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
                         kMaxGridPoints));
     }
     setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt, nullptr);
-    Illuminator gridIllum(scene, tree, gridLights, opt);
+    Illuminator gridIllum(scene, tree, gridLights, IlluminationSettings::from(opt));
     GridBounce bounce;
     if (bounced)
         bounce = [&](const glm::vec3& p) { return bounced->atPoint(p, run.layout, in.bsp, scene); };
-    run.grid = computeGrid(grid, gridIllum, tree, world.ambient, world.minGrid, opt, pool, log, bounce);
+    const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, world.ambient, world.minGrid};
+    run.grid = computeGrid(grid, gridIllum, gs, pool, log, bounce);
     run.summary.addCount("grid points", run.grid.size());
     return gridIllum.raysTraced();
 }
@@ -228,7 +229,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     clock.end("lightmap layout");
 
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt, &counts);
-    Illuminator illum(*scene, tree, lights, opt);
+    Illuminator illum(*scene, tree, lights, IlluminationSettings::from(opt));
     directPass(in, opt, tree, illum, pool, log, run);
     clock.end("direct light");
     vertexPass(in, opt, tree, illum, pool, run);

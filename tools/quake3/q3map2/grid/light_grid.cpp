@@ -75,33 +75,11 @@ void fillSolidCubes(const GridLayout& grid, std::vector<GridSample>& samples, in
     }
 }
 
-namespace {
-
-// False when the light model gives nothing to every grid point in the box
-// [mins, maxs]: the light's PVS bounds miss the box, the box lies beyond its
-// envelope, or (an area light taken with its form factor) the box is behind
-// a one-sided emitter or so far that the form factor's bound, from a point
-// pushed at most 16 units off the emitter's plane, is under the cut-off.
-bool gridLightMayReachBox(const Light& l, const glm::vec3& mins, const glm::vec3& maxs, bool faster) {
-    if (l.type == LightType::Sun) return true;
-    if (glm::any(glm::lessThan(maxs, l.pvsMins)) || glm::any(glm::greaterThan(mins, l.pvsMaxs))) return false;
-    const glm::vec3 gap = l.origin - glm::clamp(l.origin, mins, maxs);
-    const float nearest = glm::length(gap);
-    if (nearest > l.envelope) return false;
-    if (l.type != LightType::Area || faster) return true;
-    if (!l.twoSided) {
-        glm::vec3 far(l.normal.x > 0 ? maxs.x : mins.x, l.normal.y > 0 ? maxs.y : mins.y,
-                      l.normal.z > 0 ? maxs.z : mins.z);
-        if (glm::dot(far, l.normal) - l.planeDist < -1.0f) return false;
-    }
-    return !(l.fast && l.area > 0 && areaLightBelowTolerance(l, nearest - 16.0f));
-}
-
-}  // namespace
-
-std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const BspTree& tree,
-                                    const glm::vec3& ambient, const glm::vec3& minGridLight, const LightOptions& opt,
+std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const GridSettings& settings,
                                     ThreadPool& pool, Log& log, const GridBounce& bounce) {
+    const LightVisibility& vis = illum.visibility();
+    const BspTree& tree = vis.tree();
+    const glm::vec3 ambient = settings.ambient, minGridLight = settings.minLight;
     std::vector<GridSample> out(grid.points());
     Progress progress(log, "light grid", out.size());
     const int bx = grid.bounds[0], by = grid.bounds[1];
@@ -165,7 +143,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
                 // (a dot of two unit vectors may round past 1; the ambient
                 // share 1 - d must not go negative)
                 float d = std::min(1.0f, glm::dot(c.dir, mainDir));
-                d = std::max(0.0f, opt.gridAmbientDirectionality + d * (opt.gridDirectionality - opt.gridAmbientDirectionality));
+                d = std::max(0.0f, settings.ambientDirectionality + d * (settings.directionality - settings.ambientDirectionality));
                 g.directed += c.color * d;
                 g.ambient += c.color * (0.25f * (1.0f - d));
             }
@@ -197,8 +175,9 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             std::vector<uint32_t> list;
             for (uint32_t li : untreed) {
                 const Light& l = illum.lights()[li];
-                if (l.type != LightType::Sun && !tree.clusterVisible(cluster, l.cluster)) continue;
-                if (gridLightMayReachBox(l, mins, maxs, opt.faster)) list.push_back(li);
+                if (l.type != LightType::Sun && !vis.clusterSees(cluster, l.cluster)) continue;
+                // A point's pushed position lies within 16 units of it.
+                if (vis.mayReachBox(l, mins, maxs, ReceiverKind::Point, 16.0f)) list.push_back(li);
             }
             blockLists.emplace_back(cluster, std::move(list));
             return blockLists.back().second;
@@ -210,15 +189,7 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
             if (seen.size() >= 16) seen.erase(seen.begin());
             CutCandidates& c = seen.emplace_back();
             c.cluster = cluster;
-            c.prefix.resize(treeClusters.size() + 1);
-            c.prefix[0] = 0;
-            const uint8_t* row = tree.visibilityRow(cluster);
-            for (size_t k = 0; k < treeClusters.size(); ++k) {
-                const int lc = treeClusters[k];
-                const bool visible = lc >= 0 && (!row || lc == cluster || lc >= tree.clusterCount() ||
-                                                 (row[lc >> 3] & (1 << (lc & 7))) != 0);
-                c.prefix[k + 1] = c.prefix[k] + (visible ? 1 : 0);
-            }
+            vis.visibleCounts(cluster, treeClusters, c.prefix);
             return c;
         };
         // Runs of up to four points in one cluster share the light list and

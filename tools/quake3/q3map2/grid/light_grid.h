@@ -59,9 +59,18 @@ using GridBounce = std::function<GridBounceSample(const glm::vec3&)>;
 // passes, up to `passes` cells away); cells with none stay black.
 void fillSolidCubes(const GridLayout& grid, std::vector<GridSample>& samples, int passes = 8);
 
-// Float grid values: what the lump encoder (grid_encode.h) and the HDR sidecars read.
-std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const BspTree& tree,
-                                    const glm::vec3& ambient, const glm::vec3& minGridLight, const LightOptions& opt,
+// What the grid reads of the options and worldspawn: how much of the
+// light that is not along a cell's main direction stays directed
+// (-griddirectionality, -gridambientdirectionality), and the ambient and
+// minimum light (_ambient, _mingridlight).
+struct GridSettings {
+    float directionality = 1, ambientDirectionality = 0;
+    glm::vec3 ambient{0}, minLight{0};
+};
+
+// Float grid values: what the lump encoder (grid_encode.h) and the HDR
+// sidecars read.
+std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const GridSettings& settings,
                                     ThreadPool& pool, Log& log, const GridBounce& bounce = {});
 
 }  // namespace q3

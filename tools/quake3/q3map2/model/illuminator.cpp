@@ -11,19 +11,11 @@
 
 namespace q3 {
 
-namespace {
-
-float distanceToBox(const glm::vec3& p, const glm::vec3& mins, const glm::vec3& maxs) {
-    glm::vec3 d = glm::max(glm::max(mins - p, p - maxs), glm::vec3(0));
-    return glm::length(d);
-}
-
-}  // namespace
-
 Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
-                         const LightOptions& opt)
-    : scene_(scene), tree_(tree), lights_(lights), opt_(opt), model_(tree, opt.faster), reach_(lights) {
-    if (opt.lightTree) lightTree_ = LightTree(lights, opt.faster);
+                         const IlluminationSettings& settings)
+    : lights_(lights), settings_(settings), visibility_(tree, &scene, settings.faster), model_(visibility_),
+      reach_(lights) {
+    if (settings.lightTree) lightTree_ = LightTree(lights, settings.faster);
 }
 
 std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::vec3& maxs,
@@ -32,17 +24,9 @@ std::vector<uint32_t> Illuminator::candidates(const glm::vec3& mins, const glm::
     reach_.query(mins, maxs, near);
     for (uint32_t i : near) {
         const Light& l = lights_[i];
-        if (l.type != LightType::Sun) {
-            if (distanceToBox(l.origin, mins, maxs) >= l.envelope) continue;
-            bool visible = false;
-            for (int c : clusters)
-                if (tree_.clusterVisible(c, l.cluster)) {
-                    visible = true;
-                    break;
-                }
-            if (!visible) continue;
-            if (l.type == LightType::Area && !areaLightMayReachBox(l, mins, maxs, -1.0f, opt_.faster)) continue;
-        }
+        if (l.type != LightType::Sun && (!visibility_.anyClusterSees(clusters, l.cluster) ||
+                                         !visibility_.mayReachBox(l, mins, maxs, ReceiverKind::Surface, -1.0f)))
+            continue;
         out.push_back(i);
     }
     return out;
@@ -83,26 +67,18 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
         if (bumped) addToBasis(frames[idx[k]], samples[idx[k]].normal, units[k], c, cosines[k], o.basis);
         if (touched) touched->push_back(idx[k]);
     };
-    bool trace = !opt_.notrace && flags.receiveShadows;
     uint64_t traced = 0;
     std::optional<SampleBlocks> ownBlocks;
     if (!blocks) blocks = &ownBlocks.emplace(samples);
     constexpr uint32_t kBlock = SampleBlocks::kSize;
     const std::vector<glm::vec3>& blockMins = blocks->mins;
     const std::vector<glm::vec3>& blockMaxs = blocks->maxs;
+    // A sample's pushed point lies within 16 units of the sample, so the
+    // form-factor bound holds for the whole run with that margin.
     auto blockMayReach = [&](const Light& l, size_t b) {
         const glm::vec3 &mn = blockMins[b], &mx = blockMaxs[b];
         if (mn.x > mx.x) return false;  // no lit sample in the run
-        if (l.type == LightType::Sun) return true;
-        if (l.envelope < kWorldEnvelope) {
-            glm::vec3 nearest = glm::clamp(l.origin, mn, mx);
-            glm::vec3 d = l.origin - nearest;
-            if (glm::dot(d, d) >= l.envelope * l.envelope) return false;
-        }
-        // A sample's pushed point lies within 16 units of the sample, so the
-        // form-factor bound holds for the whole run with that margin.
-        if (l.type == LightType::Area) return areaLightMayReachBox(l, mn, mx, 16.0f, opt_.faster);
-        return true;
+        return visibility_.mayReachBox(l, mn, mx, ReceiverKind::Surface, 16.0f);
     };
     // Runs of samples that enough of the tree's lights without a falloff
     // cut-off may reach take the tree's lights through one cut per sample
@@ -157,7 +133,7 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
         };
         LightArrival a;
         FormFactorQuery q;
-        if (l.type == LightType::Area && !opt_.faster) {
+        if (l.type == LightType::Area && !settings_.faster) {
             // Form factors in batches: reach, then all factors, then finish.
             cand.clear();
             points.clear();
@@ -198,25 +174,10 @@ void Illuminator::illuminate(std::span<const SurfaceSample> samples, const Sampl
             }
         }
         if (idx.empty()) continue;
-        bool isSun = l.type == LightType::Sun;
-        if (!trace || (isSun && flags.forceSunlight)) {
-            for (size_t k = 0; k < idx.size(); ++k) deposit(k, colors[k]);
-            continue;
-        }
-        traced += idx.size();
-        if (!isSun && !scene_.hasSpecial()) {
-            occ.resize(rays.size());
-            scene_.occludedBatch(rays, occ);
-            for (size_t k = 0; k < idx.size(); ++k)
-                if (!occ[k]) deposit(k, colors[k]);
-            continue;
-        }
+        const ShadowTest test = shadowTest(l, flags);
+        if (test != ShadowTest::None) traced += idx.size();
         trans.resize(rays.size());
-        // A sun's rays reach any sky, not only the sky shader that declares
-        // the sun (q3map2's rule: a map with two skies gets both suns
-        // through each).
-        if (isSun) scene_.toSkyBatch(rays, -1, trans);
-        else scene_.transmissionBatch(rays, trans);
+        visibility_.trace(rays, test, trans, occ);
         for (size_t k = 0; k < idx.size(); ++k)
             if (!trans[k].blocked()) deposit(k, colors[k] * trans[k].color);
     }

@@ -16,6 +16,7 @@
 #include "light_model.h"
 #include "light_options.h"
 #include "light_sources.h"
+#include "light_visibility.h"
 #include "surface_samples.h"
 #include "trace/trace_scene.h"
 
@@ -53,9 +54,21 @@ struct IlluminateScratch {
     CutScratch cut;
 };
 
+// What illumination reads of the options.
+struct IlluminationSettings {
+    bool faster = false;          // -faster: area lights as points
+    bool notrace = false;         // -notrace: no shadows
+    bool lightTree = true;        // -nolighttree turns the cuts off
+    float lightTreeError = 0.01f; // -lighttreeerror
+    static IlluminationSettings from(const LightOptions& opt) {
+        return {opt.faster, opt.notrace, opt.lightTree, opt.lightTreeError};
+    }
+};
+
 class Illuminator {
 public:
-    Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights, const LightOptions& opt);
+    Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
+                const IlluminationSettings& settings);
 
     // Indices of the lights that may reach samples inside [mins, maxs] in any
     // of `clusters` (envelope, PVS and plane culling).
@@ -111,6 +124,7 @@ public:
 
     uint64_t raysTraced() const { return rays_.load(); }
     const std::vector<Light>& lights() const { return lights_; }
+    const LightVisibility& visibility() const { return visibility_; }
 
 private:
     // A grid point's pending light: what arrives and how to trace it.
@@ -130,13 +144,24 @@ public:
         std::vector<Transmission> trans, traced;
         std::vector<Ray> rays;
         std::vector<size_t> which;
+        std::vector<uint8_t> occluded;
     };
 
 private:
-    const TraceScene& scene_;
-    const BspTree& tree_;
+    // The shadow test of a light at a surface sample, of the tree's area
+    // lights at one, and of a non-sun light at a point in space.
+    ShadowTest shadowTest(const Light& l, const SampleFlags& flags) const {
+        return visibility_.shadowTest(l.type == LightType::Sun, !settings_.notrace && flags.receiveShadows,
+                                      flags.forceSunlight);
+    }
+    ShadowTest surfaceShadowTest(const SampleFlags& flags) const {
+        return visibility_.shadowTest(false, !settings_.notrace && flags.receiveShadows, false);
+    }
+    ShadowTest pointShadowTest(bool sun = false) const { return visibility_.shadowTest(sun, !settings_.notrace, false); }
+
     const std::vector<Light>& lights_;
-    const LightOptions& opt_;
+    IlluminationSettings settings_;
+    LightVisibility visibility_;
     LightModel model_;
     LightReachIndex reach_;
     LightTree lightTree_;

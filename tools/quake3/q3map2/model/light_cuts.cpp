@@ -7,6 +7,7 @@
 
 #include "form_factor.h"
 #include "illuminator.h"
+#include "light_visibility.h"
 
 namespace q3 {
 
@@ -19,66 +20,21 @@ constexpr float kPi = 3.14159265358979323846f;
 // over pi d^2, within 4% of the exact factor there).
 bool farEnough(const Light& l, float dist2) { return dist2 > 25.0f * l.radius * l.radius; }
 
-// A point in space (grid cell): the light model's rules for it (PVS box,
-// envelope, the back of a one-sided emitter, the push off the emitter's
-// plane), a differential area facing the light's centre, the shadow ray to
-// that centre.
-struct PointGeometry {
-    const LightTree& tree;
-    glm::vec3 p;
-
-    float bound(const LightTreeNode& n, bool& zero) const { return tree.pointBound(n, p, zero); }
-
-    bool place(const Light& l, bool exact, CutEntry& e) const {
-        if (glm::any(glm::lessThan(p, l.pvsMins)) || glm::any(glm::greaterThan(p, l.pvsMaxs))) return false;
-        const glm::vec3 toLight = l.origin - p;
-        const float dist2 = glm::dot(toLight, toLight);
-        if (dist2 > l.envelope * l.envelope || dist2 <= 0) return false;
-        const float d = glm::dot(p, l.normal) - l.planeDist;
-        if (!l.twoSided && d < -1.0f) return false;
-        const float dist = std::sqrt(dist2);
-        e.dir = toLight / dist;
-        const glm::vec3 q = (d > -8.0f && d < 8.0f) ? p + l.normal * (8.0f - d) : p;
-        const glm::vec3 fromLight = q - l.origin;
-        const float qd2 = glm::dot(fromLight, fromLight);
-        float f = !exact && farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) / (kPi * qd2 * std::sqrt(qd2))
-                                             : pointToPolygonFormFactor(q, e.dir, l.winding);
-        if (f <= 0) {
-            if (f < 0 && l.twoSided) f = -f;
-            else return false;
-        }
-        e.factor = f;
-        e.cosine = 1;
-        e.ray = Ray{};
-        e.ray.origin = p;
-        e.ray.dir = e.dir;
-        e.ray.tmin = 0;
-        e.ray.tmax = dist;
-        return true;
-    }
-    // Exactly the light model's arrival, with its cut-off.
-    bool leaf(const Light& l, CutEntry& e) const {
-        if (!place(l, true, e)) return false;
-        const float add = e.factor * l.add;
-        if (add <= 0 || (l.fast && add <= l.falloffTolerance)) return false;
-        e.color = l.color * add;
-        return true;
-    }
-    bool inner(const Light& l, CutEntry& e) const { return place(l, false, e); }
-};
-
-// A surface sample: a leaf is lit exactly as illuminate() lights it (the
-// light model's area query, form factor and finish); an inner node's
-// representative by the same rules without the falloff cut-off (which is
-// the single light's, not the node's).
-struct SurfaceGeometry {
+// A receiver of a cut, a surface sample or a point in space: the light
+// model places each light for it (areaQuery: the receiver kind's
+// rejections, the push off the emitter's plane). A leaf is lit exactly as
+// the light model lights it; an inner node's representative is placed by
+// the same rules without the falloff cut-off (which is the single light's,
+// not the node's), its form factor estimated.
+template <bool Surface>
+struct CutReceiver {
     const LightTree& tree;
     const LightModel& model;
-    const BspTree& bsp;
     Receiver r;
 
     float bound(const LightTreeNode& n, bool& zero) const {
-        return tree.surfaceBound(n, r.origin, r.normal, r.twoSided, zero);
+        if constexpr (Surface) return tree.surfaceBound(n, r.origin, r.normal, r.twoSided, zero);
+        else return tree.pointBound(n, r.origin, zero);
     }
     bool leaf(const Light& l, CutEntry& e) const {
         FormFactorQuery q;
@@ -95,30 +51,44 @@ struct SurfaceGeometry {
     }
     bool inner(const Light& l, CutEntry& e) const {
         FormFactorQuery q;
-        LightArrival a;
         if (!model.areaQuery(l, r, q, false)) return false;
         const glm::vec3 fromLight = q.point - l.origin;
         const float qd2 = glm::dot(fromLight, fromLight);
-        const float f = farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) * glm::dot(-fromLight, r.normal) /
-                                                (kPi * qd2 * qd2)
-                                          : pointToPolygonFormFactor(q.point, q.normal, l.winding);
-        if (!model.finishArea(l, r, q, f, a, false)) return false;
-        e.factor = a.add / l.add;
-        e.dir = a.dir;
-        e.cosine = a.cosine;
-        e.ray = a.shadow;
+        if constexpr (Surface) {
+            LightArrival a;
+            const float f = farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) * glm::dot(-fromLight, r.normal) /
+                                                    (kPi * qd2 * qd2)
+                                              : pointToPolygonFormFactor(q.point, q.normal, l.winding);
+            if (!model.finishArea(l, r, q, f, a, false)) return false;
+            e.factor = a.add / l.add;
+            e.dir = a.dir;
+            e.cosine = a.cosine;
+            e.ray = a.shadow;
+        } else {
+            float f = farEnough(l, qd2) ? l.area * glm::dot(fromLight, l.normal) / (kPi * qd2 * std::sqrt(qd2))
+                                        : pointToPolygonFormFactor(q.point, q.dir, l.winding);
+            if (f <= 0) {
+                if (f < 0 && l.twoSided) f = -f;
+                else return false;
+            }
+            e.factor = f;
+            e.dir = q.dir;
+            e.cosine = 1;
+            e.ray = Ray{};
+            e.ray.origin = r.origin;
+            e.ray.dir = q.dir;
+            e.ray.tmax = q.dist;
+        }
         return true;
     }
 };
 
-enum class Shadows { None, Occlusion, Transmission };
-
 struct CutContext {
     const LightTree& tree;
     const std::vector<Light>& lights;
-    const TraceScene& scene;
+    const LightVisibility& visibility;
     float nodeEps;
-    Shadows shadows;
+    ShadowTest shadows;
 };
 
 bool sameRay(const Ray& a, const Ray& b) {
@@ -239,7 +209,7 @@ uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidate
         for (uint32_t i : list) {
             CutEntry& e = entries[i];
             if (e.traced || e.factor <= 0) continue;
-            if (ctx.shadows == Shadows::None) {
+            if (ctx.shadows == ShadowTest::None) {
                 e.trans = glm::vec3(1);
                 e.traced = true;
                 continue;
@@ -248,20 +218,11 @@ uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidate
             sc.which.push_back(i);
         }
         if (sc.rays.empty()) return;
-        if (ctx.shadows == Shadows::Occlusion) {
-            sc.occluded.assign(sc.rays.size(), 0);
-            ctx.scene.occludedBatch(sc.rays, sc.occluded);
-            for (size_t k = 0; k < sc.which.size(); ++k) {
-                entries[sc.which[k]].trans = glm::vec3(sc.occluded[k] ? 0.0f : 1.0f);
-                entries[sc.which[k]].traced = true;
-            }
-        } else {
-            sc.trans.assign(sc.rays.size(), Transmission{});
-            ctx.scene.transmissionBatch(sc.rays, sc.trans);
-            for (size_t k = 0; k < sc.which.size(); ++k) {
-                entries[sc.which[k]].trans = sc.trans[k].color;
-                entries[sc.which[k]].traced = true;
-            }
+        sc.trans.resize(sc.rays.size());
+        ctx.visibility.trace(sc.rays, ctx.shadows, sc.trans, sc.occluded);
+        for (size_t k = 0; k < sc.which.size(); ++k) {
+            entries[sc.which[k]].trans = sc.trans[k].color;
+            entries[sc.which[k]].traced = true;
         }
         traced += sc.rays.size();
     };
@@ -323,9 +284,14 @@ uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidate
 void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float known, bool fromLast,
                            std::vector<PointContribution>& out, CutScratch& sc) const {
     if (lightTree_.empty()) return;
-    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, opt_.lightTreeError),
-                         opt_.notrace ? Shadows::None : Shadows::Transmission};
-    rays_.fetch_add(cutThrough(ctx, PointGeometry{lightTree_, p}, cand, known, fromLast, sc), std::memory_order_relaxed);
+    Receiver r;
+    r.origin = p;
+    r.cluster = cand.cluster;
+    r.surface = false;
+    const CutContext ctx{lightTree_, lights_, visibility_, std::max(0.0f, settings_.lightTreeError),
+                         pointShadowTest()};
+    rays_.fetch_add(cutThrough(ctx, CutReceiver<false>{lightTree_, model_, r}, cand, known, fromLast, sc),
+                    std::memory_order_relaxed);
     for (const CutEntry& e : sc.entries)
         if (e.gives()) out.push_back({e.color * e.trans, e.dir});
 }
@@ -333,13 +299,12 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
 void Illuminator::surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,
                              bool fromLast, CutScratch& sc) const {
     const Receiver r = surfaceReceiver(s, flags);
-    const bool trace = !opt_.notrace && flags.receiveShadows;
     // Luxels and vertexes take half the grid's error: neighbouring luxels'
     // differences show on a wall, where the grid is blended between cells
     // and lights only models.
-    const CutContext ctx{lightTree_, lights_, scene_, std::max(0.0f, 0.5f * opt_.lightTreeError),
-                         !trace ? Shadows::None : scene_.hasSpecial() ? Shadows::Transmission : Shadows::Occlusion};
-    rays_.fetch_add(cutThrough(ctx, SurfaceGeometry{lightTree_, model_, tree_, r}, cand, known, fromLast, sc),
+    const CutContext ctx{lightTree_, lights_, visibility_, std::max(0.0f, 0.5f * settings_.lightTreeError),
+                         surfaceShadowTest(flags)};
+    rays_.fetch_add(cutThrough(ctx, CutReceiver<true>{lightTree_, model_, r}, cand, known, fromLast, sc),
                     std::memory_order_relaxed);
 }
 

@@ -18,8 +18,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vector_relational.hpp>
 
-#include "bsp/bsp_tree.h"
 #include "light_sources.h"
+#include "light_visibility.h"
 #include "trace/trace_types.h"
 
 namespace q3 {
@@ -64,7 +64,7 @@ inline float lightGray(const glm::vec3& c) { return c.x * 0.299f + c.y * 0.587f 
 
 class LightModel {
 public:
-    LightModel(const BspTree& tree, bool faster) : tree_(tree), faster_(faster) {}
+    explicit LightModel(const LightVisibility& visibility) : vis_(visibility), faster_(visibility.faster()) {}
 
     // Everything but an area light's form factor: Arrives with `out` filled,
     // None, or (area lights without -faster) NeedsFormFactor with `q` filled;
@@ -90,20 +90,9 @@ private:
     // (the caller's own direction to the target), else it is found here.
     bool finish(const Light& l, const Receiver& r, float add, const glm::vec3& dir, const glm::vec3& target,
                 LightArrival& out, float targetDist = -1, bool cutOff = true) const;
-    const BspTree& tree_;
+    const LightVisibility& vis_;
     bool faster_;
 };
-
-// Area-light culling shared by every pass: false when no point of the box
-// [mins, maxs] can receive anything from `l` (behind a one-sided emitter's
-// plane by more than a unit, or, for a fast light, farther away than its
-// form-factor bound allows once `margin` units of sample push are allowed).
-inline bool areaLightMayReachBox(const Light& l, const glm::vec3& mins, const glm::vec3& maxs, float margin, bool faster);
-
-// The fast cut-off bound of an area light: its form factor at distance d
-// from the emitter's centre never exceeds area / (pi (d - radius)^2), so a
-// light that cannot beat its falloff tolerance there is skipped.
-inline bool areaLightBelowTolerance(const Light& l, float distToCentre);
 
 // The definitions are here, inline: they run for every sample and light in
 // the passes' innermost loops.
@@ -111,25 +100,6 @@ inline bool areaLightBelowTolerance(const Light& l, float distToCentre);
 
 inline float q3Distance(const Light& l, float dist) {
     return std::max(16.0f, std::sqrt(dist * dist + l.extraDist * l.extraDist));
-}
-
-inline bool areaLightBelowTolerance(const Light& l, float distToCentre) {
-    if (!l.fast || l.area <= 0) return false;
-    float dmin = distToCentre - l.radius;
-    return dmin > 1.0f && l.add * l.area / (3.14159265f * dmin * dmin) <= l.falloffTolerance;
-}
-
-inline bool areaLightMayReachBox(const Light& l, const glm::vec3& mins, const glm::vec3& maxs, float margin, bool faster) {
-    if (!l.twoSided) {
-        glm::vec3 far(l.normal.x > 0 ? maxs.x : mins.x, l.normal.y > 0 ? maxs.y : mins.y,
-                      l.normal.z > 0 ? maxs.z : mins.z);
-        if (glm::dot(far, l.normal) - l.planeDist < -1.0f) return false;
-    }
-    if (margin >= 0 && !faster) {
-        glm::vec3 d = l.origin - glm::clamp(l.origin, mins, maxs);
-        if (areaLightBelowTolerance(l, std::sqrt(glm::dot(d, d)) - margin)) return false;
-    }
-    return true;
 }
 
 inline bool LightModel::finish(const Light& l, const Receiver& r, float add, const glm::vec3& dir, const glm::vec3& target,
@@ -162,14 +132,14 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
         // Cheapest rejections first: behind the emitter's plane, coplanar
         // with it, behind the sample, not in its PVS, beyond the envelope.
         if (d < 3.0f) {
-            if (!l.twoSided && d < -1.0f) return false;
+            if (behindOneSidedEmitter(l, d)) return false;
             if (d > -3.0f && glm::dot(r.normal, l.normal) > 0.9f) return false;
         }
         if (!r.twoSided && glm::dot(toLight, r.normal) < 0) return false;
-        if (!tree_.clusterVisible(r.cluster, l.cluster)) return false;
+        if (!vis_.clusterSees(r.cluster, l.cluster)) return false;
         float dist2 = glm::dot(toLight, toLight);
         if (dist2 <= 0 || dist2 >= l.envelope * l.envelope) return false;
-        q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
+        q.point = pushedOffEmitter(l, r.origin, d);
         if (cutOff && l.fast && l.area > 0) {
             glm::vec3 fromPushed = l.origin - q.point;
             if (areaLightBelowTolerance(l, std::sqrt(glm::dot(fromPushed, fromPushed)))) return false;
@@ -179,11 +149,18 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
         q.normal = r.normal;
         return true;
     }
-    // A point in space: the differential area faces the light.
-    if (!l.twoSided && d < -1.0f) return false;
-    q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
-    q.dist = glm::length(toLight);
-    q.dir = toLight / q.dist;
+    // A point in space: the light's cluster and PVS bounds, the envelope,
+    // the back of a one-sided emitter; the differential area faces the light.
+    if (!vis_.clusterSees(r.cluster, l.cluster) || outsidePvsBounds(l, r.origin)) return false;
+    const float dist2 = glm::dot(toLight, toLight);
+    if (dist2 > l.envelope * l.envelope || dist2 <= 0 || behindOneSidedEmitter(l, d)) return false;
+    const float dist = std::sqrt(dist2);
+    q.point = pushedOffEmitter(l, r.origin, d);
+    // The form factor's bound already falls short of the cut-off: the light
+    // would be dropped after it, so it is not computed.
+    if (cutOff && areaLightBelowTolerance(l, glm::length(l.origin - q.point))) return false;
+    q.dir = toLight / dist;
+    q.dist = dist;
     q.normal = q.dir;
     return true;
 }
@@ -237,33 +214,18 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
         out.shadow.tmax = kWorldEnvelope;
         return Reach::Arrives;
     }
-    // A surface takes an area light's form factor after the rejections of
-    // areaQuery() alone; a point after the common ones below.
-    const bool formFactor = l.type == LightType::Area && !faster_;
-    if (Surface && formFactor) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
+    // An area light's form factor is taken after the rejections of
+    // areaQuery(), which are the receiver kind's own.
+    if (l.type == LightType::Area && !faster_) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
 
     if (Surface && !r.twoSided && glm::dot(l.origin - r.origin, r.normal) < 0) return Reach::None;
-    if (!tree_.clusterVisible(r.cluster, l.cluster)) return Reach::None;
-    if (!Surface && (glm::any(glm::lessThan(r.origin, l.pvsMins)) || glm::any(glm::greaterThan(r.origin, l.pvsMaxs))))
-        return Reach::None;
+    if (!vis_.clusterSees(r.cluster, l.cluster)) return Reach::None;
+    if (!Surface && outsidePvsBounds(l, r.origin)) return Reach::None;
     glm::vec3 toLight = l.origin - r.origin;
     float dist = glm::length(toLight);
     // (q3map2 keeps a point exactly at the envelope, a surface not.)
     if ((Surface ? dist >= l.envelope : dist > l.envelope) || dist <= 0) return Reach::None;
     glm::vec3 dir = toLight / dist;
-    if (formFactor) {
-        // A point in space: the differential area faces the light.
-        float d = glm::dot(r.origin, l.normal) - l.planeDist;
-        if (!l.twoSided && d < -1.0f) return Reach::None;
-        q.point = (d > -8.0f && d < 8.0f) ? r.origin + l.normal * (8.0f - d) : r.origin;
-        // The form factor's bound already falls short of the cut-off: the
-        // light would be dropped after it, so it is not computed.
-        if (l.fast && l.area > 0 && areaLightBelowTolerance(l, glm::length(l.origin - q.point))) return Reach::None;
-        q.dir = dir;
-        q.dist = dist;
-        q.normal = dir;
-        return Reach::NeedsFormFactor;
-    }
 
     float add = 0;
     if (l.type == LightType::Area) {
@@ -274,7 +236,7 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
         } else {
             float d = glm::dot(r.origin, l.normal) - l.planeDist;
             if (d < 3.0f) {
-                if (!l.twoSided && d < -1.0f) return Reach::None;
+                if (behindOneSidedEmitter(l, d)) return Reach::None;
                 if (d > -3.0f && glm::dot(r.normal, l.normal) > 0.9f) return Reach::None;
             }
             float angle = glm::dot(r.normal, dir);

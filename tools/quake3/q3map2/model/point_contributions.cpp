@@ -14,19 +14,21 @@ namespace q3 {
 
 void Illuminator::tracePending(const PointPending* pending, size_t count, PointScratch& sc) const {
     sc.trans.assign(count, Transmission{});
-    if (opt_.notrace) return;
-    sc.rays.clear();
-    sc.which.clear();
-    for (size_t i = 0; i < count; ++i)
-        if (!pending[i].arrival.sun) {
-            sc.rays.push_back(pending[i].arrival.shadow);
-            sc.which.push_back(i);
-        }
-    sc.traced.assign(sc.rays.size(), Transmission{});
-    scene_.transmissionBatch(sc.rays, sc.traced);
-    for (size_t k = 0; k < sc.which.size(); ++k) sc.trans[sc.which[k]] = sc.traced[k];
-    for (size_t i = 0; i < count; ++i)
-        if (pending[i].arrival.sun) sc.trans[i] = scene_.toSky(pending[i].arrival.shadow);
+    if (settings_.notrace) return;
+    // Two batches: the suns' rays to the sky, the other lights' to the lights.
+    for (const bool sun : {false, true}) {
+        sc.rays.clear();
+        sc.which.clear();
+        for (size_t i = 0; i < count; ++i)
+            if (pending[i].arrival.sun == sun) {
+                sc.rays.push_back(pending[i].arrival.shadow);
+                sc.which.push_back(i);
+            }
+        if (sc.rays.empty()) continue;
+        sc.traced.resize(sc.rays.size());
+        visibility_.trace(sc.rays, pointShadowTest(sun), sc.traced, sc.occluded);
+        for (size_t k = 0; k < sc.which.size(); ++k) sc.trans[sc.which[k]] = sc.traced[k];
+    }
     rays_.fetch_add(count, std::memory_order_relaxed);
 }
 
