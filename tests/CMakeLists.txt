@@ -13,7 +13,7 @@ target_include_directories(q3testcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3testcore PUBLIC q3bsp PkgConfig::MINIZIP GTest::gtest glm::glm)
 target_compile_definitions(q3testcore PUBLIC Q3MAP2_BINARY="$<TARGET_FILE:q3map2>" Q3L_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(q3testsupport STATIC support/box_map.cpp support/light_probe.cpp support/sample_maps.cpp support/luxel_locator.cpp)
-target_link_libraries(q3testsupport PUBLIC q3testcore q3light q3l_bspstage q3l_preview q3l_utilities)
+target_link_libraries(q3testsupport PUBLIC q3testcore q3l_commands)
 
 # Fast tests (label "unit") and the real-corpus group (label "corpus").
 function(q3_test name)

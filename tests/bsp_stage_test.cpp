@@ -307,7 +307,7 @@ TEST(BspCommandLine, BuildMenuFormsReachTheBspStage) {
     BspParseResult p = parseBspOptions(a.stageArgs);
     EXPECT_TRUE(p.errors.empty());
     EXPECT_EQ(p.options.sampleSize, 8);
-    EXPECT_EQ(p.options.ignored.size(), 1u);  // -meta
+    EXPECT_EQ(p.notes.size(), 1u);  // -meta
     // Unknown options are named and skipped, as q3map2 does.
     BspParseResult bad = parseBspOptions({"-metta", "-samplesize", "x"});
     ASSERT_EQ(bad.warnings.size(), 1u);

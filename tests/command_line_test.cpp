@@ -4,6 +4,7 @@
 
 #include "command_line.h"
 #include "light_options.h"
+#include "options_doc.h"
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
 
@@ -168,19 +169,10 @@ TEST(CommandLine, RecordedStageOptionsComeFromTheLightPartOfTheCmdline) {
     EXPECT_EQ(recordedStageOptions("-light -super 2", "-LIGHT"), (std::vector<std::string>{"-super", "2"}));
 }
 
-// docs/options.md is the settings table's own output, so the docs cannot
-// drift from what the parser accepts.
-TEST(LightOptions, DocsListEverySettingAsTheTableDeclaresIt) {
+// docs/options.md is the declarations' own output, so the docs cannot drift
+// from what the parsers accept.
+TEST(Settings, DocsListEverySettingAsTheTablesDeclareIt) {
     std::vector<uint8_t> doc = q3test::readFile(std::filesystem::path(Q3L_SOURCE_DIR) / "docs" / "options.md");
-    EXPECT_EQ(std::string(doc.begin(), doc.end()), lightOptionsMarkdown())
-        << "regenerate: build/bin/q3map2 -help light-markdown > docs/options.md";
-    // Every setting has help, a group, and somewhere to be set.
-    for (const Setting& s : lightSettings()) {
-        EXPECT_TRUE(*s.help && *s.group);
-        EXPECT_FALSE(s.options.empty() && s.worldKeys.empty() && s.entityKeys.empty() && s.shaderKeys.empty());
-        if (s.status == OptionStatus::Implemented && !s.options.empty() && s.options[0][0] == '-' &&
-            std::string(s.options[0]) != "-trace") {
-            EXPECT_TRUE(s.apply) << s.options[0] << " is implemented but sets nothing";
-        }
-    }
+    EXPECT_EQ(std::string(doc.begin(), doc.end()), optionsMarkdown())
+        << "regenerate: build/bin/q3map2 -help markdown > docs/options.md";
 }

@@ -189,7 +189,7 @@ TEST(LightCorpus, LightingKindsMatchTheShippedMarks) {
         common.game.basePaths = {q3test::openArenaBasePath()};
         common.game.fsGames = {"baseoa"};
         LightInputs in = loadLightInputs(bsp, common, log);
-        std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, LightOptions{}, readWorldSettings(in.entities).sampleSize, log);
+        std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, LightOptions{}, log);
         for (size_t i = 0; i < ss.size(); ++i) {
             const BspSurface& s = in.bsp.surfaces[i];
             if (s.surfaceType == SurfaceFlare) continue;

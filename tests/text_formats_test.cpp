@@ -103,7 +103,7 @@ TEST(MapLights, BspLightsWithKeepLightsOrWithoutMap) {
     q3test::TempDir t;
     CaptureLog log;
     auto bspEnts = parseEntities("{\n\"classname\" \"worldspawn\"\n}\n{\n\"classname\" \"light\"\n}\n", "b", log);
-    LightEntitySet s = resolveLightEntities(bspEnts, t / "none.map", log);
+    LightEntitySet s = resolveLightEntities(bspEnts, t / "none.map", false, log);
     EXPECT_EQ(s.lightCount, 1u);
     EXPECT_EQ(s.lightSource, "the BSP");
 }
@@ -116,13 +116,12 @@ TEST(MapLights, MapLightsReplaceBspLightsUnlessKeepLights) {
                                                "{\n\"classname\" \"lightJunior\"\n}\n"
                                                "{\n\"classname\" \"info_player_start\"\n}\n"));
     auto bspEnts = parseEntities("{\n\"classname\" \"worldspawn\"\n}\n{\n\"classname\" \"info_player_start\"\n}\n", "b", log);
-    LightEntitySet s = resolveLightEntities(bspEnts, t / "m.map", log);
+    LightEntitySet s = resolveLightEntities(bspEnts, t / "m.map", false, log);
     EXPECT_EQ(s.lightCount, 2u);
     EXPECT_EQ(s.entities.size(), 4u);  // worldspawn, player start, two lights from the .map
     EXPECT_NE(s.lightSource.find("m.map"), std::string::npos);
 
-    bspEnts[0].set("_keepLights", "1");
-    s = resolveLightEntities(bspEnts, t / "m.map", log);
+    s = resolveLightEntities(bspEnts, t / "m.map", true, log);
     EXPECT_EQ(s.lightCount, 0u);
     EXPECT_EQ(s.lightSource, "the BSP (_keepLights)");
 }

@@ -9,14 +9,9 @@ namespace q3 {
 
 bool isLightEntity(const Entity& e) { return istartsWith(e.classname(), "light"); }
 
-LightEntitySet resolveLightEntities(const std::vector<Entity>& bspEntities,
-                                    const std::filesystem::path& mapPath, Log& log) {
+LightEntitySet resolveLightEntities(const std::vector<Entity>& bspEntities, const std::filesystem::path& mapPath,
+                                    bool keepLights, Log& log) {
     LightEntitySet out;
-    bool keepLights = false;
-    if (!bspEntities.empty()) {
-        auto v = bspEntities.front().number("_keepLights");
-        keepLights = v && *v != 0;
-    }
     std::error_code ec;
     bool haveMap = !mapPath.empty() && std::filesystem::is_regular_file(mapPath, ec);
     if (keepLights || !haveMap) {

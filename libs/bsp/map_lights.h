@@ -20,10 +20,10 @@ struct LightEntitySet {
 
 bool isLightEntity(const Entity& e);
 
-// `bspEntities` are the BSP's entities, worldspawn first. When worldspawn lacks
-// a true _keepLights and `mapPath` exists, the BSP's own light entities are
-// replaced with the .map's.
-LightEntitySet resolveLightEntities(const std::vector<Entity>& bspEntities,
-                                    const std::filesystem::path& mapPath, Log& log);
+// `bspEntities` are the BSP's entities, worldspawn first. Unless the BSP
+// kept its lights (worldspawn's _keepLights, `keepLights`) or `mapPath` does
+// not exist, the BSP's own light entities are replaced with the .map's.
+LightEntitySet resolveLightEntities(const std::vector<Entity>& bspEntities, const std::filesystem::path& mapPath,
+                                    bool keepLights, Log& log);
 
 }  // namespace q3

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     LightOptions opt;
-    std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, opt, readWorldSettings(in.entities).sampleSize, log);
+    std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, opt, log);
     SurfaceExtras x;
     x.defaults.sampleSize = opt.sampleSize;
     for (size_t i = 0; i < ss.size(); ++i) {

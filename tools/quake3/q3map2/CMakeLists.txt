@@ -16,6 +16,7 @@
 #   output     finishing terms, encoders, the files a run writes
 #   (this folder) the light stage itself in q3map2's file roles
 #   bsp, preview, utilities: the other stages
+#   commands   the q3map2 command over all of them
 function(q3_stage_library name dir)
   cmake_parse_arguments(L "" "" "SOURCES;LINKS" ${ARGN})
   list(TRANSFORM L_SOURCES PREPEND ${dir}/)
@@ -25,10 +26,10 @@ function(q3_stage_library name dir)
 endfunction()
 
 q3_stage_library(q3l_settings settings
-  SOURCES light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
+  SOURCES map_keys.cpp light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
   LINKS q3bsp q3shaders q3trace)
 q3_stage_library(q3l_inputs inputs
-  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp
+  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp
   LINKS q3l_settings q3bsp q3shaders q3image q3vfs)
 q3_stage_library(q3l_sampling sampling
   SOURCES directions.cpp tangent_frames.cpp form_factor.cpp rnm_basis.cpp
@@ -40,7 +41,7 @@ q3_stage_library(q3l_model model
   SOURCES light_visibility.cpp illuminator.cpp point_contributions.cpp light_cuts.cpp light_tree.cpp light_reach_index.cpp
   LINKS q3l_sources q3l_sampling q3trace)
 q3_stage_library(q3l_surfaces surfaces
-  SOURCES surface_settings.cpp light_phong.cpp raw_lightmap.cpp luxel_mapping.cpp
+  SOURCES surface_settings.cpp shadow_casting.cpp light_phong.cpp raw_lightmap.cpp luxel_mapping.cpp
           adaptive_samples.cpp light_filter.cpp vertex_samples.cpp
   LINKS q3l_model q3l_inputs)
 q3_stage_library(q3l_grid grid
@@ -67,15 +68,21 @@ q3_stage_library(q3l_bspstage bsp
   SOURCES bsp.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp bsp_tree_build.cpp
   LINKS q3l_inputs q3map q3shaders q3image)
 q3_stage_library(q3l_preview preview
-  SOURCES preview.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp
+  SOURCES preview.cpp preview_options.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp
   LINKS q3l_inputs q3l_sampling q3trace q3image q3hdr q3threads PkgConfig::STB)
 q3_stage_library(q3l_utilities utilities
   SOURCES info.cpp fixaas.cpp ssbump.cpp upstream.cpp
   LINKS q3l_inputs q3l_sampling q3threads q3image)
 
+# The command: the stage switch, -help and the settings docs, the editor's
+# compile monitor; main.cpp only hands it the arguments.
+q3_stage_library(q3l_commands commands
+  SOURCES q3map2_main.cpp editor_monitor.cpp options_doc.cpp
+  LINKS q3light q3l_bspstage q3l_preview q3l_utilities q3net)
+target_compile_definitions(q3l_commands PRIVATE Q3LIGHT_VERSION="${PROJECT_VERSION}")
+
 add_executable(q3map2 main.cpp)
-target_compile_definitions(q3map2 PRIVATE Q3LIGHT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(q3map2 PRIVATE q3light q3l_bspstage q3l_preview q3l_utilities)
+target_link_libraries(q3map2 PRIVATE q3l_commands)
 if(Q3L_WITH_JEMALLOC)
   target_sources(q3map2 PRIVATE allocator_settings.cpp)
   target_link_libraries(q3map2 PRIVATE PkgConfig::JEMALLOC)

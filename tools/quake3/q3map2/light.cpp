@@ -24,32 +24,6 @@ namespace q3 {
 
 namespace {
 
-// The brushes that light cannot pass: solid contents, no translucent side.
-std::vector<bool> opaqueBrushes(const LightInputs& in) {
-    const Bsp& b = in.bsp;
-    std::vector<bool> out(b.brushes.size(), false);
-    for (size_t i = 0; i < b.brushes.size(); ++i) {
-        const BspBrush& br = b.brushes[i];
-        if (!(b.shaders[size_t(br.shaderNum)].contentFlags & 1)) continue;
-        bool opaque = true;
-        for (int s = 0; s < br.numSides && opaque; ++s) {
-            int sh = b.brushSides[size_t(br.firstSide + s)].shaderNum;
-            if (sh < 0) continue;
-            const ShaderInfo& si = in.surfaceShaders[size_t(sh)];
-            if (si.has(ParmTrans) || si.has(ParmNonSolid) || si.has(ParmFog) || si.has(ParmAlphaShadow) ||
-                si.has(ParmLightFilter))
-                opaque = false;
-        }
-        out[i] = opaque;
-    }
-    return out;
-}
-
-
-}  // namespace
-
-namespace {
-
 // Times the stages of a run into its summary.
 class StageClock {
 public:
@@ -66,9 +40,9 @@ private:
 };
 
 // Surface settings, lightmap layout and the sample point of every luxel.
-void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, const BspTree& tree,
-                ThreadPool& pool, Log& log, LightRun& run) {
-    run.settings = resolveSurfaceSettings(in, opt, world.sampleSize, log);
+void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, const ModelEntities& models,
+                const ShadowCasting& casting, const BspTree& tree, ThreadPool& pool, Log& log, LightRun& run) {
+    run.settings = resolveSurfaceSettings(in, SurfaceRules::from(opt, world), models, casting, log);
     if (opt.rnm) {
         size_t bumped = 0, vertexBumped = 0;
         for (const SurfaceSettings& ss : run.settings) {
@@ -205,8 +179,10 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     StageClock clock(run.summary);
     const WorldSettings world = readWorldSettings(in.entities);
 
+    const ModelEntities models = modelEntities(in.bsp, in.entities);
+    const ShadowCasting casting = decideShadowCasting(in, models, opt.patchShadows);
     BspTree tree(in.bsp);
-    tree.setOpaqueBrushes(opaqueBrushes(in));
+    tree.setOpaqueBrushes(casting.solidForPoints);
     std::vector<Light> lights = createEntityLights(in.lights.entities, opt, log);
     std::vector<Light> shaderLights = createSurfaceLights(in, opt, log);
     lights.insert(lights.end(), shaderLights.begin(), shaderLights.end());
@@ -219,13 +195,13 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     }
     log.info(format("lights: %zu point, %zu spot, %zu area, %zu sun/sky (entity lights from %s)", counts.point,
                     counts.spot, counts.area, counts.sun, in.lights.lightSource.c_str()));
-    std::unique_ptr<TraceScene> scene = buildLightTraceScene(in, opt, log);
+    std::unique_ptr<TraceScene> scene = buildLightTraceScene(in, casting, opt.trace, log);
     const std::vector<Light> gridLights = lights;
     clock.end("lights and trace scene");
     run.bsp = in.bsp;
     run.entities = in.entities;
 
-    layoutPass(in, opt, world, tree, pool, log, run);
+    layoutPass(in, opt, world, models, casting, tree, pool, log, run);
     clock.end("lightmap layout");
 
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt, &counts);

@@ -16,36 +16,6 @@ namespace {
 
 constexpr int32_t kSurfSky = 0x4;
 
-// Which model each surface and brush belongs to, and whether it casts.
-struct ModelCasting {
-    std::vector<int> surfaceModel, brushModel;
-    std::vector<bool> modelCasts;
-};
-
-ModelCasting modelCasting(const LightInputs& in) {
-    const Bsp& b = in.bsp;
-    ModelCasting mc;
-    mc.surfaceModel.assign(b.surfaces.size(), -1);
-    mc.brushModel.assign(b.brushes.size(), -1);
-    mc.modelCasts.assign(b.models.size(), false);
-    for (size_t m = 0; m < b.models.size(); ++m) {
-        const BspModel& md = b.models[m];
-        for (int i = 0; i < md.numSurfaces; ++i) mc.surfaceModel[size_t(md.firstSurface + i)] = int(m);
-        for (int i = 0; i < md.numBrushes; ++i) mc.brushModel[size_t(md.firstBrush + i)] = int(m);
-    }
-    if (!mc.modelCasts.empty()) mc.modelCasts[0] = true;
-    for (const Entity& e : in.entities) {
-        std::string model = e.value("model");
-        if (model.size() < 2 || model[0] != '*') continue;
-        auto idx = parseInteger(model.substr(1));
-        if (!idx || *idx <= 0 || size_t(*idx) >= mc.modelCasts.size()) continue;
-        auto cs = e.number("_castShadows");
-        if (!cs) cs = e.number("_cs");
-        mc.modelCasts[size_t(*idx)] = cs && *cs > 0;
-    }
-    return mc;
-}
-
 class MaterialTable {
 public:
     MaterialTable(const LightInputs& in, TraceGeometry& g) : in_(in), g_(g) {}
@@ -142,88 +112,47 @@ void addTriangle(TraceGeometry& g, const BspDrawVert& a, const BspDrawVert& b, c
 
 uint32_t brushSideSurfaceBase(const Bsp& bsp) { return uint32_t(bsp.surfaces.size()); }
 
-std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const LightOptions& opt,
-                                                  TraceGeometryStats* statsOut, Log& log) {
-    auto g = std::make_shared<TraceGeometry>();
-    TraceGeometryStats st;
-    const Bsp& b = in.bsp;
-    ModelCasting mc = modelCasting(in);
-    MaterialTable mats(in, *g);
+namespace {
 
+void addSurfaces(const LightInputs& in, const ShadowCasting& casting, MaterialTable& mats, TraceGeometry& g,
+                 TraceGeometryStats& st) {
+    const Bsp& b = in.bsp;
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
-        int model = mc.surfaceModel[i];
-        bool casts = model >= 0 && mc.modelCasts[size_t(model)];
-        if (in.haveSrf && i < in.extras.surfaces.size()) casts = in.extras.surfaces[i].castShadows > 0;
-        if (!casts || s.surfaceType == SurfaceFlare || s.surfaceType == SurfaceBad) {
-            ++st.skippedSurfaces;
-            continue;
-        }
-        const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
-        if (s.surfaceType == SurfacePatch && !(opt.patchShadows || si.patchShadows)) {
-            ++st.skippedSurfaces;
-            continue;
-        }
-        auto mat = mats.forShader(s.shaderNum, false, s.surfaceType == SurfaceTriangles);
+        auto mat = casting.surfaceCasts[i] ? mats.forShader(s.shaderNum, false, s.surfaceType == SurfaceTriangles)
+                                           : std::nullopt;
         if (!mat) {
             ++st.skippedSurfaces;
             continue;
         }
-        size_t before = g->triangles.size();
+        const size_t before = g.triangles.size();
         if (s.surfaceType == SurfacePatch) {
             PatchMesh pm = tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight);
             for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
-                addTriangle(*g, pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]], pm.verts[pm.indexes[k + 2]],
+                addTriangle(g, pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]], pm.verts[pm.indexes[k + 2]],
                             uint32_t(i), *mat);
-            st.patchTriangles += g->triangles.size() - before;
+            st.patchTriangles += g.triangles.size() - before;
         } else {
             const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
             const int32_t* idx = &b.drawIndexes[size_t(s.firstIndex)];
             for (int k = 0; k + 2 < s.numIndexes; k += 3)
-                addTriangle(*g, v[idx[k]], v[idx[k + 1]], v[idx[k + 2]], uint32_t(i), *mat);
-            st.surfaceTriangles += g->triangles.size() - before;
+                addTriangle(g, v[idx[k]], v[idx[k + 1]], v[idx[k + 2]], uint32_t(i), *mat);
+            st.surfaceTriangles += g.triangles.size() - before;
         }
     }
+}
 
-    // World brushes stand for the BSP's solid leaves, which block light in
-    // q3map2 besides the drawn surfaces: only brushes that fill an opaque
-    // leaf (structural ones) count, so a detail brush shadows only through
-    // its drawn faces (its caulked sides let light through, as in q3map2).
-    // An opaque leaf that no solid brush fills (a brush whose shader was
-    // solid when the map was compiled and is nonsolid or translucent today)
-    // still blocks: its brushes count whatever their shaders say.
-    std::vector<uint8_t> fillsSolidLeaf(b.brushes.size(), 0), onlyFills(b.brushes.size(), 0);
-    auto solidContents = [&](size_t bi) {
-        return (b.shaders[size_t(b.brushes[bi].shaderNum)].contentFlags & flags::ContentsSolid) != 0;
-    };
-    std::vector<size_t> inLeaf;
-    for (const BspLeaf& l : b.leafs) {
-        if (l.cluster >= 0) continue;
-        inLeaf.clear();
-        for (int k = 0; k < l.numLeafBrushes; ++k) {
-            const size_t at = size_t(l.firstLeafBrush + k);
-            if (at < b.leafBrushes.size() && b.leafBrushes[at] >= 0 && size_t(b.leafBrushes[at]) < b.brushes.size())
-                inLeaf.push_back(size_t(b.leafBrushes[at]));
-        }
-        const bool anySolid = std::any_of(inLeaf.begin(), inLeaf.end(), solidContents);
-        for (size_t bi : inLeaf) {
-            fillsSolidLeaf[bi] = 1;
-            if (!anySolid) onlyFills[bi] = 1;
-        }
-    }
-    uint32_t sideBase = brushSideSurfaceBase(b);
+void addBrushes(const Bsp& b, const ShadowCasting& casting, MaterialTable& mats, TraceGeometry& g,
+                TraceGeometryStats& st) {
+    const uint32_t sideBase = brushSideSurfaceBase(b);
     for (size_t bi = 0; bi < b.brushes.size(); ++bi) {
+        if (casting.brushes[bi] == BrushShadow::None) continue;
         const BspBrush& br = b.brushes[bi];
-        int model = mc.brushModel[bi];
-        if (model < 0 || !mc.modelCasts[size_t(model)]) continue;
-        const bool only = model == 0 && onlyFills[bi];
-        if (!only && !solidContents(bi)) continue;
-        if (model == 0 && !fillsSolidLeaf[bi]) continue;
         for (int k = 0; k < br.numSides; ++k) {
             const BspBrushSide& side = b.brushSides[size_t(br.firstSide + k)];
             int shader = side.shaderNum >= 0 ? side.shaderNum : br.shaderNum;
             auto mat = mats.forShader(shader, true);
-            if (!mat && only) mat = 0u;
+            if (!mat && casting.brushes[bi] == BrushShadow::Always) mat = 0u;
             if (!mat) continue;
             Winding w = brushSideWinding(b, br, k);
             if (w.size() < 3) continue;
@@ -232,12 +161,23 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
             for (size_t j = 1; j + 1 < w.size(); ++j) {
                 c.xyz = w[j];
                 d.xyz = w[j + 1];
-                size_t before = g->triangles.size();
-                addTriangle(*g, a, c, d, sideBase + uint32_t(br.firstSide + k), *mat);
-                st.brushTriangles += g->triangles.size() - before;
+                const size_t before = g.triangles.size();
+                addTriangle(g, a, c, d, sideBase + uint32_t(br.firstSide + k), *mat);
+                st.brushTriangles += g.triangles.size() - before;
             }
         }
     }
+}
+
+}  // namespace
+
+std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const ShadowCasting& casting,
+                                                  TraceGeometryStats* statsOut, Log& log) {
+    auto g = std::make_shared<TraceGeometry>();
+    TraceGeometryStats st;
+    MaterialTable mats(in, *g);
+    addSurfaces(in, casting, mats, *g, st);
+    addBrushes(in.bsp, casting, mats, *g, st);
     for (const TraceTriangle& t : g->triangles) {
         TraceMaterialKind k = g->materials[t.material].kind;
         st.skyTriangles += k == TraceMaterialKind::Sky;
@@ -252,14 +192,25 @@ std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const L
     return g;
 }
 
-std::unique_ptr<TraceScene> buildLightTraceScene(const LightInputs& in, const LightOptions& opt, Log& log) {
-    auto g = buildTraceGeometry(in, opt, nullptr, log);
-    TraceBackendKind kind = opt.trace;
+std::unique_ptr<TraceScene> buildLightTraceScene(const LightInputs& in, const ShadowCasting& casting,
+                                                 TraceBackendKind kind, Log& log) {
+    auto g = buildTraceGeometry(in, casting, nullptr, log);
     if (kind == TraceBackendKind::Embree && !embreeAvailable()) {
         log.warning("this build has no Embree; tracing with the native BVH");
         kind = TraceBackendKind::Native;
     }
     return buildTraceScene(std::move(g), kind);
+}
+
+std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const LightOptions& opt,
+                                                  TraceGeometryStats* stats, Log& log) {
+    return buildTraceGeometry(in, decideShadowCasting(in, modelEntities(in.bsp, in.entities), opt.patchShadows), stats,
+                              log);
+}
+
+std::unique_ptr<TraceScene> buildLightTraceScene(const LightInputs& in, const LightOptions& opt, Log& log) {
+    return buildLightTraceScene(in, decideShadowCasting(in, modelEntities(in.bsp, in.entities), opt.patchShadows),
+                                opt.trace, log);
 }
 
 }  // namespace q3

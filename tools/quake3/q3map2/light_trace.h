@@ -6,6 +6,7 @@
 
 #include "light_inputs.h"
 #include "light_options.h"
+#include "shadow_casting.h"
 #include "trace/trace_scene.h"
 
 namespace q3 {
@@ -19,14 +20,20 @@ struct TraceGeometryStats {
 // brushSideSurfaceBase(bsp) + brush side index for brush faces.
 uint32_t brushSideSurfaceBase(const Bsp& bsp);
 
-// World surfaces and the world's structural brushes (those filling the BSP's
-// solid leaves) always; brush entities only with
-// _castShadows/_cs (or the .srf's castShadows); patches only with
-// -patchshadows or q3map_patchShadows; no nodraw, fog or translucent
-// surfaces unless alphashadow or lightfilter; sky surfaces as sky.
-std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const LightOptions& opt,
+// The surfaces and brush faces `casting` (shadow_casting.h) lets block
+// light, each with its shader's material: no nodraw, fog or translucent
+// surfaces unless alphashadow or lightfilter; sky surfaces as sky; a
+// misc_model's alpha-tested stages cut its shadow.
+std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const ShadowCasting& casting,
                                                   TraceGeometryStats* stats, Log& log);
 
+std::unique_ptr<TraceScene> buildLightTraceScene(const LightInputs& in, const ShadowCasting& casting,
+                                                 TraceBackendKind kind, Log& log);
+
+// The same with the casting decided from the options alone, for tools and
+// tests that run no other pass.
+std::shared_ptr<TraceGeometry> buildTraceGeometry(const LightInputs& in, const LightOptions& opt,
+                                                  TraceGeometryStats* stats, Log& log);
 std::unique_ptr<TraceScene> buildLightTraceScene(const LightInputs& in, const LightOptions& opt, Log& log);
 
 }  // namespace q3

@@ -328,8 +328,7 @@ int bspMain(const CommandLine& cl, Log& log) {
     for (const std::string& w : parsed.warnings) log.warning(w);
     for (const std::string& e : parsed.errors) log.error(e);
     if (!parsed.errors.empty()) return 2;
-    for (const std::string& i : parsed.options.ignored)
-        log.info("note: " + i + ": accepted, no effect in this BSP stage");
+    for (const std::string& n : parsed.notes) log.info("note: " + n);
     if (cl.files.size() != 1) {
         log.error("-bsp needs exactly one .map file (try -help bsp)");
         return 2;

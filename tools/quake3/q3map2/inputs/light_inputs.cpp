@@ -1,5 +1,7 @@
 #include "light_inputs.h"
 
+#include "world_settings.h"
+
 #include "bsp/bsp_file.h"
 #include "common/strings.h"
 #include "shader_usage.h"
@@ -20,7 +22,7 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
                                             : ""));
     in.bsp = readBspFile(in.paths.bsp);
     in.entities = parseEntities(in.bsp.entityText(), in.paths.bsp.string() + " (entities)", log);
-    in.lights = resolveLightEntities(in.entities, in.paths.map, log);
+    in.lights = resolveLightEntities(in.entities, in.paths.map, readWorldSettings(in.entities).keepLights, log);
     if (auto srf = readSrfFile(in.paths.srf, log)) {
         in.extras = std::move(*srf);
         in.haveSrf = true;

@@ -1,23 +1,28 @@
-// Options of the BSP stage (q3map2 -bsp names).
+// The BSP stage's command-line settings (q3map2 -bsp names), declared in one
+// table (setting_table.h); the defaults are BspOptions' initialisers.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "setting_table.h"
+
 namespace q3 {
 
 struct BspOptions {
-    int sampleSize = 0;      // -samplesize N: lightmap sample size written to the .srf
+    int sampleSize = 0;      // -samplesize N: lightmap sample size written to the .srf (0: not given)
     bool noCurves = false;   // -nocurves: patches left out
     bool noDetail = false;   // -nodetail: detail brushes left out
     bool leakTest = false;   // -leaktest: a leak is an error
-    std::vector<std::string> ignored;  // accepted, no effect here
 };
+
+const std::vector<Setting<BspOptions>>& bspSettings();
 
 struct BspParseResult {
     BspOptions options;
     std::vector<std::string> errors;
     std::vector<std::string> warnings;
+    std::vector<std::string> notes;  // options accepted with no effect here
 };
 
 // Recognises q3map2's -bsp options; unknown ones are warnings with a

@@ -12,24 +12,172 @@ const char* const kUpstreamStages[] = {
     "-exportents", "-minimap", "-pk3", "-repack", "-json", "-mergebsp", "-navmesh",
     "-onlyents", "-fakemap", "-bspinfo"};
 
-// Options that may precede or follow the stage switch: name and argument count.
-struct CommonSpec {
-    const char* name;
-    int args;
-};
-const CommonSpec kCommon[] = {
-    {"-v", 0},          {"-threads", 1},      {"-game", 1},         {"-fs_basepath", 1},
-    {"-fs_game", 1},    {"-fs_basegame", 1},  {"-fs_homepath", 1},  {"-fs_home", 1},
-    {"-fs_homebase", 1}, {"-fs_pakpath", 1},  {"-fs_forbiddenpath", 1}, {"-fs_nobasepath", 0},
-    {"-fs_nohomepath", 0}, {"-fs_nomagicpath", 0}, {"-connect", 1}, {"-force", 0},
-    {"-subdivisions", 1}, {"-maxmapdrawsurfs", 1}, {"-nocmdline", 0}, {"-shaderorder", 1},
-};
+// The common options (before or after the stage switch), declared once:
+// the parser and -help come from this table.
+using C = Setting<CommonState>;
+using CArgs = C::Args;
+const char* const kCommonGroup = "Common options";
 
-const CommonSpec* commonSpec(const std::string& a) {
-    for (const CommonSpec& c : kCommon)
-        if (iequals(a, c.name)) return &c;
-    return nullptr;
+C common(std::vector<const char*> names, SettingKind kind, const char* unit, const char* help,
+         std::function<std::string(CommonState&, const CArgs&)> apply,
+         std::function<std::string(const CommonState&)> show, OptionStatus status = OptionStatus::Implemented) {
+    C c;
+    c.group = kCommonGroup;
+    c.options = std::move(names);
+    c.kind = kind;
+    c.unit = unit;
+    c.help = help;
+    c.apply = std::move(apply);
+    c.show = std::move(show);
+    c.status = status;
+    return c;
 }
+
+// A repeatable path or name, appended to a list of the game settings.
+template <class T>
+C appended(const char* name, const char* help, std::vector<T> GameSettings::*list) {
+    C c = common({name}, SettingKind::Word, "", help,
+                 [list](CommonState& s, const CArgs& a) {
+                     (s.common.game.*list).emplace_back(a[0]);
+                     return std::string();
+                 },
+                 [list](const CommonState& s) {
+                     std::string out;
+                     for (const T& v : s.common.game.*list) out += (out.empty() ? "" : " ") + std::string(v);
+                     return out;
+                 });
+    c.example = "x";
+    return c;
+}
+
+C ignoredCommon(const char* name, SettingKind kind, const char* help) {
+    C c = common({name}, kind, "", help, nullptr, nullptr, OptionStatus::Ignored);
+    c.defaultNote = kind == SettingKind::Flag ? "off" : "-";
+    return c;
+}
+
+std::vector<C> buildCommonTable() {
+    using K = SettingKind;
+    std::vector<C> t;
+    t.push_back(common({"-v"}, K::Flag, "", "verbose output",
+                       [](CommonState& s, const CArgs&) {
+                           s.common.verbose = true;
+                           return std::string();
+                       },
+                       [](const CommonState& s) { return std::string(s.common.verbose ? "on" : "off"); }));
+    C threads = common({"-threads"}, K::Number, "threads", "worker threads (0: every core)",
+                       [](CommonState& s, const CArgs& a) {
+                           auto n = parseInteger(a[0]);
+                           if (!n || *n < 0 || *n > 1024) return format("-threads: \"%s\" is not a thread count", a[0].c_str());
+                           s.common.threads = int(*n);
+                           return std::string();
+                       },
+                       [](const CommonState& s) { return numberText(s.common.threads); });
+    threads.example = "2";
+    t.push_back(threads);
+    C game = common({"-game"}, K::Word, "name",
+                    "quake3 (baseq3) or oa (baseoa); also quakelive, tremulous, wolf, et, xonotic, nexuiz, "
+                    "unvanquished, reaction",
+                    [](CommonState& s, const CArgs& a) {
+                        s.common.game.game = a[0];
+                        if (!baseGameFor(a[0]))
+                            return format("-game %s: not a game this q3map2 knows (quake3, oa, quakelive, tremulous, "
+                                          "wolf, et, xonotic, nexuiz, unvanquished, reaction)",
+                                          a[0].c_str());
+                        return std::string();
+                    },
+                    [](const CommonState& s) { return s.common.game.game; });
+    game.example = "oa";
+    t.push_back(game);
+    t.push_back(appended("-fs_basepath", "game base directory (repeatable; later ones win)", &GameSettings::basePaths));
+    t.push_back(appended("-fs_game", "mod directory over the base game (repeatable)", &GameSettings::fsGames));
+    C baseGame = common({"-fs_basegame"}, K::Word, "folder", "base game directory (default from -game)",
+                        [](CommonState& s, const CArgs& a) {
+                            s.common.game.baseGame = a[0];
+                            return std::string();
+                        },
+                        [](const CommonState& s) { return s.common.game.baseGame; });
+    baseGame.defaultNote = "from -game";
+    baseGame.example = "baseoa";
+    t.push_back(baseGame);
+    t.push_back(appended("-fs_homepath", "home directory, searched before base paths", &GameSettings::homePaths));
+    C home = common({"-fs_home"}, K::Word, "folder", "home directory, with -fs_homebase below it",
+                    [](CommonState& s, const CArgs& a) {
+                        s.home = a[0];
+                        return std::string();
+                    },
+                    [](const CommonState& s) { return s.home; });
+    home.example = "/home/me";
+    t.push_back(home);
+    C homeBase = common({"-fs_homebase"}, K::Word, "folder", "folder under -fs_home",
+                        [](CommonState& s, const CArgs& a) {
+                            s.homeBase = a[0];
+                            return std::string();
+                        },
+                        [](const CommonState& s) { return s.homeBase; });
+    homeBase.example = ".openarena";
+    t.push_back(homeBase);
+    t.push_back(appended("-fs_pakpath", "extra directory of pk3 files (lowest priority)", &GameSettings::pakPaths));
+    t.push_back(appended("-fs_forbiddenpath", "paths never read", &GameSettings::forbidden));
+    t.push_back(ignoredCommon("-fs_nobasepath", K::Flag, "no base paths"));
+    t.push_back(settings::flag(kCommonGroup, {"-fs_nohomepath"}, &CommonState::noHome, true, "no home path"));
+    t.push_back(ignoredCommon("-fs_nomagicpath", K::Flag, "no guessed paths"));
+    C connect = common({"-connect"}, K::Word, "host:port", "also stream the output to an editor's compile monitor",
+                       [](CommonState& s, const CArgs& a) {
+                           s.common.connect = a[0];
+                           return std::string();
+                       },
+                       [](const CommonState& s) { return s.common.connect; });
+    connect.example = "127.0.0.1:39000";
+    t.push_back(connect);
+    t.push_back(common({"-force"}, K::Flag, "",
+                       "light even when the game's files seem missing; replace a read-only BSP",
+                       [](CommonState& s, const CArgs&) {
+                           s.common.force = true;
+                           return std::string();
+                       },
+                       [](const CommonState& s) { return std::string(s.common.force ? "on" : "off"); }));
+    t.push_back(common({"-subdivisions"}, K::Number, "factor", "patch tessellation quality multiplier",
+                       [](CommonState& s, const CArgs& a) {
+                           auto v = parseNumber(a[0]);
+                           if (!v || *v <= 0) return format("-subdivisions: \"%s\" is not a positive number", a[0].c_str());
+                           s.common.subdivisions = float(*v);
+                           return std::string();
+                       },
+                       [](const CommonState& s) { return numberText(s.common.subdivisions); }));
+    t.push_back(ignoredCommon("-maxmapdrawsurfs", K::Number, "drawsurface limit"));
+    t.push_back(ignoredCommon("-nocmdline", K::Flag, "do not record the command line"));
+    C order = common({"-shaderorder"}, K::Word, "list|alphabetical|engine",
+                     "which definition of a shader defined twice wins: shaderlist.txt's files first, every file "
+                     "alphabetically first-wins (q3map2 reading all), or the last file alphabetically (the engine's)",
+                     [](CommonState& s, const CArgs& a) {
+                         std::string o = toLower(a[0]);
+                         if (o == "list" || o == "shaderlist") s.common.shaderOrder = ShaderOrder::ShaderList;
+                         else if (o == "alphabetical") s.common.shaderOrder = ShaderOrder::Alphabetical;
+                         else if (o == "engine") s.common.shaderOrder = ShaderOrder::Engine;
+                         else return format("-shaderorder %s: list, alphabetical or engine", a[0].c_str());
+                         return std::string();
+                     },
+                     [](const CommonState& s) {
+                         return std::string(s.common.shaderOrder == ShaderOrder::ShaderList     ? "list"
+                                            : s.common.shaderOrder == ShaderOrder::Alphabetical ? "alphabetical"
+                                                                                                : "engine");
+                     });
+    order.example = "engine";
+    t.push_back(order);
+    return t;
+}
+
+}  // namespace
+
+const std::vector<Setting<CommonState>>& commonSettingsTable() {
+    static const std::vector<C> table = buildCommonTable();
+    return table;
+}
+
+namespace {
+
+const C* commonSpec(const std::string& a) { return findSetting(commonSettingsTable(), a); }
 
 }  // namespace
 
@@ -43,7 +191,7 @@ std::string nearestCommonOption(const std::string& arg) {
             best = name;
         }
     };
-    for (const CommonSpec& c : kCommon) consider(c.name);
+    for (const C& c : commonSettingsTable()) consider(c.options.front());
     for (const char* s : kUpstreamStages) consider(s);
     for (const char* s : {"-light", "-info", "-help", "-fixaas", "-preview", "-ssbump", "-version"}) consider(s);
     return best;
@@ -55,134 +203,100 @@ bool isUpstreamStage(const std::string& arg) {
     return false;
 }
 
+namespace {
+
+struct StageSwitch {
+    std::vector<const char*> names;
+    Stage stage;
+    const char* name;
+};
+
+const StageSwitch kStages[] = {
+    {{"-light"}, Stage::Light, "-light"},       {{"-info"}, Stage::Info, "-info"},
+    {{"-help", "--help", "-h"}, Stage::Help, "-help"}, {{"-fixaas"}, Stage::FixAas, "-fixaas"},
+    {{"-preview"}, Stage::Preview, "-preview"}, {{"-ssbump"}, Stage::Ssbump, "-ssbump"},
+    {{"-version", "--version"}, Stage::Version, ""},
+};
+
+// Before any stage: a stage switch, a -bsp option (q3map2 with no switch
+// compiles, its options first) or an upstream stage. False when `a` is none.
+bool takeStageSwitch(const std::string& a, CommandLine& cl) {
+    for (const StageSwitch& s : kStages)
+        for (const char* n : s.names)
+            if (iequals(a, n)) {
+                cl.stage = s.stage;
+                cl.stageName = s.name;
+                return true;
+            }
+    if (isBspOption(a)) {
+        cl.stage = Stage::Upstream;
+        cl.stageName = "-bsp";
+        cl.stageArgs.push_back(a);
+        return true;
+    }
+    if (isUpstreamStage(a)) {
+        cl.stage = Stage::Upstream;
+        cl.stageName = toLower(a);
+        return true;
+    }
+    return false;
+}
+
+// A common option at args[i] (its values consumed); false when it is none.
+// "-fast", "-v -v" and friends belong to stages: a common name is taken only
+// when it is not a stage option with the same name.
+bool takeCommonOption(const std::vector<std::string>& args, size_t& i, CommandLine& cl, CommonState& state) {
+    const std::string& a = args[i];
+    const C* cs = commonSpec(a);
+    if (!cs || (cl.stage == Stage::Upstream && iequals(a, "-v"))) return false;
+    const size_t count = size_t(cs->argumentCount());
+    if (i + count >= args.size() && count > 0) {
+        cl.errors.push_back(format("option %s needs an argument", a.c_str()));
+        i = args.size();
+        return true;
+    }
+    const std::vector<std::string> values(args.begin() + long(i) + 1, args.begin() + long(i + count) + 1);
+    i += count;
+    if (cs->status == OptionStatus::Ignored)
+        cl.notes.push_back(a + (values.empty() ? "" : " " + values[0]) + ": accepted, no effect on the light stage");
+    else if (std::string e = cs->apply(state, values); !e.empty())
+        cl.errors.push_back(e);
+    return true;
+}
+
+// A word that is neither a stage switch nor a common option.
+void takeStageWord(const std::string& a, CommandLine& cl) {
+    if (cl.stage == Stage::None && !a.empty() && a[0] == '-') {
+        std::string near = nearestCommonOption(a);
+        cl.errors.push_back(format("unknown option \"%s\" before the stage switch%s (try -help)", a.c_str(),
+                                   near.empty() ? "" : format("; did you mean %s?", near.c_str()).c_str()));
+        return;
+    }
+    if (cl.stage == Stage::None) {
+        // A bare file with no stage: q3map2 compiles it (-bsp).
+        cl.stage = Stage::Upstream;
+        cl.stageName = "-bsp";
+        cl.files.push_back(a);
+        return;
+    }
+    // The light, help, bsp, preview and ssbump stages split their own words
+    // (options with values, then the files); the others take files only.
+    const bool ownWords = cl.stage == Stage::Light || cl.stage == Stage::Help || cl.stage == Stage::Upstream ||
+                          cl.stage == Stage::Preview || cl.stage == Stage::Ssbump;
+    if (ownWords || (!a.empty() && a[0] == '-')) cl.stageArgs.push_back(a);
+    else cl.files.push_back(a);
+}
+
+}  // namespace
+
 CommandLine parseCommandLine(const std::vector<std::string>& args) {
     CommandLine cl;
-    std::string home, homeBase = ".q3a";
-    bool noHome = false;
+    CommonState state;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
-        if (cl.stage == Stage::None) {
-            if (iequals(a, "-light")) {
-                cl.stage = Stage::Light;
-                cl.stageName = "-light";
-                continue;
-            }
-            if (iequals(a, "-info")) {
-                cl.stage = Stage::Info;
-                cl.stageName = "-info";
-                continue;
-            }
-            if (iequals(a, "-help") || iequals(a, "--help") || iequals(a, "-h")) {
-                cl.stage = Stage::Help;
-                cl.stageName = "-help";
-                continue;
-            }
-            if (iequals(a, "-fixaas")) {
-                cl.stage = Stage::FixAas;
-                cl.stageName = "-fixaas";
-                continue;
-            }
-            if (iequals(a, "-preview")) {
-                cl.stage = Stage::Preview;
-                cl.stageName = "-preview";
-                continue;
-            }
-            if (iequals(a, "-ssbump")) {
-                cl.stage = Stage::Ssbump;
-                cl.stageName = "-ssbump";
-                continue;
-            }
-            if (iequals(a, "-version") || iequals(a, "--version")) {
-                cl.stage = Stage::Version;
-                continue;
-            }
-            if (isBspOption(a)) {
-                // q3map2 with no stage switch compiles: its options may come first.
-                cl.stage = Stage::Upstream;
-                cl.stageName = "-bsp";
-                cl.stageArgs.push_back(a);
-                continue;
-            }
-            if (isUpstreamStage(a)) {
-                cl.stage = Stage::Upstream;
-                cl.stageName = toLower(a);
-                continue;
-            }
-        }
-        const CommonSpec* cs = commonSpec(a);
-        // "-fast", "-v -v" and friends belong to stages; common names are
-        // taken only when they are not a stage option with the same name.
-        if (cs && !(cl.stage == Stage::Upstream && iequals(a, "-v"))) {
-            if (i + size_t(cs->args) >= args.size() && cs->args > 0) {
-                cl.errors.push_back(format("option %s needs an argument", a.c_str()));
-                break;
-            }
-            std::string v = cs->args > 0 ? args[i + 1] : "";
-            i += size_t(cs->args);
-            std::string n = toLower(a);
-            if (n == "-v") cl.common.verbose = true;
-            else if (n == "-threads") {
-                auto t = parseInteger(v);
-                if (!t || *t < 0 || *t > 1024) cl.errors.push_back(format("-threads: \"%s\" is not a thread count", v.c_str()));
-                else cl.common.threads = int(*t);
-            } else if (n == "-game") {
-                cl.common.game.game = v;
-                if (!baseGameFor(v))
-                    cl.errors.push_back(format("-game %s: not a game this q3map2 knows (quake3, oa, quakelive, "
-                                               "tremulous, wolf, et, xonotic, nexuiz, unvanquished, reaction)",
-                                               v.c_str()));
-            }
-            else if (n == "-fs_basepath") cl.common.game.basePaths.emplace_back(v);
-            else if (n == "-fs_game") cl.common.game.fsGames.push_back(v);
-            else if (n == "-fs_basegame") cl.common.game.baseGame = v;
-            else if (n == "-fs_homepath") cl.common.game.homePaths.emplace_back(v);
-            else if (n == "-fs_home") home = v;
-            else if (n == "-fs_homebase") homeBase = v;
-            else if (n == "-fs_pakpath") cl.common.game.pakPaths.emplace_back(v);
-            else if (n == "-fs_forbiddenpath") cl.common.game.forbidden.push_back(v);
-            else if (n == "-fs_nohomepath") noHome = true;
-            else if (n == "-connect") cl.common.connect = v;
-            else if (n == "-shaderorder") {
-                std::string o = toLower(v);
-                if (o == "list" || o == "shaderlist") cl.common.shaderOrder = ShaderOrder::ShaderList;
-                else if (o == "alphabetical") cl.common.shaderOrder = ShaderOrder::Alphabetical;
-                else if (o == "engine") cl.common.shaderOrder = ShaderOrder::Engine;
-                else cl.errors.push_back(format("-shaderorder %s: list, alphabetical or engine", v.c_str()));
-            }
-            else if (n == "-force") cl.common.force = true;
-            else if (n == "-subdivisions") {
-                auto s = parseNumber(v);
-                if (!s || *s <= 0) cl.errors.push_back(format("-subdivisions: \"%s\" is not a positive number", v.c_str()));
-                else cl.common.subdivisions = float(*s);
-            } else {
-                cl.notes.push_back(a + (v.empty() ? "" : " " + v) + ": accepted, no effect on the light stage");
-            }
-            continue;
-        }
-        if (cl.stage == Stage::None && !a.empty() && a[0] == '-') {
-            std::string near = nearestCommonOption(a);
-            cl.errors.push_back(format("unknown option \"%s\" before the stage switch%s (try -help)", a.c_str(),
-                                       near.empty() ? "" : format("; did you mean %s?", near.c_str()).c_str()));
-            continue;
-        }
-        if (cl.stage == Stage::None) {
-            // A bare file with no stage: q3map2 compiles it (-bsp).
-            cl.stage = Stage::Upstream;
-            cl.stageName = "-bsp";
-            cl.files.push_back(a);
-            continue;
-        }
-        if (cl.stage == Stage::Light || cl.stage == Stage::Help || cl.stage == Stage::Upstream ||
-            cl.stage == Stage::Preview || cl.stage == Stage::Ssbump) {
-            // (-preview splits its own words: options with values, the map, the picture)
-            cl.stageArgs.push_back(a);
-            continue;
-        }
-        if (!a.empty() && a[0] == '-') {
-            cl.stageArgs.push_back(a);
-            continue;
-        }
-        cl.files.push_back(a);
+        if (cl.stage == Stage::None && takeStageSwitch(a, cl)) continue;
+        if (takeCommonOption(args, i, cl, state)) continue;
+        takeStageWord(a, cl);
     }
     // The light stage's last argument is the map; the rest are its options
     // (some of which take values, so only the stage can split them).
@@ -191,7 +305,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         cl.files.push_back(cl.stageArgs.back());
         cl.stageArgs.pop_back();
     }
-    if (!home.empty() && !noHome) cl.common.game.homePaths.emplace_back(std::filesystem::path(home) / homeBase);
+    cl.common = state.common;
+    if (!state.home.empty() && !state.noHome)
+        cl.common.game.homePaths.emplace_back(std::filesystem::path(state.home) / state.homeBase);
     return cl;
 }
 
@@ -208,23 +324,7 @@ std::string mainHelp() {
            "maps (no vis, fog, meta surfaces; see -help bsp). Other stages (-vis,\n"
            "-convert, ...), and -bsp too when Q3MAP2_UPSTREAM is set, are handed to the\n"
            "upstream q3map2 that environment variable names, with the same arguments.\n"
-           "\n"
-           "Common options:\n"
-           "  -v                        verbose output\n"
-           "  -threads <N>              worker threads (default: every core)\n"
-           "  -game <name>              quake3 (baseq3, default) or oa (baseoa)\n"
-           "  -fs_basepath <path>       game base directory (repeatable; later ones win)\n"
-           "  -fs_game <dir>            mod directory over the base game (repeatable)\n"
-           "  -fs_basegame <dir>        base game directory (default from -game)\n"
-           "  -fs_homepath <path>       home directory, searched before base paths\n"
-           "  -fs_pakpath <path>        extra directory of pk3 files (lowest priority)\n"
-           "  -connect <host:port>      also stream the output to an editor's compile monitor\n"
-           "  -force                    light even when the game's files seem missing; replace a read-only BSP\n"
-           "  -shaderorder list|alphabetical|engine\n"
-           "                            which definition of a shader defined twice wins: shaderlist.txt's files\n"
-           "                            first (default), every file alphabetically first-wins (q3map2 reading all),\n"
-           "                            or the last file alphabetically (the engine's)\n"
-           "  -subdivisions <F>         patch tessellation quality multiplier\n";
+           "\n" + settingsHelp(commonSettingsTable()).substr(1);
 }
 
 std::vector<std::string> recordedStageOptions(const std::string& cmdline, const std::string& stage,

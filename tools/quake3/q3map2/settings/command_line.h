@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "setting_table.h"
 #include "shaders/shader_library.h"
 #include "vfs/vfs.h"
 
@@ -20,6 +21,17 @@ struct CommonOptions {
     float subdivisions = 1;
     ShaderOrder shaderOrder = ShaderOrder::ShaderList;  // -shaderorder
 };
+
+// What the common options set, with the home-path pieces that are joined
+// once the whole line is read.
+struct CommonState {
+    CommonOptions common;
+    std::string home, homeBase = ".q3a";
+    bool noHome = false;
+};
+
+// The common options' table (setting_table.h): parser, -help and docs.
+const std::vector<Setting<CommonState>>& commonSettingsTable();
 
 struct CommandLine {
     CommonOptions common;

@@ -1,9 +1,8 @@
-// The light stage's settings, declared once (light_options.cpp): each with
-// its command-line spellings, the worldspawn, entity and shader keys that set
-// the same thing, its default, unit, group, help and whether this build acts
-// on it. The command-line parser, `-help light` and docs/options.md are all
-// generated from that one list. Parsed values land in LightOptions; a pass
-// takes only the part it reads.
+// The light stage's command-line settings, declared once in the table of
+// light_options.cpp (setting_table.h): spellings, the map keys that set the
+// same thing, kind, unit, group, help, status. The defaults are this
+// struct's initialisers. Parsed values land in LightOptions; each pass
+// resolves the small settings struct it reads from it.
 #pragma once
 
 #include <functional>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "common/log.h"
+#include "setting_table.h"
 #include "trace/trace_scene.h"
 
 namespace q3 {
@@ -83,28 +83,8 @@ struct LightOptions {
     std::vector<std::string> unknown;
 };
 
-enum class OptionStatus { Implemented, NotSupportedYet, Ignored };
-
-// The value a setting takes: a switch, one or two numbers, an optional
-// number, or a word.
-enum class SettingKind { Flag, Number, TwoNumbers, OptionalNumber, Word };
-
-struct Setting {
-    std::vector<const char*> options;     // command-line spellings ("-samplesize"), first shown
-    std::vector<const char*> worldKeys;   // worldspawn keys ("_lightmapsamplesize", ...)
-    std::vector<const char*> entityKeys;  // keys of other entities (lights, brush models, misc_model)
-    std::vector<const char*> shaderKeys;  // shader directives ("q3map_lightmapSampleSize")
-    SettingKind kind = SettingKind::Flag;
-    const char* defaultText = "off";
-    const char* unit = "";
-    const char* group = "";
-    const char* help = "";
-    OptionStatus status = OptionStatus::Implemented;
-    std::function<void(LightOptions&, const std::vector<std::string>&)> apply;
-};
-
-// Every setting, in the order help and docs show them (grouped).
-const std::vector<Setting>& lightSettings();
+// Every light setting, in the order help and docs show them (grouped).
+const std::vector<Setting<LightOptions>>& lightSettings();
 
 // Parses the arguments between -light and the map name. Unknown options are
 // warned about (with the nearest known name) and skipped, as q3map2 does;
@@ -118,7 +98,5 @@ LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& lo
 
 // `q3map2 -help light`: the command-line settings by group.
 std::string lightOptionsHelp();
-// docs/options.md: every setting with all its spellings.
-std::string lightOptionsMarkdown();
 
 }  // namespace q3

@@ -1,7 +1,7 @@
-// The worldspawn keys the light stage reads, read in one place: ambient and
-// minimum light, the light grid's cell size, floodlight, and the default
-// lightmap sample size (docs/options.md lists them with the command-line
-// settings they go with).
+// The worldspawn keys the stages read, read in one place through their
+// declarations (map_keys.h): ambient and minimum light, the light grid's
+// cell size, floodlight, the default lightmap sample size and scale, and
+// the switches for shader suns and kept light entities.
 #pragma once
 
 #include <optional>
@@ -23,6 +23,11 @@ struct WorldSettings {
     // _floodlight "r g b distance intensity" as given (empty when absent).
     std::optional<std::vector<double>> floodlight;
     double sampleSize = 0;     // _lightmapsamplesize / _samplesize / _ss; 0 when absent
+    double lightmapScale = 0;  // _lightmapscale / _ls; 0 when absent
+    bool noShaderSun = false;  // _noshadersun: the shaders' suns are left out
+    bool keepLights = false;   // _keepLights: the BSP kept its light entities
+
+    bool operator==(const WorldSettings&) const = default;
 };
 
 // `entities` worldspawn first (an empty list gives the defaults).

@@ -9,6 +9,7 @@
 #include "bsp/srf_file.h"
 #include "common/strings.h"
 #include "bump_sources.h"
+#include "map_keys.h"
 
 namespace q3 {
 
@@ -29,12 +30,6 @@ SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noL
 }
 
 namespace {
-
-std::optional<double> firstNumber(const Entity& e, std::initializer_list<const char*> keys) {
-    for (const char* k : keys)
-        if (auto v = e.number(k)) return v;
-    return std::nullopt;
-}
 
 glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
     glm::vec3 n(0);
@@ -66,88 +61,98 @@ glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
 
 }  // namespace
 
-std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt,
-                                                   double worldSampleSize, Log& log) {
+SurfaceRules SurfaceRules::from(const LightOptions& opt, const WorldSettings& world) {
+    SurfaceRules r;
+    r.noLightmaps = opt.noLightmaps;
+    r.sampleSize = opt.sampleSize;
+    r.sampleScale = opt.sampleScale;
+    r.minSampleSize = opt.minSampleSize;
+    r.shade = opt.shade;
+    r.shadeAngle = opt.shadeAngle;
+    r.rnm = opt.rnm;
+    r.worldSampleSize = world.sampleSize;
+    return r;
+}
+
+namespace {
+
+// Sample size: the shader's, else the .srf's, else the owning entity's key,
+// worldspawn's, -samplesize; without a .srf times the entity's scale; then
+// times -samplescale and no smaller than -minsamplesize.
+int sampleSizeOf(const ShaderInfo& si, const SurfaceExtra* extra, const Entity* ent, const SurfaceRules& rules) {
+    double size = 0;
+    if (si.lightmapSampleSize > 0) size = si.lightmapSampleSize;
+    else if (extra && extra->sampleSize > 0) size = extra->sampleSize;
+    else {
+        if (ent) size = kSampleSize.number(*ent).value_or(0);
+        if (size <= 0) size = rules.worldSampleSize;
+        if (size <= 0) size = rules.sampleSize;
+        if (ent) {
+            double scale = kLightmapScale.number(*ent).value_or(0);
+            if (scale > 0) size *= scale;
+        }
+    }
+    size *= rules.sampleScale > 0 ? rules.sampleScale : 1;
+    return std::max({1, rules.minSampleSize, static_cast<int>(std::lround(size))});
+}
+
+// The projection axis: q3map_lightmapAxis, else the .srf's, else the
+// normal's dominant axis; a lightmapped patch with an axis (the one the BSP
+// stage records) is projected along it like a face.
+void projection(const Bsp& b, const BspSurface& s, const ShaderInfo& si, const SurfaceExtra* extra, SurfaceSettings& ss) {
+    glm::vec3 axisVec = ss.planeNormal;
+    if (si.lightmapAxis) axisVec = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
+    else if (extra && (extra->lightmapAxis.x != 0 || extra->lightmapAxis.y != 0 || extra->lightmapAxis.z != 0))
+        axisVec = {extra->lightmapAxis.x, extra->lightmapAxis.y, extra->lightmapAxis.z};
+    ss.axis = dominantAxis(axisVec);
+    if (s.surfaceType != SurfacePatch || ss.lighting != SurfaceLighting::Lightmap) return;
+    const Vec3f& plane = s.lightmapVecs[2];
+    const bool flat = plane.x != 0 || plane.y != 0 || plane.z != 0;
+    Vec3f axis{0, 0, 0};
+    if (si.lightmapAxis) axis = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
+    else if (extra) axis = extra->lightmapAxis;
+    else if (flat) axis = srfPlaneAxis(plane);
+    else axis = srfCurvedPatchAxis(&b.drawVerts[size_t(s.firstVert)], size_t(s.numVerts));
+    ss.projectedPatch = axis.x != 0 || axis.y != 0 || axis.z != 0;
+    if (ss.projectedPatch) {
+        ss.axis = dominantAxis({axis.x, axis.y, axis.z});
+        if (flat) ss.planeNormal = glm::normalize(glm::vec3(plane.x, plane.y, plane.z));
+    }
+}
+
+}  // namespace
+
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const SurfaceRules& rules,
+                                                   const ModelEntities& models, const ShadowCasting& casting, Log& log) {
     const Bsp& b = in.bsp;
     std::vector<SurfaceSettings> out(b.surfaces.size());
-    // Model -> entity.
-    std::vector<int> modelEntity(b.models.size(), 0);
-    for (size_t e = 0; e < in.entities.size(); ++e) {
-        std::string m = in.entities[e].value("model");
-        if (m.size() > 1 && m[0] == '*')
-            if (auto idx = parseInteger(m.substr(1)); idx && *idx > 0 && size_t(*idx) < modelEntity.size())
-                modelEntity[size_t(*idx)] = int(e);
-    }
-    for (size_t m = 0; m < b.models.size(); ++m)
-        for (int i = 0; i < b.models[m].numSurfaces; ++i) out[size_t(b.models[m].firstSurface + i)].model = int(m);
-
     std::unordered_map<const ShaderInfo*, BumpSource> bumps;  // per shader, for -rnm
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
         SurfaceSettings& ss = out[i];
         ss.shader = &in.surfaceShaders[size_t(s.shaderNum)];
         const ShaderInfo& si = *ss.shader;
-        ss.entity = ss.model >= 0 ? modelEntity[size_t(ss.model)] : 0;
+        ss.model = models.surfaceModel[i];
+        ss.entity = ss.model >= 0 ? models.modelEntity[size_t(ss.model)] : 0;
         const Entity* ent = size_t(ss.entity) < in.entities.size() ? &in.entities[size_t(ss.entity)] : nullptr;
         const SurfaceExtra* extra = in.haveSrf && i < in.extras.surfaces.size() ? &in.extras.surfaces[i] : nullptr;
 
-        ss.lighting = lightingKind(s, si, opt.noLightmaps);
-
+        ss.lighting = lightingKind(s, si, rules.noLightmaps);
         ss.collisionOnly = (b.shaders[size_t(s.shaderNum)].surfaceFlags & flags::SurfNoDraw) != 0 &&
                            ss.lighting == SurfaceLighting::Lightmap;
-
-        // Shadows.
-        if (extra) {
-            ss.castShadows = extra->castShadows > 0;
-            ss.receiveShadows = extra->receiveShadows > 0;
-        } else if (ent && ss.entity != 0) {
-            ss.castShadows = firstNumber(*ent, {"_castShadows", "_cs"}).value_or(0) > 0;
-            ss.receiveShadows = firstNumber(*ent, {"_receiveShadows", "_rs"}).value_or(1) > 0;
-        }
-
-        // Sample size.
-        double size = 0;
-        if (si.lightmapSampleSize > 0) size = si.lightmapSampleSize;
-        else if (extra && extra->sampleSize > 0) size = extra->sampleSize;
-        else {
-            if (ent) size = firstNumber(*ent, {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
-            if (size <= 0) size = worldSampleSize;
-            if (size <= 0) size = opt.sampleSize;
-            if (ent) {
-                double scale = firstNumber(*ent, {"_lightmapscale", "_ls"}).value_or(0);
-                if (scale > 0) size *= scale;
-            }
-        }
-        size *= opt.sampleScale > 0 ? opt.sampleScale : 1;
-        ss.sampleSize = std::max({1, opt.minSampleSize, static_cast<int>(std::lround(size))});
-
+        ss.castShadows = casting.surfaceCasts[i] != 0;
+        if (extra) ss.receiveShadows = extra->receiveShadows > 0;
+        else if (ent && ss.entity != 0)
+            ss.receiveShadows = kReceiveShadows.number(*ent).value_or(kDefaultReceiveShadows) > 0;
+        ss.sampleSize = sampleSizeOf(si, extra, ent, rules);
         ss.planeNormal = averageNormal(b, s);
-        glm::vec3 axisVec = ss.planeNormal;
-        if (si.lightmapAxis) axisVec = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
-        else if (extra && (extra->lightmapAxis.x != 0 || extra->lightmapAxis.y != 0 || extra->lightmapAxis.z != 0))
-            axisVec = {extra->lightmapAxis.x, extra->lightmapAxis.y, extra->lightmapAxis.z};
-        ss.axis = dominantAxis(axisVec);
-        if (s.surfaceType == SurfacePatch && ss.lighting == SurfaceLighting::Lightmap) {
-            // The axis q3map2's BSP stage records for the patch (the .srf's
-            // when there is one; a shader's q3map_lightmapAxis first).
-            const Vec3f& plane = s.lightmapVecs[2];
-            const bool flat = plane.x != 0 || plane.y != 0 || plane.z != 0;
-            Vec3f axis{0, 0, 0};
-            if (si.lightmapAxis) axis = {(*si.lightmapAxis)[0], (*si.lightmapAxis)[1], (*si.lightmapAxis)[2]};
-            else if (extra) axis = extra->lightmapAxis;
-            else if (flat) axis = srfPlaneAxis(plane);
-            else axis = srfCurvedPatchAxis(&b.drawVerts[size_t(s.firstVert)], size_t(s.numVerts));
-            ss.projectedPatch = axis.x != 0 || axis.y != 0 || axis.z != 0;
-            if (ss.projectedPatch) {
-                ss.axis = dominantAxis({axis.x, axis.y, axis.z});
-                if (flat) ss.planeNormal = glm::normalize(glm::vec3(plane.x, plane.y, plane.z));
-            }
-        }
+        projection(b, s, si, extra, ss);
 
         if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
-        else if (opt.shade) ss.shadeAngleDegrees = opt.shadeAngle > 0 ? opt.shadeAngle : 80;
+        else if (rules.shade) ss.shadeAngleDegrees = rules.shadeAngle > 0 ? rules.shadeAngle : 80;
 
-        if (opt.rnm && in.vfs && (ss.lighting == SurfaceLighting::Lightmap || ss.lighting == SurfaceLighting::Vertex)) {
+        if (rules.rnm && in.vfs &&
+            (ss.lighting == SurfaceLighting::Lightmap || ss.lighting == SurfaceLighting::Vertex)) {
             auto found = bumps.find(&si);
             if (found == bumps.end()) found = bumps.emplace(&si, bumpSource(si, *in.vfs)).first;
             if (found->second.bumped) {
@@ -160,9 +165,14 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
             }
         }
     }
-    if (!in.haveSrf)
-        log.verbose(format("surface settings derived for %zu surfaces without a .srf", out.size()));
+    if (!in.haveSrf) log.verbose(format("surface settings derived for %zu surfaces without a .srf", out.size()));
     return out;
+}
+
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt, Log& log) {
+    const ModelEntities models = modelEntities(in.bsp, in.entities);
+    return resolveSurfaceSettings(in, SurfaceRules::from(opt, readWorldSettings(in.entities)), models,
+                                  decideShadowCasting(in, models, opt.patchShadows), log);
 }
 
 bool vertexLightWanted(const SurfaceSettings& ss) {

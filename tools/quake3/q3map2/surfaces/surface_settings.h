@@ -8,6 +8,9 @@
 
 #include "light_inputs.h"
 #include "light_options.h"
+#include "model_entities.h"
+#include "shadow_casting.h"
+#include "world_settings.h"
 
 namespace q3 {
 
@@ -48,14 +51,31 @@ struct SurfaceSettings {
 // vertex lit; planar faces and patches get lightmaps.
 SurfaceLighting lightingKind(const BspSurface& s, const ShaderInfo& si, bool noLightmaps);
 
+// What surface settings read of the options and worldspawn.
+struct SurfaceRules {
+    bool noLightmaps = false;    // -nolm
+    int sampleSize = 16;         // -samplesize
+    float sampleScale = 1;       // -samplescale
+    int minSampleSize = 1;       // -minsamplesize
+    bool shade = false;          // -shade
+    float shadeAngle = 0;        // -shadeangle
+    bool rnm = false;            // -rnm: which surfaces are bumped
+    double worldSampleSize = 0;  // worldspawn's sample size key, 0 when absent
+    static SurfaceRules from(const LightOptions& opt, const WorldSettings& world);
+};
+
 // Sample size: shader q3map_lightmapSampleSize, else the .srf, else the
-// entity's _lightmapsamplesize/_samplesize/_ss, else -samplesize; without a
-// .srf times the entity's _lightmapscale/_ls; then times -samplescale and no
-// smaller than -minsamplesize. Axis: q3map_lightmapAxis, else the .srf's,
-// else the dominant axis of the surface normal.
-// `worldSampleSize`: worldspawn's sample size key (WorldSettings), 0 when absent.
-std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt,
-                                                   double worldSampleSize, Log& log);
+// entity's _lightmapsamplesize/_samplesize/_ss, else worldspawn's, else
+// -samplesize; without a .srf times the entity's _lightmapscale/_ls (the
+// worldspawn's for world surfaces); then times -samplescale and no smaller
+// than -minsamplesize. Axis: q3map_lightmapAxis, else the .srf's, else the
+// dominant axis of the surface normal. Shadows cast as `casting` decided;
+// received unless the .srf or the entity's _receiveShadows says otherwise.
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const SurfaceRules& rules,
+                                                   const ModelEntities& models, const ShadowCasting& casting, Log& log);
+// The same with everything found from the inputs and the options alone,
+// for tools and tests that run no other pass.
+std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const LightOptions& opt, Log& log);
 
 // 0, 1 or 2: the largest component of n; within 0.0001 z wins, then x, then y
 // (q3map2's lightmap axis).

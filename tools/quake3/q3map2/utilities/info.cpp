@@ -1,5 +1,8 @@
 #include "info.h"
 
+#include "map_keys.h"
+#include "world_settings.h"
+
 #include <map>
 
 #include "bsp/bsp_file.h"
@@ -20,10 +23,12 @@ std::string describeEntities(const std::vector<Entity>& ents) {
     std::string s = format("entities: %zu\n", ents.size());
     for (const auto& kv : byClass) s += format("  %-32s %d\n", kv.first.c_str(), kv.second);
     if (!ents.empty()) {
-        for (const char* key : {"_keepLights", "_q3map2_cmdline", "gridsize", "_ambient", "ambient", "_color",
-                                "_minlight"})
-            if (const std::string* v = ents.front().find(key))
-                s += format("  worldspawn %s = \"%s\"\n", key, v->c_str());
+        if (const std::string* v = ents.front().find("_q3map2_cmdline"))
+            s += format("  worldspawn _q3map2_cmdline = \"%s\"\n", v->c_str());
+        for (const MapKey* k : mapKeys())
+            if (k->scope == KeyScope::World || k->scope == KeyScope::Entity)
+                if (const char* name = k->present(ents.front()))
+                    s += format("  worldspawn %s = \"%s\"\n", name, ents.front().value(name).c_str());
     }
     return s;
 }
@@ -54,7 +59,7 @@ int infoMain(const CommandLine& cl, Log& log) {
         std::string out = describeBsp(bsp, paths.bsp.string());
         std::vector<Entity> ents = parseEntities(bsp.entityText(), paths.bsp.string() + " (entities)", log);
         out += describeEntities(ents);
-        LightEntitySet lights = resolveLightEntities(ents, paths.map, log);
+        LightEntitySet lights = resolveLightEntities(ents, paths.map, readWorldSettings(ents).keepLights, log);
         out += format("light entities: %zu, from %s\n", lights.lightCount, lights.lightSource.c_str());
         std::error_code ec;
         out += format(".srf: %s\n", std::filesystem::exists(paths.srf, ec) ? paths.srf.string().c_str()
