@@ -59,11 +59,13 @@ struct SunParams {
     float elevationDegrees = 0;
     float devianceDegrees = 0;  // q3map_sunExt only
     int samples = 1;
+    bool operator==(const SunParams&) const = default;
 };
 
 struct SkyLightParams {
     float value = 0;
     int iterations = 1;
+    bool operator==(const SkyLightParams&) const = default;
 };
 
 struct ShaderStage {
@@ -76,6 +78,7 @@ struct ShaderStage {
     std::vector<std::string> rgbGen;  // "identity", "vertex", "const ( 1 1 1 )", "wave ...", ...
     std::string alphaFunc;            // "gt0", "lt128", "ge128"
     std::string tcGen;                // "environment", "lightmap", ...
+    bool operator==(const ShaderStage&) const = default;
 };
 
 struct ShaderInfo {
@@ -134,6 +137,8 @@ struct ShaderInfo {
     std::vector<std::string> colorImageCandidates() const;
     // The bump map: q3map_normalImage or a normalMap stage; empty when none.
     std::string normalMapPath() const;
+
+    bool operator==(const ShaderInfo&) const = default;
 };
 
 }  // namespace q3

@@ -1,5 +1,7 @@
 #include "bsp.h"
 
+#include "map_keys.h"
+
 #include <chrono>
 
 #include <glm/geometric.hpp>
@@ -250,8 +252,7 @@ void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, Bsp& out)
     // Entities: lights stay in the .map (the light stage reads them there)
     // unless worldspawn keeps them; misc_model and func_group are consumed.
     const MapEntity& world = bm.map.entities.front();
-    std::string keep = world.value("_keepLights");
-    bool keepLights = !keep.empty() && parseNumber(keep).value_or(0) != 0;
+    const bool keepLights = kKeepLights.number(world).value_or(0) != 0;
     std::vector<Entity> ents;
     for (size_t ei = 0; ei < bm.map.entities.size(); ++ei) {
         const MapEntity& e = bm.map.entities[ei];

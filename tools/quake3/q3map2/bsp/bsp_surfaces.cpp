@@ -1,5 +1,7 @@
 #include "bsp_surfaces.h"
 
+#include "map_keys.h"
+
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -14,27 +16,25 @@ namespace q3 {
 
 namespace {
 
-std::optional<double> entityNumber(const MapEntity& e, std::initializer_list<const char*> keys) {
-    for (const char* k : keys)
-        if (e.has(k))
-            if (auto v = parseNumber(e.value(k))) return *v;
-    return std::nullopt;
-}
-
 // Sample size and shadow flags from the shader, the owning entity, the
 // worldspawn and the command line, as the light stage will read them.
-void surfaceSettings(const BuildMap& bm, BuildSurface& s, const SurfaceOptions& opt, bool worldDefaultCast) {
+void surfaceSettings(const BuildMap& bm, BuildSurface& s, const SurfaceOptions& opt, int defaultCast) {
     const ShaderInfo& si = bm.shaders[size_t(s.shader)].info;
     const MapEntity& ent = bm.map.entities[size_t(s.entity)];
     const MapEntity& world = bm.map.entities.front();
     double size = si.lightmapSampleSize;
-    if (size <= 0) size = entityNumber(ent, {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
-    if (size <= 0) size = entityNumber(world, {"_lightmapsamplesize", "_samplesize", "_ss"}).value_or(0);
+    if (size <= 0) size = kSampleSize.number(ent).value_or(0);
+    if (size <= 0) size = kSampleSize.number(world).value_or(0);
     if (size <= 0) size = opt.sampleSize;
-    if (size > 0 && s.entity != 0) size *= entityNumber(ent, {"_lightmapscale", "_ls"}).value_or(1);
+    // The owning entity's scale (worldspawn's for world surfaces), as the
+    // light stage applies it without a .srf.
+    if (size > 0) {
+        const double scale = kLightmapScale.number(ent).value_or(0);
+        if (scale > 0) size *= scale;
+    }
     s.sampleSize = size > 0 ? std::max(1, int(std::lround(size))) : 0;
-    s.castShadows = int(entityNumber(ent, {"_castShadows", "_cs"}).value_or(worldDefaultCast ? 1 : 0));
-    s.receiveShadows = int(entityNumber(ent, {"_receiveShadows", "_rs"}).value_or(1));
+    s.castShadows = int(kCastShadows.number(ent).value_or(defaultCast));
+    s.receiveShadows = int(kReceiveShadows.number(ent).value_or(kDefaultReceiveShadows));
 }
 
 BspDrawVert makeVert(const glm::dvec3& p, const glm::dvec3& n) {
@@ -71,7 +71,7 @@ void buildFaceSurfaces(BuildMap& bm, const std::vector<FacePiece>& faces, const 
         // Windings turn clockwise seen from the front, as the engine expects.
         for (size_t i = 1; i + 1 < s.verts.size(); ++i)
             s.indexes.insert(s.indexes.end(), {0, int32_t(i), int32_t(i + 1)});
-        surfaceSettings(bm, s, opt, b.entity == 0);
+        surfaceSettings(bm, s, opt, b.entity == 0 ? kModelCastShadows : kBrushEntityCastShadows);
         bm.surfaces.push_back(std::move(s));
     }
 }
@@ -113,7 +113,7 @@ void buildPatchSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Surfa
             }
             s.longestCurve = std::max(patchLongestCurve(s.verts.data(), mp.width, mp.height, true),
                                       patchLongestCurve(s.verts.data(), mp.width, mp.height, false));
-            surfaceSettings(bm, s, opt, s.entity == 0);
+            surfaceSettings(bm, s, opt, s.entity == 0 ? kModelCastShadows : kBrushEntityCastShadows);
             bm.surfaces.push_back(std::move(s));
         }
     }
@@ -236,10 +236,10 @@ void buildModelSurfaces(BuildMap& bm, const ShaderResolver& shaders, const Vfs& 
                         if (std::fabs(glm::dot(n, glm::dvec3(v.xyz.x, v.xyz.y, v.xyz.z) - p0)) > 0.1) flat = false;
                     if (flat) s.planeNormal = n;
                 }
-                surfaceSettings(bm, s, opt, true);
+                surfaceSettings(bm, s, opt, kModelCastShadows);
                 // Shadow keys of the misc_model itself (it is part of the world).
-                s.castShadows = int(entityNumber(me, {"_castShadows", "_cs"}).value_or(1));
-                s.receiveShadows = int(entityNumber(me, {"_receiveShadows", "_rs"}).value_or(1));
+                s.castShadows = int(kCastShadows.number(me).value_or(kModelCastShadows));
+                s.receiveShadows = int(kReceiveShadows.number(me).value_or(kDefaultReceiveShadows));
                 bm.surfaces.push_back(std::move(s));
             }
         }

@@ -68,7 +68,8 @@ const MapKey kLightDeviance =
 const MapKey kLightSamples =
     key(L, {"_samples"}, "N", "1", "jittered copies of the light, each with 1/N of its intensity", "4");
 const MapKey kLightScale = key(L, {"scale"}, "N", "1", "multiplies the intensity", "2");
-const MapKey kLightTarget = key(L, {"target"}, "name", "-", "makes a spot aimed at the entity with that targetname");
+const MapKey kLightTarget =
+    key(L, {"target"}, "name", "-", "makes a spot aimed at the entity with that targetname", "t");
 const MapKey kSpotRadius = key(L, {"radius"}, "N", "64", "spot: cone radius at the target, plus 16 units", "128");
 const MapKey kSpotSun = key(L, {"_sun"}, "0|1", "0", "a spot with _sun 1 is a sun shining along its axis");
 const MapKey kSourceLight = key(L, {"_light"}, "r g b brightness", "-",

@@ -12,14 +12,20 @@
 
 #include "common/strings.h"
 #include "directions.h"
+#include "map_keys.h"
 
 namespace q3 {
 
 namespace {
 
-glm::vec3 vecKey(const Entity& e, const char* key, glm::vec3 fallback) {
-    auto v = e.vector3(key);
+glm::vec3 vecKey(const Entity& e, const MapKey& key, glm::vec3 fallback) {
+    auto v = key.vector3(e);
     return v ? glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2])) : fallback;
+}
+
+glm::vec3 origin(const Entity& e) {
+    auto v = e.vector3("origin");
+    return v ? glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2])) : glm::vec3(0);
 }
 
 glm::vec3 normalizeColor(glm::vec3 c) {
@@ -33,15 +39,9 @@ const Entity* findTarget(const std::vector<Entity>& ents, const std::string& nam
     return nullptr;
 }
 
-float firstNumber(const Entity& e, std::initializer_list<const char*> keys, float fallback) {
-    for (const char* k : keys)
-        if (auto v = e.number(k)) return float(*v);
-    return fallback;
-}
-
 // Source's "r g b brightness" form of _light / _ambient.
-bool sourceColor(const Entity& e, const char* key, glm::vec3& color, float& brightness) {
-    const std::string* v = e.find(key);
+bool sourceColor(const Entity& e, const MapKey& key, glm::vec3& color, float& brightness) {
+    std::optional<std::string> v = key.text(e);
     if (!v) return false;
     auto parts = splitWhitespace(*v);
     if (parts.size() < 4) return false;
@@ -61,16 +61,16 @@ bool sourceColor(const Entity& e, const char* key, glm::vec3& color, float& brig
 // the yaw, -1 straight up and -2 straight down.
 glm::vec3 sourceDirection(const Entity& e) {
     float pitch = 0, yaw = 0;
-    if (auto a = e.vector3("angles")) {
+    if (auto a = kAngles.vector3(e)) {
         pitch = -float((*a)[0]);
         yaw = float((*a)[1]);
     }
-    if (auto y = e.number("angle")) {
+    if (auto y = kAngle.number(e)) {
         if (*y == -1) return {0, 0, 1};
         if (*y == -2) return {0, 0, -1};
         yaw = float(*y);
     }
-    if (auto p = e.number("pitch")) pitch = float(*p);
+    if (auto p = kPitch.number(e)) pitch = float(*p);
     float pr = glm::radians(pitch), yr = glm::radians(yaw);
     return {std::cos(pr) * std::cos(yr), std::cos(pr) * std::sin(yr), std::sin(pr)};
 }
@@ -78,12 +78,12 @@ glm::vec3 sourceDirection(const Entity& e) {
 void addEnvironmentLights(const Entity& e, size_t index, const LightOptions& opt, std::vector<Light>& out) {
     glm::vec3 color(1);
     float brightness = 0;
-    if (!sourceColor(e, "_light", color, brightness)) {
-        brightness = float(e.number("_light").value_or(e.number("light").value_or(200)));
+    if (!sourceColor(e, kSourceLight, color, brightness)) {
+        brightness = float(kLightIntensity.number(e).value_or(200));
         color = glm::vec3(1);
     }
     glm::vec3 toSun = -sourceDirection(e);
-    float spread = float(e.number("SunSpreadAngle").value_or(0));
+    float spread = float(kSunSpreadAngle.number(e).value_or(0));
     int samples = spread > 0 ? 16 : 1;
     std::mt19937 rng(uint32_t(0x70000 + index));
     float dev = glm::radians(spread) * 0.5f;
@@ -100,7 +100,7 @@ void addEnvironmentLights(const Entity& e, size_t index, const LightOptions& opt
     // Sky ambient: the cosine-weighted visible fraction of the sky.
     glm::vec3 ambColor = color;
     float ambBrightness = brightness * 0.5f;
-    sourceColor(e, "_ambient", ambColor, ambBrightness);
+    sourceColor(e, kSourceAmbient, ambColor, ambBrightness);
     if (ambBrightness <= 0) return;
     std::vector<glm::vec3> dirs = cosineHemisphere(162);
     float cosSum = 0;
@@ -136,7 +136,7 @@ namespace {
 // q3map2's attenuation flags from spawnflags (1 linear, 2 no angle; -wolf
 // swaps the defaults), 16 not in the grid, and a lightJunior's grid-only.
 Light entityLightBase(const Entity& e, bool junior, const LightOptions& opt) {
-    int spawnflags = int(e.number("spawnflags").value_or(0));
+    int spawnflags = int(kSpawnflags.number(e).value_or(0));
     Light l;
     if (!opt.wolfLinear) {
         if (spawnflags & 1) {
@@ -159,18 +159,18 @@ Light entityLightBase(const Entity& e, bool junior, const LightOptions& opt) {
         l.surfaces = false;
     }
     if (l.attenLinear) {
-        l.fade = float(e.number("fade").value_or(0));
+        l.fade = float(kLightFade.number(e).value_or(0));
         if (l.fade == 0) l.fade = 1;
     }
-    l.angleScale = float(e.number("_anglescale").value_or(0));
+    l.angleScale = float(kLightAngleScale.number(e).value_or(0));
     if (l.angleScale != 0) l.attenAngle = true;
-    l.origin = vecKey(e, "origin", glm::vec3(0));
-    if (e.has("_color")) {
-        l.color = vecKey(e, "_color", glm::vec3(1));
+    l.origin = origin(e);
+    if (kLightColor.present(e)) {
+        l.color = vecKey(e, kLightColor, glm::vec3(1));
         if (!(spawnflags & 32)) l.color = normalizeColor(l.color);
     }
-    l.extraDist = float(e.number("_extradist").value_or(opt.extraDist));
-    l.filterRadius = std::max(0.0f, firstNumber(e, {"_filterradius", "_filteradius", "_filter_radius"}, 0));
+    l.extraDist = float(kLightExtraDist.number(e).value_or(opt.extraDist));
+    l.filterRadius = std::max(0.0f, float(kLightFilterRadius.number(e).value_or(0)));
     l.type = LightType::Point;
     return l;
 }
@@ -182,9 +182,9 @@ bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vecto
                        int samples, const LightOptions& opt, Log& log, Light& l) {
     glm::vec3 srcColor;
     float srcBrightness;
-    bool srcLight = sourceColor(e, "_light", srcColor, srcBrightness);
+    bool srcLight = sourceColor(e, kSourceLight, srcColor, srcBrightness);
     bool srcFalloff = parseSourceFalloff(e, l, log);
-    bool srcCone = iequals(cls, "light_spot") || e.has("_cone") || e.has("_inner_cone");
+    bool srcCone = iequals(cls, "light_spot") || kCone.present(e) || kInnerCone.present(e);
     if (!srcLight && !srcFalloff && !srcCone) return false;
     if (srcLight) {
         l.color = srcColor;
@@ -198,9 +198,9 @@ bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vecto
     l.photons = intensity * (ratio > 0 ? ratio : 1.0f) * opt.pointScale * opt.scale;
     l.attenLinear = false;
     if (!srcCone) return true;
-    float inner = float(e.number("_inner_cone").value_or(0));
+    float inner = float(kInnerCone.number(e).value_or(0));
     if (inner == 0) inner = 10;
-    float outer = float(e.number("_cone").value_or(0));
+    float outer = float(kCone.number(e).value_or(0));
     if (outer == 0 || outer < inner) outer = std::max(outer, inner);
     if (inner >= 180 && outer >= 180) return true;
     inner = std::min(inner, 90.0f);
@@ -209,11 +209,11 @@ bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vecto
     l.sourceCone = true;
     l.coneInnerCos = std::cos(glm::radians(inner));
     l.coneOuterCos = std::cos(glm::radians(outer));
-    l.coneExponent = float(e.number("_exponent").value_or(0));
-    std::string target = e.value("target");
+    l.coneExponent = float(kConeExponent.number(e).value_or(0));
+    std::string target = kLightTarget.text(e).value_or("");
     const Entity* t = target.empty() ? nullptr : findTarget(entities, target);
     if (t) {
-        glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
+        glm::vec3 d = origin(*t) - l.origin;
         l.normal = glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, -1);
     } else {
         l.normal = glm::normalize(sourceDirection(e));
@@ -228,16 +228,16 @@ bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vecto
 bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities, float intensity, int samples,
                 float deviance, const LightOptions& opt, Log& log, Light& l, bool& becameSun, std::vector<Light>& out) {
     becameSun = false;
-    const Entity* t = findTarget(entities, e.value("target"));
+    const Entity* t = findTarget(entities, kLightTarget.text(e).value_or(""));
     if (!t) {
         log.warning(format("light at (%d %d %d) has missing target \"%s\"", int(l.origin.x), int(l.origin.y),
-                           int(l.origin.z), e.value("target").c_str()));
+                           int(l.origin.z), kLightTarget.text(e).value_or("").c_str()));
         return false;
     }
-    glm::vec3 d = vecKey(*t, "origin", glm::vec3(0)) - l.origin;
+    glm::vec3 d = origin(*t) - l.origin;
     float dist = glm::length(d);
     l.normal = dist > 0 ? d / dist : glm::vec3(0, 0, -1);
-    float radius = float(e.number("radius").value_or(0));
+    float radius = float(kSpotRadius.number(e).value_or(0));
     if (radius == 0) radius = 64;
     if (dist == 0) dist = 64;
     l.radiusByDist = (radius + 16) / dist;
@@ -245,7 +245,7 @@ bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities,
     l.attenLinear = false;
     l.attenAngle = true;
     l.fade = 1;
-    if (e.number("_sun").value_or(0) == 0) return true;
+    if (kSpotSun.number(e).value_or(0) == 0) return true;
     // A spot with _sun is a sun shining along the spot's axis.
     Light sun;
     sun.type = LightType::Sun;
@@ -280,11 +280,11 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
             continue;
         }
         Light l = entityLightBase(e, junior, opt);
-        float intensity = firstNumber(e, {"_light", "light"}, 300);
+        float intensity = float(kLightIntensity.number(e).value_or(300));
         if (intensity == 0) intensity = 300;
-        if (float sc = float(e.number("scale").value_or(0)); sc != 0) intensity *= sc;
-        float deviance = std::max(0.0f, firstNumber(e, {"_deviance", "_deviation", "_jitter"}, 0));
-        int samples = std::max(1, int(e.number("_samples").value_or(1)));
+        if (float sc = float(kLightScale.number(e).value_or(0)); sc != 0) intensity *= sc;
+        float deviance = std::max(0.0f, float(kLightDeviance.number(e).value_or(0)));
+        int samples = std::max(1, int(kLightSamples.number(e).value_or(1)));
         intensity /= float(samples);
         l.photons = intensity;
         l.falloffTolerance = kFalloffTolerance / float(samples);
@@ -293,7 +293,7 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
             continue;
         }
         bool becameSun = false;
-        if (!e.value("target").empty() &&
+        if (!kLightTarget.text(e).value_or("").empty() &&
             q3map2Spot(e, ei, entities, intensity, samples, deviance, opt, log, l, becameSun, out)) {
             if (becameSun) continue;
             l.photons *= spotScale;

@@ -6,6 +6,7 @@
 
 #include "common/strings.h"
 #include "light_sources.h"
+#include "map_keys.h"
 
 namespace q3 {
 
@@ -36,9 +37,9 @@ float sourceConeFactor(const Light& l, float axisDot) {
 }
 
 bool parseSourceFalloff(const Entity& e, Light& l, Log& log) {
-    auto c = e.number("_constant_attn"), lin = e.number("_linear_attn"), q = e.number("_quadratic_attn");
-    auto d50 = e.number("_fifty_percent_distance"), d0 = e.number("_zero_percent_distance");
-    auto fs = e.number("_falloff_start"), fe = e.number("_falloff_end");
+    auto c = kConstantAttn.number(e), lin = kLinearAttn.number(e), q = kQuadraticAttn.number(e);
+    auto d50 = kFiftyPercentDistance.number(e), d0 = kZeroPercentDistance.number(e);
+    auto fs = kFalloffStart.number(e), fe = kFalloffEnd.number(e);
     if (fs || fe) {
         l.fadeStart = float(fs.value_or(0));
         l.fadeEnd = float(fe.value_or(0));
@@ -67,7 +68,7 @@ bool parseSourceFalloff(const Entity& e, Light& l, Log& log) {
             }
             l.linearAttn = float(L);
             l.quadraticAttn = float(Q);
-            if (e.number("_hardfalloff").value_or(0) != 0) {
+            if (kHardFalloff.number(e).value_or(0) != 0) {
                 l.fadeStart = float(0.75 * b + 0.25 * a);
                 l.fadeEnd = float(b);
             }

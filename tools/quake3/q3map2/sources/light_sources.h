@@ -63,6 +63,8 @@ struct Light {
     // Source spot cone: cosines of the inner and outer angles, and exponent.
     bool sourceCone = false;
     float coneInnerCos = 1, coneOuterCos = 1, coneExponent = 0;
+
+    bool operator==(const Light&) const = default;
 };
 
 // Source-style distance attenuation at distance d: 1 / (c + l d + q d^2)

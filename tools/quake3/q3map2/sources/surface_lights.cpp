@@ -10,6 +10,7 @@
 #include "common/strings.h"
 #include "directions.h"
 #include "light_sources.h"
+#include "world_settings.h"
 
 namespace q3 {
 
@@ -184,7 +185,7 @@ glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images) {
 std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions& opt, Log& log) {
     std::vector<Light> out;
     const Bsp& b = in.bsp;
-    bool noShaderSun = !in.entities.empty() && in.entities[0].number("_noshadersun").value_or(0) != 0;
+    const bool noShaderSun = readWorldSettings(in.entities).noShaderSun;
     std::vector<bool> sunDone(b.shaders.size(), false);
     size_t areaSurfaces = 0, fromPatches = 0;
     struct Emitted {

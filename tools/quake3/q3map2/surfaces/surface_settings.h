@@ -42,6 +42,8 @@ struct SurfaceSettings {
     bool ssbump = false;
     std::string bumpImage;
     glm::vec3 texS{1, 0, 0}, texT{0, 1, 0};
+
+    bool operator==(const SurfaceSettings&) const = default;
 };
 
 // How a surface is lit, as q3map2's light stage decides it (the incoming
