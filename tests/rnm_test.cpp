@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -268,28 +269,68 @@ TEST(RnmLight, SidecarsCarryTheBasisLayersAndAreTheSameAtAnyThreadCount) {
     writeShaders(t.path(), kShaders);
     std::filesystem::path bsp = bumpedRoom({100, 150, 200}).write(t.path(), "threads");
     LitMap one = lightMap(bsp, "-rnm", 1), two = lightMap(bsp, "-rnm", 2);
+    // One bumped surface (the quad), so one bumped raw lightmap, lit at
+    // both thread counts with the same basis light luxel for luxel.
+    ASSERT_EQ(one.run.stores.size(), two.run.stores.size());
+    size_t bumpedStores = 0, litBasisLuxels = 0;
+    for (size_t r = 0; r < one.run.stores.size(); ++r) {
+        const LuxelStore &a = one.run.stores[r], &b = two.run.stores[r];
+        ASSERT_EQ(a.bumped(), b.bumped()) << "raw " << r;
+        if (!a.bumped()) continue;
+        ++bumpedStores;
+        ASSERT_EQ(a.basis[0].size(), size_t(a.width) * size_t(a.height));
+        for (size_t i = 0; i < 3; ++i) {
+            EXPECT_EQ(a.basis[i], b.basis[i]) << "raw " << r << " basis " << i;
+            for (const glm::vec3& v : a.basis[i]) litBasisLuxels += v.x > 0;
+        }
+    }
+    EXPECT_EQ(bumpedStores, 1u);
+    EXPECT_GT(litBasisLuxels, 100u);
+    const size_t pages = one.run.bsp.lightmapPageCount();
+    ASSERT_GE(pages, 1u);
+    EXPECT_EQ(one.run.bsp.lightmaps, two.run.bsp.lightmaps);
+
     CaptureLog log;
     const LightOptions opt = parseLightOptions({"-rnm"}, log).options;
     auto a = hdrSidecars(one.run, opt), b = hdrSidecars(two.run, opt);
+    ASSERT_FALSE(a.empty());
     ASSERT_EQ(a.size(), b.size());
-    bool sawExr = false, sawRnm = false;
+    std::map<std::string, const std::vector<uint8_t>*> files;
     for (size_t i = 0; i < a.size(); ++i) {
         EXPECT_EQ(a[i].first, b[i].first);
         EXPECT_EQ(a[i].second, b[i].second) << a[i].first;
-        if (a[i].first == "lm_0000.exr") {
-            sawExr = true;
-            writeFile(t / "page.exr", a[i].second);
-            int w = 0, h = 0;
-            auto layers = readExr((t / "page.exr").string(), w, h);
-            std::vector<std::string> names;
-            for (auto& l : layers) names.push_back(l.name);
-            EXPECT_EQ(names, (std::vector<std::string>{"", "rnm0", "rnm1", "rnm2"}));
-        }
-        if (a[i].first == "vertexrnm.q3lf") sawRnm = true;
+        files[a[i].first] = &a[i].second;
     }
-    EXPECT_TRUE(sawExr);
-    EXPECT_TRUE(sawRnm);
-    EXPECT_EQ(one.run.bsp.lightmaps, two.run.bsp.lightmaps);
+    // An EXR per lump page with the flat layer and the three basis layers;
+    // the basis layers light up somewhere (on the bumped wall's page).
+    size_t litBasisTexels[3] = {0, 0, 0};
+    for (size_t p = 0; p < pages; ++p) {
+        const std::string name = format("lm_%04zu.exr", p);
+        ASSERT_TRUE(files.count(name)) << name << " missing";
+        writeFile(t / name, *files[name]);
+        int w = 0, h = 0;
+        auto layers = readExr((t / name).string(), w, h);
+        EXPECT_EQ(w, 128);
+        EXPECT_EQ(h, 128);
+        std::vector<std::string> names;
+        for (auto& l : layers) names.push_back(l.name);
+        ASSERT_EQ(names, (std::vector<std::string>{"", "rnm0", "rnm1", "rnm2"})) << name;
+        for (size_t k = 0; k < 3; ++k) {
+            ASSERT_EQ(layers[k + 1].rgb.size(), size_t(w) * size_t(h) * 3) << name;
+            for (size_t i = 0; i < layers[k + 1].rgb.size(); i += 3) litBasisTexels[k] += layers[k + 1].rgb[i] > 0;
+        }
+    }
+    for (size_t k = 0; k < 3; ++k) EXPECT_GT(litBasisTexels[k], 100u) << "rnm" << k;
+    EXPECT_FALSE(files.count(format("lm_%04zu.exr", pages))) << "one EXR per page";
+    // Nine floats (three basis colours) for every drawvert.
+    ASSERT_TRUE(files.count("vertexrnm.q3lf"));
+    std::string kind;
+    uint32_t comps = 0;
+    std::vector<float> vrnm = decodeFloatSidecar(*files["vertexrnm.q3lf"], kind, comps);
+    EXPECT_EQ(kind, "VRNM");
+    EXPECT_EQ(comps, 9u);
+    EXPECT_EQ(vrnm.size(), one.run.bsp.drawVerts.size() * 9);
+    EXPECT_FALSE(one.run.bsp.drawVerts.empty());
 }
 
 namespace {
@@ -314,6 +355,7 @@ Image heightImage(int w, int h, const std::function<float(int, int)>& f) {
 TEST(Ssbump, AFlatHeightFieldIsOpenInEveryChannel) {
     ThreadPool pool(2);
     std::vector<uint8_t> out = makeSsbump(heightImage(32, 32, [](int, int) { return 0.5f; }), {}, pool);
+    ASSERT_EQ(out.size(), 32u * 32u * 3u);
     for (uint8_t v : out) EXPECT_EQ(v, 255);
 }
 
@@ -327,6 +369,7 @@ TEST(Ssbump, ABumpShadowsTheSideAwayFromEachBasisDirection) {
         return std::max(0.0f, 1 - d / 12);
     };
     std::vector<uint8_t> out = makeSsbump(heightImage(64, 64, cone), opt, pool);
+    ASSERT_EQ(out.size(), 64u * 64u * 3u);
     auto at = [&](int x, int y, int c) { return int(out[(size_t(y) * 64 + size_t(x)) * 3 + size_t(c)]); };
     // b0 leans +x. West of the cone, the cone stands in b0's sky: channel 0
     // is lower there than at the same distance east.
@@ -353,6 +396,8 @@ TEST(Ssbump, TheStageWritesATga) {
     auto out = decodeImage(readFile(t / "s.tga"), "s.tga");
     ASSERT_TRUE(out.has_value());
     EXPECT_EQ(out->width, 16);
+    EXPECT_EQ(out->height, 16);
+    ASSERT_EQ(out->rgba.size(), 16u * 16u * 4u);
     // A step up at x = 8 facing -x: the texel at the foot of the step (x = 7) loses the b0 sky.
     EXPECT_LT(out->rgba[(4 * 16 + 7) * 4 + 0], out->rgba[(4 * 16 + 12) * 4 + 0]);
     r = runCommand({Q3MAP2_BINARY, "-ssbump", (t / "missing.tga").string(), (t / "s2.tga").string()});
