@@ -6,7 +6,8 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # sanitizer build of the reader tests stays small; the light helpers build
 # maps and run the light stage in-process.
 add_library(q3testcore STATIC support/test_support.cpp)
-# main() for every test: exits 77 (ctest: skipped) when a test skipped and none failed.
+# main() for every test: names each skipped test with its reason; exits 77
+# (ctest: skipped) only when every test that ran was skipped.
 add_library(q3testmain STATIC support/gtest_main.cpp)
 target_link_libraries(q3testmain PUBLIC GTest::gtest)
 target_include_directories(q3testcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
