@@ -98,4 +98,8 @@ q3_test(ambient_cube_test LABEL unit SOURCES ambient_cube_test.cpp)
 q3_test(light_tree_test LABEL unit SOURCES light_tree_test.cpp)
 q3_test(model_test LABEL unit SOURCES model_test.cpp)
 add_dependencies(model_test q3map2)
+# The md3s of OpenArena's pk3s: the corpus group, so the unit group needs no game data.
+set_tests_properties(model_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-ModelCorpus.*")
+add_test(NAME model_corpus_test COMMAND model_test --gtest_filter=ModelCorpus.*)
+set_tests_properties(model_corpus_test PROPERTIES LABELS corpus TIMEOUT 900 SKIP_RETURN_CODE 77)
 q3_test(vertex_light_test LABEL unit SOURCES vertex_light_test.cpp)

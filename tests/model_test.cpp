@@ -1,7 +1,9 @@
 // misc_model models from the game: an md3 from OpenArena's pk3 loads with
 // its own vertex positions, triangles and shader paths (checked against the
 // md3's bytes read here), and the BSP stage places it by origin, angle and
-// modelscale as q3map2 does.
+// modelscale as q3map2 does (ModelCorpus: needs the OpenArena packages). A
+// missing or broken model is named and the compile goes on (Model: the
+// sample maps' own files only).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -149,7 +151,7 @@ TEST(ModelCorpus, TheBspStagePlacesAnMd3ByOriginAngleAndScale) {
     EXPECT_EQ(soupTriangles, triangles);  // every triangle, none lost to degenerate culling
 }
 
-TEST(ModelCorpus, AMissingOrBrokenModelIsNamedAndTheCompileGoesOn) {
+TEST(Model, AMissingOrBrokenModelIsNamedAndTheCompileGoesOn) {
     q3test::TempDir t;
     fs::path maps = q3test::makeSampleGame(t.path());
     std::ifstream in(q3test::sampleMapsDir() / "trisoup_room.map");
