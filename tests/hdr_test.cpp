@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <random>
 
 #include "bsp/bsp_file.h"
@@ -14,6 +15,7 @@
 #include "support/box_map.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
+#include "support/write_faults.h"
 
 using namespace q3;
 using namespace q3test;
@@ -149,22 +151,41 @@ TEST(Hdr, Ioq3HdrFileLayoutAndFloatSidecars) {
 TEST(Hdr, FailedWriteLeavesThePreviousSetIntact) {
     TempDir t;
     writeShaders(t.path(), kShaders);
-    auto bsp = brightRoom().write(t.path(), "atomic");
-    LitMap lit = lightMap(bsp, "-hdr");
-    LightOptions opt;
-    opt.hdr = true;
-    writeLightOutputs(lit.run, lit.inputs, opt);
-    auto dir = bsp.parent_path() / "atomic";
-    auto exr = readFile(dir / "lm_0000.exr"), map = readFile(bsp), rgbe = readFile(dir / "lightmaps.rgbe");
-    // Relight brighter, and make the disk "fill up" part way through the set.
-    LitMap brighter = lightMap(bsp, "-hdr -scale 2");
-    setenv("Q3MAP2_TEST_FAIL_WRITE_AFTER", "20000", 1);
-    EXPECT_THROW(writeLightOutputs(brighter.run, brighter.inputs, opt), std::exception);
-    unsetenv("Q3MAP2_TEST_FAIL_WRITE_AFTER");
-    EXPECT_EQ(readFile(dir / "lm_0000.exr"), exr);
-    EXPECT_EQ(readFile(dir / "lightmaps.rgbe"), rgbe);
-    EXPECT_EQ(readFile(bsp), map);
-    for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp");
+    const std::filesystem::path bsp = brightRoom().write(t.path(), "atomic"), maps = bsp.parent_path();
+    const std::filesystem::path dir = maps / "atomic";
+    auto light = [&](const std::string& scale, const std::map<std::string, std::string>& env) {
+        return runCommand({q3map2Binary().string(), "-light", "-hdr", "-scale", scale, bsp.string()}, env);
+    };
+    RunResult first = light("1", {});
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    // The set as it stands: every file the run wrote, and the bytes they hold.
+    std::map<std::filesystem::path, std::vector<uint8_t>> before;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(maps))
+        if (e.is_regular_file()) before[e.path()] = readFile(e.path());
+    ASSERT_TRUE(before.count(dir / "lm_0000.exr"));
+    ASSERT_TRUE(before.count(dir / "lightmaps.rgbe"));
+    size_t total = 0;
+    for (const auto& [path, bytes] : before) total += bytes.size();
+    const size_t bspBytes = before[bsp].size();
+    // Relight darker on a disk that fills up: within the first sidecar,
+    // and half way through the BSP, which is written last, after every
+    // sidecar.
+    for (size_t limit : {size_t(20000), total - bspBytes / 2}) {
+        RunResult r = light("0.25", writeFaultEnvironment({maps, (long long)limit}));
+        EXPECT_NE(r.exitCode, 0) << "disk full after " << limit << " bytes:\n" << r.output;
+        EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+        if (limit != 20000) {
+            EXPECT_NE(r.output.find("atomic.bsp: write failed"), std::string::npos) << r.output;
+        }
+        for (const auto& [path, bytes] : before) EXPECT_EQ(readFile(path), bytes) << path << " changed";
+        for (const auto& e : std::filesystem::recursive_directory_iterator(maps))
+            EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+    }
+    // On a sound disk the same relight does change them.
+    RunResult ok = light("0.25", {});
+    ASSERT_EQ(ok.exitCode, 0) << ok.output;
+    EXPECT_NE(readFile(bsp), before[bsp]);
+    EXPECT_NE(readFile(dir / "lm_0000.exr"), before[dir / "lm_0000.exr"]);
 }
 
 TEST(HdrCorpus, PrecisionOnARealMap) {

@@ -1,13 +1,16 @@
 // What a mapper meets running the binary: messages for mistakes, the game's
 // files not found, maps whose lights were stripped, the output file kept as
-// it was (mode, owner, symbolic links, read-only), and bot files brought up
-// to date with -fixaas.
+// it was (mode, owner, symbolic links, read-only, a kill in mid-write), and
+// bot files brought up to date with -fixaas.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <chrono>
+#include <thread>
 #include <unistd.h>
 
 #include "bsp/bsp_file.h"
@@ -15,6 +18,7 @@
 #include "fixaas.h"
 #include "support/box_map.h"
 #include "support/test_support.h"
+#include "support/write_faults.h"
 
 using namespace q3test;
 namespace fs = std::filesystem;
@@ -142,6 +146,56 @@ TEST(OutputFile, ModeOwnerAndSymbolicLinksAreKept) {
     EXPECT_TRUE(fs::is_regular_file(target));
 }
 
+// Killed while it writes the relit BSP, a run leaves the old BSP as it was:
+// the bytes go to a temporary file beside it until the write is whole. The
+// disk holds the run in its first write to the maps folder (far longer than
+// the test waits), and the test kills it there.
+TEST(OutputFile, AKillInMidWriteLeavesTheOldBsp) {
+    TempDir t;
+    const fs::path bsp = room(t), started = t / "write-started";
+    const std::vector<uint8_t> before = readFile(bsp);
+    const auto heldDisk = writeFaultEnvironment({bsp.parent_path(), -1, 600000, started});
+    pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, 1);
+        ::dup2(null, 2);
+        for (const auto& [k, v] : heldDisk) ::setenv(k.c_str(), v.c_str(), 1);
+        std::string bin = q3map2Binary().string();
+        ::execl(bin.c_str(), bin.c_str(), "-light", "-fast", bsp.c_str(), (char*)nullptr);
+        ::_exit(127);
+    }
+    // Until the first write has happened (or the run ended without one); the
+    // deadline only keeps a broken run from hanging the test.
+    bool writing = false, ended = false;
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (fs::exists(started)) {
+            writing = true;
+            break;
+        }
+        if (::waitpid(pid, &status, WNOHANG) == pid) {
+            ended = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!ended) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, &status, 0);
+    }
+    ASSERT_TRUE(writing) << "the run never wrote to " << bsp.parent_path();
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the run was not held in its write";
+    EXPECT_EQ(readFile(bsp), before) << "the old BSP was damaged by a write in progress";
+    // What was written so far is in a file of its own beside the BSP.
+    size_t partial = 0;
+    for (const auto& e : fs::directory_iterator(bsp.parent_path()))
+        if (e.path() != bsp && e.is_regular_file() && e.file_size() > 0) ++partial;
+    EXPECT_EQ(partial, 1u);
+}
+
 TEST(OutputFile, ReadOnlyFilesAndFoldersAreRefusedBeforeLighting) {
     TempDir t;
     fs::path bsp = room(t);
@@ -209,11 +263,12 @@ TEST(FixAas, ARelitMapsBotFileIsNotedAndFixed) {
 
 // A build window reads the output through a pipe: each line must arrive as
 // it is printed, not all at the end. The run is held in its final write
-// (a test hook sleeps per chunk), and the earlier lines must already be
-// readable while it still runs.
+// (a slow disk sleeps after each write to the maps folder), and the earlier
+// lines must already be readable while it still runs.
 TEST(Messages, OutputThroughAPipeArrivesLineByLine) {
     TempDir t;
     fs::path bsp = room(t);
+    const auto slowDisk = writeFaultEnvironment({bsp.parent_path(), -1, 1500});
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
     pid_t pid = ::fork();
@@ -221,7 +276,7 @@ TEST(Messages, OutputThroughAPipeArrivesLineByLine) {
         ::dup2(fds[1], 1);
         ::dup2(fds[1], 2);
         ::close(fds[0]);
-        ::setenv("Q3MAP2_TEST_WRITE_DELAY_MS", "1500", 1);
+        for (const auto& [k, v] : slowDisk) ::setenv(k.c_str(), v.c_str(), 1);
         std::string bin = q3map2Binary().string();
         ::execl(bin.c_str(), bin.c_str(), "-light", "-fast", bsp.c_str(), (char*)nullptr);
         ::_exit(127);

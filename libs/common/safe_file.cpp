@@ -6,7 +6,6 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -79,13 +78,6 @@ void writeTemp(const fs::path& temp, const fs::path& dest, const std::vector<uin
 }
 
 }  // namespace
-
-WriteFaults WriteFaults::fromEnvironment() {
-    WriteFaults f;
-    if (const char* v = std::getenv("Q3MAP2_TEST_FAIL_WRITE_AFTER")) f.failAfterBytes = std::atoll(v);
-    if (const char* v = std::getenv("Q3MAP2_TEST_WRITE_DELAY_MS")) f.delayPerChunkMs = std::atoi(v);
-    return f;
-}
 
 void writeFileAtomic(const fs::path& dest, const std::vector<uint8_t>& bytes, const WriteFaults& faults) {
     AtomicFileSet set(faults);

@@ -17,13 +17,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Test hooks: fail as if the disk filled after `failAfterBytes` bytes, or
-// sleep between chunks so a test can kill the process mid-write.
+// Faults an in-process test passes in explicitly (the product passes none):
+// fail as if the disk filled after `failAfterBytes` bytes of a file, or sleep
+// between chunks so a test can kill the process mid-write.
 struct WriteFaults {
     int64_t failAfterBytes = -1;
     int delayPerChunkMs = 0;
-    // Reads Q3MAP2_TEST_FAIL_WRITE_AFTER and Q3MAP2_TEST_WRITE_DELAY_MS.
-    static WriteFaults fromEnvironment();
 };
 
 // Checks, before any work is done, that `dest` can be written the way

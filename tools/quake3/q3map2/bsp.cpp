@@ -357,7 +357,7 @@ int bspMain(const CommandLine& cl, Log& log) {
     {
         StageTimer t(summary, "write");
         std::vector<uint8_t> srf(r.srfText.begin(), r.srfText.end());
-        AtomicFileSet files(WriteFaults::fromEnvironment());
+        AtomicFileSet files(WriteFaults{});
         files.add(paths.bsp, serializeBsp(r.bsp));
         files.add(paths.srf, srf);
         files.commit();

@@ -658,7 +658,7 @@ void noteStaleAas(const std::filesystem::path& bsp, Log& log) {
 }
 
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt) {
-    AtomicFileSet files(WriteFaults::fromEnvironment());
+    AtomicFileSet files(WriteFaults{});
     if (run.external()) {
         std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
                                                             : std::filesystem::path(opt.lightmapDir);
