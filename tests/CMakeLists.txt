@@ -6,12 +6,21 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # sanitizer build of the reader tests stays small; the light helpers build
 # maps and run the light stage in-process.
 add_library(q3testcore STATIC support/test_support.cpp)
-# main() for every test: exits 77 (ctest: skipped) when a test skipped and none failed.
+# main() for every test: names each skipped test with its reason; exits 77
+# (ctest: skipped) only when every test that ran was skipped.
 add_library(q3testmain STATIC support/gtest_main.cpp)
 target_link_libraries(q3testmain PUBLIC GTest::gtest)
 target_include_directories(q3testcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3testcore PUBLIC q3bsp PkgConfig::MINIZIP GTest::gtest glm::glm)
 target_compile_definitions(q3testcore PUBLIC Q3MAP2_BINARY="$<TARGET_FILE:q3map2>" Q3L_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Test-only LD_PRELOAD library: write faults (a full or slow disk) for the
+# tests that run the q3map2 binary (support/write_faults.h).
+add_library(write_faults_preload MODULE support/write_faults_preload.c)
+target_link_libraries(write_faults_preload PRIVATE ${CMAKE_DL_LIBS})
+function(q3_use_write_faults name)
+  add_dependencies(${name} write_faults_preload)
+  target_compile_definitions(${name} PRIVATE WRITE_FAULTS_PRELOAD="$<TARGET_FILE:write_faults_preload>")
+endfunction()
 add_library(q3testsupport STATIC support/box_map.cpp support/light_probe.cpp support/sample_maps.cpp support/luxel_locator.cpp)
 target_link_libraries(q3testsupport PUBLIC q3testcore q3l_commands)
 
@@ -56,6 +65,8 @@ q3_test(light_corpus_test LABEL corpus SOURCES light_corpus_test.cpp)
 q3_test(light_falloff_test LABEL unit SOURCES light_falloff_test.cpp)
 q3_test(q3map2_rules_test LABEL unit SOURCES q3map2_rules_test.cpp)
 q3_test(hdr_test LABEL unit SOURCES hdr_test.cpp)
+add_dependencies(hdr_test q3map2)
+q3_use_write_faults(hdr_test)
 set_tests_properties(hdr_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-HdrCorpus.*")
 add_test(NAME hdr_corpus_test COMMAND hdr_test --gtest_filter=HdrCorpus.*)
 set_tests_properties(hdr_corpus_test PROPERTIES LABELS corpus TIMEOUT 900 SKIP_RETURN_CODE 77)
@@ -76,6 +87,7 @@ q3_test(feedback_stream_test LABEL unit SOURCES feedback_stream_test.cpp LIBS q3
 add_dependencies(feedback_stream_test q3map2)
 q3_test(mapper_experience_test LABEL unit SOURCES mapper_experience_test.cpp)
 add_dependencies(mapper_experience_test q3map2)
+q3_use_write_faults(mapper_experience_test)
 add_dependencies(engine_load_test q3map2)
 q3_test(build_menu_test LABEL unit SOURCES build_menu_test.cpp LIBS q3testfeedback)
 add_dependencies(build_menu_test q3map2)
@@ -95,5 +107,9 @@ q3_test(ambient_cube_test LABEL unit SOURCES ambient_cube_test.cpp)
 q3_test(light_tree_test LABEL unit SOURCES light_tree_test.cpp)
 q3_test(model_test LABEL unit SOURCES model_test.cpp)
 add_dependencies(model_test q3map2)
+# The md3s of OpenArena's pk3s: the corpus group, so the unit group needs no game data.
+set_tests_properties(model_test PROPERTIES ENVIRONMENT "GTEST_FILTER=-ModelCorpus.*")
+add_test(NAME model_corpus_test COMMAND model_test --gtest_filter=ModelCorpus.*)
+set_tests_properties(model_corpus_test PROPERTIES LABELS corpus TIMEOUT 900 SKIP_RETURN_CODE 77)
 q3_test(vertex_light_test LABEL unit SOURCES vertex_light_test.cpp)
 q3_test(settings_test LABEL unit SOURCES settings_test.cpp)

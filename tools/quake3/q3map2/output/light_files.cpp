@@ -12,7 +12,7 @@
 namespace q3 {
 
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt) {
-    AtomicFileSet files(WriteFaults::fromEnvironment());
+    AtomicFileSet files(WriteFaults{});
     if (run.external()) {
         std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
                                                             : std::filesystem::path(opt.lightmapDir);
