@@ -153,7 +153,7 @@ TEST(AmbientCube, SidecarsAndTheEngineFilesHaveTheirSizesAndAreThreadIndependent
     LitMap two = lightMap(t / "baseq3" / "maps" / "cube.bsp", "-hdr", 2);
     CaptureLog log;
     const LightOptions opt = parseLightOptions({"-hdr"}, log).options;
-    auto a = hdrSidecars(one.run, opt), b = hdrSidecars(two.run, opt);
+    auto a = hdrSidecars(one.run, OutputFileSettings::from(opt)), b = hdrSidecars(two.run, OutputFileSettings::from(opt));
     ASSERT_EQ(a.size(), b.size());
     std::map<std::string, std::vector<uint8_t>> files;
     for (size_t k = 0; k < a.size(); ++k) {
@@ -182,7 +182,7 @@ TEST(AmbientCube, SidecarsAndTheEngineFilesHaveTheirSizesAndAreThreadIndependent
     std::memcpy(&directed, &files["lightgrid.raw"][(i * 6 + 3) * 4], 4);
     EXPECT_NEAR(directed, 225.0f, 2.5f);
     // -noioq3hdr leaves the engine's files out.
-    auto c = hdrSidecars(one.run, parseLightOptions({"-hdr", "-noioq3hdr"}, log).options);
+    auto c = hdrSidecars(one.run, OutputFileSettings::from(parseLightOptions({"-hdr", "-noioq3hdr"}, log).options));
     for (const auto& [name, bytes] : c) {
         EXPECT_NE(name, "lightgrid.raw");
         EXPECT_NE(name, "vertlight.raw");

@@ -80,7 +80,7 @@ TEST(Hdr, BrightLightSurvivesAboveTheLdrCeiling) {
     // Write and read back the sidecars exactly as the stage writes them.
     LightOptions opt;
     opt.hdr = true;
-    auto files = hdrSidecars(lit.run, opt);
+    auto files = hdrSidecars(lit.run, OutputFileSettings::from(opt));
     std::filesystem::path dir = t / "out";
     std::filesystem::create_directories(dir);
     for (auto& [name, bytes] : files) writeFile(dir / name, bytes);

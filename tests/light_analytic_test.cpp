@@ -414,18 +414,18 @@ TEST(LightFilter, RadiusFromLightShaderAndOption) {
     raw.sampleSize = 16;
     Light l;
     LightOptions opt;
-    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 0);
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt.filter), 0);
     opt.filter = true;
-    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 1);
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt.filter), 1);
     l.filterRadius = 70;  // 70 / 16 = 4.4 luxels
-    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 4);
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt.filter), 4);
     opt.filter = false;
     l.filterRadius = 8;  // under a luxel, still filtered
-    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 1);
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt.filter), 1);
     ShaderInfo si;
     si.lightmapFilterRadius = 40;  // the larger of the two wins
     raw.shader = &si;
-    EXPECT_EQ(luxelFilterRadius(raw, l, opt), 2);
+    EXPECT_EQ(luxelFilterRadius(raw, l, opt.filter), 2);
 }
 
 TEST(LightFilter, FilterRadiusKeyBlursThatLightOnly) {

@@ -287,7 +287,7 @@ TEST(Dirt, AFloorSampleNearAWallGathersTheAnalyticOcclusion) {
         s.origin = {256.0f - h, 10.0f, 1.0f};
         s.normal = {0, 0, 1};
         s.cluster = 0;
-        std::vector<float> dirt = dirtForSamples({s}, *scene, opt, 0);
+        std::vector<float> dirt = dirtForSamples({s}, *scene, DirtSettings{}, 0);
         double gather = 0;
         const double pi = 3.14159265358979323846, step = 88.0 / 3.0 * pi / 180.0;
         auto trace = [&](double dx) {

@@ -284,7 +284,7 @@ TEST(SunJitter, CopiesShareTheLightWithinTheSpread) {
             light("0 0 0", "\"target\" \"t\"\n\"_sun\" \"1\"\n\"_samples\" \"8\"\n\"_deviance\" \"4\"\n\"light\" \"100\"\n") +
             "{\n\"classname\" \"target_position\"\n\"targetname\" \"t\"\n\"origin\" \"0 0 -100\"\n}\n",
         "t", log);
-    std::vector<Light> lights = createEntityLights(ents, LightOptions{}, log);
+    std::vector<Light> lights = createEntityLights(ents, SourceSettings{}, log);
     std::vector<Light> env, spot;
     for (const Light& l : lights) {
         ASSERT_EQ(l.type, LightType::Sun);

@@ -198,9 +198,8 @@ TEST(Q3map2Rules, ASunsDirectionIsTakenFromItsDegreesInDoublePrecision) {
     m.ceilingShader = "textures/test/sky";
     LitMap lit = lightMap(m.write(t.path(), "suns"), "-fast");
     Log log;
-    LightOptions opt;
     std::vector<glm::vec3> suns;
-    for (const Light& l : createSurfaceLights(lit.inputs, opt, log))
+    for (const Light& l : createSurfaceLights(lit.inputs, SourceSettings{}, false, log))
         if (l.type == LightType::Sun) suns.push_back(l.normal);
     ASSERT_EQ(suns.size(), 2u);
     const double pi = 3.14159265358979323846;
@@ -581,9 +580,8 @@ TEST(Q3map2Rules, ALightInSolidIsNudgedThroughEveryOffsetAndKeptOnlyIfTheLastIsO
     };
     const glm::vec3 top(0, 0, 31), side(63, 0, 16);
     std::vector<Light> lights = {light(top), light(side)};
-    LightOptions opt;
     LightCounts counts;
-    setupEnvelopes(lights, b, tree, false, opt, &counts);
+    setupEnvelopes(lights, b, tree, false, false, &counts);
     ASSERT_EQ(lights.size(), 1u) << "the light inside the slab's side is dropped";
     EXPECT_EQ(counts.culled, 1u);
     const float at[3] = {lights[0].origin.x, lights[0].origin.y, lights[0].origin.z};

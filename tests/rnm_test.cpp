@@ -293,7 +293,7 @@ TEST(RnmLight, SidecarsCarryTheBasisLayersAndAreTheSameAtAnyThreadCount) {
 
     CaptureLog log;
     const LightOptions opt = parseLightOptions({"-rnm"}, log).options;
-    auto a = hdrSidecars(one.run, opt), b = hdrSidecars(two.run, opt);
+    auto a = hdrSidecars(one.run, OutputFileSettings::from(opt)), b = hdrSidecars(two.run, OutputFileSettings::from(opt));
     ASSERT_FALSE(a.empty());
     ASSERT_EQ(a.size(), b.size());
     std::map<std::string, const std::vector<uint8_t>*> files;

@@ -62,7 +62,9 @@ std::vector<std::string> exampleArgs(const Setting<O>& s) {
 template <class O>
 bool changes(const std::vector<Setting<O>>& table, const Setting<O>& s, O start) {
     const std::vector<std::string> before = shown(table, start);
-    if (s.apply) EXPECT_EQ(s.apply(start, exampleArgs(s)), "") << s.options.front();
+    if (s.apply) {
+        EXPECT_EQ(s.apply(start, exampleArgs(s)), "") << s.options.front();
+    }
     return shown(table, start) != before;
 }
 
@@ -164,7 +166,7 @@ TEST(MapKeys, EveryLightKeyChangesTheLightsMade) {
         {&kSourceAmbient, {"light_environment", {}}},
     };
     CaptureLog log;
-    const LightOptions opt;
+    const SourceSettings opt;
     for (const MapKey* k : keysOf(KeyScope::Light))
         for (const char* name : k->names) {
             const auto found = contexts.find(k);

@@ -53,7 +53,7 @@ void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSetti
         run.summary.addCount("bumped surfaces", bumped);
     }
     std::vector<Vec3f> shadingNormals = smoothNormals(in.bsp, run.settings);
-    run.layout = layoutLightmaps(in.bsp, run.settings, opt, log, &shadingNormals);
+    run.layout = layoutLightmaps(in.bsp, run.settings, LayoutSettings::from(opt), log, &shadingNormals);
     LightmapLayout& layout = run.layout;
     if (layout.grownSurfaces)
         log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
@@ -89,7 +89,7 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
     size_t luxels = 0;
     for (const RawLightmap& r : layout.raws) luxels += r.luxelCount();
     if (!opt.noLightmaps) {
-        LuxelLightingContext ctx{in.bsp, tree, illum, opt};
+        LuxelLightingContext ctx{in.bsp, tree, illum, LuxelSettings::from(opt)};
         Progress progress(log, "illuminating luxels", luxels);
         pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
             lightLuxelsDirect(layout.raws[i], run.stores[i], ctx);
@@ -106,7 +106,7 @@ void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
                 ThreadPool& pool, LightRun& run) {
     run.vertexes.resize(in.bsp.drawVerts.size(), opt.rnm);
     VertexLightStats stats;
-    lightVertexesDirect(in.bsp, run.settings, illum, tree, opt, pool, run.vertexes, &stats);
+    lightVertexesDirect(in.bsp, run.settings, illum, tree, VertexLightSettings::from(opt), pool, run.vertexes, &stats);
     run.summary.addCount("vertexes lit", stats.litVertexes);
 }
 
@@ -114,12 +114,12 @@ void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldSettings& world,
                 ThreadPool& pool, LightRun& run) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight);
-    FinishContext ctx{scene, opt, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages,
-                      opt.bounceOnly};
+    const FinishSettings settings = FinishSettings::from(opt);
+    FinishContext ctx{scene, settings, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages};
     pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
         finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
     }, 1);
-    finishVertexes(in.bsp, run.settings, run.layout, run.stores, run.vertexes, world.ambient, world.minVertex, opt);
+    finishVertexes(in.bsp, run.settings, run.layout, run.stores, run.vertexes, world.ambient, world.minVertex, settings);
     // q3map2's colour for the smallest lightmaps (-nocollapse keeps their luxels).
     if (!opt.noCollapse) flattenSmallLightmaps(run.layout, run.stores);
 }
@@ -137,7 +137,7 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
         log.info(format("grid size grown to %s to stay under %zu points", run.entities[0].value("gridsize").c_str(),
                         kMaxGridPoints));
     }
-    setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt, nullptr);
+    setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt.noFastPoint, nullptr);
     Illuminator gridIllum(scene, tree, gridLights, IlluminationSettings::from(opt));
     GridBounce bounce;
     if (bounced)
@@ -156,7 +156,7 @@ void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool
     // As q3map2: -external, and any page size but the engine's 128, keep the
     // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
     run.external_ = opt.external || opt.lightmapSize != kLightmapPageSize;
-    run.stored = storeLightmaps(out, run.layout, run.stores, opt, cc, &pool);
+    run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool);
     out.lightmaps.clear();
     if (!run.external())
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {
@@ -164,8 +164,8 @@ void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool
             if (opt.deluxe)
                 out.lightmaps.insert(out.lightmaps.end(), run.stored.deluxePages[p].begin(), run.stored.deluxePages[p].end());
         }
-    encodeVertexColors(out, run.settings, run.layout, run.vertexes, opt, cc);
-    if (!run.grid.empty() || (!opt.noGrid && !in.bsp.models.empty())) out.lightGrid = encodeGrid(run.grid, opt, cc);
+    encodeVertexColors(out, run.settings, run.layout, run.vertexes, VertexColorSettings::from(opt), cc);
+    if (!run.grid.empty() || (!opt.noGrid && !in.bsp.models.empty())) out.lightGrid = encodeGrid(run.grid, opt.gridScale, opt.gridAmbientScale, cc);
     if (unparseEntities(run.entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(run.entities));
     run.summary.addCount("lightmap pages", run.stored.pages.size());
 }
@@ -183,8 +183,9 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     const ShadowCasting casting = decideShadowCasting(in, models, opt.patchShadows);
     BspTree tree(in.bsp);
     tree.setOpaqueBrushes(casting.solidForPoints);
-    std::vector<Light> lights = createEntityLights(in.lights.entities, opt, log);
-    std::vector<Light> shaderLights = createSurfaceLights(in, opt, log);
+    const SourceSettings sources = SourceSettings::from(opt);
+    std::vector<Light> lights = createEntityLights(in.lights.entities, sources, log);
+    std::vector<Light> shaderLights = createSurfaceLights(in, sources, world.noShaderSun, log);
     lights.insert(lights.end(), shaderLights.begin(), shaderLights.end());
     LightCounts counts;
     for (const Light& l : lights) {
@@ -204,7 +205,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     layoutPass(in, opt, world, models, casting, tree, pool, log, run);
     clock.end("lightmap layout");
 
-    setupEnvelopes(lights, in.bsp, tree, opt.fast, opt, &counts);
+    setupEnvelopes(lights, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
     Illuminator illum(*scene, tree, lights, IlluminationSettings::from(opt));
     directPass(in, opt, tree, illum, pool, log, run);
     clock.end("direct light");

@@ -62,7 +62,7 @@ int lightMain(const CommandLine& cl, Log& log) {
     }
     auto t1 = std::chrono::steady_clock::now();
     try {
-        writeLightOutputs(run, in, opt);
+        writeLightOutputs(run, in, OutputFileSettings::from(opt));
     } catch (const std::exception& e) {
         log.error(e.what());
         return 1;

@@ -60,7 +60,7 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
 }  // namespace
 
 void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx) {
-    const LightOptions& opt = ctx.opt;
+    const LuxelSettings& opt = ctx.settings;
     store.resize(raw.width, raw.height, opt.deluxe, raw.flags.bumped);
     const bool directional = store.directional();
     const size_t n = raw.luxelCount();
@@ -113,7 +113,7 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
         // Group the lights by filter radius (light order kept within a group).
         std::vector<std::pair<int, std::vector<uint32_t>>> groups;
         for (uint32_t li : lights) {
-            int r = luxelFilterRadius(raw, ctx.illum.lights()[li], opt);
+            int r = luxelFilterRadius(raw, ctx.illum.lights()[li], opt.filter);
             auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == r; });
             if (g == groups.end()) groups.push_back({r, {li}});
             else g->second.push_back(li);
@@ -142,7 +142,7 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
 }
 
 void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
-                         const BspTree& tree, const LightOptions& opt, ThreadPool& pool, VertexStore& vertexes,
+                         const BspTree& tree, const VertexLightSettings& opt, ThreadPool& pool, VertexStore& vertexes,
                          VertexLightStats* stats) {
     std::atomic<size_t> lit{0};
     if (opt.noVertex) return;

@@ -18,11 +18,21 @@
 
 namespace q3 {
 
+// What lighting luxels reads of the options.
+struct LuxelSettings {
+    bool deluxe = false;  // keep the light direction (-deluxe)
+    bool dark = false;    // -dark: a sub-sample off the surface counts as black
+    bool filter = false;  // -filter: every light filtered over a luxel at least
+    int samples = 1;      // -samples
+    int superSample = 1;  // -super
+    static LuxelSettings from(const LightOptions& o) { return {o.deluxe, o.dark, o.filter, o.samples, o.superSample}; }
+};
+
 struct LuxelLightingContext {
     const Bsp& bsp;
     const BspTree& tree;
     const Illuminator& illum;
-    const LightOptions& opt;
+    LuxelSettings settings;
 };
 
 void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx);
@@ -31,9 +41,16 @@ struct VertexLightStats {
     size_t litVertexes = 0;
 };
 
+// What lighting vertexes reads of the options.
+struct VertexLightSettings {
+    bool noVertex = false;    // -novertex: no vertex light
+    bool areaVertex = false;  // -areavertex
+    static VertexLightSettings from(const LightOptions& o) { return {o.noVertex, o.areaVertex}; }
+};
+
 // Direct light at the vertices of vertex-lit surfaces, into vertexes.direct.
 void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
-                         const BspTree& tree, const LightOptions& opt, ThreadPool& pool, VertexStore& vertexes,
+                         const BspTree& tree, const VertexLightSettings& opt, ThreadPool& pool, VertexStore& vertexes,
                          VertexLightStats* stats);
 
 }  // namespace q3

@@ -149,7 +149,7 @@ bool growToFit(int& sampleSize, int maxSize, const std::function<std::pair<int, 
 // (q3map2's luxel count per axis: from the cell below the lowest corner to
 // the cell above the highest, plus one).
 void mergeTouching(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<uint32_t>& members,
-                   int axis, int maxSize, const LightOptions& opt, Log& log, LightmapLayout& layout) {
+                   int axis, int maxSize, const LayoutSettings& opt, Log& log, LightmapLayout& layout) {
     int sAxis, tAxis;
     projectionAxes(axis, sAxis, tAxis);
     std::vector<Extent> ext(members.size());
@@ -284,7 +284,7 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
 
 }  // namespace
 
-LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
+LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LayoutSettings& opt,
                                Log& log, const std::vector<Vec3f>* normals) {
     LightmapLayout layout;
     layout.surfaceRaw.assign(b.surfaces.size(), -1);
@@ -368,7 +368,7 @@ struct Encoded {
 struct StoreContext {
     const LightmapLayout& layout;
     const std::vector<LuxelStore>& stores;
-    const LightOptions& opt;
+    const StoreSettings& opt;
     const ColorConversion& cc;
     bool collapse;
     float scale(size_t r) const { return layout.raws[r].brightness * opt.brightness; }
@@ -517,7 +517,7 @@ void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<
 }  // namespace
 
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const LightOptions& opt, const ColorConversion& cc, ThreadPool* pool) {
+                               const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool) {
     StoredLightmaps out;
     out.pageSize = opt.lightmapSize;
     const int P = out.pageSize;

@@ -15,6 +15,27 @@
 
 namespace q3 {
 
+// What the layout reads of the options.
+struct LayoutSettings {
+    int lightmapSize = 128;        // -lightmapsize: the page a raw lightmap must fit
+    bool debugSampleSize = false;  // -debugsamplesize: name every surface whose sample size grew
+    bool dark = false;             // -dark: luxels in solid stay there
+    static LayoutSettings from(const LightOptions& o) { return {o.lightmapSize, o.debugSampleSize, o.dark}; }
+};
+
+// What storage reads of the options.
+struct StoreSettings {
+    int lightmapSize = 128;   // page size
+    float brightness = 1;     // -brightness
+    bool deluxe = false;      // deluxe pages after each page
+    bool hdr = false;         // float pages too
+    bool rnm = false;         // basis pages too
+    bool noCollapse = false;  // -nocollapse
+    static StoreSettings from(const LightOptions& o) {
+        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr, o.rnm, o.noCollapse};
+    }
+};
+
 // The mesh q3map2's light stage maps a projected patch's luxels from: each
 // 3x3 piece evaluated on a grid of 2, 4, 8 or 16 steps per side by the
 // patch's longest curve, each quad split in two along alternating diagonals.
@@ -24,13 +45,13 @@ PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height);
 // the same shader, plane, sample size and entity share one while it fits
 // the page; other surfaces and patches get their own.
 // `normals` (one per drawvert) are the shading normals, phong-smoothed or not.
-LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightOptions& opt,
+LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LayoutSettings& opt,
                                Log& log, const std::vector<Vec3f>* normals = nullptr);
 
 // Encodes the float store to bytes, collapses uniform lightmaps to one
 // texel and shares identical ones (unless -nocollapse or -deluxe), packs
 // them into pages and writes drawvert lightmap st and surface lightmapNum.
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const LightOptions& opt, const ColorConversion& cc, ThreadPool* pool = nullptr);
+                               const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool = nullptr);
 
 }  // namespace q3

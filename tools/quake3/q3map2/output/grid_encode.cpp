@@ -18,14 +18,15 @@ void normalToLatLong(const glm::vec3& n, uint8_t out[2]) {
     out[1] = uint8_t(a & 0xff);
 }
 
-std::vector<uint8_t> encodeGrid(const std::vector<GridSample>& samples, const LightOptions& opt, const ColorConversion& cc) {
+std::vector<uint8_t> encodeGrid(const std::vector<GridSample>& samples, float gridScale, float gridAmbientScale,
+                                const ColorConversion& cc) {
     std::vector<uint8_t> out(samples.size() * 8, 0);
     for (size_t i = 0; i < samples.size(); ++i) {
         const GridSample& g = samples[i];
         if (!g.valid) continue;
         uint8_t* o = &out[i * 8];
-        auto a = colorToBytes(g.ambient, opt.gridScale * opt.gridAmbientScale, cc);
-        auto d = colorToBytes(g.directed, opt.gridScale, cc);
+        auto a = colorToBytes(g.ambient, gridScale * gridAmbientScale, cc);
+        auto d = colorToBytes(g.directed, gridScale, cc);
         // The engine treats an all-zero cell as solid; a lit cell is never that.
         if (a[0] + a[1] + a[2] == 0) a = {1, 1, 1};
         o[0] = a[0];

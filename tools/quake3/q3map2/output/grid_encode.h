@@ -11,7 +11,10 @@
 
 namespace q3 {
 
-std::vector<uint8_t> encodeGrid(const std::vector<GridSample>& samples, const LightOptions& opt, const ColorConversion& cc);
+// The lump's bytes: ambient times gridScale * gridAmbientScale, directed
+// times gridScale (-gridscale, -gridambientscale), through the conversion.
+std::vector<uint8_t> encodeGrid(const std::vector<GridSample>& samples, float gridScale, float gridAmbientScale,
+                                const ColorConversion& cc);
 
 // The two direction bytes of a grid point (the engine's lat/long encoding).
 void normalToLatLong(const glm::vec3& n, uint8_t out[2]);

@@ -25,10 +25,10 @@ float unit(uint64_t& state) {
 }  // namespace
 
 std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
-                                  const LightOptions& opt, uint64_t seed) {
+                                  const DirtSettings& opt, uint64_t seed) {
     static const std::vector<glm::vec3> ordered = coneDirections(kAngleSteps, kElevationSteps, kConeDegrees);
     std::vector<float> out(samples.size(), 1.0f);
-    const float depth = opt.dirtDepth > 0 ? opt.dirtDepth : 128.0f;
+    const float depth = opt.depth > 0 ? opt.depth : 128.0f;
     const float coneRadians = kConeDegrees * 3.14159265358979323846f / 180.0f;
     SampleCone cone;
     std::vector<glm::vec3> randomDirs;
@@ -36,7 +36,7 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
         const SurfaceSample& s = samples[i];
         if (s.cluster < 0) continue;
         std::span<const glm::vec3> local = ordered;
-        if (opt.dirtMode == 1) {
+        if (opt.mode == 1) {
             uint64_t state = splitMix64(seed ^ (uint64_t(i) * 0x100000001b3ull));
             randomDirs.resize(ordered.size());
             for (glm::vec3& t : randomDirs) {
@@ -50,7 +50,7 @@ std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, con
         for (const Hit& h : hits)
             if (h.hit) gather += 1.0f - h.t / depth;
         float dirt = gather / float(hits.size());
-        dirt = std::pow(std::max(0.0f, dirt), opt.dirtGain > 0 ? opt.dirtGain : 1.0f) * opt.dirtScale;
+        dirt = std::pow(std::max(0.0f, dirt), opt.gain > 0 ? opt.gain : 1.0f) * opt.scale;
         out[i] = 1.0f - std::clamp(dirt, 0.0f, 1.0f);
     }
     return out;

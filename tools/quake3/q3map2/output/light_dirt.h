@@ -13,8 +13,16 @@ namespace q3 {
 // gathered occlusion of a cone of rays (16 azimuths x 3 elevations within
 // 88 degrees, plus the normal; or as many random ones with -dirtmode 1)
 // of length -dirtdepth, raised to -dirtgain, scaled by -dirtscale.
+struct DirtSettings {
+    int mode = 0;       // -dirtmode: 0 ordered, 1 random directions
+    float depth = 128;  // -dirtdepth
+    float scale = 1;    // -dirtscale
+    float gain = 1;     // -dirtgain
+    static DirtSettings from(const LightOptions& o) { return {o.dirtMode, o.dirtDepth, o.dirtScale, o.dirtGain}; }
+};
+
 std::vector<float> dirtForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
-                                  const LightOptions& opt, uint64_t seed);
+                                  const DirtSettings& opt, uint64_t seed);
 
 // 3x3 average in place, raster order, over the mapped neighbours whose
 // factor is above 0 (the luxel itself always counts), as q3map2 filters dirt.

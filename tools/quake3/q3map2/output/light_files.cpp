@@ -11,7 +11,7 @@
 
 namespace q3 {
 
-void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt) {
+void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt) {
     AtomicFileSet files(WriteFaults{});
     if (run.external()) {
         std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
@@ -46,7 +46,8 @@ std::vector<uint8_t> rawFloats(const std::vector<float>& v) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run, const LightOptions& opt) {
+std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run,
+                                                                      const OutputFileSettings& opt) {
     std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
     const StoredLightmaps& st = run.stored;
     const int P = st.pageSize;

@@ -12,10 +12,23 @@
 
 namespace q3 {
 
-// Writes the BSP (and external lightmaps) through one atomic file set.
-void writeLightOutputs(const LightRun& run, const LightInputs& in, const LightOptions& opt);
+// What the writers read of the options.
+struct OutputFileSettings {
+    std::string lightmapDir;  // -lightmapdir; empty: maps/<map>/
+    bool deluxe = false, hdr = false, rnm = false;
+    bool ioq3Hdr = true;      // with -hdr: ioquake3 opengl2's loose files
+    float gridScale = 1, gridAmbientScale = 1, vertexScale = 1;  // their raw floats are scaled as the bytes are
+    static OutputFileSettings from(const LightOptions& o) {
+        return {o.lightmapDir, o.deluxe, o.hdr, o.rnm, o.ioq3Hdr, o.gridScale, o.gridAmbientScale, o.vertexScale};
+    }
+};
+
+// Writes the BSP (and external lightmaps, and the -hdr sidecars) through
+// one atomic file set.
+void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt);
 
 // The -hdr sidecars (file name inside maps/<map>/ and contents).
-std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run, const LightOptions& opt);
+std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run,
+                                                                      const OutputFileSettings& opt);
 
 }  // namespace q3

@@ -62,7 +62,7 @@ void fillSeams(const RawLightmap& raw, LuxelStore& store, const std::vector<uint
     };
     // Lit luxels are the only sources here, so the order does not matter.
     for (size_t i = 0; i < n; ++i)
-        if (state[i] != Lit && average(i, [&](size_t j) { return state[j] == Lit; }, ctx.opt.dark)) state[i] = Filled;
+        if (state[i] != Lit && average(i, [&](size_t j) { return state[j] == Lit; }, ctx.settings.dark)) state[i] = Filled;
     auto setFallback = [&](size_t i) {
         store.light[i] = fallback;
         if (bumped)
@@ -78,11 +78,11 @@ void fillSeams(const RawLightmap& raw, LuxelStore& store, const std::vector<uint
 }  // namespace
 
 void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const FinishContext& ctx) {
-    const LightOptions& opt = ctx.opt;
+    const FinishSettings& opt = ctx.settings;
     const size_t n = raw.luxelCount();
     std::vector<float> dirt;
     if (opt.dirty && !(raw.shader && raw.shader->noDirty)) {
-        dirt = dirtForSamples(raw.samples, ctx.scene, opt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
+        dirt = dirtForSamples(raw.samples, ctx.scene, opt.dirt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
         filterDirt(dirt, raw.width, raw.height, raw.samples);
     }
     std::vector<glm::vec3> flood;
@@ -104,7 +104,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
     for (size_t i = 0; i < n; ++i) {
         if (raw.samples[i].cluster < 0) continue;
         valid[i] = 1;
-        out[i] = finishOne(lightToFinish(store, i, ctx.bounceOnly), i);
+        out[i] = finishOne(lightToFinish(store, i, opt.bounceOnly), i);
     }
     if (store.bumped())
         for (size_t b = 0; b < 3; ++b) {
@@ -112,7 +112,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
             const std::vector<glm::vec3>& bounced = store.basisIndirect[b];
             for (size_t i = 0; i < n; ++i) {
                 if (!valid[i]) continue;
-                glm::vec3 value = ctx.bounceOnly ? glm::vec3(0) : basis[i];
+                glm::vec3 value = opt.bounceOnly ? glm::vec3(0) : basis[i];
                 if (!bounced.empty()) value += bounced[i];
                 basis[i] = finishOne(value, i);
             }
@@ -128,7 +128,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
 
 void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
                     const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
-                    const glm::vec3& minVertexLight, const LightOptions& opt) {
+                    const glm::vec3& minVertexLight, const FinishSettings& opt) {
     for (size_t si = 0; si < bsp.surfaces.size(); ++si) {
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];

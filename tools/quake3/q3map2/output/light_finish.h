@@ -12,21 +12,34 @@
 #pragma once
 
 #include "light_store.h"
+#include "light_dirt.h"
 #include "surface_settings.h"
 #include "raw_lightmap.h"
 
 namespace q3 {
 
+// What finishing reads of the options.
+struct FinishSettings {
+    bool dirty = false;      // -dirty
+    DirtSettings dirt;
+    bool dirtDebug = false;  // -dirtdebug: the dirt factor stored as the light
+    bool dark = false;       // -dark: seams darken towards the ambient
+    bool noVertex = false;   // -novertex: vertex-lit surfaces keep their colours
+    bool bounceOnly = false; // -bounceonly: the indirect light alone
+    static FinishSettings from(const LightOptions& o) {
+        return {o.dirty, DirtSettings::from(o), o.dirtDebug, o.dark, o.noVertex, o.bounceOnly};
+    }
+};
+
 struct FinishContext {
     const TraceScene& scene;  // dirt and floodlight rays
-    const LightOptions& opt;
+    FinishSettings settings;
     glm::vec3 ambient{0};
     glm::vec3 minLight{0};
     const struct Floodlight* floodlight = nullptr;
     // Keep `direct` and `indirect` after finishing (tests and tools that read
     // them); otherwise the finished light takes the direct light's memory.
     bool keepStages = false;
-    bool bounceOnly = false;  // -bounceonly: the indirect light alone
 };
 
 // Fills store.light from store.direct/indirect (and completes store.dir on
@@ -37,7 +50,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
 // ones sampled from their finished lightmap.
 void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
                     const std::vector<LuxelStore>& stores, VertexStore& vertexes, const glm::vec3& ambient,
-                    const glm::vec3& minVertexLight, const LightOptions& opt);
+                    const glm::vec3& minVertexLight, const FinishSettings& opt);
 
 // q3map2 stores a lightmap of at most 2 x 2 luxels as one colour, the least
 // of each channel over its luxels: every luxel of such a raw lightmap takes

@@ -5,7 +5,7 @@
 namespace q3 {
 
 void encodeVertexColors(Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
-                        const VertexStore& vertexes, const LightOptions& opt, const ColorConversion& cc) {
+                        const VertexStore& vertexes, const VertexColorSettings& opt, const ColorConversion& cc) {
     for (size_t si = 0; si < bsp.surfaces.size(); ++si) {
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];

@@ -2,6 +2,7 @@
 // bytes.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "color_convert.h"
@@ -15,7 +16,14 @@ namespace q3 {
 // Writes the drawverts' RGB bytes from vertexes.light (scaled by the
 // shader's q3map_vertexScale and -vertexscale); with -novertex, vertex-lit
 // surfaces keep their colours or get the given constant.
+struct VertexColorSettings {
+    bool noVertex = false;                     // -novertex
+    std::optional<float> constantVertexLight;  // -novertex N
+    float vertexScale = 1;                     // -vertexscale
+    static VertexColorSettings from(const LightOptions& o) { return {o.noVertex, o.constantVertexLight, o.vertexScale}; }
+};
+
 void encodeVertexColors(Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
-                        const VertexStore& vertexes, const LightOptions& opt, const ColorConversion& cc);
+                        const VertexStore& vertexes, const VertexColorSettings& opt, const ColorConversion& cc);
 
 }  // namespace q3

@@ -75,7 +75,7 @@ glm::vec3 sourceDirection(const Entity& e) {
     return {std::cos(pr) * std::cos(yr), std::cos(pr) * std::sin(yr), std::sin(pr)};
 }
 
-void addEnvironmentLights(const Entity& e, size_t index, const LightOptions& opt, std::vector<Light>& out) {
+void addEnvironmentLights(const Entity& e, size_t index, const SourceSettings& opt, std::vector<Light>& out) {
     glm::vec3 color(1);
     float brightness = 0;
     if (!sourceColor(e, kSourceLight, color, brightness)) {
@@ -135,7 +135,7 @@ namespace {
 
 // q3map2's attenuation flags from spawnflags (1 linear, 2 no angle; -wolf
 // swaps the defaults), 16 not in the grid, and a lightJunior's grid-only.
-Light entityLightBase(const Entity& e, bool junior, const LightOptions& opt) {
+Light entityLightBase(const Entity& e, bool junior, const SourceSettings& opt) {
     int spawnflags = int(kSpawnflags.number(e).value_or(0));
     Light l;
     if (!opt.wolfLinear) {
@@ -179,7 +179,7 @@ Light entityLightBase(const Entity& e, bool junior, const LightOptions& opt) {
 // quadratic or fitted falloff, a cone): fills `l` and returns true; false
 // when the entity has none of them.
 bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vector<Entity>& entities, float intensity,
-                       int samples, const LightOptions& opt, Log& log, Light& l) {
+                       int samples, const SourceSettings& opt, Log& log, Light& l) {
     glm::vec3 srcColor;
     float srcBrightness;
     bool srcLight = sourceColor(e, kSourceLight, srcColor, srcBrightness);
@@ -226,7 +226,7 @@ bool sourceEntityLight(const Entity& e, const std::string& cls, const std::vecto
 // suns along its axis (jittered by _deviance degrees), added to `out`, and
 // `l` is then not added.
 bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities, float intensity, int samples,
-                float deviance, const LightOptions& opt, Log& log, Light& l, bool& becameSun, std::vector<Light>& out) {
+                float deviance, const SourceSettings& opt, Log& log, Light& l, bool& becameSun, std::vector<Light>& out) {
     becameSun = false;
     const Entity* t = findTarget(entities, kLightTarget.text(e).value_or(""));
     if (!t) {
@@ -266,7 +266,7 @@ bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities,
 
 }  // namespace
 
-std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const LightOptions& opt, Log& log) {
+std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const SourceSettings& opt, Log& log) {
     std::vector<Light> out;
     const float pointScale = kPointScale * opt.pointScale * opt.scale;
     const float spotScale = kPointScale * opt.spotScale * opt.scale;

@@ -8,8 +8,8 @@
 
 namespace q3 {
 
-void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag,
-                    const LightOptions& opt, LightCounts* counts) {
+void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag, bool noFastPoint,
+                    LightCounts* counts) {
     std::vector<Light> kept;
     kept.reserve(lights.size());
     size_t culled = 0;
@@ -41,7 +41,7 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
             ++culled;
             continue;
         }
-        l.fast = fastFlag || (!opt.noFastPoint && l.type != LightType::Area);
+        l.fast = fastFlag || (!noFastPoint && l.type != LightType::Area);
         l.envelope = 0;
         float radius = 0;
         if (l.type == LightType::Area && !l.winding.empty()) {

@@ -82,17 +82,30 @@ float fadeFactor(float d, float start, float end);
 // the entity has none of them (the light keeps q3map2's model).
 bool parseSourceFalloff(const Entity& e, Light& l, Log& log);
 
+// What the light sources read of the options: q3map2's scales, -extradist,
+// -wolf's default falloff and -nofastpoint.
+struct SourceSettings {
+    float scale = 1, pointScale = 1, spotScale = 1, areaScale = 1, skyScale = 1;
+    float extraDist = 0;
+    bool wolfLinear = false;
+    bool noFastPoint = false;
+    static SourceSettings from(const LightOptions& o) {
+        return {o.scale, o.pointScale, o.spotScale, o.areaScale, o.skyScale, o.extraDist, o.wolfLinear, o.noFastPoint};
+    }
+};
+
 struct LightCounts {
     size_t point = 0, spot = 0, area = 0, sun = 0, culled = 0;
 };
 
 // Entity lights (light, lightJunior, light_*): point, spot, linear, jittered
 // copies, and _sun spots turned into suns.
-std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const LightOptions& opt, Log& log);
+std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const SourceSettings& opt, Log& log);
 
-// Shader lights: q3map_sun / q3map_sunExt, q3map_skyLight domes and
-// q3map_surfacelight area lights (subdivided, with backsplash).
-std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions& opt, Log& log);
+// Shader lights: q3map_sun / q3map_sunExt (unless `noShaderSun`,
+// worldspawn's _noshadersun), q3map_skyLight domes and q3map_surfacelight
+// area lights (subdivided, with backsplash).
+std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettings& opt, bool noShaderSun, Log& log);
 
 // The light colour of a shader: q3map_lightRGB, else the average colour of
 // its light image; normalised so the largest channel is 1.
@@ -100,9 +113,9 @@ glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images);
 
 // q3map2's SetupEnvelopes: finds each light's cluster (nudging it out of
 // solid, dropping it if that fails), decides which lights cull by falloff
-// (point lights always unless -nofastpoint; all with fastFlag), and limits
-// the envelope by the light's PVS bounds.
-void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag,
-                    const LightOptions& opt, LightCounts* counts);
+// (point lights always unless `noFastPoint`; all with `fastFlag`), and
+// limits the envelope by the light's PVS bounds.
+void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag, bool noFastPoint,
+                    LightCounts* counts);
 
 }  // namespace q3

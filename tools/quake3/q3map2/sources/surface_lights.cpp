@@ -10,7 +10,6 @@
 #include "common/strings.h"
 #include "directions.h"
 #include "light_sources.h"
-#include "world_settings.h"
 
 namespace q3 {
 
@@ -116,7 +115,7 @@ struct AreaSource {
 };
 
 void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, const glm::vec3& normalHint,
-              const LightOptions& opt, float subdivide, int depth) {
+              const SourceSettings& opt, float subdivide, int depth) {
     if (w.size() < 3) return;
     glm::vec3 mins(1e30f), maxs(-1e30f);
     for (const glm::vec3& p : w) {
@@ -182,10 +181,9 @@ glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images) {
     return glm::vec3(1);
 }
 
-std::vector<Light> createSurfaceLights(const LightInputs& in, const LightOptions& opt, Log& log) {
+std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettings& opt, bool noShaderSun, Log& log) {
     std::vector<Light> out;
     const Bsp& b = in.bsp;
-    const bool noShaderSun = readWorldSettings(in.entities).noShaderSun;
     std::vector<bool> sunDone(b.shaders.size(), false);
     size_t areaSurfaces = 0, fromPatches = 0;
     struct Emitted {

@@ -6,12 +6,12 @@
 
 namespace q3 {
 
-int luxelFilterRadius(const RawLightmap& raw, const Light& l, const LightOptions& opt) {
+int luxelFilterRadius(const RawLightmap& raw, const Light& l, bool filterAll) {
     float radius = l.filterRadius;
     if (raw.shader && raw.shader->lightmapFilterRadius) radius = std::max(radius, *raw.shader->lightmapFilterRadius);
     radius = std::max(0.0f, radius);
     int luxels = raw.sampleSize > 0 ? int(radius / float(raw.sampleSize)) : 0;
-    if (luxels == 0 && (radius > 0 || opt.filter)) luxels = 1;
+    if (luxels == 0 && (radius > 0 || filterAll)) luxels = 1;
     return luxels;
 }
 

@@ -15,9 +15,9 @@ namespace q3 {
 
 // The filter radius in luxels of light l on raw: the larger of the
 // lightmap's and the light's radius in world units over the sample size,
-// rounded down, and at least 1 when either radius is set or -filter is on;
-// 0 means no filter.
-int luxelFilterRadius(const RawLightmap& raw, const Light& l, const LightOptions& opt);
+// rounded down, and at least 1 when either radius is set or `filterAll`
+// (-filter) is on; 0 means no filter.
+int luxelFilterRadius(const RawLightmap& raw, const Light& l, bool filterAll);
 
 // Replaces each mapped luxel's colour by the weighted mean of the mapped
 // luxels within `radius` luxels on both axes (a square). A neighbour on the
