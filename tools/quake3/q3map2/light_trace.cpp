@@ -8,6 +8,7 @@
 
 #include "bsp/brush_winding.h"
 #include "bsp/patch_mesh.h"
+#include "bsp/surface_triangles.h"
 #include "common/strings.h"
 
 namespace q3 {
@@ -126,19 +127,11 @@ void addSurfaces(const LightInputs& in, const ShadowCasting& casting, MaterialTa
             continue;
         }
         const size_t before = g.triangles.size();
-        if (s.surfaceType == SurfacePatch) {
-            PatchMesh pm = tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight);
-            for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
-                addTriangle(g, pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]], pm.verts[pm.indexes[k + 2]],
-                            uint32_t(i), *mat);
-            st.patchTriangles += g.triangles.size() - before;
-        } else {
-            const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
-            const int32_t* idx = &b.drawIndexes[size_t(s.firstIndex)];
-            for (int k = 0; k + 2 < s.numIndexes; k += 3)
-                addTriangle(g, v[idx[k]], v[idx[k + 1]], v[idx[k + 2]], uint32_t(i), *mat);
-            st.surfaceTriangles += g.triangles.size() - before;
-        }
+        // Patches as the engine draws them (4 units of error).
+        forEachTriangle(
+            b, s, [&] { return tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight); },
+            [&](const SurfaceTriangle& t) { addTriangle(g, *t.v[0], *t.v[1], *t.v[2], uint32_t(i), *mat); });
+        (s.surfaceType == SurfacePatch ? st.patchTriangles : st.surfaceTriangles) += g.triangles.size() - before;
     }
 }
 

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "bsp/patch_mesh.h"
+#include "bsp/surface_triangles.h"
 #include "common/strings.h"
 
 namespace q3 {
@@ -228,11 +229,8 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
 // radius for luxels and vertexes alike).
 constexpr float kLuxelInhibitRadius = 1.5f;
 
-// The per-lightmap settings from its first surface, and the triangles that
-// map luxels onto its (non-patch-mapped) surfaces.
-void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<Vec3f>* normals,
-                 RawLightmap& raw) {
-    const SurfaceSettings& ss = settings[raw.surfaces.front()];
+// The per-lightmap settings from its first surface.
+void rawSettings(const SurfaceSettings& ss, RawLightmap& raw) {
     raw.shader = ss.shader;
     raw.sampleOffset = ss.shader ? ss.shader->lightmapSampleOffset : 1.0f;
     raw.brightness = ss.shader ? ss.shader->lightmapBrightness : 1.0f;
@@ -246,39 +244,53 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
     raw.flags.texT = ss.texT;
     raw.collisionOnly = ss.collisionOnly;
     raw.planeNormal = ss.planeNormal;
+}
+
+// One triangle of surface `si` on the raw lightmap: corners in luxels and
+// in the world, their normals (a face's shading normals, a patch mesh's
+// own) and the triangle's plane from its corners in q3map2's order.
+LightmapTriangle lightmapTriangle(const Bsp& b, const RawLightmap& raw, uint32_t si, const SurfaceTriangle& tri,
+                                  bool fromMesh, const std::vector<Vec3f>* normals, const glm::vec3& planeNormal) {
+    const BspSurface& s = b.surfaces[si];
+    LightmapTriangle t;
+    t.surface = si;
+    for (int c = 0; c < 3; ++c) {
+        const BspDrawVert& dv = *tri.v[c];
+        t.w[c] = gv(dv.xyz);
+        if (fromMesh) {
+            t.p[c] = raw.pointLuxel(t.w[c]);
+            t.n[c] = gv(dv.normal);
+        } else {
+            t.p[c] = raw.vertexLuxel(b, si, tri.index[c]);
+            t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + tri.index[c])] : dv.normal);
+        }
+        if (glm::length(t.n[c]) < 0.5f) t.n[c] = planeNormal;
+        else t.n[c] = glm::normalize(t.n[c]);
+    }
+    const glm::vec3 cr = glm::cross(t.w[2] - t.w[0], t.w[1] - t.w[0]);
+    if (glm::length(cr) > 0) t.plane = glm::normalize(cr);
+    return t;
+}
+
+// The settings, and the triangles that map luxels onto the lightmap's
+// surfaces (not for a patch mapped by its rows and columns).
+void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, const std::vector<Vec3f>* normals,
+                 RawLightmap& raw) {
+    const SurfaceSettings& ss = settings[raw.surfaces.front()];
+    rawSettings(ss, raw);
     if (raw.patch) return;
     for (uint32_t si : raw.surfaces) {
         const BspSurface& s = b.surfaces[si];
-        const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
+        const bool fromMesh = s.surfaceType == SurfacePatch;
         // A projected patch maps luxels from its tessellated mesh.
-        const PatchMesh mesh = s.surfaceType == SurfacePatch ? lightmapPatchMesh(v, s.patchWidth, s.patchHeight)
-                                                             : PatchMesh{};
-        const size_t count = s.surfaceType == SurfacePatch ? mesh.indexes.size() : size_t(std::max(0, s.numIndexes));
-        for (size_t k = 0; k + 2 < count; k += 3) {
-            LightmapTriangle t;
-            t.surface = si;
-            for (int c = 0; c < 3; ++c) {
-                if (s.surfaceType == SurfacePatch) {
-                    const BspDrawVert& mv = mesh.verts[mesh.indexes[k + size_t(c)]];
-                    t.w[c] = gv(mv.xyz);
-                    t.p[c] = raw.pointLuxel(t.w[c]);
-                    t.n[c] = gv(mv.normal);
-                } else {
-                    int vi = b.drawIndexes[size_t(s.firstIndex + int(k) + c)];
-                    t.p[c] = raw.vertexLuxel(b, si, vi);
-                    t.w[c] = gv(v[vi].xyz);
-                    t.n[c] = gv(normals ? (*normals)[size_t(s.firstVert + vi)] : v[vi].normal);
-                }
-                if (glm::length(t.n[c]) < 0.5f) t.n[c] = ss.planeNormal;
-                else t.n[c] = glm::normalize(t.n[c]);
-            }
-            const glm::vec3 cr = glm::cross(t.w[2] - t.w[0], t.w[1] - t.w[0]);
-            if (glm::length(cr) > 0) t.plane = glm::normalize(cr);
+        auto mesh = [&] { return lightmapPatchMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight); };
+        forEachTriangle(b, s, mesh, [&](const SurfaceTriangle& tri) {
+            const LightmapTriangle t = lightmapTriangle(b, raw, si, tri, fromMesh, normals, ss.planeNormal);
             // q3map2 maps no luxel from a plane-less surface's triangle
             // without a plane, or whose plane contains the projection axis.
-            if (raw.planeless && (glm::length(cr) <= 0 || t.plane[raw.axis] == 0)) continue;
+            if (raw.planeless && (t.plane == glm::vec3(0) || t.plane[raw.axis] == 0)) return;
             raw.tris.push_back(t);
-        }
+        });
     }
 }
 

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "bsp/patch_mesh.h"
+#include "bsp/surface_triangles.h"
 #include "common/strings.h"
 #include "image/image.h"
 
@@ -37,18 +38,12 @@ TextureAxes textureAxes(const Bsp& bsp, const BspSurface& surf) {
         if (lt > 0) gt += T / lt * area;
     };
     const BspDrawVert* v = bsp.drawVerts.data() + surf.firstVert;
-    if (surf.surfaceType == SurfacePatch) {
-        if (surf.patchWidth >= 3 && surf.patchHeight >= 3) {
-            PatchMesh m = tessellatePatch(v, surf.patchWidth, surf.patchHeight, 16.0f, 4);
-            for (size_t k = 0; k + 2 < m.indexes.size(); k += 3)
-                add(m.verts[m.indexes[k]], m.verts[m.indexes[k + 1]], m.verts[m.indexes[k + 2]]);
-        }
-    } else {
-        for (int k = 0; k + 2 < surf.numIndexes; k += 3) {
-            const int32_t* idx = &bsp.drawIndexes[size_t(surf.firstIndex + k)];
-            add(v[idx[0]], v[idx[1]], v[idx[2]]);
-        }
-    }
+    auto mesh = [&] {
+        return surf.patchWidth >= 3 && surf.patchHeight >= 3
+                   ? tessellatePatch(v, surf.patchWidth, surf.patchHeight, 16.0f, 4)
+                   : PatchMesh{};
+    };
+    forEachTriangle(bsp, surf, mesh, [&](const SurfaceTriangle& t) { add(*t.v[0], *t.v[1], *t.v[2]); });
     TextureAxes out;
     float ls = glm::length(gs), lt = glm::length(gt);
     if (ls > 0 && lt > 0) {

@@ -1,5 +1,7 @@
 #include "preview_scene.h"
 
+#include "bsp/surface_triangles.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -86,15 +88,15 @@ PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, c
             if (surf.patchWidth < 3 || surf.patchHeight < 3) continue;
             PatchMesh pm = tessellatePatch(v, surf.patchWidth, surf.patchHeight, 4.0f);
             std::vector<glm::vec3> pl = tessellatedLight(v, light, surf.patchWidth, surf.patchHeight, pm.verts.size());
-            auto corner = [&](uint32_t k) { return Corner{&pm.verts[k], pl[k]}; };
-            for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
-                addTriangle(s, *g, uint32_t(i), corner(pm.indexes[k]), corner(pm.indexes[k + 1]), corner(pm.indexes[k + 2]));
+            auto corner = [&](int k) { return Corner{&pm.verts[size_t(k)], pl[size_t(k)]}; };
+            forEachMeshTriangle(pm, [&](const SurfaceTriangle& t) {
+                addTriangle(s, *g, uint32_t(i), corner(t.index[0]), corner(t.index[1]), corner(t.index[2]));
+            });
         } else if (surf.surfaceType == SurfacePlanar || surf.surfaceType == SurfaceTriangles) {
             auto corner = [&](int32_t k) { return Corner{&v[k], light[k]}; };
-            for (int k = 0; k + 2 < surf.numIndexes; k += 3) {
-                const int32_t* idx = &bsp.drawIndexes[size_t(surf.firstIndex + k)];
-                addTriangle(s, *g, uint32_t(i), corner(idx[0]), corner(idx[1]), corner(idx[2]));
-            }
+            forEachIndexedTriangle(bsp, surf, [&](const SurfaceTriangle& t) {
+                addTriangle(s, *g, uint32_t(i), corner(t.index[0]), corner(t.index[1]), corner(t.index[2]));
+            });
         }
     }
     s.trace = buildTraceScene(g, backend);

@@ -1,5 +1,7 @@
 #include "radiosity_gather.h"
 
+#include "bsp/surface_triangles.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -107,14 +109,15 @@ void gatherToVertexes(const PatchSet& set, const std::vector<glm::vec3>& patchLi
         int32_t first = set.firstTrianglePatch[si];
         if (first < 0 || settings[si].lighting != SurfaceLighting::Vertex) continue;
         const BspSurface& s = bsp.surfaces[si];
-        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
-            const Patch& p = set.patches[size_t(first + k / 3)];
+        forEachIndexedTriangle(bsp, s, [&](const SurfaceTriangle& t) {
+            const size_t patch = size_t(first) + t.number;
+            const Patch& p = set.patches[patch];
             for (int c = 0; c < 3; ++c) {
-                size_t v = size_t(s.firstVert + bsp.drawIndexes[size_t(s.firstIndex + k + c)]);
-                vertexes.indirect[v] += patchLight[size_t(first + k / 3)] * p.area;
+                size_t v = size_t(s.firstVert + t.index[c]);
+                vertexes.indirect[v] += patchLight[patch] * p.area;
                 weight[v] += p.area;
             }
-        }
+        });
     }
     for (size_t v = 0; v < weight.size(); ++v)
         if (weight[v] > 0) vertexes.indirect[v] /= weight[v];

@@ -1,5 +1,7 @@
 #include "radiosity_patches.h"
 
+#include "bsp/surface_triangles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -153,25 +155,25 @@ PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>&
         if (ss.shader && (ss.shader->has(ParmSky) || ss.shader->has(ParmNoDraw))) continue;
         const glm::vec3 reflectivity = reflect(ss.shader);
         set.firstTrianglePatch[si] = int32_t(set.patches.size());
-        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
+        forEachIndexedTriangle(b, s, [&](const SurfaceTriangle& t) {
             Patch p;
             glm::vec3 v[3], d(0);
             for (int c = 0; c < 3; ++c) {
-                size_t vi = size_t(s.firstVert + b.drawIndexes[size_t(s.firstIndex + k + c)]);
+                size_t vi = size_t(s.firstVert + t.index[c]);
                 v[c] = gv(b.drawVerts[vi].xyz);
                 d += vertexes.direct.empty() ? glm::vec3(0) : vertexes.direct[vi];
             }
             glm::vec3 cr = glm::cross(v[1] - v[0], v[2] - v[0]);
             p.area = 0.5f * glm::length(cr);
             p.origin = (v[0] + v[1] + v[2]) / 3.0f;
-            glm::vec3 vn = gv(b.drawVerts[size_t(s.firstVert + b.drawIndexes[size_t(s.firstIndex + k)])].normal);
+            glm::vec3 vn = gv(t.v[0]->normal);
             p.normal = p.area > 0 ? glm::normalize(cr) : vn;
             if (glm::dot(p.normal, vn) < 0) p.normal = -p.normal;
             p.size = std::sqrt(p.area);
             p.direct = d / 3.0f;
             p.reflectivity = p.area > 0 ? reflectivity : glm::vec3(0);
             set.patches.push_back(p);
-        }
+        });
     }
     // Trace triangles of patches and of vertex-lit surfaces: the patch
     // nearest their centre among their surface's.

@@ -13,6 +13,7 @@
 #include "common/strings.h"
 #include "directions.h"
 #include "map_keys.h"
+#include "sun_lights.h"
 
 namespace q3 {
 
@@ -86,34 +87,13 @@ void addEnvironmentLights(const Entity& e, size_t index, const SourceSettings& o
     float spread = float(kSunSpreadAngle.number(e).value_or(0));
     int samples = spread > 0 ? 16 : 1;
     std::mt19937 rng(uint32_t(0x70000 + index));
-    float dev = glm::radians(spread) * 0.5f;
-    for (int k = 0; k < samples; ++k) {
-        glm::vec3 d = k > 0 ? jitteredDirection(toSun, dev, rng) : toSun;
-        Light sun;
-        sun.type = LightType::Sun;
-        sun.normal = glm::normalize(d);
-        sun.origin = sun.normal * kWorldEnvelope;
-        sun.color = color;
-        sun.photons = brightness / float(samples) * opt.skyScale * opt.scale;
-        out.push_back(sun);
-    }
+    appendSuns(out, toSun, color, brightness / float(samples) * opt.skyScale * opt.scale,
+               glm::radians(spread) * 0.5f, samples, rng);
     // Sky ambient: the cosine-weighted visible fraction of the sky.
     glm::vec3 ambColor = color;
     float ambBrightness = brightness * 0.5f;
     sourceColor(e, kSourceAmbient, ambColor, ambBrightness);
-    if (ambBrightness <= 0) return;
-    std::vector<glm::vec3> dirs = cosineHemisphere(162);
-    float cosSum = 0;
-    for (const glm::vec3& d : dirs) cosSum += d.z;
-    for (const glm::vec3& d : dirs) {
-        Light sky;
-        sky.type = LightType::Sun;
-        sky.normal = d;
-        sky.origin = d * kWorldEnvelope;
-        sky.color = ambColor;
-        sky.photons = ambBrightness / cosSum * opt.skyScale * opt.scale;
-        out.push_back(sky);
-    }
+    if (ambBrightness > 0) appendSkyAmbient(out, ambColor, ambBrightness, opt.skyScale, opt.scale);
 }
 
 // The light and samples - 1 copies jittered in a cube of +-deviance, seeded
@@ -247,19 +227,9 @@ bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities,
     l.fade = 1;
     if (kSpotSun.number(e).value_or(0) == 0) return true;
     // A spot with _sun is a sun shining along the spot's axis.
-    Light sun;
-    sun.type = LightType::Sun;
-    sun.color = l.color;
     std::mt19937 rng(uint32_t(0x50000 + ei));
-    float dev = deviance * 3.14159265358979323846f / 180.0f;
-    glm::vec3 base = -l.normal;
-    for (int k = 0; k < samples; ++k) {
-        glm::vec3 dir = k > 0 && dev > 0 ? jitteredDirection(base, dev, rng) : base;
-        sun.normal = glm::normalize(dir);
-        sun.origin = sun.normal * kWorldEnvelope;
-        sun.photons = intensity * opt.skyScale * opt.scale;
-        out.push_back(sun);
-    }
+    appendSuns(out, -l.normal, l.color, intensity * opt.skyScale * opt.scale, deviance * 3.14159265358979323846f / 180.0f,
+               samples, rng);
     becameSun = true;
     return true;
 }

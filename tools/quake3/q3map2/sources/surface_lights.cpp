@@ -7,9 +7,11 @@
 #include <random>
 
 #include "bsp/patch_mesh.h"
+#include "bsp/surface_triangles.h"
 #include "common/strings.h"
 #include "directions.h"
 #include "light_sources.h"
+#include "sun_lights.h"
 
 namespace q3 {
 
@@ -21,8 +23,6 @@ glm::vec3 normalizeColor(glm::vec3 c) {
     float m = std::max({c.x, c.y, c.z});
     return m > 0 ? c / m : glm::vec3(1);
 }
-
-float radiansOf(double degrees) { return float(degrees * 3.14159265358979323846 / 180.0); }
 
 // A sun's direction from its script's degrees, in double precision as q3map2
 // takes it: straight down (elevation 90) is then (6e-17, 0, 1), not the
@@ -36,48 +36,6 @@ glm::vec3 sunDirection(double yawDegrees, double elevationDegrees) {
 }  // namespace
 
 namespace {
-
-// One sun, or `samples` jittered within `deviance` radians, each with an
-// equal share of the light. The jitter is seeded by the caller.
-void addSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec3& color, float photons, float deviance,
-             int samples, std::mt19937& rng, float skyScale) {
-    samples = std::max(1, samples);
-    for (int i = 0; i < samples; ++i) {
-        glm::vec3 dir = direction;
-        if (i > 0 && deviance > 0) dir = jitteredDirection(direction, deviance, rng);
-        Light l;
-        l.type = LightType::Sun;
-        l.normal = glm::normalize(dir);
-        l.origin = l.normal * kWorldEnvelope;
-        l.color = color;
-        l.photons = photons / float(samples) * skyScale;
-        out.push_back(l);
-    }
-}
-
-// q3map2's sky dome: (iterations - 1) * 4 azimuths per elevation ring,
-// rings from half an elevation step up to the top, and one sun straight up.
-void addSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale) {
-    if (sky.value <= 0 || sky.iterations < 2) return;
-    const int angleSteps = (sky.iterations - 1) * 4;
-    const float eleStep = 90.0f / float(sky.iterations);
-    const float eleMin = eleStep * 0.5f, eleMax = 90.0f - eleStep * 1.5f;
-    const int elevationSteps = int(1 + std::max(0.0f, (eleMax - eleMin) / eleStep));
-    const int numSuns = angleSteps * elevationSteps + 1;
-    const float photons = sky.value / float(numSuns);
-    const float angleStep = radiansOf(360.0f / float(angleSteps)), elevationStep = radiansOf(eleStep);
-    float elevation = radiansOf(eleMin), angle = 0;
-    std::mt19937 unused(0);
-    for (int i = 0; i < elevationSteps; ++i) {
-        for (int j = 0; j < angleSteps; ++j) {
-            addSuns(out, sphericalDirection(angle, elevation), color, photons, 0, 1, unused, skyScale);
-            angle += angleStep;
-        }
-        elevation += elevationStep;
-        angle += angleStep / float(elevationSteps);
-    }
-    addSuns(out, glm::vec3(0, 0, 1), color, photons, 0, 1, unused, skyScale);
-}
 
 using Polygon = std::vector<glm::vec3>;
 
@@ -198,13 +156,15 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettin
             std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
             if (!noShaderSun)
                 for (const SunParams& sun : si.suns) {
-                    addSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees), normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
-                            sun.intensity * opt.scale, sun.devianceDegrees * kPi / 180.0f, sun.samples, rng,
-                            opt.skyScale);
+                    const int samples = std::max(1, sun.samples);
+                    appendSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees),
+                               normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
+                               sun.intensity * opt.scale / float(samples) * opt.skyScale,
+                               sun.devianceDegrees * kPi / 180.0f, samples, rng);
                 }
             glm::vec3 skyColor = shaderLightColor(si, *in.images);
             for (const SkyLightParams& sky : si.skyLights)
-                addSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
+                appendSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
         }
         if (si.surfaceLight <= 0) continue;
         if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
@@ -242,16 +202,10 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettin
             emitArea(out, src, w, n / l, opt, subdivide, 0);
         };
         const size_t before = out.size();
-        if (s.surfaceType == SurfacePatch) {
-            PatchMesh pm = tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f);
-            for (size_t k = 0; k + 2 < pm.indexes.size(); k += 3)
-                emitTriangle(pm.verts[pm.indexes[k]], pm.verts[pm.indexes[k + 1]], pm.verts[pm.indexes[k + 2]]);
-        } else {
-            const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
-            for (int k = 0; k + 2 < s.numIndexes; k += 3)
-                emitTriangle(v[b.drawIndexes[size_t(s.firstIndex + k)]], v[b.drawIndexes[size_t(s.firstIndex + k + 1)]],
-                             v[b.drawIndexes[size_t(s.firstIndex + k + 2)]]);
-        }
+        // An emitting patch in pieces of at most 16 units of error.
+        forEachTriangle(
+            b, s, [&] { return tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f); },
+            [&](const SurfaceTriangle& t) { emitTriangle(*t.v[0], *t.v[1], *t.v[2]); });
         if (s.surfaceType == SurfacePatch) fromPatches += out.size() - before;
         Emitted& e = byShader[s.shaderNum];
         ++e.surfaces;

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "bsp/srf_file.h"
+#include "bsp/surface_triangles.h"
 #include "common/strings.h"
 #include "bump_sources.h"
 #include "map_keys.h"
@@ -33,23 +34,22 @@ namespace {
 
 glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
     glm::vec3 n(0);
-    if (s.surfaceType == SurfacePlanar && s.numIndexes >= 3) {
+    if (s.surfaceType == SurfacePlanar) {
         // The plane of the first non-degenerate triangle.
-        const BspDrawVert* v = &b.drawVerts[size_t(s.firstVert)];
-        for (int k = 0; k + 2 < s.numIndexes; k += 3) {
-            const Vec3f& a = v[b.drawIndexes[size_t(s.firstIndex + k)]].xyz;
-            const Vec3f& c = v[b.drawIndexes[size_t(s.firstIndex + k + 1)]].xyz;
-            const Vec3f& d = v[b.drawIndexes[size_t(s.firstIndex + k + 2)]].xyz;
+        bool found = false;
+        forEachIndexedTriangle(b, s, [&](const SurfaceTriangle& t) {
+            const Vec3f &a = t.v[0]->xyz, &c = t.v[1]->xyz, &d = t.v[2]->xyz;
             glm::vec3 e1(c.x - a.x, c.y - a.y, c.z - a.z), e2(d.x - a.x, d.y - a.y, d.z - a.z);
             glm::vec3 cr = glm::cross(e1, e2);
-            if (glm::length(cr) > 1e-3f) {
-                n = glm::normalize(cr);
-                // Winding order varies; agree with the vertex normals.
-                const Vec3f& vn = v[b.drawIndexes[size_t(s.firstIndex + k)]].normal;
-                if (glm::dot(n, glm::vec3(vn.x, vn.y, vn.z)) < 0) n = -n;
-                return n;
-            }
-        }
+            if (!(glm::length(cr) > 1e-3f)) return true;
+            n = glm::normalize(cr);
+            // Winding order varies; agree with the vertex normals.
+            const Vec3f& vn = t.v[0]->normal;
+            if (glm::dot(n, glm::vec3(vn.x, vn.y, vn.z)) < 0) n = -n;
+            found = true;
+            return false;
+        });
+        if (found) return n;
     }
     for (int i = 0; i < s.numVerts; ++i) {
         const Vec3f& vn = b.drawVerts[size_t(s.firstVert + i)].normal;

@@ -1,5 +1,7 @@
 #include "vertex_samples.h"
 
+#include "bsp/surface_triangles.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -164,15 +166,14 @@ public:
         };
         const int n = s_.numVerts;
         std::vector<std::vector<Tri>> around(static_cast<size_t>(n));
-        for (int t = 0; t + 2 < s_.numIndexes; t += 3) {
-            const int32_t* idx = &bsp_.drawIndexes[size_t(s_.firstIndex + t)];
-            if (idx[0] < 0 || idx[1] < 0 || idx[2] < 0 || idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
+        forEachIndexedTriangle(bsp_, s_, [&](const SurfaceTriangle& t) {
+            const int* idx = t.index;
             float area = 0.5f * glm::length(glm::cross(position(idx[1]) - position(idx[0]),
                                                        position(idx[2]) - position(idx[0])));
-            if (!(area > 1e-4f)) continue;
+            if (!(area > 1e-4f)) return;
             for (int c = 0; c < 3; ++c)
                 around[size_t(idx[c])].push_back(Tri{{idx[c], idx[(c + 1) % 3], idx[(c + 2) % 3]}, area});
-        }
+        });
         auto pushed = [&](const glm::vec3& at, const glm::vec3& nrm) {
             SurfaceSample smp;
             smp.normal = nrm;
