@@ -75,170 +75,211 @@ void fillSolidCubes(const GridLayout& grid, std::vector<GridSample>& samples, in
     }
 }
 
-std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const GridSettings& settings,
-                                    ThreadPool& pool, Log& log, const GridBounce& bounce) {
-    const LightVisibility& vis = illum.visibility();
-    const BspTree& tree = vis.tree();
-    const glm::vec3 ambient = settings.ambient, minGridLight = settings.minLight;
-    std::vector<GridSample> out(grid.points());
-    Progress progress(log, "light grid", out.size());
+namespace {
+
+// Where grid point `num` samples: its cell corner, or a nearby point out
+// of solid, further out each time, as q3map2 does. Returns the cluster (-1:
+// in solid everywhere tried).
+int placeGridPoint(const GridLayout& grid, const BspTree& tree, size_t num, glm::vec3& origin) {
     const int bx = grid.bounds[0], by = grid.bounds[1];
-    // The grid lights the tree does not hold, in light order.
-    std::vector<uint32_t> untreed;
-    for (uint32_t li = 0; li < illum.lights().size(); ++li)
-        if (illum.lights()[li].grid && (illum.lightTree().empty() || illum.lightTree().position()[li] == ~0u))
-            untreed.push_back(li);
-    // The PVS cluster of each of the tree's lights, in tree order.
-    std::vector<int> treeClusters;
-    for (uint32_t li : illum.lightTree().order()) treeClusters.push_back(illum.lights()[li].cluster);
-    std::vector<std::vector<CutCandidates>> seenBy(pool.size());
-    // Points go in blocks of kBlock, the same blocks at any thread count
-    // (a single thread is handed the whole range at once): what a point's
-    // light depends on (runs that share form factors, the cut it starts
-    // from) never crosses a block.
-    constexpr size_t kBlock = 64;
-    auto lightBlock = [&](size_t begin, size_t end, unsigned thread) {
-        Illuminator::PointScratch scratch;
-        std::vector<glm::vec3> origins(end - begin);
-        std::vector<int> clusters(end - begin, -1);
-        // Where each point samples: its cell corner, or a nearby point out of
-        // solid, further out each time, as q3map2 does.
-        for (size_t num = begin; num < end; ++num) {
-            int z = int(num / size_t(bx * by)), rem = int(num % size_t(bx * by)), y = rem / bx, x = rem % bx;
-            glm::vec3 origin = grid.mins + glm::vec3(float(x), float(y), float(z)) * grid.size;
-            float p[3] = {origin.x, origin.y, origin.z};
-            int cluster = tree.clusterForPoint(p, 0.125f);
-            if (cluster < 0) {
-                glm::vec3 base = origin;
-                int tries = 0;
-                for (float step = 0.005f; step <= 1.0f && cluster < 0; step += 0.005f, ++tries) {
-                    glm::vec3 r(hashUnit(num * 3 * 256 + size_t(tries) * 3) - 0.5f,
-                                hashUnit(num * 3 * 256 + size_t(tries) * 3 + 1) - 0.5f,
-                                hashUnit(num * 3 * 256 + size_t(tries) * 3 + 2) - 0.5f);
-                    origin = base + r * step * grid.size;
-                    float q[3] = {origin.x, origin.y, origin.z};
-                    cluster = tree.clusterForPoint(q, 0.125f);
-                }
-            }
-            origins[num - begin] = origin;
-            clusters[num - begin] = cluster;
+    const int z = int(num / size_t(bx * by)), rem = int(num % size_t(bx * by)), y = rem / bx, x = rem % bx;
+    origin = grid.mins + glm::vec3(float(x), float(y), float(z)) * grid.size;
+    float p[3] = {origin.x, origin.y, origin.z};
+    int cluster = tree.clusterForPoint(p, 0.125f);
+    if (cluster >= 0) return cluster;
+    const glm::vec3 base = origin;
+    int tries = 0;
+    for (float step = 0.005f; step <= 1.0f && cluster < 0; step += 0.005f, ++tries) {
+        glm::vec3 r(hashUnit(num * 3 * 256 + size_t(tries) * 3) - 0.5f,
+                    hashUnit(num * 3 * 256 + size_t(tries) * 3 + 1) - 0.5f,
+                    hashUnit(num * 3 * 256 + size_t(tries) * 3 + 2) - 0.5f);
+        origin = base + r * step * grid.size;
+        float q[3] = {origin.x, origin.y, origin.z};
+        cluster = tree.clusterForPoint(q, 0.125f);
+    }
+    return cluster;
+}
+
+// A lit cell from the light that reaches it: the main direction weighs each
+// arrival by its brightness; light along it is directed, the rest a quarter
+// in the ambient; the cube takes each arrival on the faces its direction
+// looks through; bounced light goes into the ambient and the cube.
+void finishCell(GridSample& g, const std::vector<Illuminator::PointContribution>& contribs,
+                const GridSettings& settings, const GridBounceSample* bounce) {
+    g.valid = true;
+    glm::vec3 dirSum(0);
+    for (const auto& c : contribs) dirSum += c.dir * glm::length(c.color);
+    float l = glm::length(dirSum);
+    glm::vec3 mainDir = l > 0 ? dirSum / l : glm::vec3(0, 0, 1);
+    g.ambient = settings.ambient;
+    AmbientCube& cube = g.cube;
+    cube.fill(settings.ambient);
+    for (const auto& c : contribs)
+        for (int a = 0; a < 3; ++a) {
+            float t = c.dir[a];
+            cube[size_t(2 * a + (t < 0 ? 1 : 0))] += c.color * std::fabs(t);
         }
-        auto finish = [&](size_t num, const std::vector<Illuminator::PointContribution>& contribs) {
-            GridSample& g = out[num];
-            g.valid = true;
-            glm::vec3 dirSum(0);
-            for (const auto& c : contribs) dirSum += c.dir * glm::length(c.color);
-            float l = glm::length(dirSum);
-            glm::vec3 mainDir = l > 0 ? dirSum / l : glm::vec3(0, 0, 1);
-            g.ambient = ambient;
-            // The cube: each arrival on the faces its direction looks through.
-            AmbientCube& cube = g.cube;
-            cube.fill(ambient);
-            for (const auto& c : contribs)
-                for (int a = 0; a < 3; ++a) {
-                    float t = c.dir[a];
-                    cube[size_t(2 * a + (t < 0 ? 1 : 0))] += c.color * std::fabs(t);
-                }
-            for (const auto& c : contribs) {
-                // (a dot of two unit vectors may round past 1; the ambient
-                // share 1 - d must not go negative)
-                float d = std::min(1.0f, glm::dot(c.dir, mainDir));
-                d = std::max(0.0f, settings.ambientDirectionality + d * (settings.directionality - settings.ambientDirectionality));
-                g.directed += c.color * d;
-                g.ambient += c.color * (0.25f * (1.0f - d));
-            }
-            if (bounce) {
-                GridBounceSample b = bounce(origins[num - begin]);
-                g.ambient += b.mean;
-                for (size_t f = 0; f < 6; ++f) cube[f] += b.cube[f];
-            }
-            g.ambient = glm::max(g.ambient, minGridLight);
-            for (auto& f : cube) f = glm::max(f, minGridLight);
-            g.dir = mainDir;
-        };
+    for (const auto& c : contribs) {
+        // (a dot of two unit vectors may round past 1; the ambient share
+        // 1 - d must not go negative)
+        float d = std::min(1.0f, glm::dot(c.dir, mainDir));
+        d = std::max(0.0f, settings.ambientDirectionality +
+                               d * (settings.directionality - settings.ambientDirectionality));
+        g.directed += c.color * d;
+        g.ambient += c.color * (0.25f * (1.0f - d));
+    }
+    if (bounce) {
+        g.ambient += bounce->mean;
+        for (size_t f = 0; f < 6; ++f) cube[f] += bounce->cube[f];
+    }
+    g.ambient = glm::max(g.ambient, settings.minLight);
+    for (auto& f : cube) f = glm::max(f, settings.minLight);
+    g.dir = mainDir;
+}
+
+// What every block shares: the grid lights the tree does not hold (in
+// light order) and the cluster of each of the tree's lights (tree order).
+struct GridLights {
+    std::vector<uint32_t> untreed;
+    std::vector<int> treeClusters;
+    explicit GridLights(const Illuminator& illum) {
+        const LightTree& tree = illum.lightTree();
+        for (uint32_t li = 0; li < illum.lights().size(); ++li)
+            if (illum.lights()[li].grid && (tree.empty() || tree.position()[li] == ~0u)) untreed.push_back(li);
+        for (uint32_t li : tree.order()) treeClusters.push_back(illum.lights()[li].cluster);
+    }
+};
+
+// One block of grid points, lit by one worker: what a point's light depends
+// on (runs that share form factors, the cut it starts from) never crosses a
+// block, so blocks give the same light at any thread count.
+class GridBlock {
+public:
+    GridBlock(const GridLayout& grid, const Illuminator& illum, const GridLights& lights, size_t begin, size_t end,
+              std::vector<CutCandidates>& seen)
+        : grid_(grid), illum_(illum), vis_(illum.visibility()), lights_(lights), begin_(begin), seen_(seen),
+          origins_(end - begin), clusters_(end - begin, -1) {
+        for (size_t num = begin; num < end; ++num)
+            clusters_[num - begin] = placeGridPoint(grid, vis_.tree(), num, origins_[num - begin]);
         // Lights no point of this block can receive are dropped from its
         // lists once, instead of once per point.
-        glm::vec3 mins(kWorldEnvelope), maxs(-kWorldEnvelope);
-        for (size_t i = 0; i < origins.size(); ++i)
-            if (clusters[i] >= 0) {
-                mins = glm::min(mins, origins[i]);
-                maxs = glm::max(maxs, origins[i]);
+        for (size_t i = 0; i < origins_.size(); ++i)
+            if (clusters_[i] >= 0) {
+                mins_ = glm::min(mins_, origins_[i]);
+                maxs_ = glm::max(maxs_, origins_[i]);
             }
-        // Each cluster's lights for this block: the ones the tree does not
-        // hold that may reach the block, in light order, and the tree's ones
-        // the cluster sees (kept by the worker for the next blocks).
-        const LightTree& lightTree = illum.lightTree();
-        std::vector<std::pair<int, std::vector<uint32_t>>> blockLists;
-        auto listFor = [&](int cluster) -> const std::vector<uint32_t>& {
-            for (const auto& [c, list] : blockLists)
-                if (c == cluster) return list;
-            std::vector<uint32_t> list;
-            for (uint32_t li : untreed) {
-                const Light& l = illum.lights()[li];
-                if (l.type != LightType::Sun && !vis.clusterSees(cluster, l.cluster)) continue;
-                // A point's pushed position lies within 16 units of it.
-                if (vis.mayReachBox(l, mins, maxs, ReceiverKind::Point, 16.0f)) list.push_back(li);
-            }
-            blockLists.emplace_back(cluster, std::move(list));
-            return blockLists.back().second;
+    }
+
+    // Runs of up to four points in one cluster share the light list and
+    // take their area-light form factors together; the tree's lights then
+    // come through each point's own cut.
+    void light(std::vector<GridSample>& out, const GridSettings& settings, const GridBounce& bounce) {
+        const BspTree& tree = vis_.tree();
+        auto finish = [&](size_t i, const std::vector<Illuminator::PointContribution>& contribs) {
+            GridBounceSample b;
+            if (bounce) b = bounce(origins_[i]);
+            finishCell(out[begin_ + i], contribs, settings, bounce ? &b : nullptr);
         };
-        std::vector<CutCandidates>& seen = seenBy[thread];
-        auto treeVisible = [&](int cluster) -> const CutCandidates& {
-            for (const CutCandidates& c : seen)
-                if (c.cluster == cluster) return c;
-            if (seen.size() >= 16) seen.erase(seen.begin());
-            CutCandidates& c = seen.emplace_back();
-            c.cluster = cluster;
-            vis.visibleCounts(cluster, treeClusters, c.prefix);
-            return c;
-        };
-        // Runs of up to four points in one cluster share the light list and
-        // take their area-light form factors together; the tree's lights
-        // then come through each point's own cut.
-        std::vector<Illuminator::PointContribution> contribs[4];
-        CutScratch cutScratch;
-        constexpr int kMaxChain = 16;
-        size_t lastCut = ~size_t(0);
-        int chain = 0;
-        for (size_t i = 0; i < origins.size();) {
-            const int cluster = clusters[i];
+        for (size_t i = 0; i < origins_.size();) {
+            const int cluster = clusters_[i];
             if (cluster < 0) {
                 ++i;
                 continue;
             }
             if (tree.clusterCount() > 0 && cluster >= tree.clusterCount()) {
-                illum.pointContributions(origins[i], cluster, contribs[0]);
-                finish(begin + i, contribs[0]);
+                illum_.pointContributions(origins_[i], cluster, contribs_[0]);
+                finish(i, contribs_[0]);
                 ++i;
                 continue;
             }
             size_t run = 1;
-            while (run < 4 && i + run < origins.size() && clusters[i + run] == cluster) ++run;
-            illum.pointContributions4({&origins[i], run}, {&clusters[i], run}, listFor(cluster), {contribs, run},
-                                      scratch);
+            while (run < 4 && i + run < origins_.size() && clusters_[i + run] == cluster) ++run;
+            illum_.pointContributions4({&origins_[i], run}, {&clusters_[i], run}, listFor(cluster), {contribs_, run},
+                                       scratch_);
             for (size_t k = 0; k < run; ++k) {
-                if (!lightTree.empty()) {
-                    const CutCandidates& cand = treeVisible(cluster);
-                    float known = 0;
-                    for (const auto& c : contribs[k]) known += lightGray(c.color);
-                    // Each cut starts from the one before when that was the
-                    // point's neighbour along x, for up to 16 points (a
-                    // cut is never coarsened, so a long chain would grow).
-                    const size_t num = begin + i + k;
-                    const bool fromLast = lastCut + 1 == num && num % size_t(bx) != 0 && chain < kMaxChain;
-                    chain = fromLast ? chain + 1 : 0;
-                    lastCut = num;
-                    illum.pointCut(origins[i + k], cand, known, fromLast, contribs[k], cutScratch);
-                }
-                finish(begin + i + k, contribs[k]);
+                if (!illum_.lightTree().empty()) cutFor(i + k, contribs_[k], cluster);
+                finish(i + k, contribs_[k]);
             }
             i += run;
         }
-        progress.advance(end - begin);
-    };
+    }
+
+private:
+    // Each cluster's lights for this block: the ones the tree does not hold
+    // that may reach the block, in light order.
+    const std::vector<uint32_t>& listFor(int cluster) {
+        for (const auto& [c, list] : blockLists_)
+            if (c == cluster) return list;
+        std::vector<uint32_t> list;
+        for (uint32_t li : lights_.untreed) {
+            const Light& l = illum_.lights()[li];
+            if (l.type != LightType::Sun && !vis_.clusterSees(cluster, l.cluster)) continue;
+            // A point's pushed position lies within 16 units of it.
+            if (vis_.mayReachBox(l, mins_, maxs_, ReceiverKind::Point, 16.0f)) list.push_back(li);
+        }
+        blockLists_.emplace_back(cluster, std::move(list));
+        return blockLists_.back().second;
+    }
+
+    // The tree's lights a cluster sees (kept by the worker for its next blocks).
+    const CutCandidates& treeVisible(int cluster) {
+        for (const CutCandidates& c : seen_)
+            if (c.cluster == cluster) return c;
+        if (seen_.size() >= 16) seen_.erase(seen_.begin());
+        CutCandidates& c = seen_.emplace_back();
+        c.cluster = cluster;
+        vis_.visibleCounts(cluster, lights_.treeClusters, c.prefix);
+        return c;
+    }
+
+    // Point i's cut, added to its contributions. Each cut starts from the
+    // one before when that was the point's neighbour along x, for up to 16
+    // points (a cut is never coarsened, so a long chain would grow).
+    void cutFor(size_t i, std::vector<Illuminator::PointContribution>& contribs, int cluster) {
+        constexpr int kMaxChain = 16;
+        const CutCandidates& cand = treeVisible(cluster);
+        float known = 0;
+        for (const auto& c : contribs) known += lightGray(c.color);
+        const size_t num = begin_ + i;
+        const bool fromLast = lastCut_ + 1 == num && num % size_t(grid_.bounds[0]) != 0 && chain_ < kMaxChain;
+        chain_ = fromLast ? chain_ + 1 : 0;
+        lastCut_ = num;
+        illum_.pointCut(origins_[i], cand, known, fromLast, contribs, cutScratch_);
+    }
+    const GridLayout& grid_;
+    const Illuminator& illum_;
+    const LightVisibility& vis_;
+    const GridLights& lights_;
+    size_t begin_;
+    std::vector<CutCandidates>& seen_;
+    std::vector<glm::vec3> origins_;
+    std::vector<int> clusters_;
+    glm::vec3 mins_{kWorldEnvelope}, maxs_{-kWorldEnvelope};
+    std::vector<std::pair<int, std::vector<uint32_t>>> blockLists_;
+    Illuminator::PointScratch scratch_;
+    std::vector<Illuminator::PointContribution> contribs_[4];
+    CutScratch cutScratch_;
+    size_t lastCut_ = ~size_t(0);
+    int chain_ = 0;
+};
+
+}  // namespace
+
+std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const GridSettings& settings,
+                                    ThreadPool& pool, Log& log, const GridBounce& bounce) {
+    std::vector<GridSample> out(grid.points());
+    Progress progress(log, "light grid", out.size());
+    const GridLights lights(illum);
+    std::vector<std::vector<CutCandidates>> seenBy(pool.size());
+    // Points go in blocks of kBlock, the same blocks at any thread count
+    // (a single thread is handed the whole range at once).
+    constexpr size_t kBlock = 64;
     pool.parallelFor(out.size(), kBlock, [&](size_t begin, size_t end, unsigned thread) {
-        for (size_t b = begin; b < end; b = std::min(end, (b / kBlock + 1) * kBlock))
-            lightBlock(b, std::min(end, (b / kBlock + 1) * kBlock), thread);
+        for (size_t b = begin; b < end; b = std::min(end, (b / kBlock + 1) * kBlock)) {
+            const size_t blockEnd = std::min(end, (b / kBlock + 1) * kBlock);
+            GridBlock(grid, illum, lights, b, blockEnd, seenBy[thread]).light(out, settings, bounce);
+            progress.advance(blockEnd - b);
+        }
     });
     fillSolidCubes(grid, out);
     return out;

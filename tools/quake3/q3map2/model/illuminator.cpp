@@ -43,173 +43,202 @@ SampleBlocks::SampleBlocks(std::span<const SurfaceSample> samples) {
     }
 }
 
+// One call of illuminate(): the samples, what they receive, and the buffers.
+struct Illuminator::SampleRun {
+    std::span<const SurfaceSample> samples;
+    const SampleFlags& flags;
+    std::span<SampleLight> out;
+    const SampleBlocks& blocks;
+    std::vector<uint32_t>* touched;
+    IlluminateScratch& sc;
+    bool bumped;
+
+    // False when light `l` can reach no lit sample of run b. A sample's
+    // pushed point lies within 16 units of the sample, so the form-factor
+    // bound holds for the whole run with that margin.
+    bool blockMayReach(const LightVisibility& vis, const Light& l, size_t b) const {
+        const glm::vec3 &mn = blocks.mins[b], &mx = blocks.maxs[b];
+        if (mn.x > mx.x) return false;  // no lit sample in the run
+        return vis.mayReachBox(l, mn, mx, ReceiverKind::Surface, 16.0f);
+    }
+};
+
+bool Illuminator::chooseCutBlocks(const std::vector<uint32_t>& lights, SampleRun& run) const {
+    IlluminateScratch& sc = run.sc;
+    const std::vector<uint32_t>& position = lightTree_.position();
+    if (lightTree_.empty() || lights.size() < kMinCutLights) return false;
+    size_t held = 0;
+    for (uint32_t li : lights) held += position[li] != ~0u;
+    if (held < kMinCutLights) return false;
+    const size_t blocks = run.blocks.mins.size();
+    sc.reachCount.assign(blocks, 0);
+    for (uint32_t li : lights) {
+        if (position[li] == ~0u || lights_[li].fast) continue;
+        for (size_t b = 0; b < blocks; ++b) sc.reachCount[b] += run.blockMayReach(visibility_, lights_[li], b);
+    }
+    bool cuts = false;
+    sc.cutBlocks.assign(blocks, 0);
+    for (size_t b = 0; b < blocks; ++b) {
+        sc.cutBlocks[b] = sc.reachCount[b] >= kMinCutLights;
+        cuts |= sc.cutBlocks[b] != 0;
+    }
+    if (!cuts) return false;
+    std::vector<uint32_t>& prefix = sc.cutLights.prefix;
+    prefix.assign(lightTree_.order().size() + 1, 0);
+    for (uint32_t li : lights)
+        if (position[li] != ~0u) prefix[position[li] + 1] = 1;
+    for (size_t k = 1; k < prefix.size(); ++k) prefix[k] += prefix[k - 1];
+    return true;
+}
+
+void Illuminator::gatherArrivals(const Light& l, bool cutHere, SampleRun& run) const {
+    IlluminateScratch& sc = run.sc;
+    constexpr uint32_t kBlock = SampleBlocks::kSize;
+    auto skipBlock = [&](size_t b) { return !run.blockMayReach(visibility_, l, b) || (cutHere && sc.cutBlocks[b]); };
+    sc.idx.clear();
+    sc.rays.clear();
+    sc.colors.clear();
+    sc.dirs.clear();
+    sc.units.clear();
+    sc.cosines.clear();
+    const float weight = lightGray(l.color);
+    auto keep = [&](uint32_t i, const LightArrival& a) {
+        sc.idx.push_back(i);
+        sc.rays.push_back(a.shadow);
+        sc.colors.push_back(a.color);
+        sc.dirs.push_back(a.dir * (a.add * weight));
+        if (run.bumped) {
+            sc.units.push_back(a.dir);
+            sc.cosines.push_back(a.cosine);
+        }
+    };
+    LightArrival a;
+    FormFactorQuery q;
+    const std::span<const SurfaceSample> samples = run.samples;
+    if (l.type == LightType::Area && !settings_.faster) {
+        // Form factors in batches: reach, then all factors, then finish.
+        sc.cand.clear();
+        sc.points.clear();
+        sc.normals.clear();
+        sc.toLight.clear();
+        sc.dists.clear();
+        for (uint32_t i = 0; i < samples.size(); ++i) {
+            if (i % kBlock == 0 && skipBlock(i / kBlock)) {
+                i += kBlock - 1;
+                continue;
+            }
+            const SurfaceSample& s = samples[i];
+            if (s.cluster < 0 || !model_.areaQuery(l, surfaceReceiver(s, run.flags), q)) continue;
+            sc.cand.push_back(i);
+            sc.points.push_back(q.point);
+            sc.normals.push_back(q.normal);
+            sc.toLight.push_back(q.dir);
+            sc.dists.push_back(q.dist);
+        }
+        sc.factors.resize(sc.cand.size());
+        pointToPolygonFormFactors(sc.points, sc.normals, l.winding, sc.factors);
+        for (size_t k = 0; k < sc.cand.size(); ++k) {
+            q.point = sc.points[k];
+            q.normal = sc.normals[k];
+            q.dir = sc.toLight[k];
+            q.dist = sc.dists[k];
+            if (model_.finishArea(l, surfaceReceiver(samples[sc.cand[k]], run.flags), q, sc.factors[k], a))
+                keep(sc.cand[k], a);
+        }
+        return;
+    }
+    for (uint32_t i = 0; i < samples.size(); ++i) {
+        if (i % kBlock == 0 && skipBlock(i / kBlock)) {
+            i += kBlock - 1;
+            continue;
+        }
+        const SurfaceSample& s = samples[i];
+        if (s.cluster < 0) continue;
+        if (model_.reachAt<true>(l, surfaceReceiver(s, run.flags), a, q) == Reach::Arrives) keep(i, a);
+    }
+}
+
+uint64_t Illuminator::traceAndDeposit(const Light& l, SampleRun& run) const {
+    IlluminateScratch& sc = run.sc;
+    if (sc.idx.empty()) return 0;
+    const ShadowTest test = shadowTest(l, run.flags);
+    sc.trans.resize(sc.rays.size());
+    visibility_.trace(sc.rays, test, sc.trans, sc.occ);
+    for (size_t k = 0; k < sc.idx.size(); ++k) {
+        if (sc.trans[k].blocked()) continue;
+        const glm::vec3 c = sc.colors[k] * sc.trans[k].color;
+        const uint32_t i = sc.idx[k];
+        SampleLight& o = run.out[i];
+        o.color += c;
+        o.dir += sc.dirs[k];
+        if (run.bumped) addToBasis(sc.frames[i], run.samples[i].normal, sc.units[k], c, sc.cosines[k], o.basis);
+        if (run.touched) run.touched->push_back(i);
+    }
+    return test != ShadowTest::None ? sc.idx.size() : 0;
+}
+
+void Illuminator::lightThroughCuts(SampleRun& run) const {
+    IlluminateScratch& sc = run.sc;
+    constexpr uint32_t kBlock = SampleBlocks::kSize;
+    // A sample's cut starts from the one before it (its neighbour on the
+    // lightmap row), in chains of up to 16 samples.
+    constexpr uint32_t kChain = 16;
+    uint32_t last = ~0u;
+    for (uint32_t i = 0; i < run.samples.size(); ++i) {
+        if (i % kBlock == 0 && !sc.cutBlocks[i / kBlock]) {
+            i += kBlock - 1;
+            continue;
+        }
+        const SurfaceSample& s = run.samples[i];
+        if (s.cluster < 0) continue;
+        SampleLight& o = run.out[i];
+        const bool fromLast = last + 1 == i && i % kChain != 0;
+        surfaceCut(s, run.flags, sc.cutLights, lightGray(o.color), fromLast, sc.cut);
+        last = i;
+        bool gotLight = false;
+        for (const CutEntry& e : sc.cut.entries) {
+            if (!e.gives()) continue;
+            const glm::vec3 c = e.color * e.trans;
+            o.color += c;
+            o.dir += e.dir * lightGray(e.color);
+            if (run.bumped) addToBasis(sc.frames[i], s.normal, e.dir, c, e.cosine, o.basis);
+            gotLight = true;
+        }
+        if (run.touched && gotLight) run.touched->push_back(i);
+    }
+}
+
 void Illuminator::illuminate(std::span<const SurfaceSample> samples, const SampleFlags& flags,
                              const std::vector<uint32_t>& lights, std::span<SampleLight> out,
                              const SampleBlocks* blocks, std::vector<uint32_t>* touched,
                              IlluminateScratch* scratch) const {
     std::optional<IlluminateScratch> ownScratch;
     if (!scratch) scratch = &ownScratch.emplace();
-    auto& [idx, rays, colors, dirs, occ, trans, cand, points, normals, toLight, factors, dists, units, cosines,
-           frames, reachCount, cutBlocks, cutLights, cut] = *scratch;
-    const bool bumped = flags.bumped;
-    if (bumped) {
-        frames.resize(samples.size());
-        for (size_t i = 0; i < samples.size(); ++i) {
-            const glm::vec3& n = samples[i].normal;
-            frames[i] = rnmWorldBasis(n, flags.texS, glm::dot(n, glm::cross(flags.texS, flags.texT)) < 0);
-        }
-    }
-    // Light `c` (after shadows) from arrival k into its sample.
-    auto deposit = [&](size_t k, const glm::vec3& c) {
-        SampleLight& o = out[idx[k]];
-        o.color += c;
-        o.dir += dirs[k];
-        if (bumped) addToBasis(frames[idx[k]], samples[idx[k]].normal, units[k], c, cosines[k], o.basis);
-        if (touched) touched->push_back(idx[k]);
-    };
-    uint64_t traced = 0;
     std::optional<SampleBlocks> ownBlocks;
     if (!blocks) blocks = &ownBlocks.emplace(samples);
-    constexpr uint32_t kBlock = SampleBlocks::kSize;
-    const std::vector<glm::vec3>& blockMins = blocks->mins;
-    const std::vector<glm::vec3>& blockMaxs = blocks->maxs;
-    // A sample's pushed point lies within 16 units of the sample, so the
-    // form-factor bound holds for the whole run with that margin.
-    auto blockMayReach = [&](const Light& l, size_t b) {
-        const glm::vec3 &mn = blockMins[b], &mx = blockMaxs[b];
-        if (mn.x > mx.x) return false;  // no lit sample in the run
-        return visibility_.mayReachBox(l, mn, mx, ReceiverKind::Surface, 16.0f);
-    };
+    SampleRun run{samples, flags, out, *blocks, touched, *scratch, flags.bumped};
+    if (run.bumped) {
+        scratch->frames.resize(samples.size());
+        for (size_t i = 0; i < samples.size(); ++i) {
+            const glm::vec3& n = samples[i].normal;
+            scratch->frames[i] = rnmWorldBasis(n, flags.texS, glm::dot(n, glm::cross(flags.texS, flags.texT)) < 0);
+        }
+    }
     // Runs of samples that enough of the tree's lights without a falloff
     // cut-off may reach take the tree's lights through one cut per sample
     // (after the others are lit); the rest take them one by one. (Lights
     // with the -fast cut-off reach few luxels each: tracing each costs less
     // than a cut, measured on oa_ctf2, oa_minia and oa_thor.)
-    bool cuts = false;
+    const bool cuts = chooseCutBlocks(lights, run);
     const std::vector<uint32_t>& position = lightTree_.position();
-    if (!lightTree_.empty() && lights.size() >= kMinCutLights) {
-        size_t held = 0;
-        for (uint32_t li : lights) held += position[li] != ~0u;
-        if (held >= kMinCutLights) {
-            reachCount.assign(blockMins.size(), 0);
-            for (uint32_t li : lights) {
-                if (position[li] == ~0u || lights_[li].fast) continue;
-                for (size_t b = 0; b < blockMins.size(); ++b) reachCount[b] += blockMayReach(lights_[li], b);
-            }
-            cutBlocks.assign(blockMins.size(), 0);
-            for (size_t b = 0; b < blockMins.size(); ++b) {
-                cutBlocks[b] = reachCount[b] >= kMinCutLights;
-                cuts |= cutBlocks[b] != 0;
-            }
-        }
-        if (cuts) {
-            std::vector<uint32_t>& prefix = cutLights.prefix;
-            prefix.assign(lightTree_.order().size() + 1, 0);
-            for (uint32_t li : lights)
-                if (position[li] != ~0u) prefix[position[li] + 1] = 1;
-            for (size_t k = 1; k < prefix.size(); ++k) prefix[k] += prefix[k - 1];
-        }
-    }
+    uint64_t traced = 0;
     for (uint32_t li : lights) {
         const Light& l = lights_[li];
-        const bool cutHere = cuts && position[li] != ~0u;
-        auto skipBlock = [&](size_t b) { return !blockMayReach(l, b) || (cutHere && cutBlocks[b]); };
-        idx.clear();
-        rays.clear();
-        colors.clear();
-        dirs.clear();
-        units.clear();
-        cosines.clear();
-        const float weight = lightGray(l.color);
-        auto keep = [&](uint32_t i, const LightArrival& a) {
-            idx.push_back(i);
-            rays.push_back(a.shadow);
-            colors.push_back(a.color);
-            dirs.push_back(a.dir * (a.add * weight));
-            if (bumped) {
-                units.push_back(a.dir);
-                cosines.push_back(a.cosine);
-            }
-        };
-        LightArrival a;
-        FormFactorQuery q;
-        if (l.type == LightType::Area && !settings_.faster) {
-            // Form factors in batches: reach, then all factors, then finish.
-            cand.clear();
-            points.clear();
-            normals.clear();
-            toLight.clear();
-            dists.clear();
-            for (uint32_t i = 0; i < samples.size(); ++i) {
-                if (i % kBlock == 0 && skipBlock(i / kBlock)) {
-                    i += kBlock - 1;
-                    continue;
-                }
-                const SurfaceSample& s = samples[i];
-                if (s.cluster < 0 || !model_.areaQuery(l, surfaceReceiver(s, flags), q)) continue;
-                cand.push_back(i);
-                points.push_back(q.point);
-                normals.push_back(q.normal);
-                toLight.push_back(q.dir);
-                dists.push_back(q.dist);
-            }
-            factors.resize(cand.size());
-            pointToPolygonFormFactors(points, normals, l.winding, factors);
-            for (size_t k = 0; k < cand.size(); ++k) {
-                q.point = points[k];
-                q.normal = normals[k];
-                q.dir = toLight[k];
-                q.dist = dists[k];
-                if (model_.finishArea(l, surfaceReceiver(samples[cand[k]], flags), q, factors[k], a)) keep(cand[k], a);
-            }
-        } else {
-            for (uint32_t i = 0; i < samples.size(); ++i) {
-                if (i % kBlock == 0 && skipBlock(i / kBlock)) {
-                    i += kBlock - 1;
-                    continue;
-                }
-                const SurfaceSample& s = samples[i];
-                if (s.cluster < 0) continue;
-                if (model_.reachAt<true>(l, surfaceReceiver(s, flags), a, q) == Reach::Arrives) keep(i, a);
-            }
-        }
-        if (idx.empty()) continue;
-        const ShadowTest test = shadowTest(l, flags);
-        if (test != ShadowTest::None) traced += idx.size();
-        trans.resize(rays.size());
-        visibility_.trace(rays, test, trans, occ);
-        for (size_t k = 0; k < idx.size(); ++k)
-            if (!trans[k].blocked()) deposit(k, colors[k] * trans[k].color);
+        gatherArrivals(l, cuts && position[li] != ~0u, run);
+        traced += traceAndDeposit(l, run);
     }
     rays_.fetch_add(traced, std::memory_order_relaxed);
-    if (!cuts) return;
-
-    // A sample's cut starts from the one before it (its neighbour on the
-    // lightmap row), in chains of up to 16 samples.
-    constexpr uint32_t kChain = 16;
-    uint32_t last = ~0u;
-    for (uint32_t i = 0; i < samples.size(); ++i) {
-        if (i % kBlock == 0 && !cutBlocks[i / kBlock]) {
-            i += kBlock - 1;
-            continue;
-        }
-        const SurfaceSample& s = samples[i];
-        if (s.cluster < 0) continue;
-        SampleLight& o = out[i];
-        const bool fromLast = last + 1 == i && i % kChain != 0;
-        surfaceCut(s, flags, cutLights, lightGray(o.color), fromLast, cut);
-        last = i;
-        bool gotLight = false;
-        for (const CutEntry& e : cut.entries) {
-            if (!e.gives()) continue;
-            const glm::vec3 c = e.color * e.trans;
-            o.color += c;
-            o.dir += e.dir * lightGray(e.color);
-            if (bumped) addToBasis(frames[i], s.normal, e.dir, c, e.cosine, o.basis);
-            gotLight = true;
-        }
-        if (touched && gotLight) touched->push_back(i);
-    }
+    if (cuts) lightThroughCuts(run);
 }
 
 }  // namespace q3

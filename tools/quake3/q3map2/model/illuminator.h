@@ -148,6 +148,16 @@ public:
     };
 
 private:
+    struct SampleRun;
+    // illuminate()'s steps: which runs of samples take the tree's lights
+    // through cuts (false: none); one light's arrivals at the samples it may
+    // reach, before shadows; their shadow rays and what gets through into
+    // the samples (returns the rays traced); the cuts.
+    bool chooseCutBlocks(const std::vector<uint32_t>& lights, SampleRun& run) const;
+    void gatherArrivals(const Light& l, bool cutHere, SampleRun& run) const;
+    uint64_t traceAndDeposit(const Light& l, SampleRun& run) const;
+    void lightThroughCuts(SampleRun& run) const;
+
     // The shadow test of a light at a surface sample, of the tree's area
     // lights at one, and of a non-sun light at a point in space.
     ShadowTest shadowTest(const Light& l, const SampleFlags& flags) const {

@@ -95,40 +95,50 @@ bool sameRay(const Ray& a, const Ray& b) {
     return a.tmax == b.tmax && a.dir == b.dir && a.origin == b.origin;
 }
 
-// The cut itself, for either kind of receiver; leaves the cut's nodes in
-// sc.entries and returns the rays it traced.
-template <class Geometry>
-uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidates& cand, float known, bool fromLast,
-                    CutScratch& sc) {
-    const LightTree& tree = ctx.tree;
-    const float nodeEps = ctx.nodeEps;
-    uint64_t traced = 0;
-    std::vector<CutEntry>& entries = sc.entries;
-    entries.clear();
+float shadowedGray(const CutEntry& e) { return lightGray(e.color) * (e.traced ? lightGray(e.trans) : 1.0f); }
 
+// The cut itself, for either kind of receiver: first against the light
+// before shadows (no rays), then against the shadowed light. Leaves the
+// cut's nodes in sc.entries.
+template <class Geometry>
+class Cut {
+public:
+    Cut(const CutContext& ctx, const Geometry& g, const CutCandidates& cand, CutScratch& sc)
+        : ctx_(ctx), tree_(ctx.tree), g_(g), cand_(cand), sc_(sc) {}
+
+    // Returns the rays it traced.
+    uint64_t run(float known, bool fromLast) {
+        sc_.entries.clear();
+        splitUnshadowed(known, fromLast);
+        refineShadowed(known);
+        for (const CutEntry& e : sc_.entries) sc_.frontier.push_back(e.node);
+        return traced_;
+    }
+
+private:
     // Fills e for node ni; false when the node gives the receiver nothing
     // (it then leaves the cut). A child whose representative is its
     // parent's reuses the parent's geometry and shadow ray (a leaf takes
     // its factor again exactly).
-    auto evaluate = [&](uint32_t ni, const CutEntry* parent, CutEntry& e) -> bool {
-        const LightTreeNode& n = tree.node(ni);
+    bool evaluate(uint32_t ni, const CutEntry* parent, CutEntry& e) const {
+        const LightTreeNode& n = tree_.node(ni);
         e = CutEntry{};
         e.node = ni;
         e.leaf = n.leaf();
-        const Light& l = ctx.lights[n.rep];
-        const bool sameRep = parent && tree.node(parent->node).rep == n.rep;
+        const Light& l = ctx_.lights[n.rep];
+        const bool sameRep = parent && tree_.node(parent->node).rep == n.rep;
         if (n.leaf()) {
             // A leaf is never split: no bound, only its exact light.
-            if (!cand.has(n.first) || !g.leaf(l, e)) return false;
+            if (!cand_.has(n.first) || !g_.leaf(l, e)) return false;
             if (sameRep && parent->traced && sameRay(parent->ray, e.ray)) {
                 e.trans = parent->trans;
                 e.traced = true;
             }
             return true;
         }
-        if (!cand.any(n)) return false;
+        if (!cand_.any(n)) return false;
         bool zero = false;
-        e.bound = g.bound(n, zero);
+        e.bound = g_.bound(n, zero);
         if (zero) return false;
         if (sameRep) {
             e.factor = parent->factor;
@@ -137,7 +147,7 @@ uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidate
             e.ray = parent->ray;
             e.trans = parent->trans;
             e.traced = parent->traced;
-        } else if (!cand.has(tree.position()[n.rep]) || !g.inner(l, e)) {
+        } else if (!cand_.has(tree_.position()[n.rep]) || !g_.inner(l, e)) {
             e.factor = 0;
         }
         if (e.factor > 0) {
@@ -149,134 +159,156 @@ uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidate
             if (estimate > e.bound) e.color *= e.bound / estimate;
         }
         return true;
-    };
-    auto gray = [](const CutEntry& e) { return lightGray(e.color) * (e.traced ? lightGray(e.trans) : 1.0f); };
+    }
 
-    // First the cut against the light before shadows, with no rays: the
-    // inner node of the largest bound is split while its bound passes the
-    // error allowed a node. (A node's true light and its estimate both lie
+    // The cut against the light before shadows, with no rays: the inner
+    // node of the largest bound is split while its bound passes the error
+    // allowed a node. (A node's true light and its estimate both lie
     // between 0 and its bound.) It starts from the root, or from the last
     // receiver's cut (every node that cut ended with, those that gave that
     // receiver nothing included).
-    std::vector<uint32_t>& start = sc.start;
-    start.clear();
-    if (fromLast && !sc.frontier.empty()) start.swap(sc.frontier);
-    else start.push_back(tree.root());
-    sc.frontier.clear();
-    std::vector<uint32_t>& culled = sc.frontier;
-    std::vector<uint32_t>& heap = sc.heap;
-    heap.clear();
-    std::vector<CutEntry>& open = sc.next;
-    open.clear();
-    float total = known;
-    auto byBound = [&](uint32_t a, uint32_t b) { return open[a].bound < open[b].bound; };
-    auto place = [&](const CutEntry& e) {
-        total += lightGray(e.color);
-        if (e.leaf) {
-            entries.push_back(e);
-        } else {
-            open.push_back(e);
-            heap.push_back(uint32_t(open.size() - 1));
-            std::push_heap(heap.begin(), heap.end(), byBound);
-        }
-    };
-    for (uint32_t ni : start) {
-        CutEntry e;
-        if (evaluate(ni, nullptr, e)) place(e);
-        else culled.push_back(ni);
-    }
-    while (!heap.empty() && open[heap.front()].bound > nodeEps * total) {
-        const uint32_t top = heap.front();
-        std::pop_heap(heap.begin(), heap.end(), byBound);
-        heap.pop_back();
-        const CutEntry parent = open[top];
-        total -= lightGray(parent.color);
-        for (uint32_t c : tree.node(parent.node).child) {
+    void splitUnshadowed(float known, bool fromLast) {
+        std::vector<uint32_t>& start = sc_.start;
+        start.clear();
+        if (fromLast && !sc_.frontier.empty()) start.swap(sc_.frontier);
+        else start.push_back(tree_.root());
+        sc_.frontier.clear();
+        std::vector<uint32_t>& culled = sc_.frontier;
+        std::vector<uint32_t>& heap = sc_.heap;
+        heap.clear();
+        std::vector<CutEntry>& open = sc_.next;
+        open.clear();
+        float total = known;
+        auto byBound = [&](uint32_t a, uint32_t b) { return open[a].bound < open[b].bound; };
+        auto place = [&](const CutEntry& e) {
+            total += lightGray(e.color);
+            if (e.leaf) {
+                sc_.entries.push_back(e);
+            } else {
+                open.push_back(e);
+                heap.push_back(uint32_t(open.size() - 1));
+                std::push_heap(heap.begin(), heap.end(), byBound);
+            }
+        };
+        for (uint32_t ni : start) {
             CutEntry e;
-            if (evaluate(c, &parent, e)) place(e);
-            else culled.push_back(c);
+            if (evaluate(ni, nullptr, e)) place(e);
+            else culled.push_back(ni);
         }
+        while (!heap.empty() && open[heap.front()].bound > ctx_.nodeEps * total) {
+            const uint32_t top = heap.front();
+            std::pop_heap(heap.begin(), heap.end(), byBound);
+            heap.pop_back();
+            const CutEntry parent = open[top];
+            total -= lightGray(parent.color);
+            for (uint32_t c : tree_.node(parent.node).child) {
+                CutEntry e;
+                if (evaluate(c, &parent, e)) place(e);
+                else culled.push_back(c);
+            }
+        }
+        for (uint32_t h : heap) sc_.entries.push_back(open[h]);
     }
-    for (uint32_t h : heap) entries.push_back(open[h]);
 
-    // Then against the shadowed light: trace the cut; split the inner nodes
-    // whose bound passes the error allowed of what got through, trace the
-    // new nodes, again until none passes. traceList traces the listed
-    // entries that give light and have no ray yet.
-    auto traceList = [&](const std::vector<uint32_t>& list) {
-        sc.rays.clear();
-        sc.which.clear();
+    // Traces the listed entries that give light and have no ray yet.
+    void traceList(const std::vector<uint32_t>& list) {
+        std::vector<CutEntry>& entries = sc_.entries;
+        sc_.rays.clear();
+        sc_.which.clear();
         for (uint32_t i : list) {
             CutEntry& e = entries[i];
             if (e.traced || e.factor <= 0) continue;
-            if (ctx.shadows == ShadowTest::None) {
+            if (ctx_.shadows == ShadowTest::None) {
                 e.trans = glm::vec3(1);
                 e.traced = true;
                 continue;
             }
-            sc.rays.push_back(e.ray);
-            sc.which.push_back(i);
+            sc_.rays.push_back(e.ray);
+            sc_.which.push_back(i);
         }
-        if (sc.rays.empty()) return;
-        sc.trans.resize(sc.rays.size());
-        ctx.visibility.trace(sc.rays, ctx.shadows, sc.trans, sc.occluded);
-        for (size_t k = 0; k < sc.which.size(); ++k) {
-            entries[sc.which[k]].trans = sc.trans[k].color;
-            entries[sc.which[k]].traced = true;
+        if (sc_.rays.empty()) return;
+        sc_.trans.resize(sc_.rays.size());
+        ctx_.visibility.trace(sc_.rays, ctx_.shadows, sc_.trans, sc_.occluded);
+        for (size_t k = 0; k < sc_.which.size(); ++k) {
+            entries[sc_.which[k]].trans = sc_.trans[k].color;
+            entries[sc_.which[k]].traced = true;
         }
-        traced += sc.rays.size();
-    };
-    std::vector<uint32_t>& fresh = sc.fresh;
-    fresh.resize(entries.size());
-    for (uint32_t i = 0; i < entries.size(); ++i) fresh[i] = i;
-    traceList(fresh);
-    float shadowed = known;
-    for (const CutEntry& e : entries) shadowed += gray(e);
-    for (;;) {
-        const float allowed = nodeEps * shadowed;
-        fresh.clear();
-        const size_t count = entries.size();
-        for (size_t i = 0; i < count; ++i) {
-            if (entries[i].leaf || entries[i].bound <= allowed) continue;
-            const CutEntry parent = entries[i];
-            shadowed -= gray(parent);
-            // The first child that gives light takes the parent's place, the
-            // other goes to the end; a parent with neither is left as a leaf
-            // that gives nothing.
-            bool placed = false;
-            uint32_t gaveNothing[2];
-            int nothing = 0;
-            for (uint32_t c : tree.node(parent.node).child) {
-                CutEntry child;
-                if (!evaluate(c, &parent, child)) {
-                    gaveNothing[nothing++] = c;
-                    continue;
-                }
-                if (!placed) {
-                    entries[i] = child;
-                    fresh.push_back(uint32_t(i));
-                    placed = true;
-                } else {
-                    fresh.push_back(uint32_t(entries.size()));
-                    entries.push_back(child);
-                }
+        traced_ += sc_.rays.size();
+    }
+
+    // Splits entries[i] into its children: the first that gives light
+    // takes the parent's place, the other goes to the end (both listed in
+    // `fresh`); a parent with neither is left as a leaf that gives nothing.
+    void split(size_t i, std::vector<uint32_t>& fresh) {
+        std::vector<CutEntry>& entries = sc_.entries;
+        const CutEntry parent = entries[i];
+        bool placed = false;
+        uint32_t gaveNothing[2];
+        int nothing = 0;
+        for (uint32_t c : tree_.node(parent.node).child) {
+            CutEntry child;
+            if (!evaluate(c, &parent, child)) {
+                gaveNothing[nothing++] = c;
+                continue;
             }
             if (!placed) {
-                entries[i].leaf = true;
-                entries[i].factor = 0;
-                entries[i].color = glm::vec3(0);
+                entries[i] = child;
+                fresh.push_back(uint32_t(i));
+                placed = true;
             } else {
-                // (The cut's nodes must hold every light exactly once: a
-                // parent left in place stands for its children.)
-                for (int k = 0; k < nothing; ++k) culled.push_back(gaveNothing[k]);
+                fresh.push_back(uint32_t(entries.size()));
+                entries.push_back(child);
             }
         }
-        if (fresh.empty()) break;
-        traceList(fresh);
-        for (uint32_t i : fresh) shadowed += gray(entries[i]);
+        if (!placed) {
+            entries[i].leaf = true;
+            entries[i].factor = 0;
+            entries[i].color = glm::vec3(0);
+        } else {
+            // (The cut's nodes must hold every light exactly once: a parent
+            // left in place stands for its children.)
+            for (int k = 0; k < nothing; ++k) sc_.frontier.push_back(gaveNothing[k]);
+        }
     }
-    for (const CutEntry& e : entries) sc.frontier.push_back(e.node);
-    return traced;
+
+    // The cut against the shadowed light: trace it; split the inner nodes
+    // whose bound passes the error allowed of what got through, trace the
+    // new nodes, again until none passes.
+    void refineShadowed(float known) {
+        std::vector<CutEntry>& entries = sc_.entries;
+        std::vector<uint32_t>& fresh = sc_.fresh;
+        fresh.resize(entries.size());
+        for (uint32_t i = 0; i < entries.size(); ++i) fresh[i] = i;
+        traceList(fresh);
+        float shadowed = known;
+        for (const CutEntry& e : entries) shadowed += shadowedGray(e);
+        for (;;) {
+            const float allowed = ctx_.nodeEps * shadowed;
+            fresh.clear();
+            const size_t count = entries.size();
+            for (size_t i = 0; i < count; ++i) {
+                if (entries[i].leaf || entries[i].bound <= allowed) continue;
+                shadowed -= shadowedGray(entries[i]);
+                split(i, fresh);
+            }
+            if (fresh.empty()) break;
+            traceList(fresh);
+            for (uint32_t i : fresh) shadowed += shadowedGray(entries[i]);
+        }
+    }
+
+    const CutContext& ctx_;
+    const LightTree& tree_;
+    const Geometry& g_;
+    const CutCandidates& cand_;
+    CutScratch& sc_;
+    uint64_t traced_ = 0;
+};
+
+template <class Geometry>
+uint64_t cutThrough(const CutContext& ctx, const Geometry& g, const CutCandidates& cand, float known, bool fromLast,
+                    CutScratch& sc) {
+    return Cut<Geometry>(ctx, g, cand, sc).run(known, fromLast);
 }
 
 }  // namespace
