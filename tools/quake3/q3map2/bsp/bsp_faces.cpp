@@ -86,7 +86,31 @@ bool rayEscapes(const BuildMap& bm, const glm::dvec3& origin, const glm::dvec3& 
     return true;
 }
 
-std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& log) {
+namespace {
+
+// The parts of brush `bi`'s side `s` outside every other opaque brush of its
+// entity; `cut` is set when some brush covered part of it.
+std::vector<DWinding> uncoveredPieces(const BuildMap& bm, size_t bi, const BuildSide& s, bool& cut) {
+    const BuildBrush& b = bm.brushes[bi];
+    glm::dvec3 n = bm.planes.normal(s.planeNum);
+    std::vector<DWinding> pieces = {s.winding};
+    cut = false;
+    for (size_t oi = 0; oi < bm.brushes.size() && !pieces.empty(); ++oi) {
+        const BuildBrush& o = bm.brushes[oi];
+        if (oi == bi || !o.opaque || o.entity != b.entity || !boundsOverlap(b, o)) continue;
+        std::vector<DWinding> next;
+        for (const DWinding& p : pieces) {
+            bool covered = false;
+            for (DWinding& q : subtractBrush(bm, p, n, int(bi), int(oi), covered)) next.push_back(std::move(q));
+            cut |= covered;
+        }
+        pieces = std::move(next);
+    }
+    return pieces;
+}
+
+// Every drawable brush face cut where other opaque brushes cover it (CSG).
+std::vector<FacePiece> uncoveredFaces(const BuildMap& bm, FaceStats& stats) {
     std::vector<FacePiece> out;
     for (size_t bi = 0; bi < bm.brushes.size(); ++bi) {
         const BuildBrush& b = bm.brushes[bi];
@@ -95,32 +119,40 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
             if (s.bevel || s.winding.empty()) continue;
             if (bm.shaders[size_t(s.shader)].flags.surface & flags::SurfNoDraw) continue;
             ++stats.sides;
-            glm::dvec3 n = bm.planes.normal(s.planeNum);
-            std::vector<DWinding> pieces = {s.winding};
             bool cut = false;
-            for (size_t oi = 0; oi < bm.brushes.size() && !pieces.empty(); ++oi) {
-                const BuildBrush& o = bm.brushes[oi];
-                if (oi == bi || !o.opaque || o.entity != b.entity || !boundsOverlap(b, o)) continue;
-                std::vector<DWinding> next;
-                for (const DWinding& p : pieces) {
-                    bool covered = false;
-                    for (DWinding& q : subtractBrush(bm, p, n, int(bi), int(oi), covered)) next.push_back(std::move(q));
-                    cut |= covered;
-                }
-                pieces = std::move(next);
-            }
+            std::vector<DWinding> pieces = uncoveredPieces(bm, bi, s, cut);
             if (pieces.empty()) ++stats.hidden;
             else if (cut) ++stats.fragmented;
             for (DWinding& p : pieces)
                 if (windingArea(p) > 0.01) out.push_back({int(bi), int(si), std::move(p)});
         }
     }
+    return out;
+}
 
-    // A sealed map: no point entity sees the void. Then world faces whose
-    // front looks into the void (straight out and most of the half-space
-    // above them) are the outer skin of the map and are dropped.
-    size_t ndir = 0;
-    const glm::dvec3* dirs = escapeDirections(ndir);
+// Marks the map leaked by entity `ei` at `o`, which sees the void along `dir`.
+void reportLeak(const BuildMap& bm, size_t ei, const glm::dvec3& o, const glm::dvec3& dir, FaceStats& stats, Log& log) {
+    const MapEntity& e = bm.map.entities[ei];
+    stats.leaked = true;
+    stats.leakEntity = int(ei);
+    // The leak path for the editor: the straight line from the
+    // entity out through the gap it sees the void by.
+    glm::dvec3 mins(1e30), maxs(-1e30);
+    for (const BuildBrush& brush : bm.brushes) mins = glm::min(mins, brush.mins), maxs = glm::max(maxs, brush.maxs);
+    glm::dvec3 outside = o + dir * (glm::length(maxs - mins) + 64.0);
+    LogGeometry path;
+    path.kind = LogGeometry::Kind::Path;
+    path.points = {{float(o.x), float(o.y), float(o.z)}, {float(outside.x), float(outside.y), float(outside.z)}};
+    log.geometry(LogLevel::Warning,
+                 format("map leaks: entity %zu (%s at %s) sees the void; faces on the outside of the "
+                        "map are kept",
+                        ei, e.classname().c_str(), e.value("origin").c_str()),
+                 path);
+}
+
+// Sets stats.leaked when a point entity sees the void along one of the
+// `ndir` directions, or when there is no point entity to tell by.
+void findLeak(const BuildMap& bm, const glm::dvec3* dirs, size_t ndir, FaceStats& stats, Log& log) {
     size_t pointEntities = 0;
     for (size_t ei = 1; ei < bm.map.entities.size() && !stats.leaked; ++ei) {
         const MapEntity& e = bm.map.entities[ei];
@@ -131,21 +163,7 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
         glm::dvec3 o(parseNumber(v[0]).value_or(0), parseNumber(v[1]).value_or(0), parseNumber(v[2]).value_or(0));
         for (size_t k = 0; k < ndir; ++k)
             if (rayEscapes(bm, o, dirs[k])) {
-                stats.leaked = true;
-                stats.leakEntity = int(ei);
-                // The leak path for the editor: the straight line from the
-                // entity out through the gap it sees the void by.
-                glm::dvec3 mins(1e30), maxs(-1e30);
-                for (const BuildBrush& brush : bm.brushes) mins = glm::min(mins, brush.mins), maxs = glm::max(maxs, brush.maxs);
-                glm::dvec3 outside = o + dirs[k] * (glm::length(maxs - mins) + 64.0);
-                LogGeometry path;
-                path.kind = LogGeometry::Kind::Path;
-                path.points = {{float(o.x), float(o.y), float(o.z)}, {float(outside.x), float(outside.y), float(outside.z)}};
-                log.geometry(LogLevel::Warning,
-                             format("map leaks: entity %zu (%s at %s) sees the void; faces on the outside of the "
-                                    "map are kept",
-                                    ei, e.classname().c_str(), e.value("origin").c_str()),
-                             path);
+                reportLeak(bm, ei, o, dirs[k], stats, log);
                 break;
             }
     }
@@ -155,30 +173,51 @@ std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& l
         log.warning("no point entities (player start, lights, ...): cannot tell the inside of the map from the "
                     "outside; faces on the outside are kept");
     }
-    if (stats.leaked) return out;
+}
+
+// A world face looks into the void when a ray straight out of it escapes and
+// so do at least half of the escape directions above it (cosine 0.1 or more).
+bool looksIntoVoid(const BuildMap& bm, const FacePiece& f, const glm::dvec3* dirs, size_t ndir) {
+    const BuildBrush& b = bm.brushes[size_t(f.brush)];
+    glm::dvec3 n = bm.planes.normal(b.sides[size_t(f.side)].planeNum);
+    glm::dvec3 p = windingCenter(f.winding) + n * 0.5;
+    if (!rayEscapes(bm, p, n)) return false;
+    size_t up = 0, escaped = 0;
+    for (size_t k = 0; k < ndir; ++k) {
+        if (glm::dot(dirs[k], n) < 0.1) continue;
+        ++up;
+        escaped += rayEscapes(bm, p, dirs[k]);
+    }
+    return escaped * 2 >= up;
+}
+
+// The faces less the world faces that are the outer skin of a sealed map.
+std::vector<FacePiece> withoutOuterSkin(const BuildMap& bm, std::vector<FacePiece> faces, const glm::dvec3* dirs,
+                                        size_t ndir, FaceStats& stats) {
     std::vector<FacePiece> kept;
-    for (FacePiece& f : out) {
-        const BuildBrush& b = bm.brushes[size_t(f.brush)];
-        if (b.entity != 0) {
+    for (FacePiece& f : faces) {
+        if (bm.brushes[size_t(f.brush)].entity != 0) {
             kept.push_back(std::move(f));
             continue;
         }
-        glm::dvec3 n = bm.planes.normal(b.sides[size_t(f.side)].planeNum);
-        glm::dvec3 p = windingCenter(f.winding) + n * 0.5;
-        bool outside = false;
-        if (rayEscapes(bm, p, n)) {
-            size_t up = 0, escaped = 0;
-            for (size_t k = 0; k < ndir; ++k) {
-                if (glm::dot(dirs[k], n) < 0.1) continue;
-                ++up;
-                escaped += rayEscapes(bm, p, dirs[k]);
-            }
-            outside = escaped * 2 >= up;
-        }
-        if (outside) ++stats.outside;
+        if (looksIntoVoid(bm, f, dirs, ndir)) ++stats.outside;
         else kept.push_back(std::move(f));
     }
     return kept;
+}
+
+}  // namespace
+
+std::vector<FacePiece> visibleFaces(const BuildMap& bm, FaceStats& stats, Log& log) {
+    std::vector<FacePiece> out = uncoveredFaces(bm, stats);
+    // A sealed map: no point entity sees the void. Then world faces whose
+    // front looks into the void (straight out and most of the half-space
+    // above them) are the outer skin of the map and are dropped.
+    size_t ndir = 0;
+    const glm::dvec3* dirs = escapeDirections(ndir);
+    findLeak(bm, dirs, ndir, stats, log);
+    if (stats.leaked) return out;
+    return withoutOuterSkin(bm, std::move(out), dirs, ndir, stats);
 }
 
 }  // namespace q3
