@@ -201,6 +201,77 @@ const PreviewMaterial& PreviewMaterials::get(const ShaderInfo& si, bool lightmap
     return materials_.emplace(key, build(si, lightmapped)).first->second;
 }
 
+namespace {
+
+// A sky shader's box sides (skyParms' far box) and the colour that stands in
+// for them: the sides' average, else the first stage image's.
+void setSky(PreviewMaterial& m, const ShaderInfo& si, ImageCache& images, int picmip, float identityLight) {
+    // The sky box is drawn at identity lighting; its average colour
+    // stands in for it.
+    m.sky = true;
+    glm::vec3 sum(0);
+    int n = 0;
+    if (!si.skyParms.empty() && si.skyParms[0] != "-") {
+        const char* sides[6] = {"_rt", "_lf", "_bk", "_ft", "_up", "_dn"};
+        for (int k = 0; k < 6; ++k)
+            if (auto img = images.get(si.skyParms[0] + sides[k])) {
+                m.skyBox[k] = makeMipImage(*img, si.noPicmip ? 0 : picmip, false, true);
+                sum += glm::vec3(img->averageColor[0], img->averageColor[1], img->averageColor[2]);
+                ++n;
+            }
+    }
+    if (n == 0)
+        for (const ShaderStage& st : si.stages)
+            if (auto img = st.map.empty() || st.map[0] == '$' ? nullptr : images.get(st.map)) {
+                sum += glm::vec3(img->averageColor[0], img->averageColor[1], img->averageColor[2]);
+                n = 1;
+                break;
+            }
+    m.skyColor = n > 0 ? sum / float(n) * identityLight : glm::vec3(0.25f);
+}
+
+// The engine's implicit shaders: lightmap times texture, or the
+// texture times the exact vertex colour.
+void addImplicitStages(PreviewMaterial& m, std::shared_ptr<const MipImage> texture, bool lightmapped) {
+    PreviewStage tex;
+    tex.image = std::move(texture);
+    if (lightmapped) {
+        PreviewStage lm;
+        lm.lightmap = true;
+        lm.color = StageColor::Identity;
+        m.stages.push_back(lm);
+        tex.srcFactor = BlendFactor::DstColor;
+        tex.color = StageColor::Identity;
+    } else {
+        tex.color = StageColor::ExactVertex;
+    }
+    m.stages.push_back(tex);
+}
+
+// A stage's colour source from its rgbGen words `g`; with none, or one not
+// named here, the engine's default for the stage's blend.
+void setStageColor(PreviewStage& ps, const std::vector<std::string>& g, float identityLight) {
+    ps.color = defaultColor(ps.srcFactor);
+    if (g.empty()) return;
+    if (g[0] == "identity") ps.color = StageColor::Identity;
+    else if (g[0] == "identitylighting") ps.color = StageColor::IdentityLighting;
+    else if (g[0] == "vertex") ps.color = StageColor::Vertex;
+    else if (g[0] == "exactvertex") ps.color = StageColor::ExactVertex;
+    else if (g[0] == "const" || g[0] == "constant") {
+        ps.color = StageColor::Constant;
+        size_t o = g.size() > 1 && g[1] == "(" ? 2 : 1;
+        ps.constant = glm::vec3(number(g, o, 1), number(g, o + 1, 1), number(g, o + 2, 1));
+    } else if (g[0] == "wave") {
+        // A waveform's mean is its base, at identity lighting.
+        ps.color = StageColor::Constant;
+        ps.constant = glm::vec3(std::clamp(number(g, 2, 1), 0.0f, 1.0f) * identityLight);
+    } else if (g[0] == "entity" || g[0] == "oneminusentity") {
+        ps.color = StageColor::Identity;
+    }
+}
+
+}  // namespace
+
 PreviewMaterial PreviewMaterials::build(const ShaderInfo& si, bool lightmapped) {
     PreviewMaterial m;
     if (vfs_ && lightmapped) {
@@ -215,28 +286,7 @@ PreviewMaterial PreviewMaterials::build(const ShaderInfo& si, bool lightmapped) 
         return m;
     }
     if (si.has(ParmSky)) {
-        // The sky box is drawn at identity lighting; its average colour
-        // stands in for it.
-        m.sky = true;
-        glm::vec3 sum(0);
-        int n = 0;
-        if (!si.skyParms.empty() && si.skyParms[0] != "-") {
-            const char* sides[6] = {"_rt", "_lf", "_bk", "_ft", "_up", "_dn"};
-            for (int k = 0; k < 6; ++k)
-                if (auto img = images_.get(si.skyParms[0] + sides[k])) {
-                    m.skyBox[k] = makeMipImage(*img, si.noPicmip ? 0 : picmip_, false, true);
-                    sum += glm::vec3(img->averageColor[0], img->averageColor[1], img->averageColor[2]);
-                    ++n;
-                }
-        }
-        if (n == 0)
-            for (const ShaderStage& st : si.stages)
-                if (auto img = st.map.empty() || st.map[0] == '$' ? nullptr : images_.get(st.map)) {
-                    sum += glm::vec3(img->averageColor[0], img->averageColor[1], img->averageColor[2]);
-                    n = 1;
-                    break;
-                }
-        m.skyColor = n > 0 ? sum / float(n) * identityLight_ : glm::vec3(0.25f);
+        setSky(m, si, images_, picmip_, identityLight_);
         return m;
     }
     const bool mipmaps = !si.noMipmaps;
@@ -250,21 +300,7 @@ PreviewMaterial PreviewMaterials::build(const ShaderInfo& si, bool lightmapped) 
             m.draw = false;
             return m;
         }
-        // The engine's implicit shaders: lightmap times texture, or the
-        // texture times the exact vertex colour.
-        PreviewStage tex;
-        tex.image = texture(si.name, false);
-        if (lightmapped) {
-            PreviewStage lm;
-            lm.lightmap = true;
-            lm.color = StageColor::Identity;
-            m.stages.push_back(lm);
-            tex.srcFactor = BlendFactor::DstColor;
-            tex.color = StageColor::Identity;
-        } else {
-            tex.color = StageColor::ExactVertex;
-        }
-        m.stages.push_back(tex);
+        addImplicitStages(m, texture(si.name, false), lightmapped);
         return m;
     }
     for (const ShaderStage& st : si.stages) {
@@ -278,25 +314,7 @@ PreviewMaterial PreviewMaterials::build(const ShaderInfo& si, bool lightmapped) 
             ps.image = texture(st.map, st.clampMap);
         }
         ps.environment = st.tcGen == "environment";
-        const std::vector<std::string>& g = st.rgbGen;
-        ps.color = defaultColor(ps.srcFactor);
-        if (!g.empty()) {
-            if (g[0] == "identity") ps.color = StageColor::Identity;
-            else if (g[0] == "identitylighting") ps.color = StageColor::IdentityLighting;
-            else if (g[0] == "vertex") ps.color = StageColor::Vertex;
-            else if (g[0] == "exactvertex") ps.color = StageColor::ExactVertex;
-            else if (g[0] == "const" || g[0] == "constant") {
-                ps.color = StageColor::Constant;
-                size_t o = g.size() > 1 && g[1] == "(" ? 2 : 1;
-                ps.constant = glm::vec3(number(g, o, 1), number(g, o + 1, 1), number(g, o + 2, 1));
-            } else if (g[0] == "wave") {
-                // A waveform's mean is its base, at identity lighting.
-                ps.color = StageColor::Constant;
-                ps.constant = glm::vec3(std::clamp(number(g, 2, 1), 0.0f, 1.0f) * identityLight_);
-            } else if (g[0] == "entity" || g[0] == "oneminusentity") {
-                ps.color = StageColor::Identity;
-            }
-        }
+        setStageColor(ps, st.rgbGen, identityLight_);
         ps.alphaTest = alphaFuncFromName(st.alphaFunc);
         m.stages.push_back(ps);
     }
