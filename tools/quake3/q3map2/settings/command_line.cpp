@@ -16,6 +16,7 @@ const char* const kUpstreamStages[] = {
 // the parser and -help come from this table.
 using C = Setting<CommonState>;
 using CArgs = C::Args;
+using K = SettingKind;
 const char* const kCommonGroup = "Common options";
 
 C common(std::vector<const char*> names, SettingKind kind, const char* unit, const char* help,
@@ -56,9 +57,8 @@ C ignoredCommon(const char* name, SettingKind kind, const char* help) {
     return c;
 }
 
-std::vector<C> buildCommonTable() {
-    using K = SettingKind;
-    std::vector<C> t;
+// Verbosity and worker threads.
+void runtime(std::vector<C>& t) {
     t.push_back(common({"-v"}, K::Flag, "", "verbose output",
                        [](CommonState& s, const CArgs&) {
                            s.common.verbose = true;
@@ -75,6 +75,10 @@ std::vector<C> buildCommonTable() {
                        [](const CommonState& s) { return numberText(s.common.threads); });
     threads.example = "2";
     t.push_back(threads);
+}
+
+// The game and the directories its files are read from.
+void gameFiles(std::vector<C>& t) {
     C game = common({"-game"}, K::Word, "name",
                     "quake3 (baseq3) or oa (baseoa); also quakelive, tremulous, wolf, et, xonotic, nexuiz, "
                     "unvanquished, reaction",
@@ -122,6 +126,10 @@ std::vector<C> buildCommonTable() {
     t.push_back(ignoredCommon("-fs_nobasepath", K::Flag, "no base paths"));
     t.push_back(settings::flag(kCommonGroup, {"-fs_nohomepath"}, &CommonState::noHome, true, "no home path"));
     t.push_back(ignoredCommon("-fs_nomagicpath", K::Flag, "no guessed paths"));
+}
+
+// The editor's compile monitor, and rules of the compile itself.
+void compileRules(std::vector<C>& t) {
     C connect = common({"-connect"}, K::Word, "host:port", "also stream the output to an editor's compile monitor",
                        [](CommonState& s, const CArgs& a) {
                            s.common.connect = a[0];
@@ -165,6 +173,11 @@ std::vector<C> buildCommonTable() {
                      });
     order.example = "engine";
     t.push_back(order);
+}
+
+std::vector<C> buildCommonTable() {
+    std::vector<C> t;
+    for (auto part : {runtime, gameFiles, compileRules}) part(t);
     return t;
 }
 
