@@ -20,6 +20,165 @@ constexpr float kPi = 3.14159265358979323846f;
 // before it takes the form factor; bounds allow for that.
 constexpr float kPushMargin = 16.0f;
 
+using LightOrder = std::vector<uint32_t>;
+
+// The axis to split a range of lights along: the widest of six, the three of
+// the lights' centres and the three of their normals (scaled by the range's
+// size, so lights facing apart separate first only when that matters as much
+// as distance). 0-2 are the centres' x y z, 3-5 the normals'.
+int widestAxis(const std::vector<Light>& lights, const LightOrder& order, uint32_t first, uint32_t count) {
+    glm::vec3 pmin(std::numeric_limits<float>::max()), pmax(-std::numeric_limits<float>::max());
+    glm::vec3 nmin(2.0f), nmax(-2.0f);
+    for (uint32_t k = first; k < first + count; ++k) {
+        const Light& l = lights[order[k]];
+        pmin = glm::min(pmin, l.origin);
+        pmax = glm::max(pmax, l.origin);
+        nmin = glm::min(nmin, l.normal);
+        nmax = glm::max(nmax, l.normal);
+    }
+    const glm::vec3 pext = pmax - pmin;
+    const float scale = 0.5f * glm::length(pext);
+    const glm::vec3 next = (nmax - nmin) * scale;
+    int axis = 0;
+    float best = -1;
+    for (int a = 0; a < 6; ++a) {
+        float e = a < 3 ? pext[a] : next[a - 3];
+        if (e > best) {
+            best = e;
+            axis = a;
+        }
+    }
+    return axis;
+}
+
+// Sorts a range of lights along `axis` (as widestAxis numbers them); equal
+// keys keep the lights' index order.
+void sortAlong(const std::vector<Light>& lights, int axis, LightOrder::iterator begin, LightOrder::iterator end) {
+    auto key = [&](uint32_t li) { return axis < 3 ? lights[li].origin[axis] : lights[li].normal[axis - 3]; };
+    std::sort(begin, end, [&](uint32_t a, uint32_t b) {
+        float ka = key(a), kb = key(b);
+        return ka < kb || (ka == kb && a < b);
+    });
+}
+
+// How many of a sorted range's lights go to the first half: split where the
+// summed intensity along the axis reaches half, so a few strong lights part
+// from many weak ones early.
+uint32_t intensityHalf(const std::vector<Light>& lights, LightOrder::const_iterator begin, uint32_t count) {
+    double all = 0;
+    for (auto it = begin; it != begin + count; ++it) all += double(lights[*it].add) * lights[*it].area;
+    double run = 0;
+    uint32_t half = 1;
+    for (uint32_t k = 0; k + 1 < count; ++k) {
+        run += double(lights[*(begin + k)].add) * lights[*(begin + k)].area;
+        half = k + 1;
+        if (run >= 0.5 * all) break;
+    }
+    return half;
+}
+
+// Top-down: split each range of lights in two until every node holds one,
+// sorting `order` so that each node's lights are one range of it. Children
+// are created after their parent.
+void splitTopDown(const std::vector<Light>& lights, LightOrder& order, std::vector<LightTreeNode>& nodes) {
+    struct Pending {
+        uint32_t node, first, count;
+    };
+    nodes.reserve(order.size() * 2 - 1);
+    nodes.emplace_back();
+    std::vector<Pending> stack{{0, 0, uint32_t(order.size())}};
+    while (!stack.empty()) {
+        Pending p = stack.back();
+        stack.pop_back();
+        nodes[p.node].first = p.first;
+        nodes[p.node].count = p.count;
+        if (p.count == 1) continue;
+        const int axis = widestAxis(lights, order, p.first, p.count);
+        auto begin = order.begin() + p.first, end = begin + p.count;
+        sortAlong(lights, axis, begin, end);
+        const uint32_t half = intensityHalf(lights, begin, p.count);
+        uint32_t left = uint32_t(nodes.size()), right = left + 1;
+        nodes.emplace_back();
+        nodes.emplace_back();
+        nodes[p.node].child[0] = left;
+        nodes[p.node].child[1] = right;
+        stack.push_back({right, p.first + half, p.count - half});
+        stack.push_back({left, p.first, half});
+    }
+}
+
+// A leaf: light `index` alone.
+void sumLeaf(LightTreeNode& n, const Light& l, uint32_t index) {
+    glm::vec3 mins = l.origin, maxs = l.origin;
+    for (const glm::vec3& v : l.winding) {
+        mins = glm::min(mins, v);
+        maxs = glm::max(maxs, v);
+    }
+    n.mins = mins;
+    n.maxs = maxs;
+    n.axis = l.normal;
+    n.cosHalf = 1;
+    n.twoSided = l.twoSided;
+    n.allFast = l.fast;
+    n.intensity = l.color * (l.add * l.area);
+    n.intensityGray = lightGray(n.intensity);
+    n.addGray = l.add * lightGray(l.color);
+    n.maxFastRatio =
+        l.falloffTolerance > 0 ? l.add * l.area / (kPi * l.falloffTolerance) : std::numeric_limits<float>::max();
+    n.envelope = l.envelope;
+    n.pvsMins = l.pvsMins;
+    n.pvsMaxs = l.pvsMaxs;
+    n.rep = index;
+}
+
+// The cone: the mean normal and the widest light from it.
+void setNormalCone(LightTreeNode& n, const std::vector<Light>& lights, const LightOrder& order) {
+    glm::vec3 sum(0);
+    for (uint32_t k = n.first; k < n.first + n.count; ++k) sum += lights[order[k]].normal;
+    float len = glm::length(sum);
+    if (len < 1e-4f) {
+        n.axis = glm::vec3(0, 0, 1);
+        n.cosHalf = -1;
+    } else {
+        n.axis = sum / len;
+        n.cosHalf = 1;
+        for (uint32_t k = n.first; k < n.first + n.count; ++k)
+            n.cosHalf = std::min(n.cosHalf, glm::dot(n.axis, lights[order[k]].normal));
+    }
+    n.sinHalf = std::sqrt(std::max(0.0f, 1.0f - n.cosHalf * n.cosHalf));
+}
+
+// Inner node `ni` from its children `a` and `b`; its representative is one
+// of theirs, picked by a hash of `ni` in proportion to their intensities.
+void sumInner(LightTreeNode& n, size_t ni, const LightTreeNode& a, const LightTreeNode& b,
+              const std::vector<Light>& lights, const LightOrder& order) {
+    n.mins = glm::min(a.mins, b.mins);
+    n.maxs = glm::max(a.maxs, b.maxs);
+    n.twoSided = a.twoSided || b.twoSided;
+    n.allFast = a.allFast && b.allFast;
+    n.intensity = a.intensity + b.intensity;
+    n.intensityGray = a.intensityGray + b.intensityGray;
+    n.addGray = a.addGray + b.addGray;
+    n.maxFastRatio = std::max(a.maxFastRatio, b.maxFastRatio);
+    n.envelope = std::max(a.envelope, b.envelope);
+    n.pvsMins = glm::min(a.pvsMins, b.pvsMins);
+    n.pvsMaxs = glm::max(a.pvsMaxs, b.pvsMaxs);
+    setNormalCone(n, lights, order);
+    const float total = a.intensityGray + b.intensityGray;
+    const float pickA = total > 0 ? a.intensityGray / total : 0.5f;
+    n.rep = hashUnit(ni) < pickA ? a.rep : b.rep;
+}
+
+// Bottom-up sums: children are created after their parent, so walking the
+// nodes backwards meets both children of a node before it.
+void sumBottomUp(const std::vector<Light>& lights, const LightOrder& order, std::vector<LightTreeNode>& nodes) {
+    for (size_t ni = nodes.size(); ni-- > 0;) {
+        LightTreeNode& n = nodes[ni];
+        if (n.leaf()) sumLeaf(n, lights[order[n.first]], order[n.first]);
+        else sumInner(n, ni, nodes[n.child[0]], nodes[n.child[1]], lights, order);
+    }
+}
+
 }  // namespace
 
 LightTree::LightTree(const std::vector<Light>& lights, bool faster) {
@@ -27,129 +186,9 @@ LightTree::LightTree(const std::vector<Light>& lights, bool faster) {
     for (uint32_t i = 0; i < lights.size(); ++i)
         if (holds(lights[i], faster)) order_.push_back(i);
     if (order_.empty()) return;
-
-    // Top-down: split each range along the widest of six axes, the three
-    // of the lights' centres and the three of their normals (scaled by the
-    // range's size, so lights facing apart separate first only when that
-    // matters as much as distance).
-    struct Pending {
-        uint32_t node, first, count;
-    };
-    nodes_.reserve(order_.size() * 2 - 1);
-    nodes_.emplace_back();
-    std::vector<Pending> stack{{0, 0, uint32_t(order_.size())}};
-    while (!stack.empty()) {
-        Pending p = stack.back();
-        stack.pop_back();
-        nodes_[p.node].first = p.first;
-        nodes_[p.node].count = p.count;
-        if (p.count == 1) continue;
-        glm::vec3 pmin(std::numeric_limits<float>::max()), pmax(-std::numeric_limits<float>::max());
-        glm::vec3 nmin(2.0f), nmax(-2.0f);
-        for (uint32_t k = p.first; k < p.first + p.count; ++k) {
-            const Light& l = lights[order_[k]];
-            pmin = glm::min(pmin, l.origin);
-            pmax = glm::max(pmax, l.origin);
-            nmin = glm::min(nmin, l.normal);
-            nmax = glm::max(nmax, l.normal);
-        }
-        const glm::vec3 pext = pmax - pmin;
-        const float scale = 0.5f * glm::length(pext);
-        const glm::vec3 next = (nmax - nmin) * scale;
-        int axis = 0;
-        float best = -1;
-        for (int a = 0; a < 6; ++a) {
-            float e = a < 3 ? pext[a] : next[a - 3];
-            if (e > best) {
-                best = e;
-                axis = a;
-            }
-        }
-        auto key = [&](uint32_t li) { return axis < 3 ? lights[li].origin[axis] : lights[li].normal[axis - 3]; };
-        auto begin = order_.begin() + p.first, end = begin + p.count;
-        std::sort(begin, end, [&](uint32_t a, uint32_t b) {
-            float ka = key(a), kb = key(b);
-            return ka < kb || (ka == kb && a < b);
-        });
-        // Split where the summed intensity along the axis reaches half, so a
-        // few strong lights part from many weak ones early.
-        double all = 0;
-        for (auto it = begin; it != end; ++it) all += double(lights[*it].add) * lights[*it].area;
-        double run = 0;
-        uint32_t half = 1;
-        for (uint32_t k = 0; k + 1 < p.count; ++k) {
-            run += double(lights[*(begin + k)].add) * lights[*(begin + k)].area;
-            half = k + 1;
-            if (run >= 0.5 * all) break;
-        }
-        uint32_t left = uint32_t(nodes_.size()), right = left + 1;
-        nodes_.emplace_back();
-        nodes_.emplace_back();
-        nodes_[p.node].child[0] = left;
-        nodes_[p.node].child[1] = right;
-        stack.push_back({right, p.first + half, p.count - half});
-        stack.push_back({left, p.first, half});
-    }
+    splitTopDown(lights, order_, nodes_);
     for (uint32_t k = 0; k < order_.size(); ++k) position_[order_[k]] = k;
-
-    // Bottom-up sums: children are created after their parent.
-    for (size_t ni = nodes_.size(); ni-- > 0;) {
-        LightTreeNode& n = nodes_[ni];
-        if (n.leaf()) {
-            const Light& l = lights[order_[n.first]];
-            glm::vec3 mins = l.origin, maxs = l.origin;
-            for (const glm::vec3& v : l.winding) {
-                mins = glm::min(mins, v);
-                maxs = glm::max(maxs, v);
-            }
-            n.mins = mins;
-            n.maxs = maxs;
-            n.axis = l.normal;
-            n.cosHalf = 1;
-            n.twoSided = l.twoSided;
-            n.allFast = l.fast;
-            n.intensity = l.color * (l.add * l.area);
-            n.intensityGray = lightGray(n.intensity);
-            n.addGray = l.add * lightGray(l.color);
-            n.maxFastRatio = l.falloffTolerance > 0 ? l.add * l.area / (kPi * l.falloffTolerance)
-                                                    : std::numeric_limits<float>::max();
-            n.envelope = l.envelope;
-            n.pvsMins = l.pvsMins;
-            n.pvsMaxs = l.pvsMaxs;
-            n.rep = order_[n.first];
-            continue;
-        }
-        const LightTreeNode& a = nodes_[n.child[0]];
-        const LightTreeNode& b = nodes_[n.child[1]];
-        n.mins = glm::min(a.mins, b.mins);
-        n.maxs = glm::max(a.maxs, b.maxs);
-        n.twoSided = a.twoSided || b.twoSided;
-        n.allFast = a.allFast && b.allFast;
-        n.intensity = a.intensity + b.intensity;
-        n.intensityGray = a.intensityGray + b.intensityGray;
-        n.addGray = a.addGray + b.addGray;
-        n.maxFastRatio = std::max(a.maxFastRatio, b.maxFastRatio);
-        n.envelope = std::max(a.envelope, b.envelope);
-        n.pvsMins = glm::min(a.pvsMins, b.pvsMins);
-        n.pvsMaxs = glm::max(a.pvsMaxs, b.pvsMaxs);
-        // The cone: the mean normal and the widest light from it.
-        glm::vec3 sum(0);
-        for (uint32_t k = n.first; k < n.first + n.count; ++k) sum += lights[order_[k]].normal;
-        float len = glm::length(sum);
-        if (len < 1e-4f) {
-            n.axis = glm::vec3(0, 0, 1);
-            n.cosHalf = -1;
-        } else {
-            n.axis = sum / len;
-            n.cosHalf = 1;
-            for (uint32_t k = n.first; k < n.first + n.count; ++k)
-                n.cosHalf = std::min(n.cosHalf, glm::dot(n.axis, lights[order_[k]].normal));
-        }
-        n.sinHalf = std::sqrt(std::max(0.0f, 1.0f - n.cosHalf * n.cosHalf));
-        const float total = a.intensityGray + b.intensityGray;
-        const float pickA = total > 0 ? a.intensityGray / total : 0.5f;
-        n.rep = hashUnit(ni) < pickA ? a.rep : b.rep;
-    }
+    sumBottomUp(lights, order_, nodes_);
 }
 
 float LightTree::pointBound(const LightTreeNode& n, const glm::vec3& p, bool& exactZero) const {
