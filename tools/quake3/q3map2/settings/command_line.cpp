@@ -44,7 +44,10 @@ C appended(const char* name, const char* help, std::vector<T> GameSettings::*lis
                  },
                  [list](const CommonState& s) {
                      std::string out;
-                     for (const T& v : s.common.game.*list) out += (out.empty() ? "" : " ") + std::string(v);
+                     for (const T& v : s.common.game.*list) {
+                         if (!out.empty()) out += ' ';
+                         out += std::string(v);
+                     }
                      return out;
                  });
     c.example = "x";
