@@ -85,6 +85,13 @@ public:
                     bool cutOff = true) const;
 
 private:
+    // A sun's arrival (the receiver's cosine for a surface).
+    template <bool Surface>
+    Reach sunArrival(const Light& l, const Receiver& r, LightArrival& out) const;
+    // The intensity a point, spot or (-faster) area light gives at distance
+    // `dist` along `dir`, before shadows; false when it gives nothing.
+    template <bool Surface>
+    bool pointIntensity(const Light& l, const Receiver& r, const glm::vec3& dir, float dist, float& add) const;
     // The cut-off, colour and shadow ray every light type shares. With
     // `targetDist` given, the shadow ray runs along `dir` for that length
     // (the caller's own direction to the target), else it is found here.
@@ -191,43 +198,33 @@ inline bool LightModel::finishArea(const Light& l, const Receiver& r, const Form
 }
 
 template <bool Surface>
-inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const {
-    if (l.type == LightType::Sun) {
-        float add = l.photons;
-        if constexpr (Surface) {
-            float angle = l.attenAngle ? glm::dot(r.normal, l.normal) : 1.0f;
-            if (r.twoSided && angle < 0) angle = -angle;
-            add = l.photons * angle;
-        }
-        if (add <= 0) return Reach::None;
-        out.color = l.color * add;
-        out.add = add;
-        out.dir = l.normal;
-        out.sun = true;
-        out.cosine = 1;
-        if constexpr (Surface)
-            if (l.attenAngle) out.cosine = std::fabs(glm::dot(r.normal, l.normal));
-        out.shadow = Ray{};
-        out.shadow.origin = r.origin;
-        out.shadow.dir = l.normal;
-        out.shadow.tmin = r.inhibit;
-        out.shadow.tmax = kWorldEnvelope;
-        return Reach::Arrives;
+inline Reach LightModel::sunArrival(const Light& l, const Receiver& r, LightArrival& out) const {
+    float add = l.photons;
+    if constexpr (Surface) {
+        float angle = l.attenAngle ? glm::dot(r.normal, l.normal) : 1.0f;
+        if (r.twoSided && angle < 0) angle = -angle;
+        add = l.photons * angle;
     }
-    // An area light's form factor is taken after the rejections of
-    // areaQuery(), which are the receiver kind's own.
-    if (l.type == LightType::Area && !faster_) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
+    if (add <= 0) return Reach::None;
+    out.color = l.color * add;
+    out.add = add;
+    out.dir = l.normal;
+    out.sun = true;
+    out.cosine = 1;
+    if constexpr (Surface)
+        if (l.attenAngle) out.cosine = std::fabs(glm::dot(r.normal, l.normal));
+    out.shadow = Ray{};
+    out.shadow.origin = r.origin;
+    out.shadow.dir = l.normal;
+    out.shadow.tmin = r.inhibit;
+    out.shadow.tmax = kWorldEnvelope;
+    return Reach::Arrives;
+}
 
-    if (Surface && !r.twoSided && glm::dot(l.origin - r.origin, r.normal) < 0) return Reach::None;
-    if (!vis_.clusterSees(r.cluster, l.cluster)) return Reach::None;
-    if (!Surface && outsidePvsBounds(l, r.origin)) return Reach::None;
-    glm::vec3 toLight = l.origin - r.origin;
-    float dist = glm::length(toLight);
-    // (q3map2 keeps a point exactly at the envelope, a surface not.)
-    if ((Surface ? dist >= l.envelope : dist > l.envelope) || dist <= 0) return Reach::None;
-    glm::vec3 dir = toLight / dist;
-
-    float add = 0;
+template <bool Surface>
+inline bool LightModel::pointIntensity(const Light& l, const Receiver& r, const glm::vec3& dir, float dist,
+                                       float& add) const {
+    add = 0;
     if (l.type == LightType::Area) {
         // -faster: an area light as a point light with both cosines.
         float dd = q3Distance(l, dist);
@@ -236,8 +233,8 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
         } else {
             float d = glm::dot(r.origin, l.normal) - l.planeDist;
             if (d < 3.0f) {
-                if (behindOneSidedEmitter(l, d)) return Reach::None;
-                if (d > -3.0f && glm::dot(r.normal, l.normal) > 0.9f) return Reach::None;
+                if (behindOneSidedEmitter(l, d)) return false;
+                if (d > -3.0f && glm::dot(r.normal, l.normal) > 0.9f) return false;
             }
             float angle = glm::dot(r.normal, dir);
             if (r.twoSided && angle < 0) angle = -angle;
@@ -270,15 +267,36 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
                 add *= sourceConeFactor(l, glm::dot(-dir, l.normal));
             } else {
                 float distByNormal = glm::dot(r.origin - l.origin, l.normal);
-                if (distByNormal < 0) return Reach::None;
+                if (distByNormal < 0) return false;
                 float radiusAtDist = l.radiusByDist * distByNormal;
                 float sampleRadius = glm::length(r.origin - (l.origin + l.normal * distByNormal));
-                if (sampleRadius >= radiusAtDist) return Reach::None;
+                if (sampleRadius >= radiusAtDist) return false;
                 // The last 32 units of the cone fade out.
                 if (sampleRadius > radiusAtDist - 32.0f) add *= (radiusAtDist - sampleRadius) / 32.0f;
             }
         }
     }
+    return true;
+}
+
+template <bool Surface>
+inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival& out, FormFactorQuery& q) const {
+    if (l.type == LightType::Sun) return sunArrival<Surface>(l, r, out);
+    // An area light's form factor is taken after the rejections of
+    // areaQuery(), which are the receiver kind's own.
+    if (l.type == LightType::Area && !faster_) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
+
+    if (Surface && !r.twoSided && glm::dot(l.origin - r.origin, r.normal) < 0) return Reach::None;
+    if (!vis_.clusterSees(r.cluster, l.cluster)) return Reach::None;
+    if (!Surface && outsidePvsBounds(l, r.origin)) return Reach::None;
+    glm::vec3 toLight = l.origin - r.origin;
+    float dist = glm::length(toLight);
+    // (q3map2 keeps a point exactly at the envelope, a surface not.)
+    if ((Surface ? dist >= l.envelope : dist > l.envelope) || dist <= 0) return Reach::None;
+    glm::vec3 dir = toLight / dist;
+
+    float add = 0;
+    if (!pointIntensity<Surface>(l, r, dir, dist, add)) return Reach::None;
     if (!finish(l, r, add, dir, l.origin, out, dist)) return Reach::None;
     if constexpr (Surface)
         if (l.type == LightType::Area || l.attenAngle) out.cosine = std::fabs(glm::dot(r.normal, dir));

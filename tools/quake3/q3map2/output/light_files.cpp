@@ -46,9 +46,12 @@ std::vector<uint8_t> rawFloats(const std::vector<float>& v) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run,
-                                                                      const OutputFileSettings& opt) {
-    std::vector<std::pair<std::string, std::vector<uint8_t>>> out;
+using Files = std::vector<std::pair<std::string, std::vector<uint8_t>>>;
+
+namespace {
+
+// Per page lm_NNNN.exr (and ioquake3's lm_NNNN.hdr), then lightmaps.rgbe.
+void lightmapSidecars(const LightRun& run, const OutputFileSettings& opt, Files& out) {
     const StoredLightmaps& st = run.stored;
     const int P = st.pageSize;
     RgbeSet rgbe;
@@ -83,6 +86,10 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
         }
     }
     out.emplace_back("lightmaps.rgbe", encodeRgbeSet(rgbe));
+}
+
+// vertexlight.q3lf, and with -rnm vertexrnm.q3lf.
+void vertexSidecars(const LightRun& run, const OutputFileSettings& opt, Files& out) {
     std::vector<float> verts;
     verts.reserve(run.vertexes.light.size() * 3);
     for (const glm::vec3& v : run.vertexes.light)
@@ -107,6 +114,10 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
             }
         out.emplace_back("vertexrnm.q3lf", encodeFloatSidecar("VRNM", 9, rnm));
     }
+}
+
+// lightgrid.q3lf and the ambient cubes' lightgrid_cube.q3lf.
+void gridSidecars(const LightRun& run, Files& out) {
     std::vector<float> grid;
     grid.reserve(run.grid.size() * 10);
     for (const GridSample& g : run.grid) {
@@ -126,32 +137,44 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const Ligh
         cubes.push_back(g.valid ? 1.0f : 0.0f);
     }
     out.emplace_back("lightgrid_cube.q3lf", encodeFloatSidecar("CUBE", 19, cubes));
-    if (opt.ioq3Hdr) {
-        // ioquake3 opengl2 (r_hdr 1): raw little-endian floats on the byte
-        // scale, sized exactly as its loader demands.
-        std::vector<float> gridRaw(run.grid.size() * 6, 0.0f);
-        for (size_t i = 0; i < run.grid.size(); ++i) {
-            const GridSample& g = run.grid[i];
-            if (!g.valid) continue;
-            for (int c = 0; c < 3; ++c) {
-                gridRaw[i * 6 + size_t(c)] = g.ambient[c] * opt.gridScale * opt.gridAmbientScale;
-                gridRaw[i * 6 + 3 + size_t(c)] = g.directed[c] * opt.gridScale;
-            }
+}
+
+// ioquake3 opengl2's lightgrid.raw and vertlight.raw.
+void ioq3Sidecars(const LightRun& run, const OutputFileSettings& opt, Files& out) {
+    // ioquake3 opengl2 (r_hdr 1): raw little-endian floats on the byte
+    // scale, sized exactly as its loader demands.
+    std::vector<float> gridRaw(run.grid.size() * 6, 0.0f);
+    for (size_t i = 0; i < run.grid.size(); ++i) {
+        const GridSample& g = run.grid[i];
+        if (!g.valid) continue;
+        for (int c = 0; c < 3; ++c) {
+            gridRaw[i * 6 + size_t(c)] = g.ambient[c] * opt.gridScale * opt.gridAmbientScale;
+            gridRaw[i * 6 + 3 + size_t(c)] = g.directed[c] * opt.gridScale;
         }
-        out.emplace_back("lightgrid.raw", rawFloats(gridRaw));
-        std::vector<float> vertRaw(run.vertexes.light.size() * 3, 0.0f);
-        for (size_t si = 0; si < run.bsp.surfaces.size(); ++si) {
-            const BspSurface& s = run.bsp.surfaces[si];
-            const SurfaceSettings* ss = si < run.settings.size() ? &run.settings[si] : nullptr;
-            const float scale = (ss && ss->shader ? ss->shader->vertexScale : 1.0f) * opt.vertexScale;
-            for (int k = 0; k < s.numVerts; ++k) {
-                const size_t v = size_t(s.firstVert + k);
-                if (v >= run.vertexes.light.size()) continue;
-                for (int c = 0; c < 3; ++c) vertRaw[v * 3 + size_t(c)] = run.vertexes.light[v][c] * scale;
-            }
-        }
-        out.emplace_back("vertlight.raw", rawFloats(vertRaw));
     }
+    out.emplace_back("lightgrid.raw", rawFloats(gridRaw));
+    std::vector<float> vertRaw(run.vertexes.light.size() * 3, 0.0f);
+    for (size_t si = 0; si < run.bsp.surfaces.size(); ++si) {
+        const BspSurface& s = run.bsp.surfaces[si];
+        const SurfaceSettings* ss = si < run.settings.size() ? &run.settings[si] : nullptr;
+        const float scale = (ss && ss->shader ? ss->shader->vertexScale : 1.0f) * opt.vertexScale;
+        for (int k = 0; k < s.numVerts; ++k) {
+            const size_t v = size_t(s.firstVert + k);
+            if (v >= run.vertexes.light.size()) continue;
+            for (int c = 0; c < 3; ++c) vertRaw[v * 3 + size_t(c)] = run.vertexes.light[v][c] * scale;
+        }
+    }
+    out.emplace_back("vertlight.raw", rawFloats(vertRaw));
+}
+
+}  // namespace
+
+Files hdrSidecars(const LightRun& run, const OutputFileSettings& opt) {
+    Files out;
+    lightmapSidecars(run, opt, out);
+    vertexSidecars(run, opt, out);
+    gridSidecars(run, out);
+    if (opt.ioq3Hdr) ioq3Sidecars(run, opt, out);
     return out;
 }
 

@@ -59,124 +59,132 @@ glm::vec3 shaderReflectivity(const ShaderInfo& si, ImageCache& images, const Pat
     return glm::clamp(c, glm::vec3(0), glm::vec3(0.99f));
 }
 
-PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
-                      const std::vector<LuxelStore>& stores, const VertexStore& vertexes, const TraceGeometry& geometry,
-                      const PatchSettings& ps) {
-    const Bsp& b = in.bsp;
-    PatchSet set;
-    std::unordered_map<const ShaderInfo*, glm::vec3> rho;
-    auto reflect = [&](const ShaderInfo* si) {
-        if (!si) return glm::vec3(0.5f * ps.reflectivityScale);
-        auto it = rho.find(si);
-        if (it != rho.end()) return it->second;
-        glm::vec3 r = shaderReflectivity(*si, *in.images, ps);
-        rho.emplace(si, r);
+namespace {
+
+// Each shader's reflectivity, found once.
+class Reflectivities {
+public:
+    Reflectivities(ImageCache& images, const PatchSettings& ps) : images_(images), ps_(ps) {}
+    glm::vec3 of(const ShaderInfo* si) {
+        if (!si) return glm::vec3(0.5f * ps_.reflectivityScale);
+        auto it = rho_.find(si);
+        if (it != rho_.end()) return it->second;
+        glm::vec3 r = shaderReflectivity(*si, images_, ps_);
+        rho_.emplace(si, r);
         return r;
+    }
+
+private:
+    ImageCache& images_;
+    const PatchSettings& ps_;
+    std::unordered_map<const ShaderInfo*, glm::vec3> rho_;
+};
+
+// A planar lightmap's plane, normal and distance (zero for patch-mapped ones).
+glm::vec4 rawPlaneOf(const Bsp& b, const std::vector<SurfaceSettings>& settings, const RawLightmap& raw) {
+    if (raw.patch || raw.surfaces.empty()) return glm::vec4(0);
+    const SurfaceSettings& ss = settings[raw.surfaces.front()];
+    const float d = glm::dot(ss.planeNormal, gv(b.drawVerts[size_t(b.surfaces[raw.surfaces.front()].firstVert)].xyz));
+    return glm::vec4(ss.planeNormal, d);
+}
+
+// The quad of cell (cx, cy) of n x n luxels on a planar lightmap's plane,
+// wound to face the patch's normal.
+void cellQuad(const RawLightmap& raw, const glm::vec4& plane, int n, int cx, int cy, Patch& p) {
+    const glm::vec3 planeN(plane);
+    const float planeD = plane.w;
+    auto onPlane = [&](float lx, float ly) {
+        glm::vec3 w(0);
+        w[raw.sAxis] = float((double(lx) + raw.baseS) * raw.sampleSize);
+        w[raw.tAxis] = float((double(ly) + raw.baseT) * raw.sampleSize);
+        w[raw.axis] = (planeD - planeN[raw.sAxis] * w[raw.sAxis] - planeN[raw.tAxis] * w[raw.tAxis]) / planeN[raw.axis];
+        return w;
     };
-    // Lightmapped surfaces: cells of their raw lightmaps.
-    set.raws.resize(layout.raws.size());
-    for (size_t r = 0; r < layout.raws.size(); ++r) {
-        const RawLightmap& raw = layout.raws[r];
-        const LuxelStore& st = stores[r];
-        int n = std::max(1, raw.shader && raw.shader->bouncePatchSize ? *raw.shader->bouncePatchSize : ps.patchSize);
-        PatchSet::RawCells& cells = set.raws[r];
-        cells.size = n;
-        cells.cellsX = (raw.width + n - 1) / n;
-        cells.cellsY = (raw.height + n - 1) / n;
-        cells.patchOfCell.assign(size_t(cells.cellsX) * size_t(cells.cellsY), -1);
-        if (raw.collisionOnly || (raw.shader && raw.shader->has(ParmSky))) continue;
-        const glm::vec3 reflectivity = reflect(raw.shader);
-        if (!raw.patch && !raw.surfaces.empty()) {
-            const SurfaceSettings& ss = settings[raw.surfaces.front()];
-            float d = glm::dot(ss.planeNormal, gv(b.drawVerts[size_t(b.surfaces[raw.surfaces.front()].firstVert)].xyz));
-            set.rawPlane.resize(layout.raws.size(), glm::vec4(0));
-            set.rawPlane[r] = glm::vec4(ss.planeNormal, d);
-            set.rawsOnPlane[planeKey(ss.planeNormal, d)].push_back(uint32_t(r));
-        }
-        std::vector<Patch> cellPatch(cells.patchOfCell.size());
-        for (size_t i = 0; i < raw.luxelCount(); ++i) {
-            const SurfaceSample& s = raw.samples[i];
-            if (raw.luxelTri[i] < 0 || s.cluster < 0) continue;
-            int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
-            Patch& p = cellPatch[size_t(y / n) * size_t(cells.cellsX) + size_t(x / n)];
-            float a = luxelArea(raw, i);
-            p.area += a;
-            p.origin += (s.origin - s.normal * raw.sampleOffset) * a;
-            p.normal += s.normal * a;
-            p.direct += st.direct[i] * a;
-        }
-        // The plane of a planar lightmap, for its cells' quads.
-        glm::vec3 planeN(0);
-        float planeD = 0;
-        if (!raw.patch && !raw.surfaces.empty()) {
-            const SurfaceSettings& ss = settings[raw.surfaces.front()];
-            const BspSurface& s0 = b.surfaces[raw.surfaces.front()];
-            planeN = ss.planeNormal;
-            planeD = glm::dot(planeN, gv(b.drawVerts[size_t(s0.firstVert)].xyz));
-        }
-        auto onPlane = [&](float lx, float ly) {
-            glm::vec3 w(0);
-            w[raw.sAxis] = float((double(lx) + raw.baseS) * raw.sampleSize);
-            w[raw.tAxis] = float((double(ly) + raw.baseT) * raw.sampleSize);
-            w[raw.axis] =
-                (planeD - planeN[raw.sAxis] * w[raw.sAxis] - planeN[raw.tAxis] * w[raw.tAxis]) / planeN[raw.axis];
-            return w;
-        };
-        for (size_t c = 0; c < cellPatch.size(); ++c) {
-            Patch& p = cellPatch[c];
-            if (p.area <= 0 || glm::length(p.normal) <= 0) continue;
-            p.origin /= p.area;
-            p.direct /= p.area;
-            p.normal = glm::normalize(p.normal);
-            p.size = std::sqrt(p.area);
-            p.reflectivity = reflectivity;
-            if (!raw.patch && std::fabs(planeN[raw.axis]) > 0.2f) {
-                int cx = int(c % size_t(cells.cellsX)), cy = int(c / size_t(cells.cellsX));
-                float x0 = float(cx * n) - 0.5f, x1 = float(std::min(raw.width, (cx + 1) * n)) - 0.5f;
-                float y0 = float(cy * n) - 0.5f, y1 = float(std::min(raw.height, (cy + 1) * n)) - 0.5f;
-                p.corners[0] = onPlane(x0, y0);
-                p.corners[1] = onPlane(x1, y0);
-                p.corners[2] = onPlane(x1, y1);
-                p.corners[3] = onPlane(x0, y1);
-                if (glm::dot(glm::cross(p.corners[1] - p.corners[0], p.corners[2] - p.corners[0]), p.normal) < 0)
-                    std::swap(p.corners[1], p.corners[3]);
-                p.hasQuad = true;
-            }
-            cells.patchOfCell[c] = int32_t(set.patches.size());
-            set.patches.push_back(p);
-        }
+    const float x0 = float(cx * n) - 0.5f, x1 = float(std::min(raw.width, (cx + 1) * n)) - 0.5f;
+    const float y0 = float(cy * n) - 0.5f, y1 = float(std::min(raw.height, (cy + 1) * n)) - 0.5f;
+    p.corners[0] = onPlane(x0, y0);
+    p.corners[1] = onPlane(x1, y0);
+    p.corners[2] = onPlane(x1, y1);
+    p.corners[3] = onPlane(x0, y1);
+    if (glm::dot(glm::cross(p.corners[1] - p.corners[0], p.corners[2] - p.corners[0]), p.normal) < 0)
+        std::swap(p.corners[1], p.corners[3]);
+    p.hasQuad = true;
+}
+
+// Raw lightmap r's patches: its mapped luxels summed into cells of n x n,
+// each cell with light one patch.
+void rawPatches(const Bsp& b, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                const LuxelStore& st, size_t r, const PatchSettings& ps, Reflectivities& reflect, PatchSet& set) {
+    const RawLightmap& raw = layout.raws[r];
+    const int n = std::max(1, raw.shader && raw.shader->bouncePatchSize ? *raw.shader->bouncePatchSize : ps.patchSize);
+    PatchSet::RawCells& cells = set.raws[r];
+    cells.size = n;
+    cells.cellsX = (raw.width + n - 1) / n;
+    cells.cellsY = (raw.height + n - 1) / n;
+    cells.patchOfCell.assign(size_t(cells.cellsX) * size_t(cells.cellsY), -1);
+    if (raw.collisionOnly || (raw.shader && raw.shader->has(ParmSky))) return;
+    const glm::vec3 reflectivity = reflect.of(raw.shader);
+    const glm::vec4 plane = rawPlaneOf(b, settings, raw);
+    if (!raw.patch && !raw.surfaces.empty()) {
+        set.rawPlane.resize(layout.raws.size(), glm::vec4(0));
+        set.rawPlane[r] = plane;
+        set.rawsOnPlane[planeKey(glm::vec3(plane), plane.w)].push_back(uint32_t(r));
     }
-    // Vertex-lit surfaces: a patch per triangle.
-    set.firstTrianglePatch.assign(b.surfaces.size(), -1);
-    for (size_t si = 0; si < b.surfaces.size(); ++si) {
-        const BspSurface& s = b.surfaces[si];
-        const SurfaceSettings& ss = settings[si];
-        if (ss.lighting != SurfaceLighting::Vertex || s.numIndexes < 3) continue;
-        if (ss.shader && (ss.shader->has(ParmSky) || ss.shader->has(ParmNoDraw))) continue;
-        const glm::vec3 reflectivity = reflect(ss.shader);
-        set.firstTrianglePatch[si] = int32_t(set.patches.size());
-        forEachIndexedTriangle(b, s, [&](const SurfaceTriangle& t) {
-            Patch p;
-            glm::vec3 v[3], d(0);
-            for (int c = 0; c < 3; ++c) {
-                size_t vi = size_t(s.firstVert + t.index[c]);
-                v[c] = gv(b.drawVerts[vi].xyz);
-                d += vertexes.direct.empty() ? glm::vec3(0) : vertexes.direct[vi];
-            }
-            glm::vec3 cr = glm::cross(v[1] - v[0], v[2] - v[0]);
-            p.area = 0.5f * glm::length(cr);
-            p.origin = (v[0] + v[1] + v[2]) / 3.0f;
-            glm::vec3 vn = gv(t.v[0]->normal);
-            p.normal = p.area > 0 ? glm::normalize(cr) : vn;
-            if (glm::dot(p.normal, vn) < 0) p.normal = -p.normal;
-            p.size = std::sqrt(p.area);
-            p.direct = d / 3.0f;
-            p.reflectivity = p.area > 0 ? reflectivity : glm::vec3(0);
-            set.patches.push_back(p);
-        });
+    std::vector<Patch> cellPatch(cells.patchOfCell.size());
+    for (size_t i = 0; i < raw.luxelCount(); ++i) {
+        const SurfaceSample& s = raw.samples[i];
+        if (raw.luxelTri[i] < 0 || s.cluster < 0) continue;
+        int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+        Patch& p = cellPatch[size_t(y / n) * size_t(cells.cellsX) + size_t(x / n)];
+        float a = luxelArea(raw, i);
+        p.area += a;
+        p.origin += (s.origin - s.normal * raw.sampleOffset) * a;
+        p.normal += s.normal * a;
+        p.direct += st.direct[i] * a;
     }
-    // Trace triangles of patches and of vertex-lit surfaces: the patch
-    // nearest their centre among their surface's.
+    for (size_t c = 0; c < cellPatch.size(); ++c) {
+        Patch& p = cellPatch[c];
+        if (p.area <= 0 || glm::length(p.normal) <= 0) continue;
+        p.origin /= p.area;
+        p.direct /= p.area;
+        p.normal = glm::normalize(p.normal);
+        p.size = std::sqrt(p.area);
+        p.reflectivity = reflectivity;
+        if (!raw.patch && std::fabs(plane[raw.axis]) > 0.2f)
+            cellQuad(raw, plane, n, int(c % size_t(cells.cellsX)), int(c / size_t(cells.cellsX)), p);
+        cells.patchOfCell[c] = int32_t(set.patches.size());
+        set.patches.push_back(p);
+    }
+}
+
+// A vertex-lit surface's patches: one per triangle, with the mean of its
+// corners' direct light.
+void trianglePatches(const Bsp& b, const BspSurface& s, const VertexStore& vertexes, const glm::vec3& reflectivity,
+                     PatchSet& set) {
+    forEachIndexedTriangle(b, s, [&](const SurfaceTriangle& t) {
+        Patch p;
+        glm::vec3 v[3], d(0);
+        for (int c = 0; c < 3; ++c) {
+            size_t vi = size_t(s.firstVert + t.index[c]);
+            v[c] = gv(b.drawVerts[vi].xyz);
+            d += vertexes.direct.empty() ? glm::vec3(0) : vertexes.direct[vi];
+        }
+        glm::vec3 cr = glm::cross(v[1] - v[0], v[2] - v[0]);
+        p.area = 0.5f * glm::length(cr);
+        p.origin = (v[0] + v[1] + v[2]) / 3.0f;
+        glm::vec3 vn = gv(t.v[0]->normal);
+        p.normal = p.area > 0 ? glm::normalize(cr) : vn;
+        if (glm::dot(p.normal, vn) < 0) p.normal = -p.normal;
+        p.size = std::sqrt(p.area);
+        p.direct = d / 3.0f;
+        p.reflectivity = p.area > 0 ? reflectivity : glm::vec3(0);
+        set.patches.push_back(p);
+    });
+}
+
+// Trace triangles of patches and of vertex-lit surfaces: the patch nearest
+// their centre among their surface's.
+void traceTrianglePatches(const Bsp& b, const LightmapLayout& layout, const TraceGeometry& geometry, PatchSet& set) {
     set.trianglePatch.assign(geometry.triangles.size(), -1);
     for (size_t t = 0; t < geometry.triangles.size(); ++t) {
         const TraceTriangle& tri = geometry.triangles[t];
@@ -198,6 +206,29 @@ PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>&
         }
         set.trianglePatch[t] = best;
     }
+}
+
+}  // namespace
+
+PatchSet buildPatches(const LightInputs& in, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
+                      const std::vector<LuxelStore>& stores, const VertexStore& vertexes, const TraceGeometry& geometry,
+                      const PatchSettings& ps) {
+    const Bsp& b = in.bsp;
+    PatchSet set;
+    Reflectivities reflect(*in.images, ps);
+    set.raws.resize(layout.raws.size());
+    for (size_t r = 0; r < layout.raws.size(); ++r) rawPatches(b, settings, layout, stores[r], r, ps, reflect, set);
+    set.firstTrianglePatch.assign(b.surfaces.size(), -1);
+    for (size_t si = 0; si < b.surfaces.size(); ++si) {
+        const BspSurface& s = b.surfaces[si];
+        const SurfaceSettings& ss = settings[si];
+        if (ss.lighting != SurfaceLighting::Vertex || s.numIndexes < 3) continue;
+        if (ss.shader && (ss.shader->has(ParmSky) || ss.shader->has(ParmNoDraw))) continue;
+        const glm::vec3 reflectivity = reflect.of(ss.shader);
+        set.firstTrianglePatch[si] = int32_t(set.patches.size());
+        trianglePatches(b, s, vertexes, reflectivity, set);
+    }
+    traceTrianglePatches(b, layout, geometry, set);
     return set;
 }
 

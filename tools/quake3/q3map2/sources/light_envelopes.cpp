@@ -8,6 +8,78 @@
 
 namespace q3 {
 
+namespace {
+
+// The light's cluster, nudging it out of solid as q3map2 does: all 64
+// offsets of 0, 0, 2 and -2 units per axis (x slowest) are tried in turn,
+// each from the origin as the last open one left it, and the light keeps
+// the last one's cluster, in solid or not.
+int lightCluster(Light& l, const BspTree& tree) {
+    float p[3] = {l.origin.x, l.origin.y, l.origin.z};
+    int cluster = tree.clusterForPoint(p, 0.125f);
+    if (cluster >= 0) return cluster;
+    static const int steps[4] = {0, 0, 1, -1};
+    for (int x = 0; x < 4; ++x)
+        for (int y = 0; y < 4; ++y)
+            for (int z = 0; z < 4; ++z) {
+                glm::vec3 o = l.origin + glm::vec3(float(steps[x]), float(steps[y]), float(steps[z])) * 2.0f;
+                float q[3] = {o.x, o.y, o.z};
+                cluster = tree.clusterForPoint(q, 0.125f);
+                if (cluster >= 0) l.origin = o;
+            }
+    return cluster;
+}
+
+// How far the light's falloff keeps it above its tolerance (a -fast
+// light), or the world for one that never culls: an area light's form
+// factor straight in front of it, Source's 1 / (c + l d + q d^2), q3map2's
+// linear and inverse square.
+float falloffEnvelope(const Light& l) {
+    if (l.type == LightType::Area && !l.winding.empty()) {
+        if (!l.fast) return kWorldEnvelope;
+        const glm::vec3 dir = -l.normal;
+        for (float radius = 100.0f; radius < kWorldEnvelope; radius += 10.0f) {
+            glm::vec3 o = l.origin + l.normal * radius;
+            if (std::fabs(pointToPolygonFormFactor(o, dir, l.winding)) * l.add <= l.falloffTolerance) return radius;
+        }
+        return kWorldEnvelope;
+    }
+    if (l.sourceFalloff) {
+        // Where photons / (c + l d + q d^2) falls to the tolerance.
+        if (!l.fast) return kWorldEnvelope;
+        double a = l.quadraticAttn, b = l.linearAttn, c = l.constantAttn - l.photons / l.falloffTolerance;
+        double r = -1;
+        if (a > 0) r = (-b + std::sqrt(std::max(0.0, b * b - 4 * a * c))) / (2 * a);
+        else if (b > 0) r = -c / b;
+        return r > 0 ? float(r) : kWorldEnvelope;
+    }
+    const float intensity = l.photons;
+    if (!l.attenDistance) return kWorldEnvelope;
+    if (l.fast)
+        return l.attenLinear ? (intensity * kLinearScale - l.falloffTolerance) / l.fade
+                             : std::sqrt(intensity / l.falloffTolerance) + 0;
+    return l.attenLinear ? (intensity * kLinearScale) / l.fade : kWorldEnvelope;
+}
+
+// The bounds of every leaf the light's cluster sees, with the light; and
+// the radius they allow, reflected about the light.
+float pvsBounds(Light& l, const Bsp& bsp, const BspTree& tree) {
+    glm::vec3 mins(1e30f), maxs(-1e30f);
+    for (const BspLeaf& leaf : bsp.leafs) {
+        if (leaf.cluster < 0 || !tree.clusterVisible(l.cluster, leaf.cluster)) continue;
+        mins = glm::min(mins, glm::vec3(float(leaf.mins[0]), float(leaf.mins[1]), float(leaf.mins[2])));
+        maxs = glm::max(maxs, glm::vec3(float(leaf.maxs[0]), float(leaf.maxs[1]), float(leaf.maxs[2])));
+    }
+    mins = glm::min(mins, l.origin);
+    maxs = glm::max(maxs, l.origin);
+    l.pvsMins = mins;
+    l.pvsMaxs = maxs;
+    const glm::vec3 rmaxs = glm::max(maxs, l.origin * 2.0f - mins);
+    return glm::length(rmaxs - l.origin);
+}
+
+}  // namespace
+
 void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& tree, bool fastFlag, bool noFastPoint,
                     LightCounts* counts) {
     std::vector<Light> kept;
@@ -20,80 +92,15 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
             kept.push_back(std::move(l));
             continue;
         }
-        float p[3] = {l.origin.x, l.origin.y, l.origin.z};
-        l.cluster = tree.clusterForPoint(p, 0.125f);
-        if (l.cluster < 0) {
-            // q3map2's nudge out of solid: all 64 offsets of 0, 0, 2 and -2
-            // units per axis (x slowest) are tried in turn, each from the
-            // origin as the last open one left it, and the light keeps the
-            // last one's cluster, in solid or not.
-            static const int steps[4] = {0, 0, 1, -1};
-            for (int x = 0; x < 4; ++x)
-                for (int y = 0; y < 4; ++y)
-                    for (int z = 0; z < 4; ++z) {
-                        glm::vec3 o = l.origin + glm::vec3(float(steps[x]), float(steps[y]), float(steps[z])) * 2.0f;
-                        float q[3] = {o.x, o.y, o.z};
-                        l.cluster = tree.clusterForPoint(q, 0.125f);
-                        if (l.cluster >= 0) l.origin = o;
-                    }
-        }
+        l.cluster = lightCluster(l, tree);
         if (l.cluster < 0) {
             ++culled;
             continue;
         }
         l.fast = fastFlag || (!noFastPoint && l.type != LightType::Area);
-        l.envelope = 0;
-        float radius = 0;
-        if (l.type == LightType::Area && !l.winding.empty()) {
-            l.envelope = kWorldEnvelope;
-            if (l.fast) {
-                glm::vec3 dir = -l.normal;
-                for (radius = 100.0f; radius < kWorldEnvelope; radius += 10.0f) {
-                    glm::vec3 o = l.origin + l.normal * radius;
-                    if (std::fabs(pointToPolygonFormFactor(o, dir, l.winding)) * l.add <= l.falloffTolerance) {
-                        l.envelope = radius;
-                        break;
-                    }
-                }
-            }
-        }
-        if (l.envelope <= 0 && l.sourceFalloff) {
-            // Where photons / (c + l d + q d^2) falls to the tolerance.
-            l.envelope = kWorldEnvelope;
-            if (l.fast) {
-                double a = l.quadraticAttn, b = l.linearAttn, c = l.constantAttn - l.photons / l.falloffTolerance;
-                double r = -1;
-                if (a > 0) r = (-b + std::sqrt(std::max(0.0, b * b - 4 * a * c))) / (2 * a);
-                else if (b > 0) r = -c / b;
-                if (r > 0) l.envelope = float(r);
-            }
-        }
-        if (l.envelope <= 0) {
-            float intensity = l.photons;
-            if (!l.attenDistance) l.envelope = kWorldEnvelope;
-            else if (l.fast) {
-                l.envelope = l.attenLinear ? (intensity * kLinearScale - l.falloffTolerance) / l.fade
-                                           : std::sqrt(intensity / l.falloffTolerance) + 0;
-            } else {
-                l.envelope = l.attenLinear ? (intensity * kLinearScale) / l.fade : kWorldEnvelope;
-            }
-        }
+        l.envelope = falloffEnvelope(l);
         if (l.fadeEnd > 0) l.envelope = std::min(l.envelope, l.fadeEnd);
-        // The bounds of every leaf the light's cluster sees; reflected about
-        // the light, they bound how far it can reach.
-        glm::vec3 mins(1e30f), maxs(-1e30f);
-        for (const BspLeaf& leaf : bsp.leafs) {
-            if (leaf.cluster < 0 || !tree.clusterVisible(l.cluster, leaf.cluster)) continue;
-            mins = glm::min(mins, glm::vec3(float(leaf.mins[0]), float(leaf.mins[1]), float(leaf.mins[2])));
-            maxs = glm::max(maxs, glm::vec3(float(leaf.maxs[0]), float(leaf.maxs[1]), float(leaf.maxs[2])));
-        }
-        mins = glm::min(mins, l.origin);
-        maxs = glm::max(maxs, l.origin);
-        l.pvsMins = mins;
-        l.pvsMaxs = maxs;
-        glm::vec3 rmaxs = glm::max(maxs, l.origin * 2.0f - mins);
-        float pvsRadius = glm::length(rmaxs - l.origin);
-        l.envelope = std::min(l.envelope, pvsRadius);
+        l.envelope = std::min(l.envelope, pvsBounds(l, bsp, tree));
         if (l.envelope <= 0) {
             ++culled;
             continue;

@@ -139,6 +139,69 @@ glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images) {
     return glm::vec3(1);
 }
 
+namespace {
+
+// A shader's suns (unless `noShaderSun`) and sky domes, once per shader.
+void shaderSkies(const ShaderInfo& si, int shaderNum, const SourceSettings& opt, bool noShaderSun, ImageCache& images,
+                 std::vector<Light>& out) {
+    std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(shaderNum)));
+    if (!noShaderSun)
+        for (const SunParams& sun : si.suns) {
+            const int samples = std::max(1, sun.samples);
+            appendSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees),
+                       normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
+                       sun.intensity * opt.scale / float(samples) * opt.skyScale, sun.devianceDegrees * kPi / 180.0f,
+                       samples, rng);
+        }
+    const glm::vec3 skyColor = shaderLightColor(si, images);
+    for (const SkyLightParams& sky : si.skyLights)
+        appendSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
+}
+
+// Sprites (flames, coronas) light like a point light at their centre.
+Light spriteLight(const Bsp& b, const BspSurface& s, const ShaderInfo& si, const SourceSettings& opt,
+                  ImageCache& images) {
+    glm::vec3 mins(1e30f), maxs(-1e30f);
+    for (int k = 0; k < s.numVerts; ++k) {
+        glm::vec3 p = vec(b.drawVerts[size_t(s.firstVert + k)].xyz);
+        mins = glm::min(mins, p);
+        maxs = glm::max(maxs, p);
+    }
+    Light l;
+    l.type = LightType::Point;
+    l.origin = (mins + maxs) * 0.5f;
+    l.photons = si.surfaceLight * kPointScale * opt.pointScale * opt.scale;
+    l.color = shaderLightColor(si, images);
+    l.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
+    return l;
+}
+
+// A surface's area lights: each of its triangles, subdivided (an emitting
+// patch from a mesh of at most 16 units of error).
+void surfaceAreaLights(const Bsp& b, size_t i, const ShaderInfo& si, const SourceSettings& opt, ImageCache& images,
+                       std::vector<Light>& out) {
+    const BspSurface& s = b.surfaces[i];
+    AreaSource src{&si,
+                   shaderLightColor(si, images),
+                   si.surfaceLight,
+                   si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
+                   si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,
+                   int32_t(i),
+                   si.has(ParmFog) || si.twoSided};
+    const float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;
+    forEachTriangle(
+        b, s, [&] { return tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f); },
+        [&](const SurfaceTriangle& t) {
+            Polygon w = {vec(t.v[0]->xyz), vec(t.v[1]->xyz), vec(t.v[2]->xyz)};
+            glm::vec3 n = vec(t.v[0]->normal) + vec(t.v[1]->normal) + vec(t.v[2]->normal);
+            float l = glm::length(n);
+            if (l < 1e-6f) return;
+            emitArea(out, src, w, n / l, opt, subdivide, 0);
+        });
+}
+
+}  // namespace
+
 std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettings& opt, bool noShaderSun, Log& log) {
     std::vector<Light> out;
     const Bsp& b = in.bsp;
@@ -153,59 +216,17 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettin
         const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
         if (!sunDone[size_t(s.shaderNum)] && (!si.suns.empty() || !si.skyLights.empty())) {
             sunDone[size_t(s.shaderNum)] = true;
-            std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(s.shaderNum)));
-            if (!noShaderSun)
-                for (const SunParams& sun : si.suns) {
-                    const int samples = std::max(1, sun.samples);
-                    appendSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees),
-                               normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
-                               sun.intensity * opt.scale / float(samples) * opt.skyScale,
-                               sun.devianceDegrees * kPi / 180.0f, samples, rng);
-                }
-            glm::vec3 skyColor = shaderLightColor(si, *in.images);
-            for (const SkyLightParams& sky : si.skyLights)
-                appendSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
+            shaderSkies(si, s.shaderNum, opt, noShaderSun, *in.images, out);
         }
         if (si.surfaceLight <= 0) continue;
         if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
         if (si.autosprite) {
-            // Sprites (flames, coronas) light like a point light at their centre.
-            glm::vec3 mins(1e30f), maxs(-1e30f);
-            for (int k = 0; k < s.numVerts; ++k) {
-                glm::vec3 p = vec(b.drawVerts[size_t(s.firstVert + k)].xyz);
-                mins = glm::min(mins, p);
-                maxs = glm::max(maxs, p);
-            }
-            Light l;
-            l.type = LightType::Point;
-            l.origin = (mins + maxs) * 0.5f;
-            l.photons = si.surfaceLight * kPointScale * opt.pointScale * opt.scale;
-            l.color = shaderLightColor(si, *in.images);
-            l.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
-            out.push_back(l);
+            out.push_back(spriteLight(b, s, si, opt, *in.images));
             continue;
         }
         ++areaSurfaces;
-        AreaSource src{&si,
-                       shaderLightColor(si, *in.images),
-                       si.surfaceLight,
-                       si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
-                       si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,
-                       int32_t(i),
-                       si.has(ParmFog) || si.twoSided};
-        float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;
-        auto emitTriangle = [&](const BspDrawVert& a, const BspDrawVert& c, const BspDrawVert& d) {
-            Polygon w = {vec(a.xyz), vec(c.xyz), vec(d.xyz)};
-            glm::vec3 n = vec(a.normal) + vec(c.normal) + vec(d.normal);
-            float l = glm::length(n);
-            if (l < 1e-6f) return;
-            emitArea(out, src, w, n / l, opt, subdivide, 0);
-        };
         const size_t before = out.size();
-        // An emitting patch in pieces of at most 16 units of error.
-        forEachTriangle(
-            b, s, [&] { return tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f); },
-            [&](const SurfaceTriangle& t) { emitTriangle(*t.v[0], *t.v[1], *t.v[2]); });
+        surfaceAreaLights(b, i, si, opt, *in.images, out);
         if (s.surfaceType == SurfacePatch) fromPatches += out.size() - before;
         Emitted& e = byShader[s.shaderNum];
         ++e.surfaces;

@@ -134,89 +134,86 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
     return true;
 }
 
-void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
-    size_t n = raw.luxelCount();
-    raw.samples.assign(n, SurfaceSample{});
-    raw.luxelTri.assign(n, -1);
-    std::vector<float> best(raw.patch ? 0 : n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
-    if (!raw.patch) {
-        std::vector<uint8_t> inside(n, 0);
-        for (size_t ti = 0; ti < raw.tris.size(); ++ti) {
-            const LightmapTriangle& t = raw.tris[ti];
-            float minx = std::min({t.p[0].x, t.p[1].x, t.p[2].x}), maxx = std::max({t.p[0].x, t.p[1].x, t.p[2].x});
-            float miny = std::min({t.p[0].y, t.p[1].y, t.p[2].y}), maxy = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
-            int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(raw.width - 1, int(std::ceil(maxx)) + 1);
-            int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(raw.height - 1, int(std::ceil(maxy)) + 1);
-            for (int y = y0; y <= y1; ++y)
-                for (int x = x0; x <= x1; ++x) {
-                    float l0, l1, l2, outside;
-                    if (!barycentric(t, {float(x), float(y)}, l0, l1, l2, outside)) continue;
-                    size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-                    bool in = outside <= 1e-4f;
-                    if (inside[i] && !in) continue;
-                    if ((in && !inside[i]) || outside < best[i]) {
-                        best[i] = outside;
-                        inside[i] = in;
-                        raw.luxelTri[i] = int32_t(ti);
-                    }
-                }
-        }
-        if (raw.planeless) {
-            // q3map2 places a plane-less surface's luxel with a triangle
-            // corner in it from the first such triangle (in index order),
-            // and takes the corners' normals together for its normal.
-            std::vector<uint8_t> claimed(n, 0);
-            raw.cornerNormals.assign(n, glm::vec3(0));
-            for (size_t ti = 0; ti < raw.tris.size(); ++ti)
-                for (int k = 0; k < 3; ++k) {
-                    const glm::vec2& c = raw.tris[ti].p[k];
-                    const int x = int(std::floor(c.x + 0.5f)), y = int(std::floor(c.y + 0.5f));
-                    if (x < 0 || y < 0 || x >= raw.width || y >= raw.height) continue;
-                    const size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-                    raw.cornerNormals[i] += raw.tris[ti].n[k];
-                    if (claimed[i]) continue;
-                    claimed[i] = 1;
+namespace {
+
+// Each luxel's triangle: the one it lies in, else the nearest within a
+// luxel (`best`: how far outside it lies).
+void assignTriangles(RawLightmap& raw, std::vector<float>& best) {
+    const size_t n = raw.luxelCount();
+    std::vector<uint8_t> inside(n, 0);
+    for (size_t ti = 0; ti < raw.tris.size(); ++ti) {
+        const LightmapTriangle& t = raw.tris[ti];
+        float minx = std::min({t.p[0].x, t.p[1].x, t.p[2].x}), maxx = std::max({t.p[0].x, t.p[1].x, t.p[2].x});
+        float miny = std::min({t.p[0].y, t.p[1].y, t.p[2].y}), maxy = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
+        int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(raw.width - 1, int(std::ceil(maxx)) + 1);
+        int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(raw.height - 1, int(std::ceil(maxy)) + 1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                float l0, l1, l2, outside;
+                if (!barycentric(t, {float(x), float(y)}, l0, l1, l2, outside)) continue;
+                size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+                bool in = outside <= 1e-4f;
+                if (inside[i] && !in) continue;
+                if ((in && !inside[i]) || outside < best[i]) {
+                    best[i] = outside;
+                    inside[i] = in;
                     raw.luxelTri[i] = int32_t(ti);
-                    best[i] = 0;
                 }
-        }
+            }
     }
+}
+
+// q3map2 places a plane-less surface's luxel with a triangle corner in it
+// from the first such triangle (in index order), and takes the corners'
+// normals together for its normal.
+void claimCornerLuxels(RawLightmap& raw, std::vector<float>& best) {
+    const size_t n = raw.luxelCount();
+    std::vector<uint8_t> claimed(n, 0);
+    raw.cornerNormals.assign(n, glm::vec3(0));
+    for (size_t ti = 0; ti < raw.tris.size(); ++ti)
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec2& c = raw.tris[ti].p[k];
+            const int x = int(std::floor(c.x + 0.5f)), y = int(std::floor(c.y + 0.5f));
+            if (x < 0 || y < 0 || x >= raw.width || y >= raw.height) continue;
+            const size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+            raw.cornerNormals[i] += raw.tris[ti].n[k];
+            if (claimed[i]) continue;
+            claimed[i] = 1;
+            raw.luxelTri[i] = int32_t(ti);
+            best[i] = 0;
+        }
+}
+
+// Luxels the surface touches (centre within half a luxel) are mapped
+// whatever their sample; the ring beyond them only next to a touched luxel
+// whose sample is out of solid, as q3map2 fills it from such neighbours. A
+// sliver in solid (a pad's side sunk into the floor) so gets no light from
+// a sample placed off its face.
+void dropUnfedRing(RawLightmap& raw, const std::vector<float>& best) {
+    constexpr float kTouched = 0.5f + 1e-3f;
+    std::vector<size_t> drop;
     for (int y = 0; y < raw.height; ++y)
         for (int x = 0; x < raw.width; ++x) {
             size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-            if (!raw.patch && raw.luxelTri[i] < 0) continue;
-            SurfaceSample s;
-            if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s)) continue;
-            raw.samples[i] = s;
-            if (raw.patch) raw.luxelTri[i] = 0;
+            if (raw.luxelTri[i] < 0 || best[i] <= kTouched) continue;
+            bool fed = false;
+            for (int dy = -1; dy <= 1 && !fed; ++dy)
+                for (int dx = -1; dx <= 1 && !fed; ++dx) {
+                    int nx = x + dx, ny = y + dy;
+                    if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= raw.width || ny >= raw.height) continue;
+                    size_t j = size_t(ny) * size_t(raw.width) + size_t(nx);
+                    fed = raw.luxelTri[j] >= 0 && best[j] <= kTouched && raw.samples[j].cluster >= 0;
+                }
+            if (!fed) drop.push_back(i);
         }
-    if (!raw.patch) {
-        // Luxels the surface touches (centre within half a luxel) are
-        // mapped whatever their sample; the ring beyond them only next to a
-        // touched luxel whose sample is out of solid, as q3map2 fills it
-        // from such neighbours. A sliver in solid (a pad's side sunk into
-        // the floor) so gets no light from a sample placed off its face.
-        constexpr float kTouched = 0.5f + 1e-3f;
-        std::vector<size_t> drop;
-        for (int y = 0; y < raw.height; ++y)
-            for (int x = 0; x < raw.width; ++x) {
-                size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-                if (raw.luxelTri[i] < 0 || best[i] <= kTouched) continue;
-                bool fed = false;
-                for (int dy = -1; dy <= 1 && !fed; ++dy)
-                    for (int dx = -1; dx <= 1 && !fed; ++dx) {
-                        int nx = x + dx, ny = y + dy;
-                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= raw.width || ny >= raw.height) continue;
-                        size_t j = size_t(ny) * size_t(raw.width) + size_t(nx);
-                        fed = raw.luxelTri[j] >= 0 && best[j] <= kTouched && raw.samples[j].cluster >= 0;
-                    }
-                if (!fed) drop.push_back(i);
-            }
-        for (size_t i : drop) {
-            raw.luxelTri[i] = -1;
-            raw.samples[i] = SurfaceSample{};
-        }
+    for (size_t i : drop) {
+        raw.luxelTri[i] = -1;
+        raw.samples[i] = SurfaceSample{};
     }
+}
+
+// The bounds and the distinct clusters of the lit samples.
+void sampleBounds(RawLightmap& raw) {
     raw.mins = glm::vec3(1e30f);
     raw.maxs = glm::vec3(-1e30f);
     raw.clusters.clear();
@@ -228,6 +225,30 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
     }
     std::sort(raw.clusters.begin(), raw.clusters.end());
     raw.clusters.erase(std::unique(raw.clusters.begin(), raw.clusters.end()), raw.clusters.end());
+}
+
+}  // namespace
+
+void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
+    const size_t n = raw.luxelCount();
+    raw.samples.assign(n, SurfaceSample{});
+    raw.luxelTri.assign(n, -1);
+    std::vector<float> best(raw.patch ? 0 : n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
+    if (!raw.patch) {
+        assignTriangles(raw, best);
+        if (raw.planeless) claimCornerLuxels(raw, best);
+    }
+    for (int y = 0; y < raw.height; ++y)
+        for (int x = 0; x < raw.width; ++x) {
+            size_t i = size_t(y) * size_t(raw.width) + size_t(x);
+            if (!raw.patch && raw.luxelTri[i] < 0) continue;
+            SurfaceSample s;
+            if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s)) continue;
+            raw.samples[i] = s;
+            if (raw.patch) raw.luxelTri[i] = 0;
+        }
+    if (!raw.patch) dropUnfedRing(raw, best);
+    sampleBounds(raw);
 }
 
 }  // namespace q3
