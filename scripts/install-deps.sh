@@ -4,7 +4,7 @@
 set -euo pipefail
 
 BUILD_PKGS=(cmake g++ make pkg-config libglm-dev libopenexr-dev openexr libembree-dev libjemalloc-dev
-            libminizip-dev zlib1g-dev libstb-dev libgtest-dev libxml2-dev libassimp-dev time unzip)
+            libminizip-dev zlib1g-dev libstb-dev libgtest-dev libxml2-dev libassimp-dev time unzip clang-tidy)
 # The real-world corpus: OpenArena maps, shaders and textures, and the
 # dedicated server used to check that relit maps still load.
 CORPUS_PKGS=(openarena-081-maps openarena-085-data openarena-088-data

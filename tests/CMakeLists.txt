@@ -113,3 +113,6 @@ add_test(NAME model_corpus_test COMMAND model_test --gtest_filter=ModelCorpus.*)
 set_tests_properties(model_corpus_test PROPERTIES LABELS corpus TIMEOUT 900 SKIP_RETURN_CODE 77)
 q3_test(vertex_light_test LABEL unit SOURCES vertex_light_test.cpp)
 q3_test(settings_test LABEL unit SOURCES settings_test.cpp)
+# No function of the stages over 80 lines (clang-tidy over the compile commands).
+add_test(NAME function_sizes COMMAND ${PROJECT_SOURCE_DIR}/scripts/function-sizes.sh ${CMAKE_BINARY_DIR} 80)
+set_tests_properties(function_sizes PROPERTIES LABELS lint TIMEOUT 900 SKIP_RETURN_CODE 77)
