@@ -11,7 +11,7 @@ target_link_libraries(q3net PUBLIC glm::glm)
 
 add_library(q3bsp STATIC
   bsp/bsp_file.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
-  bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/winding.cpp bsp/bsp_tree.cpp bsp/lightmap_metrics.cpp)
+  bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/winding.cpp bsp/bsp_tree.cpp)
 target_link_libraries(q3bsp PUBLIC glm::glm)
 
 add_library(q3map STATIC map/map_file.cpp model/model_file.cpp)
@@ -30,7 +30,7 @@ target_link_libraries(q3image PUBLIC q3vfs PkgConfig::STB)
 add_library(q3threads STATIC threads/thread_pool.cpp)
 target_link_libraries(q3threads PUBLIC q3common)
 
-add_library(q3trace STATIC trace/trace_scene.cpp trace/native_bvh.cpp trace/native_scene.cpp trace/embree_scene.cpp trace/ray_sets.cpp)
+add_library(q3trace STATIC trace/trace_scene.cpp trace/native_bvh.cpp trace/native_scene.cpp trace/embree_scene.cpp)
 target_link_libraries(q3trace PUBLIC q3image glm::glm)
 if(Q3L_WITH_EMBREE)
   target_link_libraries(q3trace PRIVATE embree)

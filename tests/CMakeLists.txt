@@ -6,12 +6,17 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # sanitizer build of the reader tests stays small; the light helpers build
 # maps and run the light stage in-process.
 add_library(q3testcore STATIC support/test_support.cpp)
+# What tests and the benchmarks measure with, kept out of the product:
+# lightmap agreement metrics and ray sets for tracer comparisons.
+add_library(q3measure STATIC support/lightmap_metrics.cpp support/ray_sets.cpp)
+target_include_directories(q3measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(q3measure PUBLIC q3bsp q3trace)
 # main() for every test: names each skipped test with its reason; exits 77
 # (ctest: skipped) only when every test that ran was skipped.
 add_library(q3testmain STATIC support/gtest_main.cpp)
 target_link_libraries(q3testmain PUBLIC GTest::gtest)
 target_include_directories(q3testcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3testcore PUBLIC q3bsp PkgConfig::MINIZIP GTest::gtest glm::glm)
+target_link_libraries(q3testcore PUBLIC q3bsp q3measure PkgConfig::MINIZIP GTest::gtest glm::glm)
 target_compile_definitions(q3testcore PUBLIC Q3MAP2_BINARY="$<TARGET_FILE:q3map2>" Q3L_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Test-only LD_PRELOAD library: write faults (a full or slow disk) for the
 # tests that run the q3map2 binary (support/write_faults.h).

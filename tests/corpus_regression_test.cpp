@@ -17,7 +17,7 @@
 
 #include "bsp/bsp_file.h"
 #include "bsp/entities.h"
-#include "bsp/lightmap_metrics.h"
+#include "support/lightmap_metrics.h"
 #include "command_line.h"
 #include "common/strings.h"
 #include "support/test_support.h"
@@ -82,7 +82,7 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
     bool update = std::getenv("Q3L_UPDATE_BASELINE") != nullptr;
     std::string newBaseline =
         "# Lighting statistics of OpenArena maps relit by tests/corpus_regression_test.cpp\n"
-        "# (lightingStats in libs/bsp/lightmap_metrics.h). map key value.\n";
+        "# (lightingStats in tests/support/lightmap_metrics.h). map key value.\n";
     const fs::path& server = q3test::openArenaServer();
     for (const Case& c : cases) {
         SCOPED_TRACE(c.map);

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "bsp/bsp_file.h"
-#include "bsp/lightmap_metrics.h"
+#include "support/lightmap_metrics.h"
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "surface_settings.h"

@@ -11,7 +11,7 @@
 #include "light_inputs.h"
 #include "light_trace.h"
 #include "support/test_support.h"
-#include "trace/ray_sets.h"
+#include "support/ray_sets.h"
 
 using namespace q3;
 

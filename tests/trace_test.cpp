@@ -7,7 +7,7 @@
 
 #include "image/image.h"
 #include "support/test_support.h"
-#include "trace/ray_sets.h"
+#include "support/ray_sets.h"
 #include "trace/trace_scene.h"
 
 using namespace q3;

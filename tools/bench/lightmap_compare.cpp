@@ -21,7 +21,7 @@
 #include <stb/stb_image_write.h>
 
 #include "bsp/bsp_file.h"
-#include "bsp/lightmap_metrics.h"
+#include "support/lightmap_metrics.h"
 
 using namespace q3;
 

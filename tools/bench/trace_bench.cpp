@@ -18,7 +18,7 @@
 #include "light_inputs.h"
 #include "light_trace.h"
 #include "threads/thread_pool.h"
-#include "trace/ray_sets.h"
+#include "support/ray_sets.h"
 
 using namespace q3;
 

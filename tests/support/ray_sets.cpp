@@ -1,4 +1,4 @@
-#include "trace/ray_sets.h"
+#include "support/ray_sets.h"
 
 #include <algorithm>
 #include <cmath>

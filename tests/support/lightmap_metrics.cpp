@@ -1,4 +1,4 @@
-#include "bsp/lightmap_metrics.h"
+#include "support/lightmap_metrics.h"
 
 #include <algorithm>
 #include <cmath>
