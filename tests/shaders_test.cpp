@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "shaders/shader_library.h"
+#include "shaders/shader_directives.h"
 #include "shaders/shader_parser.h"
 #include "support/test_support.h"
 
@@ -136,6 +137,28 @@ TEST(ShaderParser, ReadsEveryLightingKey) {
 
 // What the engine draws a stage with: its colour source, alpha test, texture
 // coordinate source, wrapping and blend, as the preview renderer reads them.
+// The parser dispatches through the directive table: each spelling of each
+// directive, given its example, changes what the shader reads as.
+TEST(ShaderParser, EveryDeclaredDirectiveSetsSomething) {
+    CaptureLog log;
+    auto parse = [&](const std::string& body) {
+        std::vector<ShaderInfo> s = parseShaderScript("textures/test/x\n{\n" + body + "}\n", "t.shader", log);
+        EXPECT_EQ(s.size(), 1u);
+        ShaderInfo si = s.empty() ? ShaderInfo{} : s.front();
+        si.keys.clear();  // every q3map_ key is kept there as written
+        return si;
+    };
+    const ShaderInfo plain = parse("");
+    ASSERT_GT(shaderDirectives().size(), 30u);
+    for (const ShaderDirective& d : shaderDirectives())
+        for (const char* name : d.names) {
+            EXPECT_EQ(findShaderDirective(name), &d) << name;
+            EXPECT_FALSE(parse(std::string(name) + " " + d.example + "\n") == plain) << name << " " << d.example;
+        }
+    EXPECT_EQ(log.count(LogLevel::Warning), 0u);
+    EXPECT_EQ(findShaderDirective("q3map_nosuchthing"), nullptr);
+}
+
 TEST(ShaderParser, ReadsHowEachStageIsDrawn) {
     const char* script = R"(textures/test/window
 {

@@ -4,6 +4,7 @@
 
 #include "common/strings.h"
 #include "common/tokenizer.h"
+#include "shaders/shader_directives.h"
 
 namespace q3 {
 
@@ -66,15 +67,6 @@ private:
     // and unknown ones), so "map $lightmap\r blendfunc filter" on one line is
     // two keywords.
     std::vector<std::string> stageArgs(const std::string& key);
-    std::optional<float> num(const std::vector<std::string>& a, size_t i, const std::string& key) {
-        if (i >= a.size()) {
-            warn(format("%s: missing argument %zu", key.c_str(), i + 1));
-            return std::nullopt;
-        }
-        auto v = parseNumber(a[i]);
-        if (!v) warn(format("%s: \"%s\" is not a number", key.c_str(), a[i].c_str()));
-        return v ? std::optional<float>(float(*v)) : std::nullopt;
-    }
     bool parseBody(ShaderInfo& si);  // after '{'; false when the text ended inside
     bool parseStage(ShaderInfo& si);
     void directive(ShaderInfo& si, const std::string& key);
@@ -225,104 +217,9 @@ bool Parser::parseStage(ShaderInfo& si) {
 void Parser::directive(ShaderInfo& si, const std::string& key) {
     std::vector<std::string> a = args(dialect_ == Dialect::Engine);
     if (istartsWith(key, "q3map_") || istartsWith(key, "qer_")) si.keys.emplace(key, a);
-
-    if (key == "surfaceparm") {
-        if (a.empty()) {
-            warn("surfaceparm without a name");
-            return;
-        }
-        std::string p = toLower(a[0]);
-        si.surfaceParmNames.push_back(p);
-        si.parms |= surfaceParmFlag(p);
-    } else if (key == "q3map_sun" || key == "q3map_sunext") {
-        bool ext = key == "q3map_sunext";
-        SunParams s;
-        auto r = num(a, 0, key), g = num(a, 1, key), b = num(a, 2, key), in = num(a, 3, key),
-             yaw = num(a, 4, key), el = num(a, 5, key);
-        if (!r || !g || !b || !in || !yaw || !el) return;
-        s.color = {*r, *g, *b};
-        s.intensity = *in;
-        s.yawDegrees = *yaw;
-        s.elevationDegrees = *el;
-        if (ext) {
-            if (a.size() > 6) s.devianceDegrees = num(a, 6, key).value_or(0);
-            if (a.size() > 7) s.samples = std::max(1, int(num(a, 7, key).value_or(1)));
-        }
-        si.suns.push_back(s);
-    } else if (key == "q3map_skylight") {
-        auto v = num(a, 0, key), it = num(a, 1, key);
-        if (v && it) si.skyLights.push_back({*v, std::max(1, int(*it))});
-    } else if (key == "q3map_surfacelight" || key == "light") {
-        if (auto v = num(a, 0, key)) si.surfaceLight = *v;
-    } else if (key == "q3map_lightrgb") {
-        auto r = num(a, 0, key), g = num(a, 1, key), b = num(a, 2, key);
-        if (r && g && b) si.lightRGB = Color3{*r, *g, *b};
-    } else if (key == "q3map_lightimage") {
-        if (!a.empty()) si.lightImage = normalizeGamePath(a[0]);
-    } else if (key == "q3map_lightsubdivide") {
-        if (auto v = num(a, 0, key)) si.lightSubdivide = *v;
-    } else if (key == "q3map_backsplash") {
-        auto p = num(a, 0, key), d = num(a, 1, key);
-        if (p) si.backsplashPercent = *p;
-        if (d) si.backsplashDistance = *d;
-    } else if (key == "q3map_lightmapaxis") {
-        if (a.empty()) return;
-        std::string ax = toLower(a[0]);
-        if (ax == "x") si.lightmapAxis = std::array<float, 3>{1, 0, 0};
-        else if (ax == "y") si.lightmapAxis = std::array<float, 3>{0, 1, 0};
-        else if (ax == "z") si.lightmapAxis = std::array<float, 3>{0, 0, 1};
-        else warn(format("q3map_lightmapAxis: \"%s\" is not x, y or z", a[0].c_str()));
-    } else if (key == "q3map_lightmapsamplesize") {
-        if (auto v = num(a, 0, key)) si.lightmapSampleSize = std::max(1, int(*v));
-    } else if (key == "q3map_lightmapsampleoffset") {
-        if (auto v = num(a, 0, key)) si.lightmapSampleOffset = *v;
-    } else if (key == "q3map_lightmapbrightness" || key == "q3map_lightmapgamma") {
-        if (auto v = num(a, 0, key)) si.lightmapBrightness = *v;
-    } else if (key == "q3map_lightmapfilterradius") {
-        auto lm = num(a, 0, key), lt = num(a, 1, key);
-        if (lm) si.lightmapFilterRadius = *lm;
-        if (lt) si.lightFilterRadius = *lt;
-    } else if (key == "q3map_vertexscale") {
-        if (auto v = num(a, 0, key)) si.vertexScale = *v;
-    } else if (key == "q3map_novertexlight") {
-        si.noVertexLight = true;
-    } else if (key == "q3map_forcesunlight") {
-        si.forceSunlight = true;
-    } else if (key == "q3map_bouncescale") {
-        if (auto v = num(a, 0, key)) si.bounceScale = *v;
-    } else if (key == "q3map_bouncepatchsize") {
-        if (auto v = num(a, 0, key)) si.bouncePatchSize = std::max(1, int(*v));
-    } else if (key == "q3map_nodirty") {
-        si.noDirty = true;
-    } else if (key == "q3map_normalimage") {
-        if (!a.empty()) si.normalImage = normalizeGamePath(a[0]);
-    } else if (key == "q3map_ssbumpimage") {
-        if (!a.empty()) si.ssbumpImage = normalizeGamePath(a[0]);
-    } else if (key == "q3map_rnm") {
-        if (auto v = num(a, 0, key)) si.rnm = *v != 0;
-    } else if (key == "q3map_shadeangle") {
-        if (auto v = num(a, 0, key)) si.shadeAngleDegrees = *v;
-    } else if (key == "q3map_patchshadows") {
-        si.patchShadows = true;
-    } else if (key == "q3map_noclip") {
-        si.noClip = true;
-    } else if (key == "qer_editorimage") {
-        if (!a.empty()) si.editorImage = normalizeGamePath(a[0]);
-    } else if (key == "q3map_implicitmap" || key == "q3map_implicitmask" ||
-               key == "q3map_implicitblend") {
-        if (!a.empty()) si.implicitImage = a[0] == "-" ? si.name : normalizeGamePath(a[0]);
-    } else if (key == "deformvertexes") {
-        if (!a.empty() && (iequals(a[0], "autosprite") || iequals(a[0], "autosprite2"))) si.autosprite = true;
-    } else if (key == "cull") {
-        if (!a.empty() && (iequals(a[0], "none") || iequals(a[0], "disable") || iequals(a[0], "twosided")))
-            si.twoSided = true;
-    } else if (key == "skyparms") {
-        si.skyParms = a;
-    } else if (key == "nopicmip") {
-        si.noPicmip = true;
-    } else if (key == "nomipmaps") {
-        si.noMipmaps = true;
-        si.noPicmip = true;
+    if (const ShaderDirective* d = findShaderDirective(key)) {
+        const std::function<void(const std::string&)> warnHere = [this](const std::string& m) { warn(m); };
+        d->apply(si, DirectiveArgs{a, key, warnHere});
     }
 }
 

@@ -5,6 +5,7 @@
 #include "light_options.h"
 #include "map_keys.h"
 #include "preview_options.h"
+#include "shaders/shader_directives.h"
 
 namespace q3 {
 
@@ -18,6 +19,18 @@ std::string keysMarkdown(KeyScope scope) {
         for (const char* n : k->names) names += std::string(names.empty() ? "" : ", ") + "`" + n + "`";
         s += "| " + names + " | " + (*k->value ? k->value : "-") + " | " + (*k->defaultText ? k->defaultText : "-") +
              " | " + k->help + " |\n";
+    }
+    return s;
+}
+
+std::string directivesMarkdown() {
+    std::string s = "| directive | takes | what |\n| --- | --- | --- |\n";
+    for (const ShaderDirective& d : shaderDirectives()) {
+        std::string names;
+        for (const char* n : d.names) names += std::string(names.empty() ? "" : ", ") + "`" + n + "`";
+        std::string args = *d.args ? d.args : "-";
+        for (size_t p = 0; (p = args.find('|', p)) != std::string::npos; p += 2) args.replace(p, 1, "\\|");
+        s += "| " + names + " | " + args + " | " + d.help + " |\n";
     }
     return s;
 }
@@ -45,7 +58,9 @@ std::string optionsMarkdown() {
     s += "\n## Map keys\n\n### Worldspawn\n\n" + keysMarkdown(KeyScope::World);
     s += "\n### Brush entities, misc_models and worldspawn\n\n" + keysMarkdown(KeyScope::Entity);
     s += "\n### Light entities\n\nHow each key lights: docs/lights.md.\n\n" + keysMarkdown(KeyScope::Light);
-    s += "\n### Shader directives\n\n" + keysMarkdown(KeyScope::Shader);
+    s += "\n### Shader directives\n\nEvery directive the shader parser reads outside a stage "
+         "(`libs/shaders/shader_directives.cpp`); the light settings above name the ones that override them.\n\n" +
+         directivesMarkdown();
     return s;
 }
 

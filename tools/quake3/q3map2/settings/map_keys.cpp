@@ -1,5 +1,7 @@
 #include "map_keys.h"
 
+#include "shaders/shader_directives.h"
+
 namespace q3 {
 
 namespace {
@@ -98,25 +100,29 @@ const MapKey kAngle = key(L, {"angle"}, "degrees", "-", "Source direction: yaw, 
 const MapKey kSunSpreadAngle =
     key(L, {"SunSpreadAngle"}, "degrees", "0", "light_environment: sun disc, 16 jittered suns", "5");
 
-const MapKey kShaderSampleSize =
-    key(S, {"q3map_lightmapSampleSize"}, "N", "-", "lightmap sample size of the shader's surfaces", "8");
-const MapKey kShaderBacksplash = key(S, {"q3map_backsplash"}, "percent distance", "5 23",
-                                     "an area light's backsplash: that part of its light again, that far in front",
-                                     "10 16");
-const MapKey kShaderPatchShadows = key(S, {"q3map_patchShadows"}, "", "-", "the shader's patches cast shadows", "");
-const MapKey kShaderFilterRadius = key(S, {"q3map_lightmapFilterRadius"}, "lightmap light", "-",
-                                       "filter radius (units) of the shader's lightmaps, and of its own light", "8 8");
-const MapKey kShaderShadeAngle = key(S, {"q3map_shadeAngle"}, "degrees", "-", "phong shading angle", "60");
-const MapKey kShaderNoDirty = key(S, {"q3map_noDirty"}, "", "-", "no dirt on the shader's surfaces", "");
-const MapKey kShaderBrightness =
-    key(S, {"q3map_lightmapBrightness"}, "N", "1", "scales the shader's lightmaps as they are stored", "2");
-const MapKey kShaderVertexScale = key(S, {"q3map_vertexScale"}, "N", "1", "scales the shader's vertex light", "2");
-const MapKey kShaderNoVertexLight =
-    key(S, {"q3map_noVertexLight"}, "", "-", "the shader's vertex colours are kept as they are", "");
-const MapKey kShaderBounceScale = key(S, {"q3map_bounceScale"}, "N", "1", "scales the shader's reflectivity", "0.5");
-const MapKey kShaderBouncePatchSize =
-    key(S, {"q3map_bouncePatchSize"}, "N", "-bouncepatchsize", "radiosity patch side of the shader's surfaces, in luxels",
-        "2");
+namespace {
+
+// A shader directive's key: its spellings, what it takes, its help and its
+// example come from the shader library's table, which parses it.
+MapKey shaderKey(const char* name, const char* def) {
+    const ShaderDirective* d = findShaderDirective(name);
+    return key(S, d ? d->names : std::vector<const char*>{name}, d ? d->args : "", def, d ? d->help : "",
+               d ? d->example : "");
+}
+
+}  // namespace
+
+const MapKey kShaderSampleSize = shaderKey(directive::kLightmapSampleSize, "-");
+const MapKey kShaderBacksplash = shaderKey(directive::kBacksplash, "5 23");
+const MapKey kShaderPatchShadows = shaderKey(directive::kPatchShadows, "-");
+const MapKey kShaderFilterRadius = shaderKey(directive::kLightmapFilterRadius, "-");
+const MapKey kShaderShadeAngle = shaderKey(directive::kShadeAngle, "-");
+const MapKey kShaderNoDirty = shaderKey(directive::kNoDirty, "-");
+const MapKey kShaderBrightness = shaderKey(directive::kLightmapBrightness, "1");
+const MapKey kShaderVertexScale = shaderKey(directive::kVertexScale, "1");
+const MapKey kShaderNoVertexLight = shaderKey(directive::kNoVertexLight, "-");
+const MapKey kShaderBounceScale = shaderKey(directive::kBounceScale, "1");
+const MapKey kShaderBouncePatchSize = shaderKey(directive::kBouncePatchSize, "-bouncepatchsize");
 
 const std::vector<const MapKey*>& mapKeys() {
     static const std::vector<const MapKey*> all = {
