@@ -290,7 +290,7 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
 }
 
 // Luxels take cuts where many lights without the -fast cut-off reach them
-// (light_ydnar.cpp): the hall without -fast, at a coarse sample size.
+// (model/illuminator.cpp): the hall without -fast, at a coarse sample size.
 TEST(LightTree, TheLuxelsCutsOnHundredsOfLightsStayWithinTheirErrorWithFewerRays) {
     TempDir t;
     writeShaders(t.path(), kShaders);

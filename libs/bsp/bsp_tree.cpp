@@ -30,6 +30,7 @@ BspTree::BspTree(const Bsp& bsp) : bsp_(bsp) {
     if (bsp.visibility.size() > 8) {
         std::memcpy(&numClusters_, bsp.visibility.data(), 4);
         std::memcpy(&bytesPerCluster_, bsp.visibility.data() + 4, 4);
+        visibility_ = bsp.visibility.data() + 8;
     }
     nodes_.reserve(bsp.nodes.size());
     for (const BspNode& n : bsp.nodes) {
@@ -155,15 +156,8 @@ int BspTree::seenFrom(int cluster, const std::vector<int>& among) const {
 
 const uint8_t* BspTree::visibilityRow(int a) const {
     if (numClusters_ <= 0 || a < 0 || a >= numClusters_) return nullptr;
-    return bsp_.visibility.data() + 8 + size_t(a) * size_t(bytesPerCluster_);
+    return visibility_ + size_t(a) * size_t(bytesPerCluster_);
 }
 
-bool BspTree::clusterVisible(int a, int b) const {
-    if (a < 0 || b < 0) return false;
-    if (a == b || numClusters_ <= 0) return true;
-    if (a >= numClusters_ || b >= numClusters_) return true;
-    const uint8_t* row = bsp_.visibility.data() + 8 + size_t(a) * size_t(bytesPerCluster_);
-    return (row[b >> 3] & (1 << (b & 7))) != 0;
-}
 
 }  // namespace q3

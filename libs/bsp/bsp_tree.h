@@ -26,7 +26,13 @@ public:
     // solid leaf) or inside an opaque brush of that leaf (within `epsilon`
     // of its faces counts as inside).
     int clusterForPoint(const float p[3], float epsilon = 0.125f) const;
-    bool clusterVisible(int a, int b) const;
+    bool clusterVisible(int a, int b) const {
+        if (a < 0 || b < 0) return false;
+        if (a == b || numClusters_ <= 0) return true;
+        if (a >= numClusters_ || b >= numClusters_) return true;
+        const uint8_t* row = visibility_ + size_t(a) * size_t(bytesPerCluster_);
+        return (row[b >> 3] & (1 << (b & 7))) != 0;
+    }
     // Cluster a's row of the PVS (bit b set: b is visible), or nullptr when
     // a sees everything (no vis data, or a cluster past the table).
     const uint8_t* visibilityRow(int a) const;
@@ -58,6 +64,7 @@ private:
     std::vector<uint32_t> leafBrushStart_, leafBrushes_, brushStart_;
     std::vector<Plane> planes_;
     int numClusters_ = 0, bytesPerCluster_ = 0;
+    const uint8_t* visibility_ = nullptr;  // the first cluster's row of the PVS
 };
 
 }  // namespace q3

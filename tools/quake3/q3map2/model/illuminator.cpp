@@ -128,7 +128,7 @@ void Illuminator::gatherArrivals(const Light& l, bool cutHere, SampleRun& run) c
                 continue;
             }
             const SurfaceSample& s = samples[i];
-            if (s.cluster < 0 || !model_.areaQuery(l, surfaceReceiver(s, run.flags), q)) continue;
+            if (s.cluster < 0 || !model_.areaQueryAt<true>(l, surfaceReceiver(s, run.flags), q)) continue;
             sc.cand.push_back(i);
             sc.points.push_back(q.point);
             sc.normals.push_back(q.normal);

@@ -39,7 +39,7 @@ struct CutReceiver {
     bool leaf(const Light& l, CutEntry& e) const {
         FormFactorQuery q;
         LightArrival a;
-        if (!model.areaQuery(l, r, q)) return false;
+        if (!model.template areaQueryAt<Surface>(l, r, q)) return false;
         const float f = pointToPolygonFormFactor(q.point, q.normal, l.winding);
         if (!model.finishArea(l, r, q, f, a)) return false;
         e.factor = a.add;
@@ -51,7 +51,7 @@ struct CutReceiver {
     }
     bool inner(const Light& l, CutEntry& e) const {
         FormFactorQuery q;
-        if (!model.areaQuery(l, r, q, false)) return false;
+        if (!model.template areaQueryAt<Surface>(l, r, q, false)) return false;
         const glm::vec3 fromLight = q.point - l.origin;
         const float qd2 = glm::dot(fromLight, fromLight);
         if constexpr (Surface) {
@@ -120,7 +120,8 @@ private:
     // (it then leaves the cut). A child whose representative is its
     // parent's reuses the parent's geometry and shadow ray (a leaf takes
     // its factor again exactly).
-    bool evaluate(uint32_t ni, const CutEntry* parent, CutEntry& e) const {
+    // (Inlined: it is the cut's inner loop, called for every node visited.)
+    [[gnu::always_inline]] bool evaluate(uint32_t ni, const CutEntry* parent, CutEntry& e) const {
         const LightTreeNode& n = tree_.node(ni);
         e = CutEntry{};
         e.node = ni;

@@ -81,6 +81,9 @@ public:
     // `cutOff` a -fast light's falloff tolerance is not applied (a light
     // tree node's representative stands for more light than its own).
     bool areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff = true) const;
+    // The same for a receiver whose kind the caller knows (r.surface).
+    template <bool Surface>
+    bool areaQueryAt(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff = true) const;
     bool finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor, LightArrival& out,
                     bool cutOff = true) const;
 
@@ -132,10 +135,11 @@ inline bool LightModel::finish(const Light& l, const Receiver& r, float add, con
     return true;
 }
 
-inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff) const {
+template <bool Surface>
+[[gnu::always_inline]] inline bool LightModel::areaQueryAt(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff) const {
     float d = glm::dot(r.origin, l.normal) - l.planeDist;
     glm::vec3 toLight = l.origin - r.origin;
-    if (r.surface) {
+    if constexpr (Surface) {
         // Cheapest rejections first: behind the emitter's plane, coplanar
         // with it, behind the sample, not in its PVS, beyond the envelope.
         if (d < 3.0f) {
@@ -155,21 +159,26 @@ inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQ
         q.dir = toLight / q.dist;
         q.normal = r.normal;
         return true;
+    } else {
+        // A point in space: the light's cluster and PVS bounds, the envelope,
+        // the back of a one-sided emitter; the differential area faces the light.
+        if (!vis_.clusterSees(r.cluster, l.cluster) || outsidePvsBounds(l, r.origin)) return false;
+        const float dist2 = glm::dot(toLight, toLight);
+        if (dist2 > l.envelope * l.envelope || dist2 <= 0 || behindOneSidedEmitter(l, d)) return false;
+        const float dist = std::sqrt(dist2);
+        q.point = pushedOffEmitter(l, r.origin, d);
+        // The form factor's bound already falls short of the cut-off: the light
+        // would be dropped after it, so it is not computed.
+        if (cutOff && areaLightBelowTolerance(l, glm::length(l.origin - q.point))) return false;
+        q.dir = toLight / dist;
+        q.dist = dist;
+        q.normal = q.dir;
+        return true;
     }
-    // A point in space: the light's cluster and PVS bounds, the envelope,
-    // the back of a one-sided emitter; the differential area faces the light.
-    if (!vis_.clusterSees(r.cluster, l.cluster) || outsidePvsBounds(l, r.origin)) return false;
-    const float dist2 = glm::dot(toLight, toLight);
-    if (dist2 > l.envelope * l.envelope || dist2 <= 0 || behindOneSidedEmitter(l, d)) return false;
-    const float dist = std::sqrt(dist2);
-    q.point = pushedOffEmitter(l, r.origin, d);
-    // The form factor's bound already falls short of the cut-off: the light
-    // would be dropped after it, so it is not computed.
-    if (cutOff && areaLightBelowTolerance(l, glm::length(l.origin - q.point))) return false;
-    q.dir = toLight / dist;
-    q.dist = dist;
-    q.normal = q.dir;
-    return true;
+}
+
+inline bool LightModel::areaQuery(const Light& l, const Receiver& r, FormFactorQuery& q, bool cutOff) const {
+    return r.surface ? areaQueryAt<true>(l, r, q, cutOff) : areaQueryAt<false>(l, r, q, cutOff);
 }
 
 inline bool LightModel::finishArea(const Light& l, const Receiver& r, const FormFactorQuery& q, float factor,
@@ -284,7 +293,8 @@ inline Reach LightModel::reachAt(const Light& l, const Receiver& r, LightArrival
     if (l.type == LightType::Sun) return sunArrival<Surface>(l, r, out);
     // An area light's form factor is taken after the rejections of
     // areaQuery(), which are the receiver kind's own.
-    if (l.type == LightType::Area && !faster_) return areaQuery(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
+    if (l.type == LightType::Area && !faster_)
+        return areaQueryAt<Surface>(l, r, q) ? Reach::NeedsFormFactor : Reach::None;
 
     if (Surface && !r.twoSided && glm::dot(l.origin - r.origin, r.normal) < 0) return Reach::None;
     if (!vis_.clusterSees(r.cluster, l.cluster)) return Reach::None;
