@@ -10,7 +10,7 @@ target_include_directories(q3net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3net PUBLIC glm::glm)
 
 add_library(q3bsp STATIC
-  bsp/bsp_file.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
+  bsp/bsp_file.cpp bsp/bsp_raven.cpp bsp/bsp_validate.cpp bsp/entities.cpp bsp/srf_file.cpp bsp/map_lights.cpp
   bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/winding.cpp bsp/bsp_tree.cpp)
 target_link_libraries(q3bsp PUBLIC glm::glm)
 

@@ -70,13 +70,15 @@ TEST(BspFile, ChangedLumpsAreRelaidAligned) {
 TEST(BspValidate, WrongMagic) {
     auto b = syntheticBytes();
     std::memcpy(b.data(), "VBSP", 4);
-    EXPECT_NE(errorOf(b).find("test.bsp: not an IBSP file (magic \"VBSP\")"), std::string::npos) << errorOf(b);
+    EXPECT_NE(errorOf(b).find("test.bsp: not a BSP this q3map2 reads (magic \"VBSP\"; IBSP, RBSP or FBSP)"),
+              std::string::npos)
+        << errorOf(b);
 }
 
 TEST(BspValidate, WrongVersion) {
     auto b = syntheticBytes();
-    putInt(b, 4, 47);
-    EXPECT_NE(errorOf(b).find("version 47 is not supported"), std::string::npos);
+    putInt(b, 4, 48);
+    EXPECT_NE(errorOf(b).find("IBSP version 48 is not supported"), std::string::npos) << errorOf(b);
 }
 
 TEST(BspValidate, TruncatedFile) {

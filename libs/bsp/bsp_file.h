@@ -1,4 +1,4 @@
-// Reading, writing and validating IBSP v46 files.
+// Reading, writing and validating BSP files: IBSP 46 and 47, RBSP 1, FBSP 1.
 #pragma once
 
 #include <cstdint>

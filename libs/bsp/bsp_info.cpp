@@ -38,7 +38,7 @@ BspStats computeBspStats(const Bsp& bsp) {
 std::string describeBsp(const Bsp& bsp, const std::string& name) {
     const BspLayout& L = bsp.layout;
     BspStats st = computeBspStats(bsp);
-    std::string s = format("%s: IBSP version %d\n", name.c_str(), bsp.version);
+    std::string s = format("%s: %s version %d\n", name.c_str(), bspFormatName(bsp.format), bsp.version);
     s += "  lump            offset     length    records\n";
     const size_t counts[kBspLumpCount] = {
         bsp.entities.size(),     bsp.shaders.size(),    bsp.planes.size(),     bsp.nodes.size(),

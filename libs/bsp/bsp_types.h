@@ -1,5 +1,8 @@
-// IBSP version 46 records, laid out exactly as on disk (little endian).
-// See docs/formats.md and shared/reference.md section 1.
+// The BSP records in memory. Quake 3's IBSP records are laid out exactly as
+// on disk (little endian); the Raven format's wider records (RBSP, and
+// qfusion's FBSP, which shares its layout) are held as the IBSP record plus
+// their extra style slots (RavenData), so every stage reads one shape.
+// See docs/formats.md.
 #pragma once
 
 #include <array>
@@ -10,9 +13,25 @@
 namespace q3 {
 
 inline constexpr int kBspVersion = 46;
-inline constexpr int kBspLumpCount = 17;
+inline constexpr int kBspLumpCount = 17;  // the lumps every format shares
 inline constexpr int kLightmapPageSize = 128;
 inline constexpr size_t kLightmapPageBytes = 128 * 128 * 3;
+
+// The three file formats: IBSP (Quake 3 46; Quake Live, Wolfenstein and
+// Enemy Territory 47), RBSP 1 (Jedi Outcast and Academy, Elite Force,
+// Soldier of Fortune 2) and FBSP 1 (qfusion: RBSP's layout, its own ident).
+enum class BspFormat { Ibsp, Rbsp, Fbsp };
+const char* bspFormatName(BspFormat f);  // "IBSP", "RBSP", "FBSP"
+inline bool isRaven(BspFormat f) { return f != BspFormat::Ibsp; }
+
+// A lump's name in messages (lump 17 is IBSP's advertisements, RBSP's light
+// array).
+const char* lumpName(int lump, BspFormat format = BspFormat::Ibsp);
+
+// Style slots of the Raven formats: slot 0 is the static light; an unused
+// slot has style 255 and lightmap number -3.
+inline constexpr int kStyleSlots = 4;
+inline constexpr uint8_t kStyleNormal = 0, kStyleNone = 255;
 
 enum LumpIndex : int {
     LumpEntities = 0,
@@ -34,7 +53,6 @@ enum LumpIndex : int {
     LumpVisibility,
 };
 
-const char* lumpName(int lump);
 
 enum SurfaceType : int32_t {
     SurfaceBad = 0,
@@ -156,6 +174,41 @@ struct BspGridPoint {
     uint8_t latLong[2];
 };
 
+// The Raven formats' extra slots, one record per surface, vertex and brush
+// side (same indices as Bsp's own lists). Slot 0 lives in the IBSP record.
+struct RavenSurface {
+    uint8_t lightmapStyles[kStyleSlots];
+    uint8_t vertexStyles[kStyleSlots];
+    int32_t lightmapNum[kStyleSlots - 1];  // slots 1..3
+    int32_t lightmapX[kStyleSlots - 1];
+    int32_t lightmapY[kStyleSlots - 1];
+};
+
+struct RavenVertex {
+    float lightmap[kStyleSlots - 1][2];   // slots 1..3
+    uint8_t color[kStyleSlots - 1][4];
+};
+
+// One grid cell's four style slots (on disk 30 bytes, shared by the cells
+// whose values are within a few steps, through lump 17's index array).
+struct RavenGridPoint {
+    uint8_t ambient[kStyleSlots][3];
+    uint8_t directed[kStyleSlots][3];
+    uint8_t styles[kStyleSlots];
+    uint8_t latLong[2];
+};
+
+struct RavenData {
+    std::vector<RavenSurface> surfaces;
+    std::vector<RavenVertex> verts;
+    std::vector<int32_t> brushSideSurfaces;  // the surface a side made, -1 none
+    // The grid, one point per cell (slot 0 also in Bsp::lightGrid).
+    std::vector<RavenGridPoint> grid;
+};
+
+static_assert(sizeof(RavenSurface) == 44);
+static_assert(sizeof(RavenVertex) == 36);
+static_assert(sizeof(RavenGridPoint) == 30);
 static_assert(sizeof(BspShader) == 72);
 static_assert(sizeof(BspPlane) == 16);
 static_assert(sizeof(BspNode) == 36);
@@ -172,16 +225,29 @@ static_assert(sizeof(BspGridPoint) == 8);
 // written back byte for byte whatever tool wrote it.
 // Writers differ in lump order and padding; some add an 18th header entry,
 // which lands in headerGap and is kept as it was.
+// The header has 17 entries (Quake 3's own compiler) or 18 (q3map2 and the
+// Raven formats: the 18th is Quake Live's advertisements or RBSP's grid
+// index array); headerLumps says which, so a file is written back with the
+// header it had.
+inline constexpr int kBspMaxLumps = 18;
+inline constexpr int kLumpExtra = 17;  // IBSP advertisements, RBSP light array
 struct BspLayout {
     std::vector<int> order;  // non-empty lump indices in file order
-    std::array<int32_t, kBspLumpCount> offset{};
-    std::array<int32_t, kBspLumpCount> length{};
-    std::array<std::vector<uint8_t>, kBspLumpCount> gapAfter{};  // bytes up to the next lump / EOF
-    std::vector<uint8_t> headerGap;  // bytes between the 17-entry header and the first lump
+    std::array<int32_t, kBspMaxLumps> offset{};
+    std::array<int32_t, kBspMaxLumps> length{};
+    std::array<std::vector<uint8_t>, kBspMaxLumps> gapAfter{};  // bytes up to the next lump / EOF
+    std::vector<uint8_t> headerGap;  // bytes between the header and the first lump
+    int headerLumps = kBspLumpCount;
+    // RBSP: the grid lumps as read, written back while the grid is unchanged
+    // (another tool's sharing of points may differ from this one's).
+    std::vector<uint8_t> ravenGridLump, ravenGridArray;
+    std::vector<RavenGridPoint> ravenGridRead;
+    size_t ravenBadGridIndices = 0;  // cells whose index passes the points
     bool valid = false;
 };
 
 struct Bsp {
+    BspFormat format = BspFormat::Ibsp;
     int32_t version = kBspVersion;
     std::string entities;  // raw lump bytes (text, usually NUL-terminated)
     std::vector<BspShader> shaders;
@@ -198,11 +264,17 @@ struct Bsp {
     std::vector<BspFog> fogs;
     std::vector<BspSurface> surfaces;
     std::vector<uint8_t> lightmaps;   // 128*128*3 bytes per page
-    std::vector<uint8_t> lightGrid;   // 8 bytes per point
+    std::vector<uint8_t> lightGrid;   // 8 bytes per point (in RBSP slot 0 of raven.grid)
     std::vector<uint8_t> visibility;  // numClusters, bytesPerCluster, rows
+    std::vector<uint8_t> advertisements;  // IBSP lump 17 (Quake Live), kept as read
+    RavenData raven;                      // RBSP and FBSP only
+    // The lightmap page side the game uses (128; 512 for tenebrae and
+    // qfusion): the BSP does not say, the -game does.
+    int lightmapPageSize = kLightmapPageSize;
     BspLayout layout;
 
-    size_t lightmapPageCount() const { return lightmaps.size() / kLightmapPageBytes; }
+    size_t lightmapPageBytes() const { return size_t(lightmapPageSize) * size_t(lightmapPageSize) * 3; }
+    size_t lightmapPageCount() const { return lightmaps.size() / lightmapPageBytes(); }
     // Entity text without trailing NULs.
     std::string entityText() const;
     void setEntityText(const std::string& text);

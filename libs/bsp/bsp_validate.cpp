@@ -146,7 +146,9 @@ void Checker::run() {
         if (s.fogNum < -1 || s.fogNum >= int64_t(b.fogs.size()))
             warn(LumpSurfaces, i, format("fog %d is out of range (%zu fogs); engines ignore it", s.fogNum,
                                          b.fogs.size()));
-        if (s.surfaceType < SurfaceBad || s.surfaceType > SurfaceFlare)
+        // Foliage (5) is Enemy Territory's, in version 47 files.
+        const int maxType = b.format == BspFormat::Ibsp && b.version == 47 ? SurfaceFoliage : SurfaceFlare;
+        if (s.surfaceType < SurfaceBad || s.surfaceType > maxType)
             fail(LumpSurfaces, i, format("surface type %d is unknown", s.surfaceType));
         size_t before = result.errorCount;
         range(LumpSurfaces, i, "vertices", s.firstVert, s.numVerts, b.drawVerts.size(), "drawverts");
@@ -157,7 +159,7 @@ void Checker::run() {
         vec(LumpSurfaces, i, "lightmap origin", s.lightmapOrigin);
         for (const Vec3f& lv : s.lightmapVecs) vec(LumpSurfaces, i, "lightmap vector", lv);
         if (result.errorCount != before) continue;
-        if (s.surfaceType == SurfacePlanar || s.surfaceType == SurfaceTriangles) {
+        if (s.surfaceType == SurfacePlanar || s.surfaceType == SurfaceTriangles || s.surfaceType == SurfaceFoliage) {
             if (s.numIndexes % 3 != 0)
                 fail(LumpSurfaces, i, format("%d indexes do not make whole triangles", s.numIndexes));
             for (int k = 0; k < s.numIndexes; ++k) {
@@ -183,6 +185,13 @@ void Checker::run() {
 BspCheck checkBsp(const Bsp& bsp, const std::string& name, size_t maxMessages) {
     Checker c(bsp, name, maxMessages == 0 ? 1 : maxMessages);
     c.run();
+    if (bsp.layout.ravenBadGridIndices > 0) {
+        ++c.result.warningCount;
+        c.result.warnings.push_back(format("%s: lump lightarray: %zu grid cells index past the %zu shared points "
+                                           "(they read as dark)",
+                                           name.c_str(), bsp.layout.ravenBadGridIndices,
+                                           bsp.layout.ravenGridLump.size() / 30));
+    }
     return std::move(c.result);
 }
 

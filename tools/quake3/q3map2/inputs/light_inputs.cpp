@@ -21,6 +21,8 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
                                             ? " (compile the .map with -bsp first)"
                                             : ""));
     in.bsp = readBspFile(in.paths.bsp);
+    in.bsp.lightmapPageSize = common.profile->lightmapSize;
+    warnFormatMismatch(in.bsp, *common.profile, in.paths.bsp, log);
     in.entities = parseEntities(in.bsp.entityText(), in.paths.bsp.string() + " (entities)", log);
     in.lights = resolveLightEntities(in.entities, in.paths.map, readWorldSettings(in.entities).keepLights, log);
     if (auto srf = readSrfFile(in.paths.srf, log)) {
@@ -39,7 +41,7 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
                         in.paths.map.filename().string().c_str(), in.paths.map.filename().string().c_str()));
     VfsConfig vfsConfig = makeVfsConfig(common.game, in.paths.bsp, log);
     in.vfs = std::make_unique<Vfs>(Vfs::mount(vfsConfig, log));
-    in.shaders = ShaderLibrary::load(*in.vfs, log, common.shaderOrder);
+    in.shaders = ShaderLibrary::load(*in.vfs, log, common.shaderOrder, common.profile->shaderDir);
     in.images = std::make_unique<ImageCache>(*in.vfs);
     ShaderUsage usage = analyzeShaderUsage(in.bsp, in.shaders, *in.vfs);
     for (const ShaderUse& su : usage.shaders) {
@@ -64,6 +66,16 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     }
     checkGameFilesFound(usage, in.shaders.files().size(), vfsConfig, *in.vfs, common.force);
     return in;
+}
+
+void warnFormatMismatch(const Bsp& bsp, const GameProfile& game, const std::filesystem::path& file, Log& log) {
+    if (bsp.format == game.format && bsp.version == game.bspVersion) return;
+    // q3map2 refuses such a file; this stage lights it and writes it back
+    // in its own format, with the light defaults of the -game given.
+    log.warning(format("%s is %s version %d, but -game %s writes %s version %d: lit with %s's light defaults and "
+                       "written back as %s %d (is -game right?)",
+                       file.string().c_str(), bspFormatName(bsp.format), bsp.version, game.name,
+                       bspFormatName(game.format), game.bspVersion, game.name, bspFormatName(bsp.format), bsp.version));
 }
 
 void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,

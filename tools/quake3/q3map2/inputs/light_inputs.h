@@ -44,4 +44,7 @@ struct ShaderUsage;
 void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,
                          bool force);
 
+// A warning when the BSP's format or version is not the one -game writes.
+void warnFormatMismatch(const Bsp& bsp, const GameProfile& game, const std::filesystem::path& file, Log& log);
+
 }  // namespace q3

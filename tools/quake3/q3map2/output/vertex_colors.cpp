@@ -26,6 +26,11 @@ void encodeVertexColors(Bsp& bsp, const std::vector<SurfaceSettings>& settings, 
             dv.color[0] = b[0];
             dv.color[1] = b[1];
             dv.color[2] = b[2];
+            // The Raven formats' slots no styled light reaches are black.
+            if (si < bsp.raven.surfaces.size() && size_t(s.firstVert + k) < bsp.raven.verts.size())
+                for (int slot = 1; slot < kStyleSlots; ++slot)
+                    if (bsp.raven.surfaces[si].vertexStyles[slot] == kStyleNone)
+                        for (int c = 0; c < 3; ++c) bsp.raven.verts[size_t(s.firstVert + k)].color[slot - 1][c] = 0;
         }
     }
 }
