@@ -106,7 +106,9 @@ TEST(VfsConfig, ExplicitGameSettings) {
     EXPECT_EQ(c.gameDirs, want);
     gs.baseGame = "missionpack";
     EXPECT_EQ(makeVfsConfig(gs, "/elsewhere/m.bsp", log).gameDirs.front(), "missionpack");
-    EXPECT_EQ(baseGameFor("oa").value_or(""), "baseoa");
+    gs.baseGame.clear();
+    gs.gameDir = "data";  // -game xonotic
+    EXPECT_EQ(makeVfsConfig(gs, "/elsewhere/m.bsp", log).gameDirs.front(), "data");
 }
 
 TEST(VfsCorpus, MountsOpenArena) {

@@ -1,5 +1,7 @@
 #include "image/image.h"
 
+#include "image/srgb.h"
+
 #include <stb/stb_image.h>
 
 #include <cmath>
@@ -28,12 +30,15 @@ std::optional<Image> decodeImage(const std::vector<uint8_t>& bytes, const std::s
     img.path = name;
     img.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
     stbi_image_free(data);
-    double sum[4] = {0, 0, 0, 0};
+    double sum[4] = {0, 0, 0, 0}, linear[3] = {0, 0, 0};
     size_t n = size_t(w) * size_t(h);
-    for (size_t i = 0; i < n; ++i)
+    for (size_t i = 0; i < n; ++i) {
         for (int c = 0; c < 4; ++c) sum[c] += img.rgba[i * 4 + size_t(c)];
+        for (int c = 0; c < 3; ++c) linear[c] += srgbToLinear(float(img.rgba[i * 4 + size_t(c)]) / 255.0f);
+    }
     if (n > 0) {
         for (int c = 0; c < 3; ++c) img.averageColor[size_t(c)] = float(sum[c] / double(n) / 255.0);
+        for (int c = 0; c < 3; ++c) img.averageLinearColor[size_t(c)] = float(linear[c] / double(n));
         img.averageAlpha = float(sum[3] / double(n) / 255.0);
     }
     return img;

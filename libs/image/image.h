@@ -24,6 +24,8 @@ struct Image {
 
     // Average colour in 0..1 (byte / 255, no colour-space change) and alpha.
     std::array<float, 3> averageColor{0, 0, 0};
+    // The mean of the texels decoded from sRGB (linear light, 0..1).
+    std::array<float, 3> averageLinearColor{0, 0, 0};
     float averageAlpha = 1;
 
     // Nearest texel for texture coordinates st (wrapping, as the engine's

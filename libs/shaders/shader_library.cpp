@@ -23,18 +23,18 @@ std::string lightOf(const ShaderInfo& si) {
 
 }  // namespace
 
-ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log, ShaderOrder order) {
+ShaderLibrary ShaderLibrary::load(const Vfs& vfs, Log& log, ShaderOrder order, const std::string& folder) {
     ShaderLibrary lib;
-    std::vector<std::string> all = vfs.list("scripts", ".shader");
+    std::vector<std::string> all = vfs.list(folder, ".shader");
     std::vector<std::string> ordered;
     if (order == ShaderOrder::Engine) std::reverse(all.begin(), all.end());
     if (order == ShaderOrder::ShaderList)
-        if (auto list = vfs.read("scripts/shaderlist.txt")) {
+        if (auto list = vfs.read(folder + "/shaderlist.txt")) {
         std::string text(list->begin(), list->end());
         Tokenizer tok(text);
         std::string t;
         while (tok.next(t)) {
-            std::string path = "scripts/" + normalizeGamePath(t) + ".shader";
+            std::string path = folder + "/" + normalizeGamePath(t) + ".shader";
             if (std::find(all.begin(), all.end(), path) != all.end() &&
                 std::find(ordered.begin(), ordered.end(), path) == ordered.end())
                 ordered.push_back(path);

@@ -25,7 +25,9 @@ class ShaderLibrary {
 public:
     // Reads every scripts/*.shader file in `order`'s order; within one file
     // the first definition of a name wins.
-    static ShaderLibrary load(const Vfs& vfs, Log& log, ShaderOrder order = ShaderOrder::ShaderList);
+    // `folder`: the game's script folder (scripts; shaders for the Raven games).
+    static ShaderLibrary load(const Vfs& vfs, Log& log, ShaderOrder order = ShaderOrder::ShaderList,
+                              const std::string& folder = "scripts");
 
     // nullptr when no script defines `name`.
     const ShaderInfo* find(const std::string& name) const;

@@ -201,17 +201,6 @@ std::vector<std::string> Vfs::list(const std::string& dir, const std::string& ex
 const std::vector<Vfs::Source>& Vfs::sources() const { return impl_->sources; }
 size_t Vfs::fileCount() const { return impl_->files.size(); }
 
-std::optional<std::string> baseGameFor(const std::string& game) {
-    static const std::pair<const char*, const char*> games[] = {
-        {"quake3", "baseq3"}, {"q3", "baseq3"},       {"oa", "baseoa"},
-        {"openarena", "baseoa"}, {"quakelive", "baseq3"}, {"tremulous", "base"},
-        {"wolf", "main"},     {"et", "etmain"},       {"xonotic", "data"},
-        {"nexuiz", "data"},   {"unvanquished", "pkg"}, {"reaction", "Boomstick"},
-    };
-    for (const auto& g : games)
-        if (iequals(game, g.first)) return std::string(g.second);
-    return std::nullopt;
-}
 
 VfsConfig makeVfsConfig(const GameSettings& s, const fs::path& mapPath, Log& log) {
     VfsConfig cfg;
@@ -240,8 +229,7 @@ VfsConfig makeVfsConfig(const GameSettings& s, const fs::path& mapPath, Log& log
 
     std::string base = s.baseGame;
     if (base.empty()) {
-        auto known = baseGameFor(s.game);
-        base = known ? *known : "baseq3";
+        base = s.gameDir;
         // OpenArena installs have no baseq3: use baseoa when it is the one present.
         std::error_code ec;
         bool haveBase = false, haveOa = false;

@@ -64,16 +64,14 @@ private:
 // and base paths (guessed from the map's path when none is given).
 struct GameSettings {
     std::string game = "quake3";
-    std::string baseGame;  // empty: from the game
+    std::string gameDir = "baseq3";  // the game's base folder
+    std::string baseGame;            // -fs_basegame; empty: gameDir
     std::vector<std::string> fsGames;
     std::vector<std::filesystem::path> basePaths;
     std::vector<std::filesystem::path> homePaths;
     std::vector<std::filesystem::path> pakPaths;
     std::vector<std::string> forbidden;
 };
-
-// Known -game names and their base directories.
-std::optional<std::string> baseGameFor(const std::string& game);
 
 VfsConfig makeVfsConfig(const GameSettings& settings, const std::filesystem::path& mapPath, Log& log);
 

@@ -26,7 +26,7 @@ function(q3_stage_library name dir)
 endfunction()
 
 q3_stage_library(q3l_settings settings
-  SOURCES map_keys.cpp light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
+  SOURCES map_keys.cpp game_profiles.cpp light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
   LINKS q3bsp q3shaders q3trace)
 q3_stage_library(q3l_inputs inputs
   SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp
@@ -51,7 +51,7 @@ q3_stage_library(q3l_radiosity radiosity
   SOURCES radiosity_patches.cpp radiosity_transfers.cpp radiosity_solver.cpp radiosity_gather.cpp
   LINKS q3l_surfaces q3l_sampling q3threads)
 q3_stage_library(q3l_output output
-  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp
+  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp raven_styles.cpp
           vertex_colors.cpp grid_encode.cpp light_files.cpp
   LINKS q3l_surfaces q3l_grid q3hdr q3image)
 

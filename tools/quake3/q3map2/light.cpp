@@ -17,6 +17,7 @@
 #include "light_ydnar.h"
 #include "lightmaps_ydnar.h"
 #include "luxel_mapping.h"
+#include "raven_styles.h"
 #include "vertex_colors.h"
 #include "world_settings.h"
 
@@ -113,7 +114,7 @@ void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 // Ambient, floodlight, dirt, minimum light and seams, once, after all light.
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldSettings& world,
                 ThreadPool& pool, LightRun& run) {
-    std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight);
+    std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors);
     const FinishSettings settings = FinishSettings::from(opt);
     FinishContext ctx{scene, settings, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages};
     pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
@@ -150,12 +151,13 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
 
 // Bytes from the float stores: lightmap pages (lump 14 or external), vertex
 // colours, the grid lump, and the entity lump when it changed.
-void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, LightRun& run) {
+void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, ThreadPool& pool,
+                LightRun& run) {
     ColorConversion cc = ColorConversion::fromOptions(opt);
     Bsp& out = run.bsp;
     // As q3map2: -external, and any page size but the engine's 128, keep the
     // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
-    run.external_ = opt.external || opt.lightmapSize != kLightmapPageSize;
+    run.external_ = opt.external || opt.lightmapSize != opt.nativeLightmapSize;
     run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool);
     out.lightmaps.clear();
     if (!run.external())
@@ -165,7 +167,12 @@ void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool
                 out.lightmaps.insert(out.lightmaps.end(), run.stored.deluxePages[p].begin(), run.stored.deluxePages[p].end());
         }
     encodeVertexColors(out, run.settings, run.layout, run.vertexes, VertexColorSettings::from(opt), cc);
-    if (!run.grid.empty() || (!opt.noGrid && !in.bsp.models.empty())) out.lightGrid = encodeGrid(run.grid, opt.gridScale, opt.gridAmbientScale, cc);
+    writeStaticSurfaceStyles(out);
+    if (!run.grid.empty() || (!opt.noGrid && !in.bsp.models.empty())) {
+        out.lightGrid = encodeGrid(run.grid, opt.gridScale, opt.gridAmbientScale, cc);
+        writeStaticGridStyles(out, colorToBytes(glm::max(world.ambient, world.minGrid),
+                                                opt.gridScale * opt.gridAmbientScale, cc));
+    }
     if (unparseEntities(run.entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(run.entities));
     run.summary.addCount("lightmap pages", run.stored.pages.size());
 }
@@ -177,7 +184,7 @@ void encodePass(const LightInputs& in, const LightOptions& opt, ThreadPool& pool
 LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log) {
     LightRun run;
     StageClock clock(run.summary);
-    const WorldSettings world = readWorldSettings(in.entities);
+    const WorldSettings world = readWorldSettings(in.entities, opt.srgbColors);
 
     const ModelEntities models = modelEntities(in.bsp, in.entities);
     const ShadowCasting casting = decideShadowCasting(in, models, opt.patchShadows);
@@ -230,7 +237,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run);
     clock.end("light grid");
 
-    encodePass(in, opt, pool, run);
+    encodePass(in, opt, world, pool, run);
     clock.end("encode");
     rays += illum.raysTraced();
     run.summary.addCount("lights", lights.size());

@@ -19,6 +19,7 @@ std::optional<BounceSettings> BounceSettings::from(const LightOptions& opt) {
     b.patches.reflectivityScale = opt.bounceScale ? *opt.bounceScale : (opt.radiosity ? 1.0f : 0.25f);
     b.patches.colorRatio = std::clamp(opt.bounceColorRatio, 0.0f, 1.0f);
     b.patches.patchSize = std::max(1, opt.bouncePatchSize);
+    b.patches.srgbTextures = opt.srgbTextures;
     b.rays = std::max(16, opt.bounceRays);
     b.grid = opt.radiosity || opt.bounceGrid;
     return b;

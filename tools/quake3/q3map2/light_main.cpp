@@ -20,7 +20,7 @@ int lightMain(const CommandLine& cl, Log& log) {
                                    : "-light takes one map; several were given");
         return 2;
     }
-    LightParseResult parsed = parseLightOptions(cl.stageArgs, log);
+    LightParseResult parsed = parseLightOptions(cl.stageArgs, lightDefaults(*cl.common.profile), log);
     for (const std::string& e : parsed.errors) log.error(e);
     if (!parsed.errors.empty()) return 2;
     const LightOptions& opt = parsed.options;
@@ -43,7 +43,7 @@ int lightMain(const CommandLine& cl, Log& log) {
         checkWritable(in.paths.bsp, cl.common.force);
         std::filesystem::path sidecars = in.paths.bsp.parent_path() / in.paths.name;
         if (opt.hdr) checkWritable(sidecars / "lightmaps.rgbe");
-        if (opt.external || opt.lightmapSize != 128)
+        if (opt.external || opt.lightmapSize != opt.nativeLightmapSize)
             checkWritable((opt.lightmapDir.empty() ? sidecars : std::filesystem::path(opt.lightmapDir)) / "lm_0000.tga");
     } catch (const std::exception& e) {
         log.error(e.what());

@@ -276,7 +276,7 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     bm.map = readFilteredMap(mapFile, opt);
     const std::string source = mapFile.string();
     Vfs vfs = Vfs::mount(makeVfsConfig(common.game, mapFile, log), log);
-    ShaderLibrary lib = ShaderLibrary::load(vfs, log, common.shaderOrder);
+    ShaderLibrary lib = ShaderLibrary::load(vfs, log, common.shaderOrder, common.profile->shaderDir);
     ImageCache images(vfs);
     BspShaderTable table(bm, lib, images, log);
     ShaderResolver resolve = [&](const std::string& n) { return table.resolve(n); };

@@ -30,10 +30,11 @@ int helpMain(const CommandLine& cl, Log& log) {
     else if (topic == "bsp" || topic == "meta") log.info(bspOptionsHelp());
     else if (topic == "preview") log.info(previewHelp());
     else if (topic == "ssbump") log.info(ssbumpHelp());
+    else if (topic == "games") std::fputs(gameProfilesMarkdown().c_str(), stdout);
     else if (topic.empty()) log.info(mainHelp());
     else {
         log.error("-help " + cl.stageArgs[0] +
-                  ": no such topic (q3map2 -help light, -help bsp, -help preview, -help ssbump, or -help)");
+                  ": no such topic (q3map2 -help light, -help bsp, -help preview, -help ssbump, -help games, or -help)");
         return 2;
     }
     return 0;

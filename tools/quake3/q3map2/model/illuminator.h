@@ -60,8 +60,9 @@ struct IlluminationSettings {
     bool notrace = false;         // -notrace: no shadows
     bool lightTree = true;        // -nolighttree turns the cuts off
     float lightTreeError = 0.01f; // -lighttreeerror
+    bool halfLambert = false;     // -lightanglehl
     static IlluminationSettings from(const LightOptions& opt) {
-        return {opt.faster, opt.notrace, opt.lightTree, opt.lightTreeError};
+        return {opt.faster, opt.notrace, opt.lightTree, opt.lightTreeError, opt.lightAngleHL};
     }
 };
 

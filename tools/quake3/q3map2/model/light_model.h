@@ -59,12 +59,23 @@ enum class Reach { None, Arrives, NeedsFormFactor };
 // q3map2's distance with -extradist, never under 16 units.
 inline float q3Distance(const Light& l, float dist);
 
+// Half-Lambert attenuation (Valve's): a cosine above 0.001 becomes
+// ((min(cos, 1) + 1) / 2)^2; a grazing or back-facing one gives nothing.
+inline float halfLambert(float cosine) {
+    if (!(cosine > 0.001f)) return 0;
+    const float d = std::min(cosine, 1.0f) * 0.5f + 0.5f;
+    return d * d;
+}
+
 // Luminance weights q3map2 uses for light directions.
 inline float lightGray(const glm::vec3& c) { return c.x * 0.299f + c.y * 0.587f + c.z * 0.114f; }
 
 class LightModel {
 public:
-    explicit LightModel(const LightVisibility& visibility) : vis_(visibility), faster_(visibility.faster()) {}
+    // `halfLambert`: -lightanglehl, the angle term of point, spot and sun
+    // lights at surfaces as ((n . l) / 2 + 1/2)^2.
+    explicit LightModel(const LightVisibility& visibility, bool halfLambert = false)
+        : vis_(visibility), faster_(visibility.faster()), halfLambert_(halfLambert) {}
 
     // Everything but an area light's form factor: Arrives with `out` filled,
     // None, or (area lights without -faster) NeedsFormFactor with `q` filled;
@@ -102,6 +113,7 @@ private:
                 LightArrival& out, float targetDist = -1, bool cutOff = true) const;
     const LightVisibility& vis_;
     bool faster_;
+    bool halfLambert_;
 };
 
 // The definitions are here, inline: they run for every sample and light in
@@ -212,6 +224,7 @@ inline Reach LightModel::sunArrival(const Light& l, const Receiver& r, LightArri
     if constexpr (Surface) {
         float angle = l.attenAngle ? glm::dot(r.normal, l.normal) : 1.0f;
         if (r.twoSided && angle < 0) angle = -angle;
+        if (l.attenAngle && halfLambert_) angle = halfLambert(angle);
         add = l.photons * angle;
     }
     if (add <= 0) return Reach::None;
@@ -257,6 +270,7 @@ inline bool LightModel::pointIntensity(const Light& l, const Receiver& r, const 
             if (l.attenAngle) {
                 angle = glm::dot(r.normal, dir);
                 if (r.twoSided && angle < 0) angle = -angle;
+                if (halfLambert_) angle = halfLambert(angle);
             }
             if (l.angleScale != 0) angle = std::min(1.0f, angle / l.angleScale);
         }

@@ -4,14 +4,11 @@
 #include <cmath>
 #include <glm/common.hpp>
 
+#include "image/srgb.h"
+
 namespace q3 {
 
 namespace {
-
-float linearToSrgb(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
 
 float maxComponent(const glm::vec3& v) { return std::max({v.x, v.y, v.z}); }
 
@@ -57,7 +54,7 @@ glm::vec3 convertColor(const glm::vec3& color, float scale, const ColorConversio
     float m = maxComponent(s);
     if (m > cc.maxLight) s *= cc.maxLight / m;
     if (cc.srgb)
-        for (int i = 0; i < 3; ++i) s[i] = std::floor(linearToSrgb(s[i] / 255.0f) * 255.0f + 0.5f);
+        for (int i = 0; i < 3; ++i) s[i] = std::floor(linearToSrgb(std::clamp(s[i] / 255.0f, 0.0f, 1.0f)) * 255.0f + 0.5f);
     return s;
 }
 

@@ -1,5 +1,7 @@
 #include "light_floodlight.h"
 
+#include "image/srgb.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -10,7 +12,7 @@
 
 namespace q3 {
 
-std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option) {
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors) {
     Floodlight f;
     bool enabled = option;
     if (world.floodlight) {
@@ -22,6 +24,7 @@ std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool op
         enabled = true;
     }
     if (!enabled) return std::nullopt;
+    if (srgbColors) f.color = srgbToLinear(f.color);
     float m = std::max({f.color.x, f.color.y, f.color.z});
     if (m > 0) f.color /= m;
     return f;

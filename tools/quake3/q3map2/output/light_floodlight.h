@@ -24,7 +24,9 @@ struct Floodlight {
 };
 
 // From -floodlight (`option`) or worldspawn "_floodlight" "r g b distance intensity".
-std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option);
+// With `srgbColors` (-sRGBcolor) the colour, given or the default, is
+// decoded from sRGB before it is normalised.
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors = false);
 
 // The light floodlight adds to each sample (zero for unlit samples).
 std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,

@@ -91,7 +91,7 @@ int previewMain(const CommandLine& cl, Log& log) {
 
         VfsConfig vc = makeVfsConfig(cl.common.game, paths.bsp, log);
         Vfs vfs = Vfs::mount(vc, log);
-        ShaderLibrary shaders = ShaderLibrary::load(vfs, log, cl.common.shaderOrder);
+        ShaderLibrary shaders = ShaderLibrary::load(vfs, log, cl.common.shaderOrder, cl.common.profile->shaderDir);
         ImageCache images(vfs);
         PreviewMaterials mats(images, o.picmip, 1.0f / float(1 << o.settings.overBrightBits));
         mats.setWhiteImages(o.lightmapOnly);

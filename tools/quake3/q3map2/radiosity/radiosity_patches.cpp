@@ -50,7 +50,8 @@ glm::vec3 shaderReflectivity(const ShaderInfo& si, ImageCache& images, const Pat
     glm::vec3 c(0.5f);  // no image: a mid grey, as an untextured surface
     for (const std::string& name : si.colorImageCandidates())
         if (auto img = images.get(name)) {
-            c = {img->averageColor[0], img->averageColor[1], img->averageColor[2]};
+            const auto& a = ps.srgbTextures ? img->averageLinearColor : img->averageColor;
+            c = {a[0], a[1], a[2]};
             break;
         }
     float grey = (c.x + c.y + c.z) / 3.0f;

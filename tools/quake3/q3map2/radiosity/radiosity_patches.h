@@ -39,6 +39,7 @@ struct PatchSettings {
     int patchSize = 4;            // luxels per patch side
     float reflectivityScale = 1;  // -bouncescale
     float colorRatio = 1;         // -bouncecolorratio: 0 grey, 1 the texture's colour
+    bool srgbTextures = false;    // -sRGBtex: texels are decoded from sRGB
 };
 
 struct PatchSet {

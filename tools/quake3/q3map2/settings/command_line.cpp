@@ -83,14 +83,13 @@ void runtime(std::vector<C>& t) {
 // The game and the directories its files are read from.
 void gameFiles(std::vector<C>& t) {
     C game = common({"-game"}, K::Word, "name",
-                    "quake3 (baseq3) or oa (baseoa); also quakelive, tremulous, wolf, et, xonotic, nexuiz, "
-                    "unvanquished, reaction",
+                    "the game: its folders, BSP format and light defaults (docs/games.md; q3map2 -help games)",
                     [](CommonState& s, const CArgs& a) {
-                        s.common.game.game = a[0];
-                        if (!baseGameFor(a[0]))
-                            return format("-game %s: not a game this q3map2 knows (quake3, oa, quakelive, tremulous, "
-                                          "wolf, et, xonotic, nexuiz, unvanquished, reaction)",
-                                          a[0].c_str());
+                        const GameProfile* g = findGameProfile(a[0]);
+                        if (!g) return format("-game %s: not a game this q3map2 knows (%s)", a[0].c_str(), gameNames().c_str());
+                        s.common.profile = g;
+                        s.common.game.game = g->name;
+                        s.common.game.gameDir = g->gameDir;
                         return std::string();
                     },
                     [](const CommonState& s) { return s.common.game.game; });
@@ -116,7 +115,7 @@ void gameFiles(std::vector<C>& t) {
                     [](const CommonState& s) { return s.home; });
     home.example = "/home/me";
     t.push_back(home);
-    C homeBase = common({"-fs_homebase"}, K::Word, "folder", "folder under -fs_home",
+    C homeBase = common({"-fs_homebase"}, K::Word, "folder", "folder under -fs_home (default: the game's home folder)",
                         [](CommonState& s, const CArgs& a) {
                             s.homeBase = a[0];
                             return std::string();
@@ -322,8 +321,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         cl.stageArgs.pop_back();
     }
     cl.common = state.common;
+    const std::string homeBase = state.homeBase.empty() ? cl.common.profile->homeDir : state.homeBase;
     if (!state.home.empty() && !state.noHome)
-        cl.common.game.homePaths.emplace_back(std::filesystem::path(state.home) / state.homeBase);
+        cl.common.game.homePaths.emplace_back(std::filesystem::path(state.home) / homeBase);
     return cl;
 }
 
@@ -334,12 +334,14 @@ std::string mainHelp() {
            "       q3map2 -fixaas <map.bsp>   (bot .aas files beside it take its new checksum)\n"
            "       q3map2 [common options] -preview [preview options] <map.bsp> <out.png>\n"
            "       q3map2 [-threads N] -ssbump [options] <height.tga> <out.tga>   (self-shadowed bump map)\n"
-           "       q3map2 -help [light|bsp|preview|ssbump]\n"
+           "       q3map2 -help [light|bsp|preview|ssbump|games]\n"
            "\n"
            "This q3map2 implements the light stage, -info, and a simple -bsp for small\n"
            "maps (no vis, fog, meta surfaces; see -help bsp). Other stages (-vis,\n"
            "-convert, ...), and -bsp too when Q3MAP2_UPSTREAM is set, are handed to the\n"
            "upstream q3map2 that environment variable names, with the same arguments.\n"
+           "\n"
+           "Games (-game; q3map2 -help games shows their defaults): " + gameNames() + "\n"
            "\n" + settingsHelp(commonSettingsTable()).substr(1);
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "game_profiles.h"
 #include "setting_table.h"
 #include "shaders/shader_library.h"
 #include "vfs/vfs.h"
@@ -16,6 +17,7 @@ struct CommonOptions {
     bool verbose = false;
     int threads = 0;  // 0: every core
     GameSettings game;
+    const GameProfile* profile = &gameProfiles().front();  // -game (quake3 by default)
     bool force = false;
     std::string connect;
     float subdivisions = 1;
@@ -26,7 +28,7 @@ struct CommonOptions {
 // once the whole line is read.
 struct CommonState {
     CommonOptions common;
-    std::string home, homeBase = ".q3a";
+    std::string home, homeBase;  // homeBase empty: the game's home folder
     bool noHome = false;
 };
 

@@ -29,6 +29,29 @@ const char* const kBounce = "Bounced light";
 const char* const kDebug = "Debugging";
 const char* const kOwn = "This build";
 
+enum : unsigned {
+    kSrgbLight = 1, kNoSrgbLight = 2, kSrgbTex = 4, kNoSrgbTex = 8, kSrgbColor = 16, kNoSrgbColor = 32,
+    kSrgbAll = 64, kNoSrgbAll = 128,
+};
+
+// The sRGB flags from the game's defaults and the switches seen, in
+// q3map2's order.
+void resolveSrgb(O& o) {
+    bool light = o.srgbDefaults[0], tex = o.srgbDefaults[1], color = o.srgbDefaults[2];
+    const unsigned s = o.srgbSwitches;
+    if (s & kSrgbLight) light = true;
+    if (s & kNoSrgbLight) light = false;
+    if (s & kSrgbTex) tex = true;
+    if (s & kNoSrgbTex) tex = false;
+    if (s & kSrgbColor) color = true;
+    if (s & kNoSrgbColor) color = false;
+    if (s & kSrgbAll) light = tex = color = true;
+    if (s & kNoSrgbAll) light = tex = color = false;
+    o.srgbLight = light;
+    o.srgbTextures = tex;
+    o.srgbColors = color;
+}
+
 S& keys(S& s, std::vector<const MapKey*> k) {
     s.keys = std::move(k);
     return s;
@@ -74,7 +97,14 @@ void scaling(std::vector<S>& t) {
     t.push_back(withKeys(accepted<O>(kScale, {"-backsplash"}, Two, "1 -999",
                                      "scale every area light's backsplash, and set its distance", NotYet),
                          {&kShaderBacksplash}));
-    t.push_back(accepted<O>(kScale, {"-lightanglehl"}, Num, "0", "half-Lambert angle attenuation", NotYet));
+    S hl = number(kScale, {"-lightanglehl"}, &O::lightAngleHL, "0|1",
+                  "half-Lambert angle attenuation of point, spot and sun light on surfaces");
+    hl.apply = [](O& o, const Args& a) {
+        o.lightAngleHL = *parseNumber(a[0]) != 0;
+        return std::string();
+    };
+    hl.show = [](const O& o) { return std::string(o.lightAngleHL ? "1" : "0"); };
+    t.push_back(hl);
 }
 
 void quality(std::vector<S>& t) {
@@ -153,20 +183,49 @@ void colour(std::vector<S>& t) {
                          {&kShaderBrightness}));
     t.push_back(number(kColour, {"-contrast"}, &O::contrast, "-255..255", "lighting contrast"));
     t.push_back(number(kColour, {"-saturation"}, &O::saturation, "factor", "lighting saturation"));
-    t.push_back(flag(kColour, {"-sRGB"}, &O::srgbLight, true, "sRGB colours, textures and lightmaps"));
-    t.push_back(flag(kColour, {"-nosRGB"}, &O::srgbLight, false, "linear colours, textures and lightmaps"));
-    t.push_back(flag(kColour, {"-sRGBlight"}, &O::srgbLight, true, "sRGB lightmaps"));
-    t.push_back(flag(kColour, {"-nosRGBlight"}, &O::srgbLight, false, "linear lightmaps"));
-    t.push_back(accepted<O>(kColour, {"-sRGBcolor"}, Flag, "off", "sRGB light colours", NotYet));
-    t.push_back(accepted<O>(kColour, {"-nosRGBcolor"}, Flag, "on", "linear light colours", NotYet));
-    t.push_back(accepted<O>(kColour, {"-sRGBtex"}, Flag, "off", "sRGB textures", NotYet));
-    t.push_back(accepted<O>(kColour, {"-nosRGBtex"}, Flag, "on", "linear textures", NotYet));
+    // q3map2 takes these in this order whatever the command line's, so a
+    // later one here wins over an earlier one: -nosRGB over every other.
+    const struct {
+        const char* name;
+        unsigned bit;
+        const char* help;
+    } switches[] = {
+        {"-sRGBlight", kSrgbLight, "sRGB lightmaps, vertex colours and grid"},
+        {"-nosRGBlight", kNoSrgbLight, "linear lightmaps, vertex colours and grid"},
+        {"-sRGBtex", kSrgbTex, "sRGB textures (where bounced light samples their texels)"},
+        {"-nosRGBtex", kNoSrgbTex, "linear textures"},
+        {"-sRGBcolor", kSrgbColor, "sRGB colours: light _color, worldspawn _color, q3map_sun, q3map_lightRGB, _floodlight"},
+        {"-nosRGBcolor", kNoSrgbColor, "linear colours"},
+        {"-sRGB", kSrgbAll, "sRGB colours, textures and lightmaps"},
+        {"-nosRGB", kNoSrgbAll, "linear colours, textures and lightmaps"},
+    };
+    for (const auto& sw : switches) {
+        S s = custom(kColour, {sw.name}, sw.help,
+                     [bit = sw.bit](O& o) {
+                         o.srgbSwitches |= bit;
+                         resolveSrgb(o);
+                     },
+                     [bit = sw.bit](const O& o) { return (o.srgbSwitches & bit) != 0; });
+        t.push_back(s);
+    }
 }
 
 void grid(std::vector<S>& t) {
     t.push_back(flag(kGrid, {"-nogrid"}, &O::noGrid, true, "skip the light grid (lump 15 is kept as it was)"));
-    t.push_back(number(kGrid, {"-gridscale"}, &O::gridScale, "factor", "scale the grid's light"));
-    t.push_back(number(kGrid, {"-gridambientscale"}, &O::gridAmbientScale, "factor", "scale the grid's ambient light"));
+    // These two multiply the game's value, as in q3map2.
+    S gridScale = number(kGrid, {"-gridscale"}, &O::gridScale, "factor", "scale the grid's light (times the game's)");
+    gridScale.apply = [](O& o, const Args& a) {
+        o.gridScale *= float(*parseNumber(a[0]));
+        return std::string();
+    };
+    t.push_back(gridScale);
+    S ambientScale = number(kGrid, {"-gridambientscale"}, &O::gridAmbientScale, "factor",
+                            "scale the grid's ambient light (times the game's)");
+    ambientScale.apply = [](O& o, const Args& a) {
+        o.gridAmbientScale *= float(*parseNumber(a[0]));
+        return std::string();
+    };
+    t.push_back(ambientScale);
     t.push_back(number(kGrid, {"-griddirectionality"}, &O::gridDirectionality, "0..1",
                        "how much directed light the grid keeps"));
     t.push_back(number(kGrid, {"-gridambientdirectionality"}, &O::gridAmbientDirectionality, "0..1",
@@ -193,7 +252,7 @@ void grid(std::vector<S>& t) {
 void files(std::vector<S>& t) {
     t.push_back(flag(kFiles, {"-nolm"}, &O::noLightmaps, true, "no lightmaps: every surface vertex lit"));
     t.push_back(number(kFiles, {"-lightmapsize"}, &O::lightmapSize, "luxels",
-                       "page size (power of two); any other than 128 writes external pages"));
+                       "page size (power of two); any other than the game's (128 but for tenebrae and qfusion) writes external pages"));
     t.push_back(flag(kFiles, {"-external"}, &O::external, true, "lightmaps as maps/<map>/lm_NNNN.tga, lump 14 empty"));
     S dir;
     dir.group = kFiles;
@@ -321,11 +380,36 @@ const std::vector<Setting<LightOptions>>& lightSettings() {
     return table;
 }
 
+LightOptions lightDefaults(const GameProfile& g) {
+    LightOptions o;
+    o.wolfLinear = g.wolfLight;
+    o.lightmapSize = o.nativeLightmapSize = g.lightmapSize;
+    o.gamma = g.gamma;
+    o.exposure = g.exposure;
+    o.compensate = g.compensate;
+    o.gridScale = g.gridScale;
+    o.gridAmbientScale = g.gridAmbientScale;
+    o.srgbDefaults[0] = g.lightmapsRgb;
+    o.srgbDefaults[1] = g.texturesRgb;
+    o.srgbDefaults[2] = g.colorsRgb;
+    resolveSrgb(o);
+    o.lightAngleHL = g.lightAngleHL;
+    o.noStyles = g.noStyles;
+    o.patchShadows = g.patchShadows;
+    o.deluxe = g.deluxe;
+    o.deluxeMode = g.deluxeMode;
+    return o;
+}
+
 LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& log) {
+    return parseLightOptions(args, LightOptions{}, log);
+}
+
+LightParseResult parseLightOptions(const std::vector<std::string>& args, const LightOptions& start, Log& log) {
     ParseRules rules;
     rules.stage = "light";
     rules.strayWord = "\"%s\" is not a light option: -light takes one map, the last argument";
-    SettingsParse<LightOptions> p = parseSettings(lightSettings(), args, rules);
+    SettingsParse<LightOptions> p = parseSettings(lightSettings(), args, rules, start);
     for (const std::string& w : p.warnings) log.warning(w);
     for (const std::string& n : p.notes) log.info(n);
     LightParseResult r{std::move(p.options), std::move(p.errors)};

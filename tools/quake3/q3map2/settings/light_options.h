@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/log.h"
+#include "game_profiles.h"
 #include "setting_table.h"
 #include "trace/trace_scene.h"
 
@@ -50,15 +51,26 @@ struct LightOptions {
     bool floodlight = false;
     // Output conversion.
     float gamma = 1, compensate = 1, exposure = 0, brightness = 1, contrast = 0, saturation = 1;
-    bool srgbLight = false;
+    // sRGB, as q3map2 applies it: the lightmap, vertex and grid bytes are
+    // encoded last (-sRGBlight), textures' texels decoded where bounced light
+    // samples them (-sRGBtex), the colours a map gives decoded before use
+    // (-sRGBcolor). The game's defaults, then the switches given, in
+    // q3map2's precedence (srgbSwitches, resolveSrgb).
+    bool srgbLight = false, srgbTextures = false, srgbColors = false;
+    bool srgbDefaults[3] = {false, false, false};
+    unsigned srgbSwitches = 0;
+    bool lightAngleHL = false;  // half-Lambert angle attenuation
     float vertexScale = 1;
     float gridScale = 1, gridAmbientScale = 1, gridDirectionality = 1, gridAmbientDirectionality = 0;
     // Layout and files.
     int lightmapSize = 128;
+    int nativeLightmapSize = 128;  // the game's page size: another writes external pages
     bool external = false;
     std::string lightmapDir;
     bool noCollapse = false;
     bool deluxe = false;
+    int deluxeMode = 0;  // the game's: 1 tangent space
+    bool noStyles = false;  // the game's (light styles: not yet)
     bool noGrid = false, noLightmaps = false, noVertex = false;
     std::optional<float> constantVertexLight;
     // Bounced light (light_bounce.h).
@@ -83,6 +95,9 @@ struct LightOptions {
     std::vector<std::string> unknown;
 };
 
+// The options -game `g` starts from: its light defaults.
+LightOptions lightDefaults(const GameProfile& g);
+
 // Every light setting, in the order help and docs show them (grouped).
 const std::vector<Setting<LightOptions>>& lightSettings();
 
@@ -95,6 +110,8 @@ struct LightParseResult {
     std::vector<std::string> errors;
 };
 LightParseResult parseLightOptions(const std::vector<std::string>& args, Log& log);
+// The same from a game's defaults (an option given overrides them).
+LightParseResult parseLightOptions(const std::vector<std::string>& args, const LightOptions& start, Log& log);
 
 // `q3map2 -help light`: the command-line settings by group.
 std::string lightOptionsHelp();

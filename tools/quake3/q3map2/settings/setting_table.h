@@ -181,8 +181,9 @@ std::string nearestSetting(const std::vector<Setting<Options>>& table, const std
 
 template <class Options>
 SettingsParse<Options> parseSettings(const std::vector<Setting<Options>>& table, const std::vector<std::string>& args,
-                                     const ParseRules& rules) {
+                                     const ParseRules& rules, const Options& start = Options{}) {
     SettingsParse<Options> r;
+    r.options = start;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         if (arg.empty() || arg[0] != '-') {

@@ -3,17 +3,19 @@
 #include <glm/geometric.hpp>
 
 #include "common/strings.h"
+#include "image/srgb.h"
 #include "map_keys.h"
 
 namespace q3 {
 
-WorldSettings readWorldSettings(const std::vector<Entity>& entities) {
+WorldSettings readWorldSettings(const std::vector<Entity>& entities, bool srgbColors) {
     WorldSettings w;
     if (entities.empty()) return w;
     const Entity& e = entities[0];
     glm::vec3 color(0);
     if (auto v = kWorldColor.vector3(e)) color = {float((*v)[0]), float((*v)[1]), float((*v)[2])};
     if (glm::length(color) == 0) color = glm::vec3(1);
+    else if (srgbColors) color = srgbToLinear(color);
     w.ambient = color * float(kWorldAmbient.number(e).value_or(0));
     if (auto v = kWorldMinLight.number(e)) w.minLight = w.minVertex = w.minGrid = color * float(*v);
     if (auto v = kWorldMinVertexLight.number(e)) w.minVertex = color * float(*v);

@@ -31,6 +31,7 @@ struct WorldSettings {
 };
 
 // `entities` worldspawn first (an empty list gives the defaults).
-WorldSettings readWorldSettings(const std::vector<Entity>& entities);
+// With `srgbColors` (-sRGBcolor) a _color that is given is decoded from sRGB.
+WorldSettings readWorldSettings(const std::vector<Entity>& entities, bool srgbColors = false);
 
 }  // namespace q3

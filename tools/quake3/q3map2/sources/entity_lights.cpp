@@ -146,7 +146,7 @@ Light entityLightBase(const Entity& e, bool junior, const SourceSettings& opt) {
     if (l.angleScale != 0) l.attenAngle = true;
     l.origin = origin(e);
     if (kLightColor.present(e)) {
-        l.color = vecKey(e, kLightColor, glm::vec3(1));
+        l.color = decodedColor(vecKey(e, kLightColor, glm::vec3(1)), opt.srgbColors);
         if (!(spawnflags & 32)) l.color = normalizeColor(l.color);
     }
     l.extraDist = float(kLightExtraDist.number(e).value_or(opt.extraDist));
@@ -257,7 +257,7 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
         int samples = std::max(1, int(kLightSamples.number(e).value_or(1)));
         intensity /= float(samples);
         l.photons = intensity;
-        l.falloffTolerance = kFalloffTolerance / float(samples);
+        l.falloffTolerance = opt.falloffTolerance / float(samples);
         if (sourceEntityLight(e, cls, entities, intensity, samples, opt, log, l)) {
             addWithJitter(out, l, samples, deviance, uint32_t(0x10000 + ei));
             continue;

@@ -6,6 +6,7 @@
 
 #include "common/strings.h"
 #include "light_sources.h"
+#include "image/srgb.h"
 #include "map_keys.h"
 
 namespace q3 {
@@ -84,5 +85,15 @@ bool parseSourceFalloff(const Entity& e, Light& l, Log& log) {
     }
     return true;
 }
+
+SourceSettings SourceSettings::from(const LightOptions& o) {
+    SourceSettings s{o.scale, o.pointScale, o.spotScale, o.areaScale, o.skyScale, o.extraDist, o.wolfLinear,
+                     o.noFastPoint, o.srgbColors};
+    // q3map2 moves the cut-off to what one byte step of sRGB output is.
+    if (o.srgbLight) s.falloffTolerance = srgbToLinear(kFalloffTolerance / 255.0f) * 255.0f;
+    return s;
+}
+
+glm::vec3 decodedColor(const glm::vec3& c, bool srgb) { return srgb ? srgbToLinear(c) : c; }
 
 }  // namespace q3

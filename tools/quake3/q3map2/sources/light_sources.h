@@ -89,10 +89,16 @@ struct SourceSettings {
     float extraDist = 0;
     bool wolfLinear = false;
     bool noFastPoint = false;
-    static SourceSettings from(const LightOptions& o) {
-        return {o.scale, o.pointScale, o.spotScale, o.areaScale, o.skyScale, o.extraDist, o.wolfLinear, o.noFastPoint};
-    }
+    bool srgbColors = false;  // -sRGBcolor: light and sun colours decoded from sRGB
+    // A contribution at or under this is dropped (-fast); with sRGB
+    // lightmaps one byte step of the encoded value, in linear light.
+    float falloffTolerance = kFalloffTolerance;
+    static SourceSettings from(const LightOptions& o);
 };
+
+// An sRGB-written colour (0..1 a channel, as a map gives it) in linear light
+// when `srgb`; as it is otherwise.
+glm::vec3 decodedColor(const glm::vec3& c, bool srgb);
 
 struct LightCounts {
     size_t point = 0, spot = 0, area = 0, sun = 0, culled = 0;
@@ -109,7 +115,9 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettin
 
 // The light colour of a shader: q3map_lightRGB, else the average colour of
 // its light image; normalised so the largest channel is 1.
-glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images);
+// With `srgbColors` q3map_lightRGB is decoded from sRGB first (an image's
+// average is not, as in q3map2).
+glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images, bool srgbColors = false);
 
 // q3map2's SetupEnvelopes: finds each light's cluster (nudging it out of
 // solid, dropping it if that fails), decides which lights cull by falloff

@@ -98,6 +98,7 @@ void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, 
     l.winding = w;
     if (glm::dot(glm::cross(w[1] - w[0], w[2] - w[0]), n) < 0) std::reverse(l.winding.begin(), l.winding.end());
     l.photons = src.value * area * kAreaScale * opt.areaScale * opt.scale;
+    l.falloffTolerance = opt.falloffTolerance;
     l.add = src.value * kFormFactorValueScale * kAreaScale * opt.areaScale * opt.scale;
     l.color = src.color;
     l.normal = n;
@@ -132,8 +133,9 @@ glm::vec3 vec(const Vec3f& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
 
-glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images) {
-    if (si.lightRGB) return normalizeColor({(*si.lightRGB)[0], (*si.lightRGB)[1], (*si.lightRGB)[2]});
+glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images, bool srgbColors) {
+    if (si.lightRGB)
+        return normalizeColor(decodedColor({(*si.lightRGB)[0], (*si.lightRGB)[1], (*si.lightRGB)[2]}, srgbColors));
     for (const std::string& c : si.colorImageCandidates())
         if (auto img = images.get(c)) return normalizeColor({img->averageColor[0], img->averageColor[1], img->averageColor[2]});
     return glm::vec3(1);
@@ -149,11 +151,11 @@ void shaderSkies(const ShaderInfo& si, int shaderNum, const SourceSettings& opt,
         for (const SunParams& sun : si.suns) {
             const int samples = std::max(1, sun.samples);
             appendSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees),
-                       normalizeColor({sun.color[0], sun.color[1], sun.color[2]}),
+                       normalizeColor(decodedColor({sun.color[0], sun.color[1], sun.color[2]}, opt.srgbColors)),
                        sun.intensity * opt.scale / float(samples) * opt.skyScale, sun.devianceDegrees * kPi / 180.0f,
                        samples, rng);
         }
-    const glm::vec3 skyColor = shaderLightColor(si, images);
+    const glm::vec3 skyColor = shaderLightColor(si, images, opt.srgbColors);
     for (const SkyLightParams& sky : si.skyLights)
         appendSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
 }
@@ -171,7 +173,8 @@ Light spriteLight(const Bsp& b, const BspSurface& s, const ShaderInfo& si, const
     l.type = LightType::Point;
     l.origin = (mins + maxs) * 0.5f;
     l.photons = si.surfaceLight * kPointScale * opt.pointScale * opt.scale;
-    l.color = shaderLightColor(si, images);
+    l.falloffTolerance = opt.falloffTolerance;
+    l.color = shaderLightColor(si, images, opt.srgbColors);
     l.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
     return l;
 }
@@ -182,7 +185,7 @@ void surfaceAreaLights(const Bsp& b, size_t i, const ShaderInfo& si, const Sourc
                        std::vector<Light>& out) {
     const BspSurface& s = b.surfaces[i];
     AreaSource src{&si,
-                   shaderLightColor(si, images),
+                   shaderLightColor(si, images, opt.srgbColors),
                    si.surfaceLight,
                    si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
                    si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,

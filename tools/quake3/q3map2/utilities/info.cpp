@@ -73,7 +73,7 @@ int infoMain(const CommandLine& cl, Log& log) {
                       dirs.c_str());
         for (const auto& src : vfs.sources())
             if (src.files > 0) out += format("  %-60s %6zu files\n", src.description.c_str(), src.files);
-        ShaderLibrary lib = ShaderLibrary::load(vfs, log, cl.common.shaderOrder);
+        ShaderLibrary lib = ShaderLibrary::load(vfs, log, cl.common.shaderOrder, cl.common.profile->shaderDir);
         out += format("shader scripts: %zu files, %zu shaders (%zu duplicate definitions ignored)\n",
                       lib.fileCount(), lib.size(), lib.duplicateCount());
         ShaderUsage usage = analyzeShaderUsage(bsp, lib, vfs);
