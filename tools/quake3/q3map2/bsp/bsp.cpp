@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "bsp/bsp_file.h"
+#include "bsp/bsp_raven.h"
 #include "bsp/entities.h"
 #include "bsp/srf_file.h"
 #include "bsp_brushes.h"
@@ -248,11 +249,12 @@ void emitModels(const BuildMap& bm, Bsp& out) {
     for (int e : bm.modelEntities) addModel(e);
 }
 
-void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, Bsp& out) {
+void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, bool keepLightsOption, Bsp& out) {
     // Entities: lights stay in the .map (the light stage reads them there)
-    // unless worldspawn keeps them; misc_model and func_group are consumed.
+    // unless worldspawn or -keeplights (the game's default) keeps them;
+    // misc_model and func_group are consumed.
     const MapEntity& world = bm.map.entities.front();
-    const bool keepLights = kKeepLights.number(world).value_or(0) != 0;
+    const bool keepLights = keepLightsOption || kKeepLights.number(world).value_or(0) != 0;
     std::vector<Entity> ents;
     for (size_t ei = 0; ei < bm.map.entities.size(); ++ei) {
         const MapEntity& e = bm.map.entities[ei];
@@ -261,6 +263,9 @@ void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, Bsp& out)
         if (ei > 0 && istartsWith(cls, "light") && !keepLights) continue;
         Entity o;
         o.pairs = e.keys;
+        // As q3map2: the option marks the worldspawn, so the light stage
+        // takes the lights from the BSP.
+        if (ei == 0 && keepLightsOption) o.set(kKeepLights.names.front(), "1");
         if (ei > 0 && modelOf[ei] > 0) o.set("model", format("*%d", modelOf[ei]));
         ents.push_back(std::move(o));
     }
@@ -309,7 +314,12 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     emitTreeAndBrushes(bm, tree, out);
     SurfaceExtras extras = emitSurfaces(bm, out);
     emitModels(bm, out);
-    emitEntities(bm, modelOf, out);
+    emitEntities(bm, modelOf, opt.keepLights, out);
+    // The game's format: IBSP 46 or 47, or the Raven layout with every
+    // style slot unused until the light stage fills slot 0.
+    out.format = common.profile->format;
+    out.version = common.profile->bspVersion;
+    if (isRaven(out.format)) addStaticRavenData(out);
     result.srfText = formatSrf(extras, "surface extras for " + mapFile.filename().string() +
                                            ", written by the q3light BSP stage");
     result.surfaces = out.surfaces.size();
@@ -325,7 +335,7 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
 }
 
 int bspMain(const CommandLine& cl, Log& log) {
-    BspParseResult parsed = parseBspOptions(cl.stageArgs);
+    BspParseResult parsed = parseBspOptions(cl.stageArgs, bspDefaults(*cl.common.profile));
     for (const std::string& w : parsed.warnings) log.warning(w);
     for (const std::string& e : parsed.errors) log.error(e);
     if (!parsed.errors.empty()) return 2;

@@ -41,6 +41,9 @@ std::vector<S> buildTable() {
     t.push_back(flag(kGroup, {"-nocurves"}, &O::noCurves, true, "leave patches out"));
     t.push_back(flag(kGroup, {"-nodetail"}, &O::noDetail, true, "leave detail brushes out"));
     t.push_back(flag(kGroup, {"-leaktest"}, &O::leakTest, true, "stop with an error when the map leaks"));
+    t.push_back(flag(kGroup, {"-keeplights"}, &O::keepLights, true,
+                     "keep light entities in the BSP and mark worldspawn \"_keepLights\" \"1\" (on by default for "
+                     "the games that keep them: docs/games.md)"));
     t.push_back(ignored("-meta", F, "merge faces into meta surfaces (faces are kept as they are)"));
     t.push_back(ignored("-patchmeta", F, "turn patches into triangle soups"));
     t.push_back(ignored("-notjunc", F, "no T-junction fixing (none is done)"));
@@ -75,11 +78,17 @@ const std::vector<Setting<BspOptions>>& bspSettings() {
 
 bool isBspOption(const std::string& arg) { return findSetting(bspSettings(), arg) != nullptr; }
 
-BspParseResult parseBspOptions(const std::vector<std::string>& args) {
+BspOptions bspDefaults(const GameProfile& g) {
+    BspOptions o;
+    o.keepLights = g.keepLights;
+    return o;
+}
+
+BspParseResult parseBspOptions(const std::vector<std::string>& args, const BspOptions& start) {
     ParseRules rules;
     rules.stage = "bsp";
     rules.keepWords = true;
-    SettingsParse<BspOptions> p = parseSettings(bspSettings(), args, rules);
+    SettingsParse<BspOptions> p = parseSettings(bspSettings(), args, rules, start);
     BspParseResult r{p.options, std::move(p.errors), std::move(p.warnings), std::move(p.notes)};
     for (const std::string& w : p.words) r.warnings.push_back("unknown bsp option \"" + w + "\" ignored");
     return r;

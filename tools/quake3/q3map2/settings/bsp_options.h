@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "game_profiles.h"
 #include "setting_table.h"
 
 namespace q3 {
@@ -14,7 +15,11 @@ struct BspOptions {
     bool noCurves = false;   // -nocurves: patches left out
     bool noDetail = false;   // -nodetail: detail brushes left out
     bool leakTest = false;   // -leaktest: a leak is an error
+    bool keepLights = false; // -keeplights (the game's default): light entities stay in the BSP
 };
+
+// The options -game `g` starts from.
+BspOptions bspDefaults(const GameProfile& g);
 
 const std::vector<Setting<BspOptions>>& bspSettings();
 
@@ -27,7 +32,7 @@ struct BspParseResult {
 
 // Recognises q3map2's -bsp options; unknown ones are warnings with a
 // suggestion, bad values errors.
-BspParseResult parseBspOptions(const std::vector<std::string>& args);
+BspParseResult parseBspOptions(const std::vector<std::string>& args, const BspOptions& start = BspOptions{});
 
 bool isBspOption(const std::string& arg);
 
