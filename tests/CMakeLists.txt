@@ -7,8 +7,8 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # maps and run the light stage in-process.
 add_library(q3testcore STATIC support/test_support.cpp)
 # What tests and the benchmarks measure with, kept out of the product:
-# lightmap agreement metrics and ray sets for tracer comparisons.
-add_library(q3measure STATIC support/lightmap_metrics.cpp support/ray_sets.cpp)
+# lightmap agreement metrics, ray sets for tracer comparisons, the BSP luxel probe.
+add_library(q3measure STATIC support/lightmap_metrics.cpp support/ray_sets.cpp support/bsp_luxel_probe.cpp)
 target_include_directories(q3measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3measure PUBLIC q3bsp q3trace)
 # main() for every test: names each skipped test with its reason; exits 77
@@ -59,6 +59,8 @@ q3_test(command_line_test LABEL unit SOURCES command_line_test.cpp LIBS q3light)
 q3_test(game_profiles_test LABEL unit SOURCES game_profiles_test.cpp LIBS q3light)
 q3_test(game_formats_test LABEL unit SOURCES game_formats_test.cpp)
 add_dependencies(game_formats_test q3map2)
+q3_test(game_upstream_test LABEL unit SOURCES game_upstream_test.cpp)
+add_dependencies(game_upstream_test q3map2)
 add_dependencies(command_line_test q3map2)
 q3_test(info_corpus_test LABEL corpus SOURCES info_corpus_test.cpp)
 add_dependencies(info_corpus_test q3map2)

@@ -10,14 +10,15 @@ namespace {
 
 double sampleLuma(const Bsp& b, int page, float s, float t) {
     if (page < 0 || size_t(page) >= b.lightmapPageCount()) return -1;
-    const uint8_t* px = b.lightmaps.data() + size_t(page) * kLightmapPageBytes;
-    float fx = s * 128 - 0.5f, fy = t * 128 - 0.5f;
+    const int P = b.lightmapPageSize;
+    const uint8_t* px = b.lightmaps.data() + size_t(page) * b.lightmapPageBytes();
+    float fx = s * float(P) - 0.5f, fy = t * float(P) - 0.5f;
     int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
     float tx = fx - float(x0), ty = fy - float(y0);
     auto luma = [&](int x, int y) {
-        x = std::clamp(x, 0, 127);
-        y = std::clamp(y, 0, 127);
-        const uint8_t* p = px + (size_t(y) * 128 + size_t(x)) * 3;
+        x = std::clamp(x, 0, P - 1);
+        y = std::clamp(y, 0, P - 1);
+        const uint8_t* p = px + (size_t(y) * size_t(P) + size_t(x)) * 3;
         return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
     };
     return (luma(x0, y0) * (1 - tx) + luma(x0 + 1, y0) * tx) * (1 - ty) +

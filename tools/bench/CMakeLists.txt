@@ -14,3 +14,6 @@ set_target_properties(hdr_exposures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 add_executable(srf_for_bsp srf_for_bsp.cpp)
 target_link_libraries(srf_for_bsp PRIVATE q3light)
 set_target_properties(srf_for_bsp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(luxel_probe luxel_probe.cpp)
+target_link_libraries(luxel_probe PRIVATE q3testsupport)
+set_target_properties(luxel_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -3,8 +3,9 @@
 // at each lightmapped drawvert's lightmap st, and the Rec. 709 luminance of
 // the bytes is compared over vertices where either value exceeds 2.
 //
-//   lightmap_compare reference.bsp relit.bsp [-bins | -worst N | -shaders N | -png prefix]
+//   lightmap_compare reference.bsp relit.bsp [-bins | -worst N | -shaders N | -png prefix] [-page 512]
 //
+// -page N: the pages' side (the game's: 512 for tenebrae and qfusion).
 // -shaders N lists the N shaders whose vertices differ most in summed light
 // (count, mean reference, mean relit), the quickest way to see which kind of
 // surface or surface light two light stages treat differently.
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
         return parseBsp(bytes, path, false);
     };
     Bsp a = load(argv[1]), b = load(argv[2]);
+    for (int i = 3; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == "-page") a.lightmapPageSize = b.lightmapPageSize = std::atoi(argv[i + 1]);
     if (a.surfaces.size() != b.surfaces.size() || a.drawVerts.size() != b.drawVerts.size()) {
         std::fprintf(stderr, "the two BSPs do not have the same surfaces\n");
         return 1;
@@ -103,7 +106,8 @@ int main(int argc, char** argv) {
     if (argc >= 5 && std::string(argv[3]) == "-png") {
         for (size_t p = 0; p < b.lightmapPageCount(); ++p) {
             std::string name = std::string(argv[4]) + std::to_string(p) + ".png";
-            stbi_write_png(name.c_str(), 128, 128, 3, b.lightmaps.data() + p * kLightmapPageBytes, 128 * 3);
+            const int P = b.lightmapPageSize;
+            stbi_write_png(name.c_str(), P, P, 3, b.lightmaps.data() + p * b.lightmapPageBytes(), P * 3);
         }
     }
     return 0;
