@@ -244,3 +244,27 @@ TEST(Radiosity, CornellBoxFloorNextToTheRedWallIsRedTinted) {
     EXPECT_GT(redSideB, redSide * 1.05f);
     EXPECT_LT(greenSideB, greenSide / 1.05f);
 }
+
+// q3map2's -bouncescale multiplies its 0.25: a build line tuned under q3map2
+// (-bounce 8 -fastbounce -bouncescale 1) bounces as much here as there.
+TEST(Radiosity, BounceScaleMultipliesTheModesReflectivityScale) {
+    auto scale = [](const std::string& line) {
+        std::vector<std::string> args;
+        for (size_t i = 0, j; i < line.size(); i = j + 1) {
+            j = line.find(' ', i);
+            if (j == std::string::npos) j = line.size();
+            if (j > i) args.push_back(line.substr(i, j - i));
+        }
+        q3::CaptureLog log;
+        q3::LightParseResult r = q3::parseLightOptions(args, log);
+        EXPECT_TRUE(r.errors.empty()) << line;
+        auto b = q3::BounceSettings::from(r.options);
+        return b ? b->patches.reflectivityScale : -1.0f;
+    };
+    EXPECT_FLOAT_EQ(scale("-bounce 8"), 0.25f);
+    EXPECT_FLOAT_EQ(scale("-bounce 8 -fastbounce -bouncescale 1"), 0.25f);
+    EXPECT_FLOAT_EQ(scale("-bounce 8 -bouncescale 3"), 0.75f);
+    EXPECT_FLOAT_EQ(scale("-bounce 8 -bouncescale 2 -bouncescale 2"), 1.0f);
+    EXPECT_FLOAT_EQ(scale("-radiosity"), 1.0f);
+    EXPECT_FLOAT_EQ(scale("-radiosity -bouncescale 0.25"), 0.25f);
+}

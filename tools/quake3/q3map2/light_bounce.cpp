@@ -16,7 +16,9 @@ std::optional<BounceSettings> BounceSettings::from(const LightOptions& opt) {
     // -bounce N stops after N bounces.
     b.maxBounces = opt.radiosity ? (opt.bounce > 0 ? opt.bounce : 100) : opt.bounce;
     // Physical reflectivity for -radiosity; q3map2's default scale for -bounce.
-    b.patches.reflectivityScale = opt.bounceScale ? *opt.bounceScale : (opt.radiosity ? 1.0f : 0.25f);
+    // As q3map2, -bouncescale multiplies: -bounce reflects a quarter of
+    // what the textures reflect, -radiosity all of it.
+    b.patches.reflectivityScale = (opt.radiosity ? 1.0f : kQ3map2BounceScale) * opt.bounceScale;
     b.patches.colorRatio = std::clamp(opt.bounceColorRatio, 0.0f, 1.0f);
     b.patches.patchSize = std::max(1, opt.bouncePatchSize);
     b.patches.srgbTextures = opt.srgbTextures;

@@ -20,6 +20,9 @@
 
 namespace q3 {
 
+// q3map2's reflectivity scale for -bounce N (its default bounceScale).
+inline constexpr float kQ3map2BounceScale = 0.25f;
+
 struct BounceSettings {
     int maxBounces = 0;
     double threshold = 0.001;  // stop when a bounce sends less than this share of the first

@@ -298,13 +298,14 @@ void bounce(std::vector<S>& t) {
     scale.options = {"-bouncescale"};
     scale.kind = Num;
     scale.unit = "factor";
-    scale.help = "scale every surface's reflectivity";
-    scale.defaultNote = "0.25 (-radiosity: 1)";
+    scale.help = "multiply every surface's reflectivity: -bounce's 0.25 (q3map2's: -bouncescale 3 reflects 0.75) or "
+                 "-radiosity's 1";
+    scale.defaultNote = "1";
     scale.apply = [](O& o, const Args& a) {
-        o.bounceScale = float(*parseNumber(a[0]));
+        o.bounceScale *= float(*parseNumber(a[0]));
         return std::string();
     };
-    scale.show = [](const O& o) { return o.bounceScale ? numberText(*o.bounceScale) : std::string("-"); };
+    scale.show = [](const O& o) { return numberText(o.bounceScale); };
     t.push_back(withKeys(scale, {&kShaderBounceScale}));
     t.push_back(number(kBounce, {"-bouncecolorratio"}, &O::bounceColorRatio, "0..1",
                        "how much of the texture's colour bounced light takes (0: grey)"));

@@ -76,7 +76,7 @@ struct LightOptions {
     // Bounced light (light_bounce.h).
     int bounce = 0;                   // -bounce N: at most N bounces
     bool radiosity = false;           // -radiosity: to convergence, physical reflectivity
-    std::optional<float> bounceScale; // -bouncescale; default 1 with -radiosity, 0.25 with -bounce
+    float bounceScale = 1;  // -bouncescale: multiplies the mode's reflectivity scale (0.25 with -bounce, 1 with -radiosity)
     float bounceColorRatio = 1;
     bool bounceGrid = false;
     bool bounceOnly = false;
