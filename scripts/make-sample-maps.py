@@ -121,7 +121,8 @@ def write_map(path, title, world_keys, world_brushes, entities):
     text.append(entity([("classname", "worldspawn")] + world_keys, world_brushes))
     for i, e in enumerate(entities):
         text.append("// entity %d" % (i + 1))
-        text.append(entity(e))
+        # An entity is its keys, or (keys, brushes) for a brush entity.
+        text.append(entity(*e) if isinstance(e, tuple) else entity(e))
     with open(path, "w") as f:
         f.write("\n".join(text) + "\n")
 
@@ -211,6 +212,17 @@ def main(outdir):
                            room((-64, -64, 0), (64, 64, 128), W, F), [
         [("classname", "light"), ("origin", "0 0 64"), ("light", "20000")],
         player((-32, -32, 32))])
+
+    # A mover with an origin brush: the BSP stage stores its cube relative to
+    # the origin brush's centre (-96 0 96) and the engine draws it there; a
+    # world cube mirrors it.
+    maps["mover_room"] = ("A func_bobbing cube with an origin brush at its centre (-96 0 96), and a world\n"
+                          "// cube at the mirror place (96 0 96), under one light (300).", [],
+                          room((-256, -256, 0), (256, 256, 256), W, F) + [box((80, -16, 80), (112, 16, 112), W)], [
+        [("classname", "light"), ("origin", "0 0 128"), ("light", "300")],
+        ([("classname", "func_bobbing"), ("height", "0")],
+         [box((-112, -16, 80), (-80, 16, 112), W), box((-100, -4, 92), (-92, 4, 100), "common/origin")]),
+        player((-192, -192, 32))])
 
     for name, (title, keys, brushes, ents) in maps.items():
         write_map(os.path.join(outdir, name + ".map"), title, keys, brushes, ents)

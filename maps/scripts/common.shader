@@ -17,3 +17,13 @@ textures/common/nodrawnonsolid
 	surfaceparm nolightmap
 	surfaceparm nomarks
 }
+
+// The point a brush entity moves and turns about (origin brushes).
+textures/common/origin
+{
+	surfaceparm nodraw
+	surfaceparm nolightmap
+	surfaceparm nonsolid
+	surfaceparm trans
+	surfaceparm origin
+}

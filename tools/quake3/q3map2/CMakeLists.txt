@@ -29,7 +29,7 @@ q3_stage_library(q3l_settings settings
   SOURCES map_keys.cpp game_profiles.cpp light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
   LINKS q3bsp q3shaders q3trace)
 q3_stage_library(q3l_inputs inputs
-  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp
+  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp model_placement.cpp
   LINKS q3l_settings q3bsp q3shaders q3image q3vfs)
 q3_stage_library(q3l_sampling sampling
   SOURCES directions.cpp tangent_frames.cpp form_factor.cpp rnm_basis.cpp
@@ -65,7 +65,7 @@ target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3light PUBLIC q3l_output q3l_radiosity q3l_grid q3l_surfaces q3l_utilities q3threads q3net)
 
 q3_stage_library(q3l_bspstage bsp
-  SOURCES bsp.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp bsp_tree_build.cpp
+  SOURCES bsp.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_origin_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp bsp_tree_build.cpp
   LINKS q3l_inputs q3map q3shaders q3image)
 q3_stage_library(q3l_preview preview
   SOURCES preview.cpp preview_options.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp

@@ -174,6 +174,9 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
                                                 opt.gridScale * opt.gridAmbientScale, cc));
     }
     if (unparseEntities(run.entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(run.entities));
+    // Movers' vertices back relative to their origins, as they were read
+    // (their lightmap coordinates came from where they stand).
+    restoreModelPlacement(out, in.placement);
     run.summary.addCount("lightmap pages", run.stored.pages.size());
 }
 
@@ -206,7 +209,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     std::unique_ptr<TraceScene> scene = buildLightTraceScene(in, casting, opt.trace, log);
     const std::vector<Light> gridLights = lights;
     clock.end("lights and trace scene");
-    run.bsp = in.bsp;
+    run.bsp = in.bsp;  // in world space until encoded (inputs/model_placement.h)
     run.entities = in.entities;
 
     layoutPass(in, opt, world, models, casting, tree, pool, log, run);

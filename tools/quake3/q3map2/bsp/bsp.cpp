@@ -12,6 +12,7 @@
 #include "bsp/srf_file.h"
 #include "bsp_brushes.h"
 #include "bsp_faces.h"
+#include "bsp_origin_brushes.h"
 #include "bsp_shaders.h"
 #include "bsp_surfaces.h"
 #include "bsp_tree_build.h"
@@ -287,6 +288,10 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     ShaderResolver resolve = [&](const std::string& n) { return table.resolve(n); };
 
     buildBrushes(bm, resolve, source, log);
+    if (applyOriginBrushes(bm, log)) {
+        bm.brushes.clear();
+        buildBrushes(bm, resolve, source, log);
+    }
     // Brush sides marked detail in the file make the brush detail.
     for (BuildBrush& b : bm.brushes)
         for (const BuildSide& s : b.sides)

@@ -24,6 +24,9 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     in.bsp.lightmapPageSize = common.profile->lightmapSize;
     warnFormatMismatch(in.bsp, *common.profile, in.paths.bsp, log);
     in.entities = parseEntities(in.bsp.entityText(), in.paths.bsp.string() + " (entities)", log);
+    in.placement = placeModelsAtOrigins(in.bsp, in.entities);
+    if (!in.placement.models.empty())
+        log.info(format("%zu brush models with an origin lit where their entities stand", in.placement.models.size()));
     in.lights = resolveLightEntities(in.entities, in.paths.map, readWorldSettings(in.entities).keepLights, log);
     if (auto srf = readSrfFile(in.paths.srf, log)) {
         in.extras = std::move(*srf);

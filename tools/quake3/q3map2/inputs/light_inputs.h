@@ -12,6 +12,7 @@
 #include "command_line.h"
 #include "image/image.h"
 #include "map_paths.h"
+#include "model_placement.h"
 #include "shaders/shader_library.h"
 #include "vfs/vfs.h"
 
@@ -21,6 +22,7 @@ struct LightInputs {
     MapPaths paths;
     Bsp bsp;
     std::vector<Entity> entities;  // BSP entities, lights resolved per q3map2's rule
+    ModelPlacement placement;      // brush models moved to their entity's origin (bsp is in world space)
     LightEntitySet lights;
     SurfaceExtras extras;
     bool haveSrf = false;

@@ -1,5 +1,7 @@
 #include "preview.h"
 
+#include "model_placement.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -63,6 +65,7 @@ int previewMain(const CommandLine& cl, Log& log) {
     try {
         Bsp bsp = readBspFile(paths.bsp);
         std::vector<Entity> ents = parseEntities(bsp.entityText(), paths.bsp.string() + " (entities)", log);
+        placeModelsAtOrigins(bsp, ents);  // brush entities drawn where they stand, as the engine draws them
         PreviewCamera cam;
         if (o.camera) {
             cam = *o.camera;

@@ -78,8 +78,14 @@ PreviewScene buildPreviewScene(const Bsp& bsp, const std::vector<bool>& drawn, c
         s.trace = buildTraceScene(g, backend);
         return s;
     }
-    const BspModel& world = bsp.models[0];
-    for (int32_t i = world.firstSurface; i < world.firstSurface + world.numSurfaces; ++i) {
+    // Every model's surfaces, as the engine draws the world and the brush
+    // entities (placed at their origins by the caller).
+    std::vector<bool> listed(bsp.surfaces.size(), false);
+    for (const BspModel& md : bsp.models)
+        for (int32_t i = md.firstSurface; i < md.firstSurface + md.numSurfaces; ++i)
+            if (i >= 0 && size_t(i) < listed.size()) listed[size_t(i)] = true;
+    for (int32_t i = 0; i < int32_t(bsp.surfaces.size()); ++i) {
+        if (!listed[size_t(i)]) continue;
         const BspSurface& surf = bsp.surfaces[size_t(i)];
         if (!drawn[size_t(i)]) continue;
         const BspDrawVert* v = &bsp.drawVerts[size_t(surf.firstVert)];
