@@ -4,6 +4,8 @@
 // against what they must be.
 #include <gtest/gtest.h>
 
+#include "tangent_frames.h"
+
 #include <cmath>
 #include <algorithm>
 #include <random>
@@ -265,6 +267,46 @@ TEST(Deluxe, TheStoredDirectionPointsAtASingleLight) {
         }
     }
     EXPECT_GE(vertices, 24u);
+}
+
+// -deluxemode 1: each texel holds the direction in its luxel's tangent frame
+// (q3map2's: tangent n x z, flipped for normals with x > 0, y < 0 or z < 0),
+// so decoding it back through that frame gives the world direction again;
+// a light straight along the normal is (0 0 1) on every wall and floor.
+TEST(Deluxe, TangentModeStoresTheDirectionInTheLuxelsFrame) {
+    EXPECT_NEAR(glm::length(deluxeTangentSpace({0, 0, 1}, {0, 0, 1}) - glm::vec3(0, 0, 1)), 0, 1e-6);
+    EXPECT_NEAR(glm::length(deluxeTangentSpace({1, 0, 0}, {0, 1, 0}) - glm::vec3(1, 0, 0)), 0, 1e-6);
+    EXPECT_NEAR(glm::length(deluxeTangentSpace({0, 0, -1}, {1, 0, 0}) - glm::vec3(1, 0, 0)), 0, 1e-6);
+    EXPECT_NEAR(glm::length(deluxeTangentSpace({0, -1, 0}, {0, 0, 1}) - glm::vec3(0, 1, 0)), 0, 1e-6);
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    const glm::vec3 light(-60, 40, 150);
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"-60 40 150\"\n\"light\" \"300\"\n}\n";
+    const auto path = m.write(t.path(), "tangent");
+    LitMap world = lightMap(path, "-fast -deluxe");
+    LitMap tangent = lightMap(path, "-fast -deluxe -deluxemode 1");
+    const Bsp& a = world.run.bsp;
+    const Bsp& b = tangent.run.bsp;
+    ASSERT_EQ(a.lightmaps.size(), b.lightmaps.size());
+    size_t checked = 0;
+    for (const BspSurface& s : a.surfaces) {
+        if (s.lightmapNum < 0) continue;
+        const glm::vec3 n(s.lightmapVecs[2].x, s.lightmapVecs[2].y, s.lightmapVecs[2].z);
+        if (glm::length(n) < 0.5f) continue;
+        for (int v = 0; v < s.numVerts; ++v) {
+            const BspDrawVert& dv = a.drawVerts[size_t(s.firstVert + v)];
+            int x = std::clamp(int(dv.lightmap[0] * 128.0f), 0, 127), y = std::clamp(int(dv.lightmap[1] * 128.0f), 0, 127);
+            const size_t at = size_t(s.lightmapNum + 1) * kLightmapPageBytes + size_t(y * 128 + x) * 3;
+            auto decode = [](const uint8_t* p) { return glm::vec3(p[0], p[1], p[2]) / 127.5f - glm::vec3(1); };
+            const glm::vec3 w = glm::normalize(decode(&a.lightmaps[at]));
+            const glm::vec3 want = deluxeTangentSpace(n, w);
+            const glm::vec3 got = decode(&b.lightmaps[at]);
+            EXPECT_NEAR(glm::length(got - want), 0, 0.02f) << "vertex " << v;
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 24u);
 }
 
 // Dirt in a corner of known occlusion: a floor sample at distance h from a

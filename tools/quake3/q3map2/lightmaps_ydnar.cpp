@@ -1,5 +1,7 @@
 #include "lightmaps_ydnar.h"
 
+#include "tangent_frames.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -414,6 +416,7 @@ void encodeRaw(const StoreContext& ctx, size_t r, Encoded& e) {
             glm::vec3 d = st.dir[i];
             float l = glm::length(d);
             d = l > 1e-8f ? d / l : raw.samples[i].normal;
+            if (ctx.opt.tangentDeluxe) d = deluxeTangentSpace(raw.samples[i].normal, d);
             if (ctx.opt.hdr)
                 for (int c = 0; c < 3; ++c) e.hdrDir[i * 3 + size_t(c)] = d[c];
             for (int c = 0; c < 3; ++c) e.dir[i * 3 + size_t(c)] = uint8_t(std::clamp(d[c] * 127.5f + 127.5f, 0.0f, 255.0f));

@@ -31,8 +31,9 @@ struct StoreSettings {
     bool hdr = false;         // float pages too
     bool rnm = false;         // basis pages too
     bool noCollapse = false;  // -nocollapse
+    bool tangentDeluxe = false;  // -deluxemode 1: directions in each luxel's tangent frame
     static StoreSettings from(const LightOptions& o) {
-        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr, o.rnm, o.noCollapse};
+        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr, o.rnm, o.noCollapse, o.deluxeMode == 1};
     }
 };
 

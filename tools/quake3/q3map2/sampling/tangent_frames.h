@@ -21,4 +21,11 @@ void planeVectors(const glm::vec3& n, glm::vec3& right, glm::vec3& up);
 // normal within 26 degrees of z), t = n x s.
 void patchTangents(const glm::vec3& n, glm::vec3& s, glm::vec3& t);
 
+// q3map2's frame for tangent-space deluxe maps (-deluxemode 1): tangent
+// along n x z (x, or -x facing down, for a vertical normal), binormal
+// tangent x n, both made perpendicular to n; the tangent flipped when n
+// has x > 0, y < 0 or z < 0. Returns the unit direction d in that frame
+// (tangent, binormal, normal components).
+glm::vec3 deluxeTangentSpace(const glm::vec3& n, const glm::vec3& d);
+
 }  // namespace q3

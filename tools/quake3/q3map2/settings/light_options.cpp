@@ -270,7 +270,13 @@ void files(std::vector<S>& t) {
     t.push_back(dir);
     t.push_back(flag(kFiles, {"-deluxe", "-deluxemap"}, &O::deluxe, true, "deluxe maps (light directions) after each page"));
     t.push_back(flag(kFiles, {"-nodeluxe", "-nodeluxemap"}, &O::deluxe, false, "no deluxe maps"));
-    t.push_back(accepted<O>(kFiles, {"-deluxemode"}, Num, "0", "0 world-space, 1 tangent-space deluxe maps", NotYet));
+    S mode = number(kFiles, {"-deluxemode"}, &O::deluxeMode, "0|1",
+                    "deluxe map directions: 0 in world space, 1 in each luxel's tangent frame (any other value is 0)");
+    mode.apply = [](O& o, const Args& a) {
+        o.deluxeMode = *parseNumber(a[0]) == 1 ? 1 : 0;
+        return std::string();
+    };
+    t.push_back(mode);
     t.push_back(flag(kFiles, {"-nocollapse"}, &O::noCollapse, true,
                      "do not share identical lightmaps or give those of at most 2 x 2 luxels one colour"));
     t.push_back(accepted<O>(kFiles, {"-style", "-styles"}, Flag, "on", "light styles", NotYet));
