@@ -3,6 +3,8 @@
 // through a hole, an area light against the disk form factor, alphashadow.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <map>
 #include <glm/geometric.hpp>
@@ -322,6 +324,70 @@ TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
     for (auto& x : s) x.shadeAngleDegrees = 60;  // 90-degree edges stay sharp
     std::vector<Vec3f> sharp = smoothNormals(b, s);
     for (size_t i = 0; i < b.drawVerts.size(); ++i) EXPECT_FLOAT_EQ(sharp[i].z, b.drawVerts[i].normal.z);
+}
+
+// q3map2 gathers coincident vertices greedily in index order: the first
+// not yet smoothed takes the later ones within the shade angle of its own
+// normal, and those leave the pool. With normals 0, 40 and 80 degrees from z
+// at a 50-degree angle, the first two share their mean and the third keeps
+// its own (a per-vertex average would have smoothed all three).
+TEST(LightFeatures, PhongGathersGreedilyAsQ3map2Does) {
+    Bsp b;
+    auto dir = [](float deg) {
+        const float r = deg * 3.14159265f / 180.0f;
+        return Vec3f{std::sin(r), 0, std::cos(r)};
+    };
+    for (float deg : {0.0f, 40.0f, 80.0f}) {
+        BspDrawVert v{};
+        v.xyz = {10, 20, 30};
+        v.normal = dir(deg);
+        b.drawVerts.push_back(v);
+        BspSurface surf{};
+        surf.surfaceType = SurfacePlanar;
+        surf.firstVert = int(b.drawVerts.size()) - 1;
+        surf.numVerts = 1;
+        b.surfaces.push_back(surf);
+    }
+    std::vector<SurfaceSettings> s(3);
+    for (auto& x : s) x.shadeAngleDegrees = 50;
+    std::vector<Vec3f> n = smoothNormals(b, s);
+    const Vec3f mean = dir(20);
+    for (int k : {0, 1}) {
+        EXPECT_NEAR(n[size_t(k)].x, mean.x, 1e-5f) << k;
+        EXPECT_NEAR(n[size_t(k)].z, mean.z, 1e-5f) << k;
+    }
+    EXPECT_FLOAT_EQ(n[2].x, dir(80).x);
+    // Without a shade angle on the third surface (0: its shader has none
+    // and -shadeangle was not given), the first two still pair up.
+    s[2].shadeAngleDegrees = 0;
+    n = smoothNormals(b, s);
+    EXPECT_NEAR(n[1].x, mean.x, 1e-5f);
+    EXPECT_FLOAT_EQ(n[2].x, dir(80).x);
+}
+
+// -shade smooths only at a shader's q3map_shadeAngle or -shadeangle's
+// angle, and nothing is smoothed without -shade (q3map2's light stage): the
+// room's walls use a shader with q3map_shadeAngle 120, its ceiling one
+// without.
+TEST(LightFeatures, ShadeAnglesComeFromTheShaderOnlyWithShade) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kShaders) + "\ntextures/test/smooth\n{\n\tq3map_shadeAngle 120\n\t{\n\t\tmap "
+                                                   "$lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.wallShader = "textures/test/smooth";
+    m.ceilingShader = "textures/test/wall";
+    const auto path = m.write(t.path(), "shade");
+    auto angles = [&](const std::string& options) {
+        LitMap lit = lightMap(path, options);
+        std::set<float> out;
+        for (const SurfaceSettings& ss : lit.run.settings)
+            if (ss.lighting == SurfaceLighting::Lightmap) out.insert(ss.shadeAngleDegrees);
+        return out;
+    };
+    EXPECT_EQ(angles("-fast"), (std::set<float>{0}));
+    EXPECT_EQ(angles("-fast -shade"), (std::set<float>{0, 120}));
+    EXPECT_EQ(angles("-fast -shadeangle 60"), (std::set<float>{60, 120}));
+    EXPECT_EQ(angles("-fast -shadeangle 0"), (std::set<float>{0}));
 }
 
 TEST(LightAnalytic, AdaptiveSamplesRefineOnlyShadowEdges) {

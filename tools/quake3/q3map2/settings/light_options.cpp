@@ -148,11 +148,14 @@ void sampling(std::vector<S>& t) {
                               "the larger of its own and its lightmap shader's, in units"),
                          {&kLightFilterRadius, &kShaderFilterRadius}));
     t.push_back(flag(kSampling, {"-dark"}, &O::dark, true, "darken lightmap seams towards the ambient light"));
-    t.push_back(flag(kSampling, {"-shade"}, &O::shade, true, "phong shading at 80 degrees"));
-    S shadeAngle = number(kSampling, {"-shadeangle"}, &O::shadeAngle, "degrees", "phong shading angle");
+    t.push_back(flag(kSampling, {"-shade"}, &O::shade, true,
+                     "phong shading: coincident vertices within their shader's q3map_shadeAngle (or -shadeangle's) "
+                     "share one normal"));
+    S shadeAngle = number(kSampling, {"-shadeangle"}, &O::shadeAngle, "degrees",
+                          "phong shading angle for shaders without q3map_shadeAngle; above 0 it turns -shade on");
     shadeAngle.apply = [](O& o, const Args& a) {
-        o.shade = true;
-        o.shadeAngle = float(*parseNumber(a[0]));
+        o.shadeAngle = std::max(0.0f, float(*parseNumber(a[0])));
+        if (o.shadeAngle > 0) o.shade = true;
         return std::string();
     };
     t.push_back(withKeys(shadeAngle, {&kShaderShadeAngle}));

@@ -1,6 +1,8 @@
-// Phong shading (-shade, q3map_shadeAngle): coincident vertices whose
-// normals differ by less than the shade angle share their averaged normal,
-// so lightmaps shade smoothly across faces.
+// Phong shading (-shade: at each shader's q3map_shadeAngle, else at
+// -shadeangle's): coincident vertices whose normals differ by less than the
+// smaller of their angles share their averaged normal, gathered greedily in
+// vertex order as q3map2 gathers them, so lightmaps shade smoothly across
+// faces.
 #pragma once
 
 #include <vector>

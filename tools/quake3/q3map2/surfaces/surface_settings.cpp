@@ -148,8 +148,9 @@ std::vector<SurfaceSettings> resolveSurfaceSettings(const LightInputs& in, const
         ss.planeNormal = averageNormal(b, s);
         projection(b, s, si, extra, ss);
 
-        if (si.shadeAngleDegrees) ss.shadeAngleDegrees = *si.shadeAngleDegrees;
-        else if (rules.shade) ss.shadeAngleDegrees = rules.shadeAngle > 0 ? rules.shadeAngle : 80;
+        // As q3map2: phong shading only with -shade (or -shadeangle), at the
+        // shader's q3map_shadeAngle, else -shadeangle's (0 by default: none).
+        if (rules.shade) ss.shadeAngleDegrees = si.shadeAngleDegrees ? *si.shadeAngleDegrees : rules.shadeAngle;
 
         if (rules.rnm && in.vfs &&
             (ss.lighting == SurfaceLighting::Lightmap || ss.lighting == SurfaceLighting::Vertex)) {
