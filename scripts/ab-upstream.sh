@@ -12,6 +12,8 @@
 # which reads the scripts the same way.
 #   UPSTREAM=/path/q3map2 UPSTREAM_BASE=/path scripts/ab-upstream.sh "-fast" map [map...]
 #   KEEP=dir keeps the relit BSPs (dir/map.up.bsp, dir/map.ours.bsp).
+#   SRF_BOTH=1 gives this stage the same .srf (as a BSP stage's output
+#   folder would), so options the .srf overrides (-samplesize) compare alike.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
@@ -39,6 +41,7 @@ for m in "$@"; do
     cp "$f" "$u"; cp "$f" "$o"
     entities "$f" > "${u%.bsp}.map"
     "$build/bin/srf_for_bsp" -fs_basepath "$base" -fs_game baseoa "$u" > /dev/null 2>&1
+    if [[ -n "${SRF_BOTH:-}" ]]; then cp "${u%.bsp}.srf" "${o%.bsp}.srf"; fi
     s0=$(date +%s%N)
     # shellcheck disable=SC2086
     "$up" -fs_basepath "$upbase" -fs_basepath "$base" -fs_game baseoa -threads 2 -light $opts "$u" > "$work/up.log" 2>&1
