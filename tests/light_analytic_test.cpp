@@ -304,6 +304,34 @@ TEST(LightFeatures, FloodlightBrightensOpenAreasMoreThanCorners) {
     EXPECT_LT(corner->value.z, centre->value.z * 0.8f);
 }
 
+// q3map2's floodlight ray counts the distance to where it enters the
+// world's solid, whatever it met before: a detail slab (a brush that fills
+// no solid leaf) hanging 64 units over the floor takes nothing from the
+// floor under it, while the room's walls, 64 units from a luxel beside one,
+// do take their share.
+TEST(LightFeatures, FloodlightRaysCountTheWorldsSolidAsQ3map2Does) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    // Every ray meets the walls or the ceiling within the 1024-unit range.
+    BoxMap open;
+    open.mins = {-512, -512, 0};
+    open.maxs = {512, 512, 512};
+    BoxMap slab = open;
+    BoxSolid s;
+    s.mins = {-256, -256, 64};
+    s.maxs = {256, 256, 72};
+    slab.solids.push_back(s);
+    LitMap a = lightMap(open.write(t.path(), "open"), "-floodlight");
+    LitMap b = lightMap(slab.write(t.path(), "slab"), "-floodlight");
+    auto centreOpen = probeLuxel(a.run, a.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto centreSlab = probeLuxel(b.run, b.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto nearWall = probeLuxel(a.run, a.run.bsp, {448, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(centreOpen && centreSlab && nearWall);
+    EXPECT_GT(centreOpen->value.z, 50.0f);
+    EXPECT_NEAR(centreSlab->value.z, centreOpen->value.z, 1e-3f);
+    EXPECT_LT(nearWall->value.z, centreOpen->value.z * 0.95f);
+}
+
 TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
     Bsp b = BoxMap().build();
     std::vector<SurfaceSettings> s(b.surfaces.size());

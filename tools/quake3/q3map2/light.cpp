@@ -112,11 +112,16 @@ void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 }
 
 // Ambient, floodlight, dirt, minimum light and seams, once, after all light.
-void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const WorldSettings& world,
-                ThreadPool& pool, LightRun& run) {
+void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                const WorldSettings& world, ThreadPool& pool, LightRun& run) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors);
     const FinishSettings settings = FinishSettings::from(opt);
-    FinishContext ctx{scene, settings, world.ambient, world.minLight, flood ? &*flood : nullptr, opt.keepLightStages};
+    FinishContext ctx{scene, settings, world.ambient, world.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
+    ctx.solidAt = [&](const glm::vec3& p) {
+        const float q[3] = {p.x, p.y, p.z};
+        const int leaf = tree.leafForPoint(q);
+        return leaf < 0 || size_t(leaf) >= in.bsp.leafs.size() || in.bsp.leafs[size_t(leaf)].cluster < 0;
+    };
     pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
         finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
     }, 1);
@@ -234,7 +239,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
         if (!bs->grid) bounced.reset();
     }
 
-    finishPass(in, opt, *scene, world, pool, run);
+    finishPass(in, opt, *scene, tree, world, pool, run);
     clock.end("finishing");
 
     uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run);

@@ -86,7 +86,7 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
         filterDirt(dirt, raw.width, raw.height, raw.samples);
     }
     std::vector<glm::vec3> flood;
-    if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight);
+    if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight, ctx.solidAt);
     // The finished light goes into the direct light's memory unless the
     // stages are kept for whoever reads them after the run.
     std::vector<glm::vec3> finished;

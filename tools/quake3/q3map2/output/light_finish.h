@@ -11,6 +11,8 @@
 // surfaces take their lightmap's finished light.
 #pragma once
 
+#include <functional>
+
 #include "light_store.h"
 #include "light_dirt.h"
 #include "surface_settings.h"
@@ -37,6 +39,7 @@ struct FinishContext {
     glm::vec3 ambient{0};
     glm::vec3 minLight{0};
     const struct Floodlight* floodlight = nullptr;
+    std::function<bool(const glm::vec3&)> solidAt;  // the world's solid, for floodlight rays
     // Keep `direct` and `indirect` after finishing (tests and tools that read
     // them); otherwise the finished light takes the direct light's memory.
     bool keepStages = false;

@@ -9,6 +9,7 @@
 #include "common/strings.h"
 #include "directions.h"
 #include "sample_cone.h"
+#include "tangent_frames.h"
 
 namespace q3 {
 
@@ -30,17 +31,51 @@ std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool op
     return f;
 }
 
+namespace {
+
+constexpr int kMaxSteps = 16;      // hits walked along one ray
+constexpr float kBehind = 0.25f;   // how far past a hit the solid test looks
+
+// One ray's share as q3map2's trace gives it: the first entry into solid
+// along the whole ray wins over any surface met before it.
+float openness(const TraceScene& scene, Ray ray, const Floodlight& f, const SolidTest& solidAt) {
+    float firstOpaque = -1, firstSpecial = -1;
+    const TraceGeometry& g = scene.geometry();
+    for (int step = 0; step < kMaxSteps; ++step) {
+        const Hit h = scene.closestHitAll(ray);
+        if (!h.hit) break;
+        if (solidAt && solidAt(ray.origin + ray.dir * (h.t + kBehind))) return std::min(1.0f, h.t / f.distance);
+        const bool opaque = g.materials[g.triangles[h.triangle].material].kind == TraceMaterialKind::Opaque;
+        if (opaque && firstOpaque < 0) firstOpaque = h.t;
+        if (!opaque && firstSpecial < 0) firstSpecial = h.t;
+        if (!solidAt) break;
+        ray.tmin = h.t + kBehind;
+        if (ray.tmin >= ray.tmax) break;
+    }
+    if (firstOpaque < 0 || (firstSpecial >= 0 && firstSpecial < firstOpaque)) return 1.0f;
+    return std::min(1.0f, firstOpaque / f.distance);
+}
+
+}  // namespace
+
 std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
-                                            const Floodlight& f) {
+                                            const Floodlight& f, const SolidTest& solidAt) {
     static const std::vector<glm::vec3> dirs = coneDirections(16, 4, 88.0f);
     std::vector<glm::vec3> out(samples.size(), glm::vec3(0));
-    SampleCone cone;
+    std::vector<glm::vec3> world(dirs.size());
     for (size_t i = 0; i < samples.size(); ++i) {
         const SurfaceSample& s = samples[i];
         if (s.cluster < 0) continue;
+        glm::vec3 rt, up;
+        tangentFrame(s.normal, rt, up);
         float gather = 0;
-        for (const Hit& h : cone.trace(scene, s, dirs, false, f.distance))
-            gather += h.hit ? std::min(1.0f, h.t / f.distance) : 1.0f;
+        for (const glm::vec3& d : dirs) {
+            Ray r;
+            r.origin = s.origin;
+            r.dir = glm::normalize(rt * d.x + up * d.y + s.normal * d.z);
+            r.tmax = f.distance;
+            gather += openness(scene, r, f, solidAt);
+        }
         out[i] = f.color * (f.intensity * std::min(1.0f, gather / float(dirs.size())));
     }
     return out;

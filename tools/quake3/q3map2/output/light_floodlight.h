@@ -1,10 +1,15 @@
 // Floodlight (-floodlight, worldspawn _floodlight): cheap ambient light
 // that brightens open areas: per sample, the average openness over 64 rays
-// (16 azimuths x 4 elevations within 88 degrees of the normal), each ray
-// counting 1 when it escapes (or meets sky) and hit distance / range when it
-// hits, times the floodlight colour and intensity.
+// (16 azimuths x 4 elevations within 88 degrees of the normal), times the
+// floodlight colour and intensity. A ray counts as q3map2's trace counts it:
+// one that enters the world's solid (a solid BSP leaf) within the range
+// counts the distance to where it enters over the range, whatever surface it
+// met before; otherwise the first opaque surface's distance over the range,
+// or 1 when it meets none, or meets sky or an alpha-shadow or filter
+// surface first.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -28,8 +33,11 @@ struct Floodlight {
 // decoded from sRGB before it is normalised.
 std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors = false);
 
+// Whether a point lies in the world's solid (q3map2's solid trace leaves).
+using SolidTest = std::function<bool(const glm::vec3&)>;
+
 // The light floodlight adds to each sample (zero for unlit samples).
 std::vector<glm::vec3> floodlightForSamples(const std::vector<SurfaceSample>& samples, const TraceScene& scene,
-                                            const Floodlight& f);
+                                            const Floodlight& f, const SolidTest& solidAt = {});
 
 }  // namespace q3

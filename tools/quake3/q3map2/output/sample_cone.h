@@ -9,7 +9,6 @@
 
 #include "surface_samples.h"
 #include "trace/trace_scene.h"
-#include "trace/trace_scene.h"
 
 namespace q3 {
 
@@ -21,6 +20,8 @@ public:
     // followed by one along the normal itself when `withNormal`.
     std::span<const Hit> trace(const TraceScene& scene, const SurfaceSample& s, std::span<const glm::vec3> local,
                                bool withNormal, float length);
+    // The rays of the last trace.
+    std::span<const Ray> rays() const { return rays_; }
 
 private:
     std::vector<Ray> rays_;
