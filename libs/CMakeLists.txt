@@ -24,7 +24,7 @@ target_link_libraries(q3vfs PUBLIC q3common PkgConfig::MINIZIP ZLIB::ZLIB)
 add_library(q3shaders STATIC shaders/shader_parser.cpp shaders/shader_directives.cpp shaders/shader_library.cpp)
 target_link_libraries(q3shaders PUBLIC q3vfs)
 
-add_library(q3image STATIC image/image.cpp image/tga_write.cpp)
+add_library(q3image STATIC image/image.cpp image/tga_write.cpp image/lightmap_pages.cpp)
 target_link_libraries(q3image PUBLIC q3vfs PkgConfig::STB)
 
 add_library(q3threads STATIC threads/thread_pool.cpp)

@@ -60,6 +60,8 @@ q3_test(game_profiles_test LABEL unit SOURCES game_profiles_test.cpp LIBS q3ligh
 q3_test(game_formats_test LABEL unit SOURCES game_formats_test.cpp)
 add_dependencies(game_formats_test q3map2)
 q3_test(game_upstream_test LABEL unit SOURCES game_upstream_test.cpp)
+q3_test(lightmap_export_test LABEL unit SOURCES lightmap_export_test.cpp LIBS q3image)
+add_dependencies(lightmap_export_test q3map2)
 add_dependencies(game_upstream_test q3map2)
 add_dependencies(command_line_test q3map2)
 q3_test(info_corpus_test LABEL corpus SOURCES info_corpus_test.cpp)

@@ -71,7 +71,7 @@ q3_stage_library(q3l_preview preview
   SOURCES preview.cpp preview_options.cpp preview_lighting.cpp preview_materials.cpp preview_scene.cpp preview_render.cpp
   LINKS q3l_inputs q3l_sampling q3trace q3image q3hdr q3threads PkgConfig::STB)
 q3_stage_library(q3l_utilities utilities
-  SOURCES info.cpp fixaas.cpp ssbump.cpp upstream.cpp
+  SOURCES info.cpp fixaas.cpp ssbump.cpp upstream.cpp lightmap_export.cpp
   LINKS q3l_inputs q3l_sampling q3threads q3image)
 
 # The command: the stage switch, -help and the settings docs, the editor's

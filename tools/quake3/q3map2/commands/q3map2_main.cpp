@@ -12,6 +12,7 @@
 #include "fixaas.h"
 #include "info.h"
 #include "light.h"
+#include "lightmap_export.h"
 #include "light_options.h"
 #include "options_doc.h"
 #include "preview.h"
@@ -48,6 +49,8 @@ int runStage(const CommandLine& cl, Log& log) {
     case Stage::FixAas: return fixAasMain(cl, log);
     case Stage::Preview: return previewMain(cl, log);
     case Stage::Ssbump: return ssbumpMain(cl, log);
+    case Stage::Export: return exportMain(cl, log);
+    case Stage::Import: return importMain(cl, log);
     case Stage::Version: log.info("q3map2 (q3light) " Q3LIGHT_VERSION); return 0;
     case Stage::Help: return helpMain(cl, log);
     case Stage::None:

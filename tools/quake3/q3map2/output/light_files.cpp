@@ -7,6 +7,7 @@
 #include "common/strings.h"
 #include "hdr/hdr_files.h"
 #include "hdr/rgbe.h"
+#include "image/lightmap_pages.h"
 #include "image/tga_write.h"
 
 namespace q3 {
@@ -28,6 +29,13 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputF
     if (opt.hdr) {
         for (const auto& [name, bytes] : hdrSidecars(run, opt)) files.add(in.paths.bsp.parent_path() / in.paths.name / name, bytes);
     }
+    // As q3map2's -light -export: the pages of the lump written (none when
+    // the lightmaps are external).
+    if (opt.exportPages && !run.external())
+        for (size_t p = 0; p < run.bsp.lightmapPageCount(); ++p)
+            files.add(in.paths.bsp.parent_path() / in.paths.name / lightmapPageFileName(p),
+                      encodeLightmapPage(run.bsp.lightmaps.data() + p * run.bsp.lightmapPageBytes(),
+                                         run.bsp.lightmapPageSize));
     files.add(in.paths.bsp, serializeBsp(run.bsp));
     files.commit();
 }

@@ -18,8 +18,10 @@ struct OutputFileSettings {
     bool deluxe = false, hdr = false, rnm = false;
     bool ioq3Hdr = true;      // with -hdr: ioquake3 opengl2's loose files
     float gridScale = 1, gridAmbientScale = 1, vertexScale = 1;  // their raw floats are scaled as the bytes are
+    bool exportPages = false;  // -export: lump 14's pages as maps/<map>/lightmap_NNNN.tga
     static OutputFileSettings from(const LightOptions& o) {
-        return {o.lightmapDir, o.deluxe, o.hdr, o.rnm, o.ioq3Hdr, o.gridScale, o.gridAmbientScale, o.vertexScale};
+        return {o.lightmapDir, o.deluxe, o.hdr, o.rnm, o.ioq3Hdr, o.gridScale, o.gridAmbientScale, o.vertexScale,
+                o.exportLightmaps};
     }
 };
 

@@ -8,7 +8,7 @@ namespace q3 {
 namespace {
 
 const char* const kUpstreamStages[] = {
-    "-bsp",    "-vis",    "-analyze", "-scale",   "-shift",    "-convert", "-export", "-import",
+    "-bsp",    "-vis",    "-analyze", "-scale",   "-shift",    "-convert",
     "-exportents", "-minimap", "-pk3", "-repack", "-json", "-mergebsp", "-navmesh",
     "-onlyents", "-fakemap", "-bspinfo"};
 
@@ -230,6 +230,7 @@ const StageSwitch kStages[] = {
     {{"-light"}, Stage::Light, "-light"},       {{"-info"}, Stage::Info, "-info"},
     {{"-help", "--help", "-h"}, Stage::Help, "-help"}, {{"-fixaas"}, Stage::FixAas, "-fixaas"},
     {{"-preview"}, Stage::Preview, "-preview"}, {{"-ssbump"}, Stage::Ssbump, "-ssbump"},
+    {{"-export"}, Stage::Export, "-export"},    {{"-import"}, Stage::Import, "-import"},
     {{"-version", "--version"}, Stage::Version, ""},
 };
 
@@ -332,6 +333,8 @@ std::string mainHelp() {
            "       q3map2 [common options] -bsp [bsp options] <map.map>\n"
            "       q3map2 [common options] -info <map.bsp> [more.bsp ...]\n"
            "       q3map2 -fixaas <map.bsp>   (bot .aas files beside it take its new checksum)\n"
+           "       q3map2 [common options] -export <map.bsp>   (lightmap pages to maps/<map>/lightmap_NNNN.tga)\n"
+           "       q3map2 [common options] -import <map.bsp>   (the edited pages back into the BSP)\n"
            "       q3map2 [common options] -preview [preview options] <map.bsp> <out.png>\n"
            "       q3map2 [-threads N] -ssbump [options] <height.tga> <out.tga>   (self-shadowed bump map)\n"
            "       q3map2 -help [light|bsp|preview|ssbump|games]\n"

@@ -11,7 +11,7 @@
 
 namespace q3 {
 
-enum class Stage { None, Light, Info, Help, Version, FixAas, Preview, Ssbump, Upstream };
+enum class Stage { None, Light, Info, Help, Version, FixAas, Preview, Ssbump, Export, Import, Upstream };
 
 struct CommonOptions {
     bool verbose = false;

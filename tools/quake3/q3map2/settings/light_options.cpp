@@ -285,7 +285,9 @@ void files(std::vector<S>& t) {
     t.push_back(accepted<O>(kFiles, {"-style", "-styles"}, Flag, "on", "light styles", NotYet));
     t.push_back(accepted<O>(kFiles, {"-nostyle", "-nostyles"}, Flag, "off", "no light styles", NotYet));
     t.push_back(accepted<O>(kFiles, {"-extlmhacksize"}, OptNum, "off", "external lightmap shader hack", NotYet));
-    t.push_back(accepted<O>(kFiles, {"-export"}, Flag, "off", "export lightmaps when done", NotYet));
+    t.push_back(flag(kFiles, {"-export"}, &O::exportLightmaps, true,
+                     "also write the BSP's lightmap pages as maps/<map>/lightmap_NNNN.tga (as q3map2 -export; not with "
+                     "external lightmaps)"));
     t.push_back(accepted<O>(kFiles, {"-fill"}, Flag, "off", "fill unused lightmap texels", NotYet));
     t.push_back(accepted<O>(kFiles, {"-fillpink"}, Flag, "off", "fill unused lightmap texels pink", NotYet));
     t.push_back(accepted<O>(kFiles, {"-lightmapsearchblocksize"}, Num, "0", "restricted lightmap search block size", Ignore));

@@ -66,6 +66,7 @@ struct LightOptions {
     int lightmapSize = 128;
     int nativeLightmapSize = 128;  // the game's page size: another writes external pages
     bool external = false;
+    bool exportLightmaps = false;  // -export: the pages as lightmap_NNNN.tga too
     std::string lightmapDir;
     bool noCollapse = false;
     bool deluxe = false;
