@@ -332,6 +332,86 @@ TEST(LightFeatures, FloodlightRaysCountTheWorldsSolidAsQ3map2Does) {
     EXPECT_LT(nearWall->value.z, centreOpen->value.z * 0.95f);
 }
 
+// -sunonly keeps only sun and sky light: in a sky-lit room with a point
+// light, a floor luxel under the open sky keeps the sun's share and loses
+// the point light's; -lowquality (q3map2's traces nothing) takes the
+// floodlight away.
+TEST(LightFeatures, SunOnlyAndLowQualityFloodlightAsQ3map2s) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.mins = {-512, -512, 0};
+    m.maxs = {512, 512, 512};
+    m.ceilingShader = "textures/test/sky";
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    const auto path = m.write(t.path(), "sunonly");
+    LitMap all = lightMap(path, "-fast");
+    LitMap sun = lightMap(path, "-fast -sunonly");
+    BoxMap noPoint = m;
+    noPoint.entities.clear();
+    LitMap sky = lightMap(noPoint.write(t.path(), "sky"), "-fast");
+    auto a = probeLuxel(all.run, all.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto b = probeLuxel(sun.run, sun.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto c = probeLuxel(sky.run, sky.run.bsp, {0, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(a && b && c);
+    EXPECT_GT(a->value.x, b->value.x + 10);
+    EXPECT_NEAR(b->value.x, c->value.x, 1e-3f);
+    LitMap flood = lightMap(path, "-fast -floodlight");
+    LitMap low = lightMap(path, "-fast -floodlight -lowquality");
+    auto f = probeLuxel(flood.run, flood.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto l = probeLuxel(low.run, low.run.bsp, {0, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(f && l);
+    EXPECT_GT(f->value.x, a->value.x + 1);
+    EXPECT_NEAR(l->value.x, a->value.x, 1e-3f);
+}
+
+// -backsplash F D: a surface light's backsplash (the light thrown back
+// from its own face, 0.05 of it by default, 23 units out) scales with F;
+// a shader's q3map_backsplash keeps its own. The lamp shader has
+// q3map_backsplash 0 0; a panel without it lights the ceiling around it
+// only through its backsplash.
+TEST(LightFeatures, BacksplashScalesTheDefaultFraction) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kShaders) + "\ntextures/test/panel\n{\n\tq3map_surfacelight 10000\n\t{\n\t\tmap "
+                                                   "$lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.polygons.push_back({disk({0, 0, 250}, 32, 12), {0, 0, -1}, "textures/test/panel"});
+    const auto path = m.write(t.path(), "splash");
+    auto ceiling = [&](const std::string& options) {
+        LitMap lit = lightMap(path, options);
+        auto p = probeLuxel(lit.run, lit.run.bsp, {100, 0, 256}, {0, 0, -1});
+        EXPECT_TRUE(p) << options;
+        return p ? p->value.x : -1.0f;
+    };
+    // (Not -fast: its cut-off drops the dim backsplash at this distance.)
+    const float none = ceiling("-backsplash 0 -999");
+    const float normal = ceiling("");
+    const float twice = ceiling("-backsplash 2 -999");
+    EXPECT_GT(normal, none + 1);
+    EXPECT_NEAR(twice - none, 2 * (normal - none), 0.02f * (normal - none) + 0.01f);
+}
+
+// -rawlightmapsizelimit N: a projected lightmap's sides at most N luxels,
+// its sample size grown until they fit.
+TEST(LightFeatures, RawLightmapSizeLimitGrowsTheSampleSize) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    const auto path = m.write(t.path(), "limit");
+    LitMap plain = lightMap(path, "-fast");
+    LitMap limited = lightMap(path, "-fast -rawlightmapsizelimit 8");
+    int widest = 0, grown = 0;
+    for (const RawLightmap& r : limited.run.layout.raws) {
+        widest = std::max({widest, r.width, r.height});
+        grown += r.sampleSize > 16;
+    }
+    int plainWidest = 0;
+    for (const RawLightmap& r : plain.run.layout.raws) plainWidest = std::max({plainWidest, r.width, r.height});
+    EXPECT_GT(plainWidest, 8);
+    EXPECT_LE(widest, 8);
+    EXPECT_GT(grown, 0);
+}
+
 TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
     Bsp b = BoxMap().build();
     std::vector<SurfaceSettings> s(b.surfaces.size());

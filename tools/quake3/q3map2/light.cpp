@@ -114,7 +114,7 @@ void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 // Ambient, floodlight, dirt, minimum light and seams, once, after all light.
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
                 const WorldSettings& world, ThreadPool& pool, LightRun& run) {
-    std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors);
+    std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors, opt.floodlightLowQuality);
     const FinishSettings settings = FinishSettings::from(opt);
     FinishContext ctx{scene, settings, world.ambient, world.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
     ctx.solidAt = [&](const glm::vec3& p) {
@@ -202,6 +202,8 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     std::vector<Light> lights = createEntityLights(in.lights.entities, sources, log);
     std::vector<Light> shaderLights = createSurfaceLights(in, sources, world.noShaderSun, log);
     lights.insert(lights.end(), shaderLights.begin(), shaderLights.end());
+    if (opt.sunOnly)  // -sunonly: the suns alone (they are still counted as made)
+        std::erase_if(lights, [](const Light& l) { return l.type != LightType::Sun; });
     LightCounts counts;
     for (const Light& l : lights) {
         counts.point += l.type == LightType::Point;
@@ -228,7 +230,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     clock.end("vertex light");
 
     std::unique_ptr<BouncedLight> bounced;
-    if (std::optional<BounceSettings> bs = BounceSettings::from(opt)) {
+    if (std::optional<BounceSettings> bs = BounceSettings::from(opt); bs && !opt.sunOnly) {
         BounceStats stats;
         bounced = bouncePass(in, run.settings, run.layout, run.stores, run.vertexes, *scene, *bs, pool, log, &stats);
         run.summary.addCount("radiosity patches", stats.patches);

@@ -102,7 +102,7 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
                 }
             }
         } else if (refine) {
-            illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, group, opt.samples, out);
+            illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, group, opt.samples, out, opt.searchBox);
         } else {
             ctx.illum.illuminate(raw.samples, raw.flags, group, out);
         }

@@ -25,7 +25,10 @@ struct LuxelSettings {
     bool filter = false;  // -filter: every light filtered over a luxel at least
     int samples = 1;      // -samples
     int superSample = 1;  // -super
-    static LuxelSettings from(const LightOptions& o) { return {o.deluxe, o.dark, o.filter, o.samples, o.superSample}; }
+    int searchBox = 1;    // -samplessearchboxsize
+    static LuxelSettings from(const LightOptions& o) {
+        return {o.deluxe, o.dark, o.filter, o.samples, o.superSample, o.samplesSearchBox};
+    }
 };
 
 struct LuxelLightingContext {

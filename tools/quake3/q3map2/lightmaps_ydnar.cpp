@@ -199,7 +199,7 @@ void mergeTouching(const Bsp& b, const std::vector<SurfaceSettings>& settings, c
 // A patch (mapped by its rows and columns) or a non-planar surface
 // (projected along its axis), alone in its raw lightmap.
 RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, uint32_t si, int maxSize,
-                      LightmapLayout& layout) {
+                      int projectedMax, LightmapLayout& layout) {
     const BspSurface& s = b.surfaces[si];
     RawLightmap raw;
     raw.sampleSize = settings[si].sampleSize;
@@ -219,7 +219,7 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
         raw.axis = settings[si].axis;
         projectionAxes(raw.axis, raw.sAxis, raw.tAxis);
         Extent e = surfaceExtent(b, s, raw.sAxis, raw.tAxis);
-        if (growToFit(raw.sampleSize, maxSize, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
+        if (growToFit(raw.sampleSize, projectedMax, [&](int s2) { return std::make_pair(e.width(s2), e.height(s2)); }))
             ++layout.grownSurfaces;
         raw.planeless = !hasPlane(s);
         finishRaw(raw, e, !raw.planeless);
@@ -303,11 +303,15 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
     LightmapLayout layout;
     layout.surfaceRaw.assign(b.surfaces.size(), -1);
     const int maxSize = std::max(4, opt.lightmapSize);
+    // -rawlightmapsizelimit: projected lightmaps (not patches mapped by
+    // their rows and columns) at most that many luxels a side.
+    const int projectedMax = opt.rawSizeLimit > 0 ? std::min(maxSize, std::max(2, opt.rawSizeLimit)) : maxSize;
     std::map<PlaneKey, std::vector<uint32_t>> groups;
     std::vector<uint32_t> singles;
     groupSurfaces(b, settings, groups, singles);
-    for (auto& [key, members] : groups) mergeTouching(b, settings, members, std::get<2>(key), maxSize, opt, log, layout);
-    for (uint32_t si : singles) layout.raws.push_back(singleRaw(b, settings, si, maxSize, layout));
+    for (auto& [key, members] : groups)
+        mergeTouching(b, settings, members, std::get<2>(key), projectedMax, opt, log, layout);
+    for (uint32_t si : singles) layout.raws.push_back(singleRaw(b, settings, si, maxSize, projectedMax, layout));
     // Deterministic order (by first surface), then the surface -> raw map.
     std::sort(layout.raws.begin(), layout.raws.end(),
               [](const RawLightmap& x, const RawLightmap& y) { return x.surfaces.front() < y.surfaces.front(); });

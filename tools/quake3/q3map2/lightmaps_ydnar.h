@@ -20,7 +20,10 @@ struct LayoutSettings {
     int lightmapSize = 128;        // -lightmapsize: the page a raw lightmap must fit
     bool debugSampleSize = false;  // -debugsamplesize: name every surface whose sample size grew
     bool dark = false;             // -dark: luxels in solid stay there
-    static LayoutSettings from(const LightOptions& o) { return {o.lightmapSize, o.debugSampleSize, o.dark}; }
+    int rawSizeLimit = 0;          // -rawlightmapsizelimit: a projected lightmap's largest side (0: the page)
+    static LayoutSettings from(const LightOptions& o) {
+        return {o.lightmapSize, o.debugSampleSize, o.dark, o.rawLightmapSizeLimit};
+    }
 };
 
 // What storage reads of the options.

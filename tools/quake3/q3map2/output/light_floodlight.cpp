@@ -13,7 +13,8 @@
 
 namespace q3 {
 
-std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors) {
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors,
+                                             bool lowQuality) {
     Floodlight f;
     bool enabled = option;
     if (world.floodlight) {
@@ -24,7 +25,8 @@ std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool op
         f.intensity = n[4] >= 1 ? float(n[4]) : 128.0f;
         enabled = true;
     }
-    if (!enabled) return std::nullopt;
+    // q3map2's low-quality floodlight traces nothing and adds nothing.
+    if (!enabled || lowQuality) return std::nullopt;
     if (srgbColors) f.color = srgbToLinear(f.color);
     float m = std::max({f.color.x, f.color.y, f.color.z});
     if (m > 0) f.color /= m;

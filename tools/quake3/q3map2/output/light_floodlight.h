@@ -31,7 +31,9 @@ struct Floodlight {
 // From -floodlight (`option`) or worldspawn "_floodlight" "r g b distance intensity".
 // With `srgbColors` (-sRGBcolor) the colour, given or the default, is
 // decoded from sRGB before it is normalised.
-std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors = false);
+// With `lowQuality` (-lowquality) none, as q3map2's.
+std::optional<Floodlight> floodlightSettings(const WorldSettings& world, bool option, bool srgbColors = false,
+                                             bool lowQuality = false);
 
 // Whether a point lies in the world's solid (q3map2's solid trace leaves).
 using SolidTest = std::function<bool(const glm::vec3&)>;

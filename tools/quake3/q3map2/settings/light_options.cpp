@@ -94,9 +94,25 @@ void scaling(std::vector<S>& t) {
                          {&kLightExtraDist}));
     t.push_back(flag(kScale, {"-wolf"}, &O::wolfLinear, true, "linear falloff for lights by default (Wolfenstein)"));
     t.push_back(flag(kScale, {"-q3"}, &O::wolfLinear, false, "inverse-square falloff by default"));
-    t.push_back(withKeys(accepted<O>(kScale, {"-backsplash"}, Two, "1 -999",
-                                     "scale every area light's backsplash, and set its distance", NotYet),
-                         {&kShaderBacksplash}));
+    S splash;
+    splash.group = kScale;
+    splash.options = {"-backsplash"};
+    splash.kind = Two;
+    splash.unit = "scale distance";
+    splash.help = "area lights' backsplash: the default fraction 0.05 times the scale, and (a distance of -900 or "
+                  "more) the distance, default 23 (a shader's q3map_backsplash keeps its own)";
+    splash.defaultNote = "1 -999";
+    splash.example = "0 -999";
+    splash.apply = [](O& o, const Args& a) {
+        o.backsplashScale = float(*parseNumber(a[0]));
+        const float d = float(*parseNumber(a[1]));
+        if (d >= -900) o.backsplashDistance = d;
+        return std::string();
+    };
+    splash.show = [](const O& o) {
+        return numberText(o.backsplashScale) + " " + (o.backsplashDistance ? numberText(*o.backsplashDistance) : "-999");
+    };
+    t.push_back(withKeys(splash, {&kShaderBacksplash}));
     S hl = number(kScale, {"-lightanglehl"}, &O::lightAngleHL, "0|1",
                   "half-Lambert angle attenuation of point, spot and sun light on surfaces");
     hl.apply = [](O& o, const Args& a) {
@@ -159,11 +175,19 @@ void sampling(std::vector<S>& t) {
         return std::string();
     };
     t.push_back(withKeys(shadeAngle, {&kShaderShadeAngle}));
-    t.push_back(accepted<O>(kSampling, {"-samplessearchboxsize"}, Num, "1", "adaptive supersampling search box", NotYet));
+    S box = number(kSampling, {"-samplessearchboxsize"}, &O::samplesSearchBox, "1..4",
+                   "-samples: the first sub-samples this many quarter luxels off centre");
+    box.apply = [](O& o, const Args& a) {
+        o.samplesSearchBox = std::clamp(int(*parseNumber(a[0])), 1, 4);
+        return std::string();
+    };
+    t.push_back(box);
     t.push_back(accepted<O>(kSampling, {"-randomsamples"}, Flag, "off", "random lightmap sampling", NotYet));
     t.push_back(accepted<O>(kSampling, {"-approx"}, Num, "0", "vertex light approximation tolerance", NotYet));
     t.push_back(accepted<O>(kSampling, {"-extravisnudge"}, Flag, "off", "nudge luxels to a better cluster", NotYet));
-    t.push_back(accepted<O>(kSampling, {"-rawlightmapsizelimit"}, Num, "0", "largest raw lightmap", NotYet));
+    t.push_back(number(kSampling, {"-rawlightmapsizelimit"}, &O::rawLightmapSizeLimit, "luxels",
+                       "a projected lightmap's largest side (its sample size grows until it fits; 0: the page; "
+                       "patches mapped along their curves are not limited)"));
 }
 
 void dirt(std::vector<S>& t) {
@@ -175,7 +199,8 @@ void dirt(std::vector<S>& t) {
     t.push_back(withKeys(flag(kDirt, {"-floodlight"}, &O::floodlight, true,
                               "light that brightens open areas (worldspawn _floodlight: r g b distance intensity)"),
                          {&kWorldFloodlight}));
-    t.push_back(accepted<O>(kDirt, {"-lowquality"}, Flag, "off", "low quality floodlight", NotYet));
+    t.push_back(flag(kDirt, {"-lowquality"}, &O::floodlightLowQuality, true,
+                     "q3map2's low-quality floodlight, which traces nothing: the global floodlight adds no light"));
 }
 
 void colour(std::vector<S>& t) {
@@ -343,7 +368,9 @@ void debugging(std::vector<S>& t) {
                           "-normalmap", "-border"})
         t.push_back(accepted<O>(kDebug, {d}, Flag, "off", "debug colouring of the lightmaps", NotYet));
     t.push_back(accepted<O>(kDebug, {"-debugsurfaces", "-debugsurface"}, Flag, "off", "debug colouring by surface", NotYet));
-    t.push_back(accepted<O>(kDebug, {"-sunonly"}, Flag, "off", "only sun light", NotYet));
+    t.push_back(flag(kDebug, {"-sunonly"}, &O::sunOnly, true,
+                     "only sun and sky light (q3map_sun, _sun, q3map_skyLight) on lightmaps, vertexes and the grid; "
+                     "no bounce"));
 }
 
 void own(std::vector<S>& t) {

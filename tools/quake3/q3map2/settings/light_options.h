@@ -49,6 +49,12 @@ struct LightOptions {
     float dirtDepth = 128, dirtScale = 1, dirtGain = 1;
     bool dirtDebug = false;
     bool floodlight = false;
+    bool floodlightLowQuality = false;  // -lowquality: as q3map2's, no global floodlight
+    bool sunOnly = false;               // -sunonly
+    float backsplashScale = 1;          // -backsplash: default fraction scale
+    std::optional<float> backsplashDistance;  // -backsplash: default distance
+    int samplesSearchBox = 1;           // -samplessearchboxsize
+    int rawLightmapSizeLimit = 0;       // -rawlightmapsizelimit
     // Output conversion.
     float gamma = 1, compensate = 1, exposure = 0, brightness = 1, contrast = 0, saturation = 1;
     // sRGB, as q3map2 applies it: the lightmap, vertex and grid bytes are

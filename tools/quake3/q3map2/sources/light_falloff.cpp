@@ -91,6 +91,8 @@ SourceSettings SourceSettings::from(const LightOptions& o) {
                      o.noFastPoint, o.srgbColors};
     // q3map2 moves the cut-off to what one byte step of sRGB output is.
     if (o.srgbLight) s.falloffTolerance = srgbToLinear(kFalloffTolerance / 255.0f) * 255.0f;
+    s.backsplashScale = o.backsplashScale;
+    if (o.backsplashDistance) s.backsplashDistance = *o.backsplashDistance;
     return s;
 }
 

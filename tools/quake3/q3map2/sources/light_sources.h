@@ -90,6 +90,8 @@ struct SourceSettings {
     bool wolfLinear = false;
     bool noFastPoint = false;
     bool srgbColors = false;  // -sRGBcolor: light and sun colours decoded from sRGB
+    float backsplashScale = 1;        // -backsplash: the default fraction's scale
+    float backsplashDistance = kDefaultBacksplashDistance;  // -backsplash: the default distance
     // A contribution at or under this is dropped (-fast); with sRGB
     // lightmaps one byte step of the encoded value, in linear light.
     float falloffTolerance = kFalloffTolerance;

@@ -187,8 +187,8 @@ void surfaceAreaLights(const Bsp& b, size_t i, const ShaderInfo& si, const Sourc
     AreaSource src{&si,
                    shaderLightColor(si, images, opt.srgbColors),
                    si.surfaceLight,
-                   si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction,
-                   si.backsplashDistance ? *si.backsplashDistance : kDefaultBacksplashDistance,
+                   si.backsplashPercent ? *si.backsplashPercent / 100.0f : kDefaultBacksplashFraction * opt.backsplashScale,
+                   si.backsplashDistance ? *si.backsplashDistance : opt.backsplashDistance,
                    int32_t(i),
                    si.has(ParmFog) || si.twoSided};
     const float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;

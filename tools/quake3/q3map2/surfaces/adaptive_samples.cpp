@@ -35,8 +35,10 @@ struct Level {
 // The refinement of one light over one raw lightmap, step by step.
 class Refinement {
 public:
-    Refinement(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum, int samples)
-        : raw_(raw), bsp_(bsp), tree_(tree), illum_(illum), samples_(samples), n_(raw.luxelCount()),
+    Refinement(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum, int samples,
+               float firstOffset)
+        : raw_(raw), bsp_(bsp), tree_(tree), illum_(illum), samples_(samples), firstOffset_(firstOffset),
+          n_(raw.luxelCount()),
           one_(n_), marked_(n_, 0), stampSeen_(n_, 0), litFlag_(n_, 0), blocks_(raw.samples), single_(1) {}
 
     // Lights the luxels with light `li` alone and refines its partly lit
@@ -123,7 +125,7 @@ private:
         std::vector<std::vector<Level>> levels(size_t(maxLevels), std::vector<Level>(todo.size()));
         std::vector<size_t> active(todo.size());
         for (size_t k = 0; k < todo.size(); ++k) active[k] = k;
-        float bias = 0.25f;
+        float bias = firstOffset_;
         for (int level = 0; level < maxLevels && !active.empty(); ++level, bias *= 0.5f) {
             std::vector<SurfaceSample> subs;
             std::vector<std::pair<size_t, int>> owner;
@@ -199,6 +201,7 @@ private:
     const BspTree& tree_;
     const Illuminator& illum_;
     const int samples_;
+    const float firstOffset_;  // luxels off centre of the first level (0.25 x -samplessearchboxsize)
     const size_t n_;
     std::vector<SampleLight> one_;
     std::vector<uint32_t> marked_, stampSeen_;
@@ -213,8 +216,8 @@ private:
 }  // namespace
 
 void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
-                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out) {
-    Refinement refinement(raw, bsp, tree, illum, samples);
+                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out, int searchBox) {
+    Refinement refinement(raw, bsp, tree, illum, samples, 0.25f * float(std::max(1, searchBox)));
     for (uint32_t li : lights) refinement.run(li, out);
 }
 

@@ -19,6 +19,7 @@ namespace q3 {
 // edges as above, and adds every light's result to out (light order, so the
 // sums do not depend on threads). Stamps are judged on the unrefined values.
 void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
-                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out);
+                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out,
+                        int searchBox = 1);  // -samplessearchboxsize: the first offset, in quarter luxels
 
 }  // namespace q3
