@@ -3,6 +3,7 @@
 // through a hole, an area light against the disk form factor, alphashadow.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <set>
 
 #include <cmath>
@@ -410,6 +411,38 @@ TEST(LightFeatures, RawLightmapSizeLimitGrowsTheSampleSize) {
     EXPECT_GT(plainWidest, 8);
     EXPECT_LE(widest, 8);
     EXPECT_GT(grown, 0);
+}
+
+// -fillpink paints exactly the texels no lightmap took; -fill leaves every
+// used texel as it was and grows the used colours into the others.
+TEST(LightFeatures, FillAndFillPinkTouchOnlyUnusedTexels) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n\"light\" \"300\"\n}\n";
+    const auto path = m.write(t.path(), "fill");
+    const LitMap plain = lightMap(path, "-fast");
+    const LitMap pink = lightMap(path, "-fast -fillpink");
+    const LitMap fill = lightMap(path, "-fast -fill");
+    const std::vector<uint8_t>& a = plain.run.bsp.lightmaps;
+    const std::vector<uint8_t>& p = pink.run.bsp.lightmaps;
+    const std::vector<uint8_t>& f = fill.run.bsp.lightmaps;
+    ASSERT_EQ(a.size(), p.size());
+    ASSERT_EQ(a.size(), f.size());
+    size_t unused = 0, grown = 0;
+    for (size_t i = 0; i < a.size(); i += 3) {
+        const bool isPink = p[i] == 255 && p[i + 1] == 0 && p[i + 2] == 255;
+        if (!isPink) {
+            EXPECT_EQ(std::memcmp(&p[i], &a[i], 3), 0) << i;
+            EXPECT_EQ(std::memcmp(&f[i], &a[i], 3), 0) << i;
+            continue;
+        }
+        ++unused;
+        EXPECT_EQ(a[i] + a[i + 1] + a[i + 2], 0) << i;
+        grown += f[i] + f[i + 1] + f[i + 2] > 0;
+    }
+    EXPECT_GT(unused, 1000u);
+    EXPECT_GT(grown, unused / 2);
 }
 
 TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {

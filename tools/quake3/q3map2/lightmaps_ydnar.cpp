@@ -1,5 +1,6 @@
 #include "lightmaps_ydnar.h"
 
+#include "page_fill.h"
 #include "tangent_frames.h"
 
 #include <algorithm>
@@ -512,6 +513,28 @@ void fillPages(const StoreContext& ctx, const std::vector<Encoded>& enc, const s
     }
 }
 
+// -fill and -fillpink: the texels no lightmap took, grown into from their
+// neighbours (light and deluxe pages) or painted magenta (light pages), as
+// q3map2 does (-fill wins when both are given).
+void fillUnused(const std::vector<Encoded>& enc, const std::vector<size_t>& order, StoredLightmaps& out, bool fill) {
+    const int P = out.pageSize;
+    std::vector<std::vector<uint8_t>> used(out.pages.size(), std::vector<uint8_t>(size_t(P) * size_t(P), 0));
+    for (size_t r : order) {
+        const Encoded& e = enc[r];
+        for (int y = 0; y < e.h; ++y)
+            for (int x = 0; x < e.w; ++x) used[size_t(e.page)][size_t(e.y + y) * size_t(P) + size_t(e.x + x)] = 1;
+    }
+    static const uint8_t kPink[3] = {255, 0, 255};
+    for (size_t p = 0; p < out.pages.size(); ++p) {
+        if (!fill) {
+            paintUnusedTexels(out.pages[p], used[p], P, kPink);
+            continue;
+        }
+        fillUnusedTexels(out.pages[p], used[p], P);
+        if (p < out.deluxePages.size()) fillUnusedTexels(out.deluxePages[p], used[p], P);
+    }
+}
+
 // Drawvert lightmap coordinates and surface page numbers; every surface
 // without a lightmap is marked vertex lit, as q3map2 marks it.
 void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<Encoded>& enc, int pageSize) {
@@ -560,6 +583,7 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
             for (auto& b : out.hdrBasisPages) b.assign(pageCount, std::vector<float>(pageFloats, 0.0f));
     }
     fillPages(ctx, enc, order, out);
+    if (opt.fill || opt.fillPink) fillUnused(enc, order, out, opt.fill);
     writeSurfaceLightmaps(bsp, ctx, enc, P);
     return out;
 }

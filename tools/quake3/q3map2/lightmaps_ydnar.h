@@ -35,8 +35,9 @@ struct StoreSettings {
     bool rnm = false;         // basis pages too
     bool noCollapse = false;  // -nocollapse
     bool tangentDeluxe = false;  // -deluxemode 1: directions in each luxel's tangent frame
+    bool fill = false, fillPink = false;  // -fill, -fillpink: the unused texels
     static StoreSettings from(const LightOptions& o) {
-        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr, o.rnm, o.noCollapse, o.deluxeMode == 1};
+        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr, o.rnm, o.noCollapse, o.deluxeMode == 1, o.fill, o.fillPink};
     }
 };
 

@@ -313,8 +313,9 @@ void files(std::vector<S>& t) {
     t.push_back(flag(kFiles, {"-export"}, &O::exportLightmaps, true,
                      "also write the BSP's lightmap pages as maps/<map>/lightmap_NNNN.tga (as q3map2 -export; not with "
                      "external lightmaps)"));
-    t.push_back(accepted<O>(kFiles, {"-fill"}, Flag, "off", "fill unused lightmap texels", NotYet));
-    t.push_back(accepted<O>(kFiles, {"-fillpink"}, Flag, "off", "fill unused lightmap texels pink", NotYet));
+    t.push_back(flag(kFiles, {"-fill"}, &O::fill, true,
+                     "grow the used texels' colours into the unused ones of every page (for compressed pages)"));
+    t.push_back(flag(kFiles, {"-fillpink"}, &O::fillPink, true, "paint the unused texels of every page magenta (not with -fill)"));
     t.push_back(accepted<O>(kFiles, {"-lightmapsearchblocksize"}, Num, "0", "restricted lightmap search block size", Ignore));
     t.push_back(accepted<O>(kFiles, {"-lightmapsearchpower"}, Num, "0", "restricted lightmap search power", Ignore));
     t.push_back(accepted<O>(kFiles, {"-nolightmapsearch"}, Flag, "off", "no packing search", Ignore));

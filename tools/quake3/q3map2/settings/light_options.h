@@ -73,6 +73,7 @@ struct LightOptions {
     int nativeLightmapSize = 128;  // the game's page size: another writes external pages
     bool external = false;
     bool exportLightmaps = false;  // -export: the pages as lightmap_NNNN.tga too
+    bool fill = false, fillPink = false;  // -fill, -fillpink
     std::string lightmapDir;
     bool noCollapse = false;
     bool deluxe = false;
