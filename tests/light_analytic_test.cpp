@@ -3,6 +3,8 @@
 // through a hole, an area light against the disk form factor, alphashadow.
 #include <gtest/gtest.h>
 
+#include "debug_colours.h"
+
 #include <cstring>
 #include <set>
 
@@ -443,6 +445,70 @@ TEST(LightFeatures, FillAndFillPinkTouchOnlyUnusedTexels) {
     }
     EXPECT_GT(unused, 1000u);
     EXPECT_GT(grown, unused / 2);
+}
+
+// q3map2's debug colourings: each replaces the light of every mapped luxel
+// with its colour (and a lightmap of several surfaces shares one), -border
+// paints the edges, -debugdeluxe shows the deluxe page.
+TEST(LightFeatures, DebugColouringsGiveQ3map2sColours) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n\"light\" \"300\"\n}\n";
+    const auto path = m.write(t.path(), "debug");
+    auto mapped = [](const LitMap& lit, auto&& check) {
+        size_t n = 0;
+        for (size_t r = 0; r < lit.run.layout.raws.size(); ++r) {
+            const RawLightmap& raw = lit.run.layout.raws[r];
+            for (size_t i = 0; i < raw.luxelCount(); ++i)
+                if (raw.samples[i].cluster >= 0) {
+                    check(r, raw, i, lit.run.stores[r].light[i]);
+                    ++n;
+                }
+        }
+        return n;
+    };
+    LitMap surfaces = lightMap(path, "-fast -debugsurfaces");
+    EXPECT_GT(mapped(surfaces, [](size_t r, const RawLightmap&, size_t, const glm::vec3& c) {
+                  EXPECT_EQ(c, debugColour(r)) << r;
+              }),
+              1000u);
+    LitMap normals = lightMap(path, "-fast -normalmap");
+    mapped(normals, [](size_t, const RawLightmap& raw, size_t i, const glm::vec3& c) {
+        EXPECT_NEAR(glm::length(c - (raw.samples[i].normal + 1.0f) * 127.5f), 0, 1e-3f);
+    });
+    LitMap axis = lightMap(path, "-fast -debugaxis");
+    mapped(axis, [](size_t, const RawLightmap& raw, size_t, const glm::vec3& c) {
+        glm::vec3 want(127.5f);
+        want[raw.axis] = 255;
+        EXPECT_EQ(c, want);
+    });
+    LitMap cluster = lightMap(path, "-fast -debugcluster");
+    mapped(cluster, [](size_t, const RawLightmap& raw, size_t i, const glm::vec3& c) {
+        EXPECT_EQ(c, debugColour(size_t(raw.samples[i].cluster)));
+    });
+    LitMap dn = lightMap(path, "-fast -debugnormals");
+    mapped(dn, [](size_t, const RawLightmap& raw, size_t i, const glm::vec3& c) {
+        EXPECT_NEAR(glm::length(c - (raw.samples[i].normal * 127.0f + 127.0f)), 0, 1e-3f);
+    });
+    LitMap border = lightMap(path, "-fast -border");
+    size_t red = 0;
+    mapped(border, [&](size_t, const RawLightmap& raw, size_t i, const glm::vec3& c) {
+        const int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+        if (x == 0 || y == 0 || x == raw.width - 1 || y == raw.height - 1) {
+            EXPECT_EQ(c, glm::vec3(255, 0, 0));
+            ++red;
+        }
+    });
+    EXPECT_GT(red, 50u);
+    LitMap deluxe = lightMap(path, "-fast -debugdeluxe");
+    size_t odd = 0;
+    for (const BspSurface& s : deluxe.run.bsp.surfaces)
+        if (s.lightmapNum >= 0) {
+            EXPECT_EQ(s.lightmapNum % 2, 1);
+            ++odd;
+        }
+    EXPECT_GT(odd, 0u);
 }
 
 TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {

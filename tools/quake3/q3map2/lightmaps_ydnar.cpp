@@ -438,6 +438,10 @@ void encodeRaw(const StoreContext& ctx, size_t r, Encoded& e) {
         e.uniform = true;
         e.w = e.h = 1;
         e.rgb.resize(3);
+        if (ctx.opt.debugUniform) {  // -debug: one-colour lightmaps red
+            auto red = colorToBytes(glm::vec3(255, 0, 0), 1.0f, ctx.cc);
+            std::memcpy(e.rgb.data(), red.data(), 3);
+        }
     }
 }
 
@@ -542,7 +546,7 @@ void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<
     for (size_t r = 0; r < ctx.layout.raws.size(); ++r) {
         const RawLightmap& raw = ctx.layout.raws[r];
         const Encoded& e = enc[enc[r].sameAs >= 0 ? size_t(enc[r].sameAs) : r];
-        int pageNum = ctx.opt.deluxe ? e.page * 2 : e.page;
+        int pageNum = ctx.opt.deluxe ? e.page * 2 + (ctx.opt.debugDeluxe ? 1 : 0) : e.page;
         for (uint32_t si : raw.surfaces) {
             BspSurface& s = bsp.surfaces[si];
             s.lightmapNum = pageNum;

@@ -36,8 +36,11 @@ struct StoreSettings {
     bool noCollapse = false;  // -nocollapse
     bool tangentDeluxe = false;  // -deluxemode 1: directions in each luxel's tangent frame
     bool fill = false, fillPink = false;  // -fill, -fillpink: the unused texels
+    bool debugDeluxe = false;  // -debugdeluxe: surfaces drawn with their deluxe page
+    bool debugUniform = false; // -debug: one-colour lightmaps red
     static StoreSettings from(const LightOptions& o) {
-        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr, o.rnm, o.noCollapse, o.deluxeMode == 1, o.fill, o.fillPink};
+        return {o.lightmapSize, o.brightness, o.deluxe, o.hdr,         o.rnm,        o.noCollapse,
+                o.deluxeMode == 1, o.fill, o.fillPink, o.debugDeluxe, o.debugLuxels};
     }
 };
 

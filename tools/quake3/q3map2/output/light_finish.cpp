@@ -29,11 +29,15 @@ glm::vec3 sampleFinished(const LuxelStore& st, glm::vec2 p) {
 // now have a value. With -dark ("dark lightmap seams") the first mean also
 // counts the ambient light twice, so seams darken towards ambient; minlight
 // still holds.
-void fillSeams(const RawLightmap& raw, LuxelStore& store, const std::vector<uint8_t>& lit, const FinishContext& ctx) {
+// What the seam fill did with each luxel (lit, filled from lit neighbours,
+// mapped into solid, off the surface).
+enum SeamState : uint8_t { Lit, Filled, Solid, Off };
+
+std::vector<uint8_t> fillSeams(const RawLightmap& raw, LuxelStore& store, const std::vector<uint8_t>& lit,
+                               const FinishContext& ctx) {
     const size_t n = store.size();
     const bool directional = store.directional(), bumped = store.bumped();
     const glm::vec3 fallback = glm::max(ctx.ambient, ctx.minLight);
-    enum : uint8_t { Lit, Filled, Solid, Off };
     std::vector<uint8_t> state(n);
     for (size_t i = 0; i < n; ++i)
         state[i] = lit[i] ? Lit : (raw.patch || raw.luxelTri[i] >= 0) ? Solid : Off;
@@ -73,6 +77,23 @@ void fillSeams(const RawLightmap& raw, LuxelStore& store, const std::vector<uint
     // Off-surface luxels read the values above, not each other's.
     for (size_t i = 0; i < n; ++i)
         if (state[i] == Off && !average(i, [&](size_t j) { return state[j] != Off; }, false)) setFallback(i);
+    return state;
+}
+
+// -debug and -border, over the finished luxels.
+void debugMarks(const RawLightmap& raw, LuxelStore& store, const std::vector<uint8_t>& state,
+                const DebugColourSettings& debug) {
+    for (size_t i = 0; i < store.size(); ++i) {
+        glm::vec3 c = store.light[i];
+        if (debug.debug && state[i] != Lit)
+            c = state[i] == Filled ? kDebugFilled : state[i] == Solid ? kDebugInSolid : kDebugUnmapped;
+        const int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+        if (debug.border && state[i] == Lit && (x == 0 || y == 0 || x == raw.width - 1 || y == raw.height - 1))
+            c = kDebugRed;
+        store.light[i] = c;
+        if (store.bumped())
+            for (size_t b = 0; b < 3; ++b) store.basis[b][i] = c;
+    }
 }
 
 }  // namespace
@@ -94,9 +115,13 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
     std::vector<glm::vec3>& out = ctx.keepStages ? finished : store.direct;
     std::vector<uint8_t> valid(n, 0);  // lit luxels
     // The same terms for a value of raw light (flat, or one basis direction).
+    const DebugColourSettings& debug = opt.debug;
     auto finishOne = [&](glm::vec3 c, size_t i) {
-        c += ctx.ambient;
+        // A debug fill takes the place of the light and the ambient.
+        if (debug.fill != DebugFill::None) c = debugFillColour(debug.fill, raw, rawIndex, i);
+        else c += ctx.ambient;
         if (!flood.empty()) c += flood[i];
+        if (debug.normals) c = raw.samples[i].normal * 127.0f + 127.0f;
         if (!dirt.empty()) c *= opt.dirtDebug ? 0.0f : dirt[i];
         if (opt.dirtDebug && !dirt.empty()) c = glm::vec3(255.0f * dirt[i]);
         return glm::max(c, ctx.minLight);
@@ -123,7 +148,8 @@ void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, co
         store.direct = std::vector<glm::vec3>();
         store.indirect = std::vector<glm::vec3>();
     }
-    fillSeams(raw, store, valid, ctx);
+    const std::vector<uint8_t> state = fillSeams(raw, store, valid, ctx);
+    if (debug.debug || debug.border) debugMarks(raw, store, state, debug);
 }
 
 void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const LightmapLayout& layout,
@@ -142,8 +168,20 @@ void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings
             continue;
         }
         if (opt.noVertex) continue;
+        glm::vec3 mins(1e30f), maxs(-1e30f);
+        for (int v = 0; v < s.numVerts; ++v) {
+            const Vec3f& p = bsp.drawVerts[size_t(s.firstVert + v)].xyz;
+            mins = glm::min(mins, glm::vec3(p.x, p.y, p.z));
+            maxs = glm::max(maxs, glm::vec3(p.x, p.y, p.z));
+        }
         for (int v = 0; v < s.numVerts; ++v) {
             size_t k = size_t(s.firstVert + v);
+            const BspDrawVert& dv = bsp.drawVerts[k];
+            if (auto d = debugVertexColour(opt.debug.fill, si, {dv.xyz.x, dv.xyz.y, dv.xyz.z},
+                                           {dv.normal.x, dv.normal.y, dv.normal.z}, mins, maxs)) {
+                vertexes.light[k] = glm::max(*d, minVertexLight);
+                continue;
+            }
             glm::vec3 raw = opt.bounceOnly ? (vertexes.indirect.empty() ? glm::vec3(0) : vertexes.indirect[k]) : vertexes.raw(k);
             vertexes.light[k] = glm::max(raw + ambient, minVertexLight);
         }

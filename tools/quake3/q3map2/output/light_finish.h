@@ -13,6 +13,8 @@
 
 #include <functional>
 
+#include "debug_colours.h"
+
 #include "light_store.h"
 #include "light_dirt.h"
 #include "surface_settings.h"
@@ -28,8 +30,9 @@ struct FinishSettings {
     bool dark = false;       // -dark: seams darken towards the ambient
     bool noVertex = false;   // -novertex: vertex-lit surfaces keep their colours
     bool bounceOnly = false; // -bounceonly: the indirect light alone
+    DebugColourSettings debug;  // -debugsurfaces, -normalmap, -debug, ...
     static FinishSettings from(const LightOptions& o) {
-        return {o.dirty, DirtSettings::from(o), o.dirtDebug, o.dark, o.noVertex, o.bounceOnly};
+        return {o.dirty, DirtSettings::from(o), o.dirtDebug, o.dark, o.noVertex, o.bounceOnly, DebugColourSettings::from(o)};
     }
 };
 

@@ -365,10 +365,22 @@ void debugging(std::vector<S>& t) {
     t.push_back(flag(kDebug, {"-debugsamplesize"}, &O::debugSampleSize, true,
                      "name every surface whose sample size grew"));
     t.push_back(flag(kDebug, {"-dirtdebug", "-debugdirt"}, &O::dirtDebug, true, "store dirt as the lightmap"));
-    for (const char* d : {"-debug", "-debugaxis", "-debugcluster", "-debugdeluxe", "-debugnormals", "-debugorigin",
-                          "-normalmap", "-border"})
-        t.push_back(accepted<O>(kDebug, {d}, Flag, "off", "debug colouring of the lightmaps", NotYet));
-    t.push_back(accepted<O>(kDebug, {"-debugsurfaces", "-debugsurface"}, Flag, "off", "debug colouring by surface", NotYet));
+    t.push_back(flag(kDebug, {"-debugsurfaces", "-debugsurface"}, &O::debugSurfaces, true,
+                     "colour each lightmap (and vertex-lit surface) by its number, 12 colours, instead of light"));
+    t.push_back(flag(kDebug, {"-debugaxis"}, &O::debugAxis, true, "colour lightmaps by their projection axis"));
+    t.push_back(flag(kDebug, {"-debugcluster"}, &O::debugCluster, true, "colour luxels by their PVS cluster, 12 colours"));
+    t.push_back(flag(kDebug, {"-debugorigin"}, &O::debugOrigin, true,
+                     "colour luxels by q3map2's formula of their position in the lightmap's bounds"));
+    t.push_back(flag(kDebug, {"-normalmap"}, &O::normalMap, true, "store (normal + 1) x 127.5 instead of light"));
+    t.push_back(flag(kDebug, {"-debugnormals"}, &O::debugNormals, true,
+                     "store normal x 127 + 127 over the light (after floodlight, before dirt)"));
+    t.push_back(flag(kDebug, {"-border"}, &O::debugBorder, true, "paint each lightmap's edge luxels red"));
+    t.push_back(flag(kDebug, {"-debug"}, &O::debugLuxels, true,
+                     "luxels off the surface yellow, in solid magenta, filled from neighbours blue; one-colour "
+                     "lightmaps red"));
+    t.push_back(custom(kDebug, {"-debugdeluxe"},
+                       "deluxe maps on, and surfaces drawn with their deluxe page instead of their lightmap",
+                       [](O& o) { o.debugDeluxe = o.deluxe = true; }, [](const O& o) { return o.debugDeluxe; }));
     t.push_back(flag(kDebug, {"-sunonly"}, &O::sunOnly, true,
                      "only sun and sky light (q3map_sun, _sun, q3map_skyLight) on lightmaps, vertexes and the grid; "
                      "no bounce"));

@@ -51,6 +51,9 @@ struct LightOptions {
     bool floodlight = false;
     bool floodlightLowQuality = false;  // -lowquality: as q3map2's, no global floodlight
     bool sunOnly = false;               // -sunonly
+    // Debug colourings (output/debug_colours.h).
+    bool debugSurfaces = false, debugAxis = false, debugCluster = false, debugOrigin = false, normalMap = false;
+    bool debugNormals = false, debugBorder = false, debugLuxels = false, debugDeluxe = false;
     float backsplashScale = 1;          // -backsplash: default fraction scale
     std::optional<float> backsplashDistance;  // -backsplash: default distance
     int samplesSearchBox = 1;           // -samplessearchboxsize
