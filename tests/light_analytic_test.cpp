@@ -511,6 +511,33 @@ TEST(LightFeatures, DebugColouringsGiveQ3map2sColours) {
     EXPECT_GT(odd, 0u);
 }
 
+// -cpma: a lightmapped surface's vertex colours come from light at the
+// vertices themselves, unshadowed, instead of from its lightmap: a floor
+// corner a block hides from the light is dark in the lightmap's colours and
+// lit as the inverse square says with -cpma.
+TEST(LightFeatures, CpmaLightsLightmappedVertexesUnshadowed) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.solids.push_back({{-150, -150, 70}, {-90, -90, 130}});
+    const auto path = m.write(t.path(), "cpma");
+    auto cornerColour = [&](const std::string& options) {
+        LitMap lit = lightMap(path, options);
+        for (const BspDrawVert& v : lit.run.bsp.drawVerts)
+            if (v.xyz.x == -256 && v.xyz.y == -256 && v.xyz.z == 0 && v.normal.z > 0.5f) return int(v.color[0]);
+        return -1;
+    };
+    const int shadowed = cornerColour("-fast");
+    const int direct = cornerColour("-fast -cpma");
+    ASSERT_GE(shadowed, 0);
+    // 300 * 7500 * cos / d^2 at the corner: d^2 = 2 * 256^2 + 200^2, cos = 200 / d.
+    const float d2 = 2 * 256.0f * 256.0f + 200.0f * 200.0f;
+    const float want = 300 * 7500 * (200 / std::sqrt(d2)) / d2;
+    EXPECT_LT(shadowed, 2);
+    EXPECT_NEAR(float(direct), want, 1.5f);
+}
+
 TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
     Bsp b = BoxMap().build();
     std::vector<SurfaceSettings> s(b.surfaces.size());

@@ -104,10 +104,11 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
 
 // Light from every light source on the vertices of vertex-lit surfaces.
 void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
-                ThreadPool& pool, LightRun& run) {
+                const Illuminator* unshadowed, ThreadPool& pool, LightRun& run) {
     run.vertexes.resize(in.bsp.drawVerts.size(), opt.rnm);
     VertexLightStats stats;
-    lightVertexesDirect(in.bsp, run.settings, illum, tree, VertexLightSettings::from(opt), pool, run.vertexes, &stats);
+    lightVertexesDirect(in.bsp, run.settings, illum, tree, VertexLightSettings::from(opt), pool, run.vertexes, &stats,
+                        unshadowed);
     run.summary.addCount("vertexes lit", stats.litVertexes);
 }
 
@@ -226,7 +227,13 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     Illuminator illum(*scene, tree, lights, IlluminationSettings::from(opt));
     directPass(in, opt, tree, illum, pool, log, run);
     clock.end("direct light");
-    vertexPass(in, opt, tree, illum, pool, run);
+    std::unique_ptr<Illuminator> unshadowed;  // -cpma: lightmapped surfaces' vertexes, no shadows
+    if (opt.cpma) {
+        IlluminationSettings flat = IlluminationSettings::from(opt);
+        flat.notrace = true;
+        unshadowed = std::make_unique<Illuminator>(*scene, tree, lights, flat);
+    }
+    vertexPass(in, opt, tree, illum, unshadowed.get(), pool, run);
     clock.end("vertex light");
 
     std::unique_ptr<BouncedLight> bounced;

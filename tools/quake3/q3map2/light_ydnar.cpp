@@ -143,7 +143,7 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
 
 void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
                          const BspTree& tree, const VertexLightSettings& opt, ThreadPool& pool, VertexStore& vertexes,
-                         VertexLightStats* stats) {
+                         VertexLightStats* stats, const Illuminator* unshadowed) {
     std::atomic<size_t> lit{0};
     if (opt.noVertex) return;
     const bool withBasis = !vertexes.basis[0].empty();
@@ -151,9 +151,11 @@ void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& set
     pool.forEach(bsp.surfaces.size(), [&](size_t si, unsigned) {
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];
-        if (!vertexLightWanted(ss) || ss.lighting != SurfaceLighting::Vertex) return;
-        const std::vector<SampleLight> out =
-            lightSurfaceVertexes(bsp, s, ss, illum, tree, clusters[si], ss.bumped && withBasis, opt.areaVertex);
+        if (!vertexLightWanted(ss)) return;
+        const bool cpma = opt.cpma && unshadowed && ss.lighting == SurfaceLighting::Lightmap;
+        if (ss.lighting != SurfaceLighting::Vertex && !cpma) return;
+        const std::vector<SampleLight> out = lightSurfaceVertexes(bsp, s, ss, cpma ? *unshadowed : illum, tree,
+                                                                  clusters[si], ss.bumped && withBasis, opt.areaVertex);
         for (int k = 0; k < s.numVerts; ++k) vertexes.direct[size_t(s.firstVert + k)] = out[size_t(k)].color;
         if (ss.bumped && withBasis)
             for (int k = 0; k < s.numVerts; ++k)

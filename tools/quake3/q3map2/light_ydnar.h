@@ -48,12 +48,14 @@ struct VertexLightStats {
 struct VertexLightSettings {
     bool noVertex = false;    // -novertex: no vertex light
     bool areaVertex = false;  // -areavertex
-    static VertexLightSettings from(const LightOptions& o) { return {o.noVertex, o.areaVertex}; }
+    bool cpma = false;        // -cpma: lightmapped surfaces' vertexes too, through `unshadowed`
+    static VertexLightSettings from(const LightOptions& o) { return {o.noVertex, o.areaVertex, o.cpma}; }
 };
 
-// Direct light at the vertices of vertex-lit surfaces, into vertexes.direct.
+// Direct light at the vertices of vertex-lit surfaces, into vertexes.direct;
+// with -cpma also at those of lightmapped surfaces, lit by `unshadowed`.
 void lightVertexesDirect(const Bsp& bsp, const std::vector<SurfaceSettings>& settings, const Illuminator& illum,
                          const BspTree& tree, const VertexLightSettings& opt, ThreadPool& pool, VertexStore& vertexes,
-                         VertexLightStats* stats);
+                         VertexLightStats* stats, const Illuminator* unshadowed = nullptr);
 
 }  // namespace q3

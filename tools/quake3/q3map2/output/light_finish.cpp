@@ -159,7 +159,7 @@ void finishVertexes(const Bsp& bsp, const std::vector<SurfaceSettings>& settings
         const BspSurface& s = bsp.surfaces[si];
         const SurfaceSettings& ss = settings[si];
         if (!vertexLightWanted(ss)) continue;
-        if (ss.lighting == SurfaceLighting::Lightmap) {
+        if (ss.lighting == SurfaceLighting::Lightmap && !opt.cpma) {
             int r = layout.surfaceRaw[si];
             if (r < 0) continue;
             for (int v = 0; v < s.numVerts; ++v)

@@ -31,8 +31,11 @@ struct FinishSettings {
     bool noVertex = false;   // -novertex: vertex-lit surfaces keep their colours
     bool bounceOnly = false; // -bounceonly: the indirect light alone
     DebugColourSettings debug;  // -debugsurfaces, -normalmap, -debug, ...
+    bool cpma = false;          // -cpma: lightmapped surfaces' vertexes finished from their own light
     static FinishSettings from(const LightOptions& o) {
-        return {o.dirty, DirtSettings::from(o), o.dirtDebug, o.dark, o.noVertex, o.bounceOnly, DebugColourSettings::from(o)};
+        return {o.dirty,        DirtSettings::from(o), o.dirtDebug,
+                o.dark,         o.noVertex,            o.bounceOnly,
+                DebugColourSettings::from(o), o.cpma};
     }
 };
 

@@ -139,8 +139,13 @@ void quality(std::vector<S>& t) {
                          {&kShaderPatchShadows}));
     t.push_back(accepted<O>(kQuality, {"-onesky"}, Flag, "off",
                             "every sky surface emits every sun (always so, as in q3map2)", Ignore));
-    t.push_back(accepted<O>(kQuality, {"-cheap"}, Flag, "off", "stop vertex light at white", NotYet));
-    t.push_back(accepted<O>(kQuality, {"-cheapgrid"}, Flag, "off", "cheap light grid", NotYet));
+    t.push_back(accepted<O>(kQuality, {"-cheap"}, Flag, "off",
+                            "q3map2's shortcut that stops adding lights to a vertex once it is white in every channel "
+                            "(and -cheapgrid); here every light is added: such a vertex is white in the bytes either "
+                            "way, its hue at most a little different",
+                            Ignore));
+    t.push_back(accepted<O>(kQuality, {"-cheapgrid"}, Flag, "off",
+                            "the same shortcut for grid points; every light is added here", Ignore));
     t.push_back(accepted<O>(kQuality, {"-lomem"}, Flag, "off", "low memory mode", Ignore));
     t.push_back(accepted<O>(kQuality, {"-nosurf"}, Flag, "off", "trace against BSP nodes only", Ignore));
     t.push_back(accepted<O>(kQuality, {"-thresh"}, Num, "1", "triangle subdivision threshold", Ignore));
@@ -320,8 +325,13 @@ void files(std::vector<S>& t) {
     t.push_back(accepted<O>(kFiles, {"-lightmapsearchpower"}, Num, "0", "restricted lightmap search power", Ignore));
     t.push_back(accepted<O>(kFiles, {"-nolightmapsearch"}, Flag, "off", "no packing search", Ignore));
     t.push_back(accepted<O>(kFiles, {"-slowallocate"}, Flag, "off", "old lightmap packing", Ignore));
-    t.push_back(accepted<O>(kFiles, {"-custinfoparms"}, Flag, "off", "read scripts/custinfoparms.txt", NotYet));
-    t.push_back(accepted<O>(kFiles, {"-cpma"}, Flag, "off", "CPMA vertex lighting", NotYet));
+    t.push_back(accepted<O>(kFiles, {"-custinfoparms"}, Flag, "off",
+                            "q3map2's light stage reads scripts/custinfoparms.txt only to silence its warnings about "
+                            "unknown surfaceparms; this stage takes surface flags from the BSP and never warns so",
+                            Ignore));
+    t.push_back(flag(kFiles, {"-cpma"}, &O::cpma, true,
+                     "lightmapped surfaces' vertex colours lit directly at the vertices, without shadows, rather "
+                     "than read from their lightmaps (Challenge ProMode's vertex lighting)"));
 }
 
 void bounce(std::vector<S>& t) {
@@ -358,7 +368,10 @@ void bounce(std::vector<S>& t) {
                             "q3map2's -fast for bounce lights (this solver has no per-light cut-off to drop)", Ignore));
     t.push_back(accepted<O>(kBounce, {"-nobouncestore"}, Flag, "off",
                             "do not store files between bounces (none are stored)", Ignore));
-    t.push_back(accepted<O>(kBounce, {"-dump"}, Flag, "off", "dump radiosity lights as prefabs", NotYet));
+    t.push_back(accepted<O>(kBounce, {"-dump"}, Flag, "off",
+                            "q3map2 writes each bounce's area lights as a prefab of light entities; this stage bounces "
+                            "by patch radiosity and makes no such lights to write",
+                            Ignore));
 }
 
 void debugging(std::vector<S>& t) {

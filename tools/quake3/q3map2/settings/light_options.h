@@ -51,6 +51,7 @@ struct LightOptions {
     bool floodlight = false;
     bool floodlightLowQuality = false;  // -lowquality: as q3map2's, no global floodlight
     bool sunOnly = false;               // -sunonly
+    bool cpma = false;                  // -cpma: lightmapped surfaces' vertexes lit directly, unshadowed
     // Debug colourings (output/debug_colours.h).
     bool debugSurfaces = false, debugAxis = false, debugCluster = false, debugOrigin = false, normalMap = false;
     bool debugNormals = false, debugBorder = false, debugLuxels = false, debugDeluxe = false;
