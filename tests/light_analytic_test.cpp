@@ -538,6 +538,32 @@ TEST(LightFeatures, CpmaLightsLightmappedVertexesUnshadowed) {
     EXPECT_NEAR(float(direct), want, 1.5f);
 }
 
+// -approx N: a lightmap whose light the vertex colours give within N steps
+// is dropped for vertex light. A room lit only by _minlight is flat: every
+// lightmap goes. A point light near the floor makes the floor's luxels differ
+// from what its corner colours interpolate: the floor keeps its lightmap.
+TEST(LightFeatures, ApproxDropsOnlyLightmapsTheVertexesGive) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap flat;
+    flat.worldspawnKeys = "\"_minlight\" \"40\"\n";
+    LitMap a = lightMap(flat.write(t.path(), "flat"), "-fast -approx 2");
+    for (const BspSurface& s : a.run.bsp.surfaces) EXPECT_EQ(s.lightmapNum, kLightmapByVertex);
+    EXPECT_TRUE(a.run.bsp.lightmaps.empty());
+    BoxMap lamp;
+    lamp.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 32\"\n\"light\" \"300\"\n}\n";
+    const auto path = lamp.write(t.path(), "lamp");
+    LitMap b = lightMap(path, "-fast -approx 2");
+    LitMap c = lightMap(path, "-fast");
+    auto floorPage = [](const LitMap& lit) {
+        for (const BspSurface& s : lit.run.bsp.surfaces)
+            if (s.lightmapVecs[2].z > 0.5f) return s.lightmapNum;
+        return -100;
+    };
+    EXPECT_GE(floorPage(b), 0);
+    EXPECT_GE(floorPage(c), 0);
+}
+
 TEST(LightFeatures, PhongSharesNormalsWithinTheShadeAngle) {
     Bsp b = BoxMap().build();
     std::vector<SurfaceSettings> s(b.surfaces.size());

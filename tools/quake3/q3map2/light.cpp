@@ -18,6 +18,7 @@
 #include "lightmaps_ydnar.h"
 #include "luxel_mapping.h"
 #include "raven_styles.h"
+#include "vertex_approx.h"
 #include "vertex_colors.h"
 #include "world_settings.h"
 
@@ -164,7 +165,12 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     // As q3map2: -external, and any page size but the engine's 128, keep the
     // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
     run.external_ = opt.external || opt.lightmapSize != opt.nativeLightmapSize;
-    run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool);
+    // -approx: lightmaps the vertex colours already give are dropped.
+    const std::vector<uint8_t> byVertex =
+        approximatedLightmaps(in.bsp, run.settings, run.layout, run.stores, run.vertexes, opt.approx, cc);
+    const size_t approximated = size_t(std::count(byVertex.begin(), byVertex.end(), uint8_t(1)));
+    if (opt.approx > 0) run.summary.addCount("lightmaps approximated by vertex light", approximated);
+    run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool, &byVertex);
     out.lightmaps.clear();
     if (!run.external())
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {

@@ -321,6 +321,7 @@ LightmapLayout layoutLightmaps(const Bsp& b, const std::vector<SurfaceSettings>&
         for (uint32_t si : raw.surfaces) layout.surfaceRaw[si] = int32_t(r);
         completeRaw(b, settings, normals, raw);
         raw.nudgeOutOfSolid = !opt.dark;
+        raw.extraVisNudge = opt.extraVisNudge;
     }
     return layout;
 }
@@ -379,6 +380,7 @@ struct Encoded {
     int page = -1, x = 0, y = 0;
     int sameAs = -1;
     bool uniform = false;
+    bool byVertex = false;  // -approx: drawn by vertex light, no page
 };
 
 // What the storage steps share: the inputs and the linear value of an
@@ -451,7 +453,7 @@ size_t shareIdentical(const StoreContext& ctx, std::vector<Encoded>& enc) {
     size_t shared = 0;
     std::unordered_map<std::string, int> seen;
     for (size_t r = 0; r < enc.size(); ++r) {
-        if (ctx.stores[r].bumped()) continue;  // its basis light is its own
+        if (ctx.stores[r].bumped() || enc[r].byVertex) continue;  // its basis light is its own; no page
         std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
         auto [it, fresh] = seen.emplace(std::move(key), int(r));
         if (fresh) continue;
@@ -472,7 +474,7 @@ size_t shareIdentical(const StoreContext& ctx, std::vector<Encoded>& enc) {
 std::vector<size_t> packPages(std::vector<Encoded>& enc, int pageSize, size_t& pageCount, size_t& usedTexels) {
     std::vector<size_t> order;
     for (size_t r = 0; r < enc.size(); ++r)
-        if (enc[r].sameAs < 0) order.push_back(r);
+        if (enc[r].sameAs < 0 && !enc[r].byVertex) order.push_back(r);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
         return enc[a].h != enc[b].h ? enc[a].h > enc[b].h : enc[a].w > enc[b].w;
     });
@@ -545,6 +547,7 @@ void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<
     for (BspSurface& s : bsp.surfaces) s.lightmapNum = kLightmapByVertex;
     for (size_t r = 0; r < ctx.layout.raws.size(); ++r) {
         const RawLightmap& raw = ctx.layout.raws[r];
+        if (enc[r].byVertex) continue;  // its surfaces stay vertex lit
         const Encoded& e = enc[enc[r].sameAs >= 0 ? size_t(enc[r].sameAs) : r];
         int pageNum = ctx.opt.deluxe ? e.page * 2 + (ctx.opt.debugDeluxe ? 1 : 0) : e.page;
         for (uint32_t si : raw.surfaces) {
@@ -563,7 +566,8 @@ void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<
 }  // namespace
 
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool) {
+                               const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool,
+                               const std::vector<uint8_t>* byVertex) {
     StoredLightmaps out;
     out.pageSize = opt.lightmapSize;
     const int P = out.pageSize;
@@ -573,6 +577,8 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     if (pool) pool->forEach(enc.size(), encode, 8);
     else
         for (size_t r = 0; r < enc.size(); ++r) encode(r, 0);
+    if (byVertex)
+        for (size_t r = 0; r < enc.size() && r < byVertex->size(); ++r) enc[r].byVertex = (*byVertex)[r] != 0;
     for (const Encoded& e : enc) out.collapsedUniform += e.uniform;
     if (ctx.collapse) out.shared = shareIdentical(ctx, enc);
     size_t pageCount = 0;

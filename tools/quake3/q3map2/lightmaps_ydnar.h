@@ -21,8 +21,9 @@ struct LayoutSettings {
     bool debugSampleSize = false;  // -debugsamplesize: name every surface whose sample size grew
     bool dark = false;             // -dark: luxels in solid stay there
     int rawSizeLimit = 0;          // -rawlightmapsizelimit: a projected lightmap's largest side (0: the page)
+    bool extraVisNudge = false;    // -extravisnudge
     static LayoutSettings from(const LightOptions& o) {
-        return {o.lightmapSize, o.debugSampleSize, o.dark, o.rawLightmapSizeLimit};
+        return {o.lightmapSize, o.debugSampleSize, o.dark, o.rawLightmapSizeLimit, o.extraVisNudge};
     }
 };
 
@@ -59,7 +60,10 @@ LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings
 // Encodes the float store to bytes, collapses uniform lightmaps to one
 // texel and shares identical ones (unless -nocollapse or -deluxe), packs
 // them into pages and writes drawvert lightmap st and surface lightmapNum.
+// Raw lightmaps flagged in `byVertex` (-approx) get no page: their surfaces
+// stay vertex lit.
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
-                               const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool = nullptr);
+                               const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool = nullptr,
+                               const std::vector<uint8_t>* byVertex = nullptr);
 
 }  // namespace q3

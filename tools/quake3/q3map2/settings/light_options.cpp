@@ -188,8 +188,12 @@ void sampling(std::vector<S>& t) {
     };
     t.push_back(box);
     t.push_back(accepted<O>(kSampling, {"-randomsamples"}, Flag, "off", "random lightmap sampling", NotYet));
-    t.push_back(accepted<O>(kSampling, {"-approx"}, Num, "0", "vertex light approximation tolerance", NotYet));
-    t.push_back(accepted<O>(kSampling, {"-extravisnudge"}, Flag, "off", "nudge luxels to a better cluster", NotYet));
+    t.push_back(number(kSampling, {"-approx"}, &O::approx, "bytes",
+                       "draw a lightmap by vertex light when the vertex colours give its luxels within this many byte "
+                       "steps (at the vertices and along the edges); 0: never"));
+    t.push_back(flag(kSampling, {"-extravisnudge"}, &O::extraVisNudge, true,
+                     "take each luxel's PVS cluster (and its nudges out of solid) a unit further off the surface, the "
+                     "luxel left where it was (q3map2 calls it broken)"));
     t.push_back(number(kSampling, {"-rawlightmapsizelimit"}, &O::rawLightmapSizeLimit, "luxels",
                        "a projected lightmap's largest side (its sample size grows until it fits; 0: the page; "
                        "patches mapped along their curves are not limited)"));

@@ -52,6 +52,8 @@ struct LightOptions {
     bool floodlightLowQuality = false;  // -lowquality: as q3map2's, no global floodlight
     bool sunOnly = false;               // -sunonly
     bool cpma = false;                  // -cpma: lightmapped surfaces' vertexes lit directly, unshadowed
+    bool extraVisNudge = false;         // -extravisnudge
+    int approx = 0;                     // -approx: vertex light approximation tolerance in byte steps
     // Debug colourings (output/debug_colours.h).
     bool debugSurfaces = false, debugAxis = false, debugCluster = false, debugOrigin = false, normalMap = false;
     bool debugNormals = false, debugBorder = false, debugLuxels = false, debugDeluxe = false;

@@ -55,15 +55,19 @@ void fromTriangle(const LightmapTriangle& t, float l0, float l1, float l2, glm::
 // Moves a sample out of solid, as q3map2 does: as placed, then (unless
 // `nudge` is off: q3map2's -dark leaves a luxel in solid dark) nudged half
 // of `luxelSize` each way along sDir and tDir, then at `lastResort`.
+// With `extra` (-extravisnudge, q3map2's) the cluster and the nudges are
+// taken a unit further along `extra`, the sample kept where it was placed
+// when that first test finds a cluster.
 int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastResort, const glm::vec3& sDir,
-                const glm::vec3& tDir, float luxelSize, bool nudge) {
-    float p[3] = {origin.x, origin.y, origin.z};
+                const glm::vec3& tDir, float luxelSize, bool nudge, const glm::vec3& extra = glm::vec3(0)) {
+    const glm::vec3 at = origin + extra;
+    float p[3] = {at.x, at.y, at.z};
     int c = tree.clusterForPoint(p, 0.125f);
     if (c >= 0 || !nudge) return c;
     static const float nudges[8][2] = {{-0.5f, 0}, {0.5f, 0}, {0, 0.5f}, {0, -0.5f},
                                        {-0.5f, 0.5f}, {0.5f, -0.5f}, {0.5f, 0.5f}, {-0.5f, -0.5f}};
     for (const auto& n : nudges) {
-        glm::vec3 o = origin + (sDir * n[0] + tDir * n[1]) * luxelSize;
+        glm::vec3 o = at + (sDir * n[0] + tDir * n[1]) * luxelSize;
         float q[3] = {o.x, o.y, o.z};
         c = tree.clusterForPoint(q, 0.125f);
         if (c >= 0) {
@@ -86,7 +90,7 @@ glm::vec3 axisDir(int axis) {
 }  // namespace
 
 bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
-               SurfaceSample& out) {
+               SurfaceSample& out, bool extraVisNudge) {
     glm::vec3 pos, normal, sDir, tDir, facing = raw.planeNormal;
     if (raw.patch) {
         const BspSurface& s = bsp.surfaces[raw.surfaces.front()];
@@ -129,8 +133,11 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
     // The nudges out of solid are half a luxel on a planar surface, half a
     // unit on a patch or a plane-less surface (q3map2 steps along unit
     // tangents there).
+    // -extravisnudge's unit step: along the plane for a planar lightmap,
+    // else along the triangle's plane or the normal.
+    const glm::vec3 extra = !extraVisNudge ? glm::vec3(0) : raw.patch || raw.planeless ? normal : raw.planeNormal;
     out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir,
-                              raw.patch || raw.planeless ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid);
+                              raw.patch || raw.planeless ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid, extra);
     return true;
 }
 
@@ -243,7 +250,7 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
             size_t i = size_t(y) * size_t(raw.width) + size_t(x);
             if (!raw.patch && raw.luxelTri[i] < 0) continue;
             SurfaceSample s;
-            if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s)) continue;
+            if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s, raw.extraVisNudge)) continue;
             raw.samples[i] = s;
             if (raw.patch) raw.luxelTri[i] = 0;
         }

@@ -15,7 +15,8 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree);
 
 // A sample at luxel coordinates (fx, fy), for supersampling; false when the
 // position cannot be mapped onto the surface.
+// `extraVisNudge`: -extravisnudge, for the luxels' own samples only.
 bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
-               SurfaceSample& out);
+               SurfaceSample& out, bool extraVisNudge = false);
 
 }  // namespace q3

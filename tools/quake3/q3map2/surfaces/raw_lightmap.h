@@ -50,6 +50,7 @@ struct RawLightmap {
     SampleFlags flags;
     bool collisionOnly = false;  // see SurfaceSettings::collisionOnly
     bool nudgeOutOfSolid = true;  // a luxel in solid is moved out (not with -dark)
+    bool extraVisNudge = false;   // -extravisnudge: clusters a unit further out (q3map2's)
     float sampleOffset = 1.0f;
     float brightness = 1.0f;
     const ShaderInfo* shader = nullptr;
