@@ -193,7 +193,8 @@ TEST(AmbientCube, SidecarsAndTheEngineFilesHaveTheirSizesAndAreThreadIndependent
 TEST(AmbientCube, BouncedLightReachesTheFacesTheLightMisses) {
     TempDir t;
     LitMap direct = pointRoom(t, {100, 0, 128});
-    LitMap bounced = lightMap(t / "baseq3" / "maps" / "cube.bsp", "-bounce 2 -bouncegrid");
+    // The patch solver (-radiosity, here at q3map2's scale and two bounces).
+    LitMap bounced = lightMap(t / "baseq3" / "maps" / "cube.bsp", "-radiosity -bouncescale 0.25 -bounce 2");
     const GridLayout g = layoutGrid(direct.run.bsp, {64, 64, 128});
     const size_t i = cellAt(g, {0, 0, 128});
     const GridSample &d = direct.run.grid[i], &b = bounced.run.grid[i];

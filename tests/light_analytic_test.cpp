@@ -650,6 +650,40 @@ TEST(LightFeatures, ShadeAnglesComeFromTheShaderOnlyWithShade) {
     EXPECT_EQ(angles("-fast -shadeangle 0"), (std::set<float>{0}));
 }
 
+// -randomsamples: the same stamps refined, each edge luxel the mean of
+// q3map2's preset 16 random sub-samples, away from the edges untouched, and
+// the same bytes at one thread as at two.
+TEST(LightAnalytic, RandomSamplesRefineOnlyShadowEdgesAndRepeat) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const float z0 = 400;
+    BoxMap m = sunHoleRoom(z0);
+    std::filesystem::path bsp = m.write(t.path(), "sun");
+    LitMap plain = lightMap(bsp, "");
+    LitMap random = lightMap(bsp, "-randomsamples", 2);
+    LitMap again = lightMap(bsp, "-randomsamples", 1);
+    EXPECT_EQ(random.run.bsp.lightmaps, again.run.bsp.lightmaps);
+    const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
+    int edge = 0, between = 0, far = 0;
+    for (float x = -400; x <= 0; x += 4) {
+        auto a = probeLuxel(plain.run, plain.run.bsp, {x, 0, 0}, {0, 0, 1});
+        auto b = probeLuxel(random.run, random.run.bsp, {x, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(a && b);
+        float xs = a->origin.x + (z0 - a->origin.z) / std::tan(glm::radians(60.0f));
+        float margin = std::fabs(std::fabs(xs) - 64);
+        if (margin > 40) {
+            EXPECT_EQ(a->value.x, b->value.x) << "x=" << a->origin.x;
+            ++far;
+        } else if (b->value.x != a->value.x) {
+            ++edge;
+            between += b->value.x > 0.02f * sunAdd && b->value.x < 0.98f * sunAdd;
+        }
+    }
+    EXPECT_GT(far, 20);
+    EXPECT_GE(edge, 2);
+    EXPECT_GE(between, 2);
+}
+
 TEST(LightAnalytic, AdaptiveSamplesRefineOnlyShadowEdges) {
     // The sun-through-a-hole room of the test above, with and without
     // -samples 2: luxels away from the hole's shadow edges keep their value

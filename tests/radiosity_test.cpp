@@ -81,23 +81,36 @@ TEST(Radiosity, FurnaceConvergesToDirectOverOneMinusReflectivity) {
     }
 }
 
-// -bounce N is the same solver stopped after N bounces, with q3map2's default
-// reflectivity scale of 0.25: in the furnace the light is the direct light
-// times 1 + r + ... + r^N for r = 0.25 rho (q3map2 itself gives 1.38 here
-// with -bounce 8, against the physical 2.008). One bounce is 1.6% short of
-// the converged 1.1435, well outside the tolerance.
-TEST(Radiosity, FurnaceWithBounceNStopsAfterNBouncesAtAQuarterOfTheReflectivity) {
+// -bounce N is q3map2's bounce: each wall of the furnace becomes an area
+// light of 562.5 x 0.25 = 140.625 (q3map2's radiosity value times its bounce
+// scale) coloured texture / 255 x light / 255, over the same windings as its
+// surface light of 100 x 3 x 0.25 = 75 (q3map_lightSubdivide 4096 keeps both
+// whole). A point sees the same form factors of both, so each bounce is the
+// last one's light times r = 140.625 / 75 x rho x E / 255 (E: the light on
+// the walls, about the probe's own). -bounce 1 gives 1 + r; -bounce 8 the
+// sum of r^k to k = 8 (q3map2's own 1.38 here, against the physical 2.008).
+TEST(Radiosity, FurnaceWithBounceNFollowsQ3map2sBounceLights) {
     TempDir t;
     BoxMap m = furnace(t, 128);
-    LitMap lit = lightMap(m.write(t.path(), "furnace"), "-bounce 1");
-    const double r = 0.25 * 128.0 / 255.0, want = 1 + r;
-    auto ref = LuxelLocator(lit.run.layout).find({0, 0, 0}, {0, 0, 1}, 32);
-    ASSERT_TRUE(ref.has_value());
-    const LuxelStore& st = lit.run.stores[ref->raw];
-    ASSERT_FALSE(st.indirect.empty());
-    const double direct = st.direct[ref->luxel].x, total = direct + st.indirect[ref->luxel].x;
-    EXPECT_NEAR(total / direct, want, 0.003 * want);
-    std::printf("furnace -bounce 1: total / direct %.4f, wants %.4f\n", total / direct, want);
+    std::filesystem::path bsp = m.write(t.path(), "furnace");
+    const double rho = 128.0 / 255.0;
+    for (int bounces : {1, 8}) {
+        LitMap lit = lightMap(bsp, "-bounce " + std::to_string(bounces));
+        for (const glm::vec3& p : {glm::vec3(0, 0, 0), glm::vec3(0, 0, 512), glm::vec3(256, 0, 256)}) {
+            const glm::vec3 n = p.z == 0 ? glm::vec3(0, 0, 1) : p.z == 512 ? glm::vec3(0, 0, -1) : glm::vec3(-1, 0, 0);
+            auto ref = LuxelLocator(lit.run.layout).find(p, n, 32);
+            ASSERT_TRUE(ref.has_value());
+            const LuxelStore& st = lit.run.stores[ref->raw];
+            ASSERT_FALSE(st.indirect.empty());
+            const double direct = st.direct[ref->luxel].x, total = direct + st.indirect[ref->luxel].x;
+            const double r = 140.625 / 75.0 * rho * direct / 255.0;
+            double want = 0, rk = 1;
+            for (int k = 0; k <= bounces; ++k, rk *= r) want += rk;
+            EXPECT_NEAR(total / direct, want, 0.02 * want) << "-bounce " << bounces << " at " << p.x << " " << p.z;
+            std::printf("furnace -bounce %d at (%g %g %g): direct %.2f, total / direct %.4f, wants %.4f\n", bounces,
+                        p.x, p.y, p.z, direct, total / direct, want);
+        }
+    }
 }
 
 // The transfers from a receiver at the centre of a plate to a parallel
@@ -258,8 +271,9 @@ TEST(Radiosity, BounceScaleMultipliesTheModesReflectivityScale) {
         q3::CaptureLog log;
         q3::LightParseResult r = q3::parseLightOptions(args, log);
         EXPECT_TRUE(r.errors.empty()) << line;
-        auto b = q3::BounceSettings::from(r.options);
-        return b ? b->patches.reflectivityScale : -1.0f;
+        if (auto b = q3::BounceSettings::from(r.options)) return b->patches.reflectivityScale;
+        auto q = q3::Q3map2BounceSettings::from(r.options);
+        return q ? q->lights.scale : -1.0f;
     };
     EXPECT_FLOAT_EQ(scale("-bounce 8"), 0.25f);
     EXPECT_FLOAT_EQ(scale("-bounce 8 -fastbounce -bouncescale 1"), 0.25f);

@@ -253,7 +253,7 @@ TEST(RnmLight, BouncedLightFillsAllThreeBases) {
     // Direct light reaches the bumped wall from the room's middle; bounced
     // light from the floor, ceiling and side walls reaches it from every side.
     LitMap direct = lightMap(bumpedRoom({0, 0, 128}).write(t.path(), "bounce"), "-rnm -fast");
-    LitMap bounced = lightMap(t / "baseq3" / "maps" / "bounce.bsp", "-rnm -fast -bounce 2");
+    LitMap bounced = lightMap(t / "baseq3" / "maps" / "bounce.bsp", "-rnm -fast -radiosity -bouncescale 0.25 -bounce 2");
     BasisProbe d = probeBasis(direct, {200, 0, 128}, {-1, 0, 0});
     BasisProbe b = probeBasis(bounced, {200, 0, 128}, {-1, 0, 0});
     for (int i = 0; i < 3; ++i) EXPECT_GT(b.basis[i].x, d.basis[i].x * 1.01f) << i;

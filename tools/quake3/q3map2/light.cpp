@@ -113,23 +113,78 @@ void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
     run.summary.addCount("vertexes lit", stats.litVertexes);
 }
 
-// Ambient, floodlight, dirt, minimum light and seams, once, after all light.
-void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                const WorldSettings& world, ThreadPool& pool, LightRun& run) {
+// The finishing terms on a set of stores (the run's, or a copy).
+struct FinishInputs {
+    glm::vec3 minLight{0}, minVertex{0};
+    bool bounceOnly = false;
+};
+void finishStores(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                  const WorldSettings& world, const FinishInputs& fi, const std::vector<SurfaceSettings>& surfaces,
+                  const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
+                  ThreadPool& pool) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors, opt.floodlightLowQuality);
-    const FinishSettings settings = FinishSettings::from(opt);
-    FinishContext ctx{scene, settings, world.ambient, world.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
+    FinishSettings settings = FinishSettings::from(opt);
+    settings.bounceOnly = fi.bounceOnly;
+    FinishContext ctx{scene, settings, world.ambient, fi.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
     ctx.solidAt = [&](const glm::vec3& p) {
         const float q[3] = {p.x, p.y, p.z};
         const int leaf = tree.leafForPoint(q);
         return leaf < 0 || size_t(leaf) >= in.bsp.leafs.size() || in.bsp.leafs[size_t(leaf)].cluster < 0;
     };
-    pool.forEach(run.layout.raws.size(), [&](size_t i, unsigned) {
-        finishLuxels(run.layout.raws[i], i, run.stores[i], ctx);
-    }, 1);
-    finishVertexes(in.bsp, run.settings, run.layout, run.stores, run.vertexes, world.ambient, world.minVertex, settings);
+    pool.forEach(layout.raws.size(), [&](size_t i, unsigned) { finishLuxels(layout.raws[i], i, stores[i], ctx); }, 1);
+    finishVertexes(in.bsp, surfaces, layout, stores, vertexes, world.ambient, fi.minVertex, settings);
+}
+
+// Ambient, floodlight, dirt, minimum light and seams, once, after all light.
+void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                const WorldSettings& world, ThreadPool& pool, LightRun& run) {
+    finishStores(in, opt, scene, tree, world, {world.minLight, world.minVertex, opt.bounceOnly}, run.settings,
+                 run.layout, run.stores, run.vertexes, pool);
     // q3map2's colour for the smallest lightmaps (-nocollapse keeps their luxels).
     if (!opt.noCollapse) flattenSmallLightmaps(run.layout, run.stores);
+}
+
+// What q3map2's first bounce reflects: the direct light with ambient,
+// floodlight and dirt (not minimum light, which q3map2 applies as it writes
+// the lightmaps), finished on a copy of the stores.
+PassLight firstPassLight(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                         const WorldSettings& world, ThreadPool& pool, const LightRun& run) {
+    std::vector<LuxelStore> stores = run.stores;
+    VertexStore vertexes = run.vertexes;
+    finishStores(in, opt, scene, tree, world, {}, run.settings, run.layout, stores, vertexes, pool);
+    PassLight p;
+    p.luxels.resize(stores.size());
+    for (size_t i = 0; i < stores.size(); ++i) p.luxels[i] = passLuxels(run.layout.raws[i], stores[i].light);
+    p.vertexes = std::move(vertexes.light);
+    return p;
+}
+
+// Bounced light: q3map2's bounce passes (-bounce N) or patch radiosity
+// (-radiosity); returns the solution the grid gathers from (radiosity only).
+std::unique_ptr<BouncedLight> bounceStage(const LightInputs& in, const LightOptions& opt, const TraceScene& scene,
+                                          const BspTree& tree, const WorldSettings& world, ThreadPool& pool, Log& log,
+                                          std::vector<Light>& gridLights, LightRun& run) {
+    if (opt.sunOnly) return nullptr;
+    if (std::optional<Q3map2BounceSettings> qb = Q3map2BounceSettings::from(opt)) {
+        PassLight first = firstPassLight(in, opt, scene, tree, world, pool, run);
+        Q3map2BounceStats st = q3map2Bounce(in, run.settings, run.layout, run.stores, run.vertexes, scene, tree,
+                                            std::move(first), *qb, pool, log, &gridLights);
+        run.summary.addCount("bounces", uint64_t(st.bounces));
+        run.summary.addCount("bounce lights", st.lights);
+        run.summary.addCount("bounce rays", st.rays);
+        return nullptr;
+    }
+    std::optional<BounceSettings> bs = BounceSettings::from(opt);
+    if (!bs) return nullptr;
+    BounceStats stats;
+    std::unique_ptr<BouncedLight> bounced =
+        bouncePass(in, run.settings, run.layout, run.stores, run.vertexes, scene, *bs, pool, log, &stats);
+    run.summary.addCount("radiosity patches", stats.patches);
+    run.summary.addCount("radiosity transfers", stats.transfers);
+    run.summary.addCount("radiosity bounces", uint64_t(stats.log.bounces));
+    run.summary.addCount("radiosity rays", stats.rays);
+    if (!bs->grid) bounced.reset();
+    return bounced;
 }
 
 // The light grid (lump 15) from its own copy of the lights, whose envelopes
@@ -221,7 +276,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     log.info(format("lights: %zu point, %zu spot, %zu area, %zu sun/sky (entity lights from %s)", counts.point,
                     counts.spot, counts.area, counts.sun, in.lights.lightSource.c_str()));
     std::unique_ptr<TraceScene> scene = buildLightTraceScene(in, casting, opt.trace, log);
-    const std::vector<Light> gridLights = lights;
+    std::vector<Light> gridLights = lights;  // -bouncegrid adds q3map2's bounce lights
     clock.end("lights and trace scene");
     run.bsp = in.bsp;  // in world space until encoded (inputs/model_placement.h)
     run.entities = in.entities;
@@ -242,17 +297,8 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     vertexPass(in, opt, tree, illum, unshadowed.get(), pool, run);
     clock.end("vertex light");
 
-    std::unique_ptr<BouncedLight> bounced;
-    if (std::optional<BounceSettings> bs = BounceSettings::from(opt); bs && !opt.sunOnly) {
-        BounceStats stats;
-        bounced = bouncePass(in, run.settings, run.layout, run.stores, run.vertexes, *scene, *bs, pool, log, &stats);
-        run.summary.addCount("radiosity patches", stats.patches);
-        run.summary.addCount("radiosity transfers", stats.transfers);
-        run.summary.addCount("radiosity bounces", uint64_t(stats.log.bounces));
-        run.summary.addCount("radiosity rays", stats.rays);
-        clock.end("bounced light");
-        if (!bs->grid) bounced.reset();
-    }
+    std::unique_ptr<BouncedLight> bounced = bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run);
+    if (opt.radiosity || opt.bounce > 0) clock.end("bounced light");
 
     finishPass(in, opt, *scene, tree, world, pool, run);
     clock.end("finishing");

@@ -9,21 +9,115 @@
 
 namespace q3 {
 
+std::optional<Q3map2BounceSettings> Q3map2BounceSettings::from(const LightOptions& opt) {
+    if (opt.radiosity || opt.bounce <= 0) return std::nullopt;
+    Q3map2BounceSettings b;
+    b.bounces = opt.bounce;
+    b.lights.scale = kQ3map2BounceScale * opt.bounceScale;
+    b.lights.colorRatio = std::clamp(opt.bounceColorRatio, 0.0f, 1.0f);
+    b.lights.srgbTextures = opt.srgbTextures;
+    b.lights.falloffTolerance = SourceSettings::from(opt).falloffTolerance;
+    b.fast = opt.fastBounce;
+    b.noFastPoint = opt.noFastPoint;
+    b.grid = opt.bounceGrid;
+    b.deluxe = opt.deluxe;
+    b.illumination = IlluminationSettings::from(opt);
+    b.luxels = LuxelSettings::from(opt);
+    b.vertexes = VertexLightSettings::from(opt);
+    b.vertexes.cpma = false;
+    return b;
+}
+
+namespace {
+
+// q3map2 adds a bounce's light direction to the deluxe map at a quarter.
+constexpr float kBounceDeluxeScale = 0.25f;
+
+// One bounce pass on the luxels: each raw lightmap lit by `illum`, added to
+// its bounced light; returns the pass's light as the next pass reads it.
+std::vector<std::vector<glm::vec3>> bounceLuxels(const LightInputs& in, const LightmapLayout& layout,
+                                                 std::vector<LuxelStore>& stores, const BspTree& tree,
+                                                 const Illuminator& illum, const Q3map2BounceSettings& bs,
+                                                 ThreadPool& pool) {
+    std::vector<std::vector<glm::vec3>> next(layout.raws.size());
+    LuxelLightingContext ctx{in.bsp, tree, illum, bs.luxels};
+    pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
+        const RawLightmap& raw = layout.raws[i];
+        LuxelStore pass;
+        lightLuxelsDirect(raw, pass, ctx);
+        LuxelStore& st = stores[i];
+        if (st.indirect.size() != st.size()) st.indirect.assign(st.size(), glm::vec3(0));
+        for (size_t k = 0; k < st.size() && k < pass.direct.size(); ++k) st.indirect[k] += pass.direct[k];
+        if (st.directional() && pass.directional())
+            for (size_t k = 0; k < st.size(); ++k) st.dir[k] += pass.dir[k] * kBounceDeluxeScale;
+        if (st.bumped() && pass.bumped())
+            for (int b = 0; b < 3; ++b) {
+                if (st.basisIndirect[b].size() != st.size()) st.basisIndirect[b].assign(st.size(), glm::vec3(0));
+                for (size_t k = 0; k < st.size(); ++k) st.basisIndirect[b][k] += pass.basis[b][k];
+            }
+        next[i] = passLuxels(raw, pass.direct);
+    }, 1);
+    return next;
+}
+
+// One bounce pass on the vertexes of vertex-lit surfaces.
+std::vector<glm::vec3> bounceVertexes(const LightInputs& in, const std::vector<SurfaceSettings>& settings,
+                                      VertexStore& vertexes, const BspTree& tree, const Illuminator& illum,
+                                      const Q3map2BounceSettings& bs, ThreadPool& pool) {
+    VertexStore pass;
+    pass.resize(in.bsp.drawVerts.size(), !vertexes.basis[0].empty());
+    lightVertexesDirect(in.bsp, settings, illum, tree, bs.vertexes, pool, pass, nullptr);
+    if (vertexes.indirect.size() != vertexes.direct.size()) vertexes.indirect.assign(vertexes.direct.size(), glm::vec3(0));
+    for (size_t k = 0; k < vertexes.indirect.size() && k < pass.direct.size(); ++k)
+        vertexes.indirect[k] += pass.direct[k];
+    for (int b = 0; b < 3; ++b) {
+        if (pass.basis[b].empty()) continue;
+        if (vertexes.basisIndirect[b].size() != pass.basis[b].size())
+            vertexes.basisIndirect[b].assign(pass.basis[b].size(), glm::vec3(0));
+        for (size_t k = 0; k < pass.basis[b].size(); ++k) vertexes.basisIndirect[b][k] += pass.basis[b][k];
+    }
+    return pass.direct;
+}
+
+}  // namespace
+
+Q3map2BounceStats q3map2Bounce(const LightInputs& in, const std::vector<SurfaceSettings>& settings,
+                               const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
+                               const TraceScene& scene, const BspTree& tree, PassLight source,
+                               const Q3map2BounceSettings& bs, ThreadPool& pool, Log& log,
+                               std::vector<Light>* gridLights) {
+    Q3map2BounceStats stats;
+    for (int b = 1; b <= bs.bounces; ++b) {
+        std::vector<Light> lights = createBounceLights(in, settings, layout, source, bs.lights, pool);
+        if (lights.empty()) {
+            log.info(format("bounce %d of %d: no light left to bounce, ending the bounces", b, bs.bounces));
+            break;
+        }
+        setupEnvelopes(lights, in.bsp, tree, bs.fast, bs.noFastPoint, nullptr);
+        if (gridLights && bs.grid) gridLights->insert(gridLights->end(), lights.begin(), lights.end());
+        Illuminator illum(scene, tree, lights, bs.illumination);
+        source.luxels = bounceLuxels(in, layout, stores, tree, illum, bs, pool);
+        source.vertexes = bounceVertexes(in, settings, vertexes, tree, illum, bs, pool);
+        log.info(format("bounce %d of %d: %zu area lights from the last pass's light", b, bs.bounces, lights.size()));
+        stats.bounces = b;
+        stats.lights += lights.size();
+        stats.rays += illum.raysTraced();
+    }
+    return stats;
+}
+
 std::optional<BounceSettings> BounceSettings::from(const LightOptions& opt) {
-    if (!opt.radiosity && opt.bounce <= 0) return std::nullopt;
+    if (!opt.radiosity) return std::nullopt;
     BounceSettings b;
-    // -radiosity runs to convergence (a -bounce given with it is the limit);
-    // -bounce N stops after N bounces.
-    b.maxBounces = opt.radiosity ? (opt.bounce > 0 ? opt.bounce : 100) : opt.bounce;
-    // Physical reflectivity for -radiosity; q3map2's default scale for -bounce.
-    // As q3map2, -bouncescale multiplies: -bounce reflects a quarter of
-    // what the textures reflect, -radiosity all of it.
-    b.patches.reflectivityScale = (opt.radiosity ? 1.0f : kQ3map2BounceScale) * opt.bounceScale;
+    // -radiosity runs to convergence (a -bounce given with it is the limit),
+    // reflecting what the textures reflect times -bouncescale.
+    b.maxBounces = opt.bounce > 0 ? opt.bounce : 100;
+    b.patches.reflectivityScale = opt.bounceScale;
     b.patches.colorRatio = std::clamp(opt.bounceColorRatio, 0.0f, 1.0f);
     b.patches.patchSize = std::max(1, opt.bouncePatchSize);
     b.patches.srgbTextures = opt.srgbTextures;
     b.rays = std::max(16, opt.bounceRays);
-    b.grid = opt.radiosity || opt.bounceGrid;
+    b.grid = true;
     return b;
 }
 

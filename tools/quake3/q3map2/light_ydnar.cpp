@@ -59,6 +59,30 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
 
 }  // namespace
 
+namespace {
+
+// Mapped luxels whose light differs from a mapped neighbour's (4-connected)
+// by more than `threshold` in some channel.
+std::vector<size_t> differingLuxels(const RawLightmap& raw, const std::vector<size_t>& mapped,
+                                    const std::vector<SampleLight>& out, float threshold) {
+    std::vector<size_t> redo;
+    for (size_t i : mapped) {
+        int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
+        bool differs = false;
+        for (int d = 0; d < 4 && !differs; ++d) {
+            int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
+            if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
+            size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
+            if (raw.samples[j].cluster < 0) continue;
+            differs = maxDiff(out[i].color, out[j].color) > threshold;
+        }
+        if (differs) redo.push_back(i);
+    }
+    return redo;
+}
+
+}  // namespace
+
 void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLightingContext& ctx) {
     const LuxelSettings& opt = ctx.settings;
     store.resize(raw.width, raw.height, opt.deluxe, raw.flags.bumped);
@@ -75,26 +99,13 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
     // Lights of one filter radius, lit together into `out`: refined by
     // -samples only when unfiltered, then filtered (light_filter.h).
     auto lightGroup = [&](const std::vector<uint32_t>& group, int radius, std::vector<SampleLight>& out) {
-        const bool refine = opt.samples > 1 && radius == 0;
+        const bool refine = (opt.samples > 1 || opt.randomSamples) && radius == 0;
         if (opt.superSample > 1) {
             superSample(raw, ctx, group, mapped, opt.superSample, out, opt.dark);
             // With -super as well, luxels that differ from a neighbour are
             // sampled again on a finer grid (all lights of the group).
             if (refine && !group.empty()) {
-                const float threshold = 4.0f;
-                std::vector<size_t> redo;
-                for (size_t i : mapped) {
-                    int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
-                    bool differs = false;
-                    for (int d = 0; d < 4 && !differs; ++d) {
-                        int xx = x + (d == 0) - (d == 1), yy = y + (d == 2) - (d == 3);
-                        if (xx < 0 || yy < 0 || xx >= raw.width || yy >= raw.height) continue;
-                        size_t j = size_t(yy) * size_t(raw.width) + size_t(xx);
-                        if (raw.samples[j].cluster < 0) continue;
-                        differs = maxDiff(out[i].color, out[j].color) > threshold;
-                    }
-                    if (differs) redo.push_back(i);
-                }
+                const std::vector<size_t> redo = differingLuxels(raw, mapped, out, 4.0f);
                 if (!redo.empty()) {
                     std::vector<SampleLight> refined = out;
                     superSample(raw, ctx, group, redo, std::max(opt.samples, opt.superSample), refined, opt.dark);
@@ -102,7 +113,8 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
                 }
             }
         } else if (refine) {
-            illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, group, opt.samples, out, opt.searchBox);
+            illuminateAdaptive(raw, ctx.bsp, ctx.tree, ctx.illum, group, opt.samples, out, opt.searchBox,
+                               opt.randomSamples);
         } else {
             ctx.illum.illuminate(raw.samples, raw.flags, group, out);
         }

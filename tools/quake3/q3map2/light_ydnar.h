@@ -26,8 +26,13 @@ struct LuxelSettings {
     int samples = 1;      // -samples
     int superSample = 1;  // -super
     int searchBox = 1;    // -samplessearchboxsize
+    bool randomSamples = false;  // -randomsamples
+    // -randomsamples presets the sample count as q3map2 does (1 or 2: 16,
+    // 3: 64, 4: 256) unless -samples was given as +N.
     static LuxelSettings from(const LightOptions& o) {
-        return {o.deluxe, o.dark, o.filter, o.samples, o.superSample, o.samplesSearchBox};
+        int samples = o.samples;
+        if (o.randomSamples && !o.samplesExact) samples = samples <= 2 ? 16 : samples == 3 ? 64 : samples == 4 ? 256 : samples;
+        return {o.deluxe, o.dark, o.filter, samples, o.superSample, o.samplesSearchBox, o.randomSamples};
     }
 };
 

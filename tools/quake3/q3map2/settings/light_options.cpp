@@ -124,9 +124,11 @@ void scaling(std::vector<S>& t) {
 }
 
 void quality(std::vector<S>& t) {
-    t.push_back(flag(kQuality, {"-fast"}, &O::fast, true, "drop light contributions below each light's falloff tolerance"));
+    t.push_back(custom(kQuality, {"-fast"}, "drop light contributions below each light's falloff tolerance (bounce "
+                       "lights too: implies -fastbounce)",
+                       [](O& o) { o.fast = o.fastBounce = true; }, [](const O& o) { return o.fast; }));
     t.push_back(custom(kQuality, {"-faster"}, "area lights as points (no form factor); implies -fast",
-                       [](O& o) { o.faster = o.fast = true; }, [](const O& o) { return o.faster; }));
+                       [](O& o) { o.faster = o.fast = o.fastBounce = true; }, [](const O& o) { return o.faster; }));
     t.push_back(flag(kQuality, {"-fastgrid"}, &O::fastGrid, true, "-fast for the light grid"));
     t.push_back(flag(kQuality, {"-nolighttree"}, &O::lightTree, false,
                      "light the grid and luxels with every area light exhaustively, not through cuts of the light tree"));
@@ -162,8 +164,17 @@ void sampling(std::vector<S>& t) {
     t.push_back(number(kSampling, {"-minsamplesize"}, &O::minSampleSize, "units per luxel", "smallest sample size"));
     t.push_back(number(kSampling, {"-super", "-supersample"}, &O::superSample, "samples per axis",
                        "ordered supersampling: N x N samples per luxel"));
-    t.push_back(number(kSampling, {"-samples"}, &O::samples, "levels",
-                       "adaptive supersampling of unfiltered lights at their shadow edges"));
+    S samples = number(kSampling, {"-samples"}, &O::samples, "levels",
+                       "adaptive supersampling of unfiltered lights at their shadow edges (+N: exactly N with "
+                       "-randomsamples)");
+    samples.apply = [](O& o, const Args& a) {
+        const auto v = parseNumber(a[0]);
+        if (!v) return "-samples: \"" + a[0] + "\" is not a number";
+        o.samples = int(*v);
+        o.samplesExact = !a[0].empty() && a[0][0] == '+';
+        return std::string();
+    };
+    t.push_back(samples);
     t.push_back(withKeys(flag(kSampling, {"-filter"}, &O::filter, true,
                               "filter every light over one luxel (no -samples refinement then); a light's radius is "
                               "the larger of its own and its lightmap shader's, in units"),
@@ -187,7 +198,9 @@ void sampling(std::vector<S>& t) {
         return std::string();
     };
     t.push_back(box);
-    t.push_back(accepted<O>(kSampling, {"-randomsamples"}, Flag, "off", "random lightmap sampling", NotYet));
+    t.push_back(flag(kSampling, {"-randomsamples"}, &O::randomSamples, true,
+                     "adaptive supersampling by random sub-samples (16, 64 or 256 for -samples up to 2, 3, 4)"));
+
     t.push_back(number(kSampling, {"-approx"}, &O::approx, "bytes",
                        "draw a lightmap by vertex light when the vertex colours give its luxels within this many byte "
                        "steps (at the vertices and along the edges); 0: never"));
@@ -368,8 +381,8 @@ void bounce(std::vector<S>& t) {
                                 "radiosity patch side, in luxels"),
                          {&kShaderBouncePatchSize}));
     t.push_back(number(kBounce, {"-bouncerays"}, &O::bounceRays, "rays", "rays per patch that find what it sees"));
-    t.push_back(accepted<O>(kBounce, {"-fastbounce"}, Flag, "off",
-                            "q3map2's -fast for bounce lights (this solver has no per-light cut-off to drop)", Ignore));
+    t.push_back(flag(kBounce, {"-fastbounce"}, &O::fastBounce, true,
+                     "-fast for -bounce's area lights: their light below the falloff tolerance is dropped"));
     t.push_back(accepted<O>(kBounce, {"-nobouncestore"}, Flag, "off",
                             "do not store files between bounces (none are stored)", Ignore));
     t.push_back(accepted<O>(kBounce, {"-dump"}, Flag, "off",

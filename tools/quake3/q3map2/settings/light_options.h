@@ -24,6 +24,7 @@ struct LightOptions {
     float extraDist = 0;
     bool wolfLinear = false;     // -wolf: linear falloff by default
     bool fast = false, faster = false, fastGrid = false;
+    bool fastBounce = false;  // -fastbounce (and -fast, -faster): -fast for q3map2's bounce lights
     // Many lights: the light grid takes area lights through a cut of the
     // light tree, each node's bound at most this fraction of a point's light
     // (-nolighttree: every light exhaustively).
@@ -54,6 +55,8 @@ struct LightOptions {
     bool cpma = false;                  // -cpma: lightmapped surfaces' vertexes lit directly, unshadowed
     bool extraVisNudge = false;         // -extravisnudge
     int approx = 0;                     // -approx: vertex light approximation tolerance in byte steps
+    bool randomSamples = false;         // -randomsamples
+    bool samplesExact = false;          // -samples +N
     // Debug colourings (output/debug_colours.h).
     bool debugSurfaces = false, debugAxis = false, debugCluster = false, debugOrigin = false, normalMap = false;
     bool debugNormals = false, debugBorder = false, debugLuxels = false, debugDeluxe = false;

@@ -36,9 +36,9 @@ struct Level {
 class Refinement {
 public:
     Refinement(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum, int samples,
-               float firstOffset)
+               float firstOffset, bool random)
         : raw_(raw), bsp_(bsp), tree_(tree), illum_(illum), samples_(samples), firstOffset_(firstOffset),
-          n_(raw.luxelCount()),
+          random_(random), n_(raw.luxelCount()),
           one_(n_), marked_(n_, 0), stampSeen_(n_, 0), litFlag_(n_, 0), blocks_(raw.samples), single_(1) {}
 
     // Lights the luxels with light `li` alone and refines its partly lit
@@ -58,7 +58,11 @@ public:
             any |= litFlag_[i] != 0;
         }
         std::vector<size_t> refined;
-        if (any && samples_ > 1) {
+        if (any && random_) {
+            std::vector<size_t> todo = partlyLitLuxels();
+            randomSamples(todo, li);
+            refined = std::move(todo);
+        } else if (any && samples_ > 1) {
             std::vector<size_t> todo = partlyLitLuxels();
             std::vector<std::vector<Level>> levels = sampleLevels(todo);
             averageLevels(todo, levels);
@@ -196,12 +200,55 @@ private:
         }
     }
 
+    // -randomsamples (q3map2's): each luxel of a partly lit stamp becomes the
+    // mean of `samples_` samples at random offsets, the angle uniform and the
+    // radius sigma sqrt(7.5) (1 - sqrt(1 - sqrt(u))) luxels with sigma twice
+    // the first offset (0.5 x -samplessearchboxsize); its own sample is
+    // dropped. Each luxel's offsets are seeded by the lightmap, the luxel and
+    // the light, so any thread count gives the same.
+    void randomSamples(const std::vector<size_t>& todo, uint32_t li) {
+        const int w = raw_.width;
+        const float sigma = 2.0f * firstOffset_;
+        std::vector<SurfaceSample> subs;
+        std::vector<size_t> owner;
+        for (size_t i : todo) {
+            uint64_t state = (uint64_t(raw_.surfaces.front()) << 40) ^ (uint64_t(i) << 20) ^ uint64_t(li) ^ 0x9e3779b97f4a7c15ull;
+            auto next = [&]() {
+                state ^= state >> 12, state ^= state << 25, state ^= state >> 27;
+                return float((state * 0x2545f4914f6cdd1dull) >> 40) / float(1ull << 24);
+            };
+            const float fx = float(i % size_t(w)), fy = float(i / size_t(w));
+            for (int k = 0; k < samples_; ++k) {
+                const float angle = 6.28318530718f * next();
+                const float radius = sigma * std::sqrt(7.5f) * (1.0f - std::sqrt(1.0f - std::sqrt(next())));
+                SurfaceSample s;
+                if (!subSample(raw_, bsp_, tree_, int(i), fx + radius * std::cos(angle), fy + radius * std::sin(angle), s) ||
+                    s.cluster < 0)
+                    continue;
+                subs.push_back(s);
+                owner.push_back(i);
+            }
+        }
+        std::vector<SampleLight> subLight(subs.size());
+        illum_.illuminate(subs, raw_.flags, single_, subLight, nullptr, nullptr, &scratch_);
+        std::vector<SampleLight> sum(todo.size());
+        std::vector<int> count(todo.size(), 0);
+        for (size_t j = 0, k = 0; j < subs.size(); ++j) {
+            while (todo[k] != owner[j]) ++k;
+            sum[k] += subLight[j];
+            ++count[k];
+        }
+        for (size_t k = 0; k < todo.size(); ++k)
+            if (count[k] > 0) one_[todo[k]] = sum[k] / float(count[k]);
+    }
+
     const RawLightmap& raw_;
     const Bsp& bsp_;
     const BspTree& tree_;
     const Illuminator& illum_;
     const int samples_;
     const float firstOffset_;  // luxels off centre of the first level (0.25 x -samplessearchboxsize)
+    const bool random_ = false;
     const size_t n_;
     std::vector<SampleLight> one_;
     std::vector<uint32_t> marked_, stampSeen_;
@@ -216,8 +263,9 @@ private:
 }  // namespace
 
 void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
-                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out, int searchBox) {
-    Refinement refinement(raw, bsp, tree, illum, samples, 0.25f * float(std::max(1, searchBox)));
+                        const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out, int searchBox,
+                        bool random) {
+    Refinement refinement(raw, bsp, tree, illum, samples, 0.25f * float(std::max(1, searchBox)), random);
     for (uint32_t li : lights) refinement.run(li, out);
 }
 

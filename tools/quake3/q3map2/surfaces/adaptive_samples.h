@@ -20,6 +20,7 @@ namespace q3 {
 // sums do not depend on threads). Stamps are judged on the unrefined values.
 void illuminateAdaptive(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, const Illuminator& illum,
                         const std::vector<uint32_t>& lights, int samples, std::span<SampleLight> out,
-                        int searchBox = 1);  // -samplessearchboxsize: the first offset, in quarter luxels
+                        int searchBox = 1,  // -samplessearchboxsize: the first offset, in quarter luxels
+                        bool random = false);  // -randomsamples: q3map2's random sub-samples instead of the levels
 
 }  // namespace q3
