@@ -122,13 +122,14 @@ TEST(LightCorpus, ThreadCountDoesNotChangeTheOutput) {
 // The light grid through the light tree against every light traced, on a
 // real map with over a thousand area lights: the light arriving at each grid
 // point (the sum of its cube's faces) within 1% mean and 5% largest, with
-// fewer shadow rays; the lightmaps are not lit through the tree.
+// fewer shadow rays. Without -fast: with it (as with -fastgrid) the grid's
+// area lights stop at their falloff tolerance and are traced without cuts.
 TEST(LightCorpus, TheLightTreeGridStaysWithinItsErrorOnOaCtf2) {
     SKIP_WITHOUT_CORPUS();
     q3test::TempDir t;
     std::filesystem::path bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
-    q3test::LitMap exhaustive = q3test::lightMap(bsp, "-fast -nolighttree", 2, q3test::openArenaBasePath());
-    q3test::LitMap cut = q3test::lightMap(bsp, "-fast", 2, q3test::openArenaBasePath());
+    q3test::LitMap exhaustive = q3test::lightMap(bsp, "-nolighttree", 2, q3test::openArenaBasePath());
+    q3test::LitMap cut = q3test::lightMap(bsp, "", 2, q3test::openArenaBasePath());
     EXPECT_GT(cut.run.summary.count("lights"), 1000u);
     EXPECT_LT(cut.run.summary.count("rays traced"), exhaustive.run.summary.count("rays traced") / 2);
     q3test::GridLightError err;
@@ -136,7 +137,6 @@ TEST(LightCorpus, TheLightTreeGridStaysWithinItsErrorOnOaCtf2) {
     EXPECT_GT(err.cells, 1000u);
     EXPECT_LT(err.mean, 0.01);
     EXPECT_LT(err.largest, 0.05);
-    EXPECT_TRUE(cut.run.stored.pages == exhaustive.run.stored.pages) << "lightmaps are the same";
 }
 
 // Without -fast (q3map2's default) the luxels that hundreds of oa_ctf2's

@@ -244,8 +244,8 @@ TEST(LightTree, ACutWithErrorZeroIsTheExhaustiveAnswer) {
     TempDir t;
     writeShaders(t.path(), kShaders);
     const auto bsp = hall().write(t.path(), "hall");
-    LitMap exhaustive = lightMap(bsp, "-fast -nolighttree");
-    LitMap exact = lightMap(bsp, "-fast -lighttreeerror 0");
+    LitMap exhaustive = lightMap(bsp, "-nolighttree");
+    LitMap exact = lightMap(bsp, "-lighttreeerror 0");
     GridLightError err;
     ASSERT_TRUE(gridLightError(exhaustive.run.grid, exact.run.grid, err));
     EXPECT_GT(err.cells, 100u);
@@ -260,13 +260,16 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
     TempDir t;
     writeShaders(t.path(), kShaders);
     const auto bsp = hall().write(t.path(), "hall");
-    const uint64_t luxelRays = lightMap(bsp, "-fast -nogrid").run.summary.count("rays traced");
-    LitMap exhaustive = lightMap(bsp, "-fast -nolighttree");
-    LitMap cut = lightMap(bsp, "-fast");
-    LitMap cut1 = lightMap(bsp, "-fast", 1);
+    // Without -fast (which, as in q3map2, cuts the grid's area lights off at
+    // their falloff tolerance too), every area light reaches every cell.
+    const uint64_t luxelRays = lightMap(bsp, "-nogrid").run.summary.count("rays traced");
+    LitMap exhaustive = lightMap(bsp, "-nolighttree");
+    LitMap cut = lightMap(bsp, "");
+    LitMap cut1 = lightMap(bsp, "", 1);
     const uint64_t lights = cut.run.summary.count("lights");
     EXPECT_GT(lights, 300u) << "the hall has hundreds of area lights";
-    const uint64_t exhaustiveRays = exhaustive.run.summary.count("rays traced") - luxelRays;
+    const uint64_t exhaustiveLuxelRays = lightMap(bsp, "-nolighttree -nogrid").run.summary.count("rays traced");
+    const uint64_t exhaustiveRays = exhaustive.run.summary.count("rays traced") - exhaustiveLuxelRays;
     const uint64_t cutRays = cut.run.summary.count("rays traced") - luxelRays;
     EXPECT_LT(cutRays * 2, exhaustiveRays) << "grid rays: cut " << cutRays << ", exhaustive " << exhaustiveRays;
     std::printf("%llu lights; grid rays: cut %llu, exhaustive %llu\n", (unsigned long long)lights,

@@ -113,6 +113,36 @@ TEST(Radiosity, FurnaceWithBounceNFollowsQ3map2sBounceLights) {
     }
 }
 
+// -dump writes each bounce's lights as q3map2 does, a prefab of point light
+// entities beside the BSP: in the furnace every wall's two triangles, each a
+// light of int(562.5 x 0.25) = 140 coloured 128/255 x 75/255.
+TEST(Radiosity, DumpWritesEachBouncesLightsAsAPrefab) {
+    auto readText = [](const std::filesystem::path& p) {
+        std::vector<uint8_t> b = readFile(p);
+        return std::string(b.begin(), b.end());
+    };
+    TempDir t;
+    BoxMap m = furnace(t, 128);
+    std::filesystem::path bsp = m.write(t.path(), "furnace");
+    LitMap lit = lightMap(bsp, "-bounce 2 -dump");
+    for (const char* name : {"furnace_bounce_000.map", "furnace_bounce_001.map"}) {
+        const std::filesystem::path dump = bsp.parent_path() / name;
+        ASSERT_TRUE(std::filesystem::exists(dump)) << dump;
+        const std::string text = readText(dump);
+        size_t lights = 0;
+        for (size_t at = text.find("\"classname\" \"light\""); at != std::string::npos;
+             at = text.find("\"classname\" \"light\"", at + 1))
+            ++lights;
+        EXPECT_EQ(lights, 12u) << name;
+        EXPECT_NE(text.find("\"light\" \"140\""), std::string::npos) << name;
+    }
+    const std::string first = readText(bsp.parent_path() / "furnace_bounce_000.map");
+    const size_t c = first.find("\"_color\" \"");
+    ASSERT_NE(c, std::string::npos);
+    const float red = std::stof(first.substr(c + 11));
+    EXPECT_NEAR(red, 128.0f / 255.0f * 75.0f / 255.0f, 0.002f);
+}
+
 // The transfers from a receiver at the centre of a plate to a parallel
 // square plate above it add up to the analytic form factor of the square.
 TEST(Radiosity, ParallelPlatesMatchTheAnalyticFormFactor) {

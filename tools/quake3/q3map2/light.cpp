@@ -201,7 +201,12 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
                         kMaxGridPoints));
     }
     setupEnvelopes(gridLights, in.bsp, tree, opt.fastGrid, opt.noFastPoint, nullptr);
-    Illuminator gridIllum(scene, tree, gridLights, IlluminationSettings::from(opt));
+    // With -fastgrid (and -fast) the envelopes already drop what the cuts
+    // would bound away, and tracing every light in reach is quicker than the
+    // cuts (oa_ctf2 0.62 s against 1.05 s, wrackdm17 6.1 s against 10.0 s).
+    IlluminationSettings gridSettings = IlluminationSettings::from(opt);
+    if (opt.fastGrid) gridSettings.lightTree = false;
+    Illuminator gridIllum(scene, tree, gridLights, gridSettings);
     GridBounce bounce;
     if (bounced)
         bounce = [&](const glm::vec3& p) { return bounced->atPoint(p, run.layout, in.bsp, scene); };

@@ -1,6 +1,7 @@
 #include "light_bounce.h"
 
 #include <cmath>
+#include <fstream>
 
 #include "common/strings.h"
 #include "directions.h"
@@ -21,6 +22,7 @@ std::optional<Q3map2BounceSettings> Q3map2BounceSettings::from(const LightOption
     b.noFastPoint = opt.noFastPoint;
     b.grid = opt.bounceGrid;
     b.deluxe = opt.deluxe;
+    b.dump = opt.dumpBounceLights;
     b.illumination = IlluminationSettings::from(opt);
     b.luxels = LuxelSettings::from(opt);
     b.vertexes = VertexLightSettings::from(opt);
@@ -81,6 +83,17 @@ std::vector<glm::vec3> bounceVertexes(const LightInputs& in, const std::vector<S
 
 }  // namespace
 
+bool dumpBounceLights(const std::vector<Light>& lights, const std::filesystem::path& path) {
+    std::ofstream f(path, std::ios::binary);
+    if (!f) return false;
+    for (const Light& l : lights)
+        f << format("{\n\"classname\" \"light\"\n\"light\" \"%d\"\n\"origin\" \"%.0f %.0f %.0f\"\n"
+                    "\"_color\" \"%.3f %.3f %.3f\"\n}\n",
+                    int(l.add), double(l.origin.x), double(l.origin.y), double(l.origin.z), double(l.color.x),
+                    double(l.color.y), double(l.color.z));
+    return bool(f);
+}
+
 Q3map2BounceStats q3map2Bounce(const LightInputs& in, const std::vector<SurfaceSettings>& settings,
                                const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
                                const TraceScene& scene, const BspTree& tree, PassLight source,
@@ -92,6 +105,13 @@ Q3map2BounceStats q3map2Bounce(const LightInputs& in, const std::vector<SurfaceS
         if (lights.empty()) {
             log.info(format("bounce %d of %d: no light left to bounce, ending the bounces", b, bs.bounces));
             break;
+        }
+        if (bs.dump) {
+            std::filesystem::path out = in.paths.bsp;
+            out.replace_extension();
+            out += format("_bounce_%03d.map", b - 1);
+            if (dumpBounceLights(lights, out)) log.info("wrote " + out.string());
+            else log.warning("could not write " + out.string());
         }
         setupEnvelopes(lights, in.bsp, tree, bs.fast, bs.noFastPoint, nullptr);
         if (gridLights && bs.grid) gridLights->insert(gridLights->end(), lights.begin(), lights.end());

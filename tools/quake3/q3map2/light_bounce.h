@@ -37,12 +37,19 @@ struct Q3map2BounceSettings {
     bool noFastPoint = false;
     bool grid = false;        // -bouncegrid: the bounce lights light the grid too
     bool deluxe = false;
+    bool dump = false;        // -dump: each pass's lights as a prefab beside the BSP
     IlluminationSettings illumination;
     LuxelSettings luxels;
     VertexLightSettings vertexes;
     // nullopt unless -bounce N (N > 0) without -radiosity.
     static std::optional<Q3map2BounceSettings> from(const LightOptions& opt);
 };
+
+// q3map2's -dump: the lights of bounce `index` (from 0) as a .map prefab of
+// light entities (intensity the light's add, rounded down; origin rounded;
+// colour to three places), written to `path`. Returns false when the file
+// could not be written.
+bool dumpBounceLights(const std::vector<Light>& lights, const std::filesystem::path& path);
 
 struct Q3map2BounceStats {
     int bounces = 0;          // passes that had lights

@@ -124,11 +124,12 @@ void scaling(std::vector<S>& t) {
 }
 
 void quality(std::vector<S>& t) {
-    t.push_back(custom(kQuality, {"-fast"}, "drop light contributions below each light's falloff tolerance (bounce "
-                       "lights too: implies -fastbounce)",
-                       [](O& o) { o.fast = o.fastBounce = true; }, [](const O& o) { return o.fast; }));
+    t.push_back(custom(kQuality, {"-fast"}, "drop light contributions below each light's falloff tolerance, on "
+                       "luxels, vertexes, the grid and bounce lights alike (implies -fastgrid and -fastbounce, as in q3map2)",
+                       [](O& o) { o.fast = o.fastGrid = o.fastBounce = true; }, [](const O& o) { return o.fast; }));
     t.push_back(custom(kQuality, {"-faster"}, "area lights as points (no form factor); implies -fast",
-                       [](O& o) { o.faster = o.fast = o.fastBounce = true; }, [](const O& o) { return o.faster; }));
+                       [](O& o) { o.faster = o.fast = o.fastGrid = o.fastBounce = true; },
+                       [](const O& o) { return o.faster; }));
     t.push_back(flag(kQuality, {"-fastgrid"}, &O::fastGrid, true, "-fast for the light grid"));
     t.push_back(flag(kQuality, {"-nolighttree"}, &O::lightTree, false,
                      "light the grid and luxels with every area light exhaustively, not through cuts of the light tree"));
@@ -385,10 +386,9 @@ void bounce(std::vector<S>& t) {
                      "-fast for -bounce's area lights: their light below the falloff tolerance is dropped"));
     t.push_back(accepted<O>(kBounce, {"-nobouncestore"}, Flag, "off",
                             "do not store files between bounces (none are stored)", Ignore));
-    t.push_back(accepted<O>(kBounce, {"-dump"}, Flag, "off",
-                            "q3map2 writes each bounce's area lights as a prefab of light entities; this stage bounces "
-                            "by patch radiosity and makes no such lights to write",
-                            Ignore));
+    t.push_back(flag(kBounce, {"-dump"}, &O::dumpBounceLights, true,
+                     "write each bounce's area lights beside the BSP as a prefab of point light entities, "
+                     "<map>_bounce_NNN.map (light: its intensity, _color: its colour), as q3map2 does"));
 }
 
 void debugging(std::vector<S>& t) {

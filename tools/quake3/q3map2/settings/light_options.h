@@ -24,7 +24,8 @@ struct LightOptions {
     float extraDist = 0;
     bool wolfLinear = false;     // -wolf: linear falloff by default
     bool fast = false, faster = false, fastGrid = false;
-    bool fastBounce = false;  // -fastbounce (and -fast, -faster): -fast for q3map2's bounce lights
+    bool fastBounce = false;
+    bool dumpBounceLights = false;  // -dump: each bounce's lights as maps/<map>_bounce_NNN.map  // -fastbounce (and -fast, -faster): -fast for q3map2's bounce lights
     // Many lights: the light grid takes area lights through a cut of the
     // light tree, each node's bound at most this fraction of a point's light
     // (-nolighttree: every light exhaustively).
