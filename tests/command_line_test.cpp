@@ -89,7 +89,8 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
     EXPECT_TRUE(r.options.radiosity);
     EXPECT_TRUE(r.options.rnm);
     // Unimplemented ones are named in a warning, never an error.
-    EXPECT_TRUE(log.contains("option -extlmhacksize is not supported yet"));
+    EXPECT_TRUE(r.options.extLightmapHack);
+    EXPECT_TRUE(log.contains("option -style is not supported yet"));
 }
 
 TEST(LightOptions, UnknownOptionsWarnAndBadValuesAreErrors) {

@@ -117,3 +117,50 @@ TEST(GameUpstream, NamedLuxelsMatchUpstreamInEveryGame) {
     EXPECT_EQ(games.size(), 7u);
     EXPECT_GT(compared, 100u);
 }
+
+// -extlmhacksize 256 on upstream-compiled quake3 maps: the custom shaders
+// (their names, a hash of their text, and the text) are those upstream wrote
+// for the same maps (tests/data/upstream-games/quake3/<map>.extlmhack256.shader,
+// comments aside); the pages are external 256-texel TGAs and lump 14 empty,
+// lightmapped surfaces are marked -3 and draw a custom shader, and a flare
+// surface first in the list draws the pages' nomipmaps shader.
+TEST(GameUpstream, ExtLightmapHackShadersAreUpstreamsOwn) {
+    auto withoutComments = [](const fs::path& p) {
+        std::ifstream in(p);
+        std::string line, out;
+        while (std::getline(in, line))
+            if (line.rfind("//", 0) != 0) out += line + "\n";
+        return out;
+    };
+    for (const char* map : {"point_room", "surface_light_room", "patch_arch"}) {
+        SCOPED_TRACE(map);
+        q3test::TempDir dir;
+        q3test::makeSampleGame(dir.path());
+        const fs::path base = dir.path() / "baseq3";
+        const fs::path bsp = base / "maps" / (std::string(map) + ".bsp");
+        fs::copy_file(dataDir() / "quake3" / (std::string(map) + ".bsp"), bsp, fs::copy_options::overwrite_existing);
+        auto r = q3test::runCommand({q3test::q3map2Binary().string(), "-game", "quake3", "-fs_basepath",
+                                     dir.path().string(), "-threads", "2", "-light", "-fast", "-extlmhacksize", "256",
+                                     bsp.string()});
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const fs::path script = base / "scripts" / ("q3map2_" + std::string(map) + ".shader");
+        ASSERT_TRUE(fs::exists(script));
+        EXPECT_EQ(withoutComments(script), withoutComments(dataDir() / "quake3" / (std::string(map) + ".extlmhack256.shader")));
+        const std::vector<uint8_t> page = q3test::readFile(base / "maps" / map / "lm_0000.tga");
+        ASSERT_GE(page.size(), 18u);
+        EXPECT_EQ(page[12] | (page[13] << 8), 256);
+        EXPECT_EQ(page[14] | (page[15] << 8), 256);
+        const Bsp out = parseBsp(q3test::readFile(bsp), bsp.string(), false);
+        EXPECT_TRUE(out.lightmaps.empty());
+        ASSERT_FALSE(out.surfaces.empty());
+        EXPECT_EQ(out.surfaces[0].surfaceType, SurfaceFlare);
+        EXPECT_EQ(out.shaders[size_t(out.surfaces[0].shaderNum)].nameString(), "maps/" + std::string(map) + "/nomipmaps0");
+        size_t custom = 0;
+        for (const BspSurface& s : out.surfaces) {
+            EXPECT_LT(s.lightmapNum, 0);
+            const std::string name = out.shaders[size_t(s.shaderNum)].nameString();
+            custom += name.rfind(std::string(map) + "/", 0) == 0 && name.size() == std::strlen(map) + 33;
+        }
+        EXPECT_GT(custom, 0u);
+    }
+}

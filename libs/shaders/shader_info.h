@@ -120,6 +120,10 @@ struct ShaderInfo {
     bool twoSided = false;  // cull none / cull disable / cull twosided
     bool autosprite = false;  // deformVertexes autosprite / autosprite2
 
+    // The shader's body as q3map2 keeps it for the custom shaders it derives
+    // from it (collectShaderText); empty for implicit shaders.
+    std::string q3map2Text;
+
     std::string editorImage;    // qer_editorImage
     std::string implicitImage;  // q3map_implicitMap / implicitMask / implicitBlend
     std::vector<ShaderStage> stages;

@@ -37,10 +37,40 @@ const ParmName kParms[] = {
 // line, such as "}\r{" between two stages (a lone CR is not a line end).
 enum class Dialect { Q3map2, Engine };
 
+}  // namespace
+
+std::string collectShaderText(std::string_view body) {
+    // Braces on lines of their own, indented a tab per level; the other
+    // tokens of one script line joined by a space, each new line indented.
+    std::string out = "\n{";
+    int depth = 1;
+    int lastLine = -1;
+    Tokenizer tok(body);
+    std::string t;
+    while (tok.next(t)) {
+        if (t.empty()) continue;
+        const bool brace = t == "{" || t == "}";
+        if (t == "}") --depth;
+        if (brace || tok.line() != lastLine) {
+            out += '\n';
+            out.append(size_t(std::max(0, depth)), '\t');
+            lastLine = brace ? -1 : tok.line();
+        } else {
+            out += ' ';
+        }
+        out += t;
+        if (t == "{") ++depth;
+    }
+    out += '\n';
+    return out;
+}
+
+namespace {
+
 class Parser {
 public:
     Parser(const std::string& text, const std::string& file, const std::string& where, Log& log, Dialect dialect)
-        : tok_(text), file_(file), where_(where.empty() ? file : where), log_(log), dialect_(dialect) {}
+        : text_(text), tok_(text), file_(file), where_(where.empty() ? file : where), log_(log), dialect_(dialect) {}
 
     std::vector<ShaderInfo> run();
 
@@ -71,6 +101,7 @@ private:
     bool parseStage(ShaderInfo& si);
     void directive(ShaderInfo& si, const std::string& key);
 
+    std::string_view text_;
     Tokenizer tok_;
     const std::string& file_;
     std::string where_;
@@ -107,7 +138,10 @@ std::vector<ShaderInfo> Parser::run() {
         si.file = file_;
         si.line = tok_.line();
         si.fromScript = true;
+        const size_t bodyStart = tok_.mark().pos;
         bool complete = parseBody(si);
+        if (dialect_ == Dialect::Q3map2 && complete)
+            si.q3map2Text = collectShaderText(text_.substr(bodyStart, tok_.mark().pos - bodyStart));
         out.push_back(std::move(si));
         if (!complete) {
             warn(format("shader \"%s\" is not closed before the end of the file",

@@ -51,7 +51,7 @@ q3_stage_library(q3l_radiosity radiosity
   SOURCES radiosity_patches.cpp radiosity_transfers.cpp radiosity_solver.cpp radiosity_gather.cpp bounce_lights.cpp
   LINKS q3l_surfaces q3l_sampling q3threads)
 q3_stage_library(q3l_output output
-  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp raven_styles.cpp page_fill.cpp debug_colours.cpp vertex_approx.cpp
+  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp raven_styles.cpp page_fill.cpp debug_colours.cpp vertex_approx.cpp custom_shaders.cpp
           vertex_colors.cpp grid_encode.cpp light_files.cpp
   LINKS q3l_surfaces q3l_grid q3hdr q3image)
 

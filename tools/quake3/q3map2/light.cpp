@@ -231,6 +231,11 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     const size_t approximated = size_t(std::count(byVertex.begin(), byVertex.end(), uint8_t(1)));
     if (opt.approx > 0) run.summary.addCount("lightmaps approximated by vertex light", approximated);
     run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool, &byVertex);
+    // -extlmhacksize: unless -external or -lightmapdir ask for the native
+    // external pages, as in q3map2.
+    std::set<int> hackPages;
+    if (opt.extLightmapHack && run.external_ && !opt.external && opt.lightmapDir.empty())
+        run.customShaderScript = referencePagesByShaders(out, run.settings, in.paths.name, hackPages);
     out.lightmaps.clear();
     if (!run.external())
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {
@@ -249,6 +254,7 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     // Movers' vertices back relative to their origins, as they were read
     // (their lightmap coordinates came from where they stand).
     restoreModelPlacement(out, in.placement);
+    if (!hackPages.empty()) run.customShaderScript += addNomipmapSurfaces(out, in.paths.name, hackPages);
     run.summary.addCount("lightmap pages", run.stored.pages.size());
 }
 

@@ -1,5 +1,11 @@
 #include "lightmaps_ydnar.h"
 
+#include <cstring>
+#include <set>
+#include <stdexcept>
+
+#include "custom_shaders.h"
+
 #include "page_fill.h"
 #include "tangent_frames.h"
 
@@ -564,6 +570,96 @@ void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<
 }
 
 }  // namespace
+
+namespace {
+
+// The shader lump's entry of this name and flags (any case), added when the
+// lump has none, as q3map2 emits shaders.
+int32_t emitShader(Bsp& bsp, const std::string& name, int32_t contents, int32_t surfaceFlags) {
+    for (size_t k = 0; k < bsp.shaders.size(); ++k)
+        if (bsp.shaders[k].contentFlags == contents && bsp.shaders[k].surfaceFlags == surfaceFlags &&
+            toLower(bsp.shaders[k].nameString()) == toLower(name))
+            return int32_t(k);
+    BspShader added{};
+    std::memcpy(added.name, name.data(), std::min(name.size(), sizeof(added.name) - 1));
+    added.contentFlags = contents;
+    added.surfaceFlags = surfaceFlags;
+    bsp.shaders.push_back(added);
+    return int32_t(bsp.shaders.size() - 1);
+}
+
+// Surfaces put before all others (in no model): every surface index in the
+// BSP moves up by their count.
+void prependSurfaces(Bsp& bsp, const std::vector<BspSurface>& first) {
+    const int32_t n = int32_t(first.size());
+    bsp.surfaces.insert(bsp.surfaces.begin(), first.begin(), first.end());
+    for (int32_t& i : bsp.leafSurfaces) i += n;
+    for (BspModel& m : bsp.models) m.firstSurface += n;
+    if (!bsp.raven.surfaces.empty()) {
+        RavenSurface unused{};
+        std::memset(unused.lightmapStyles, 255, sizeof(unused.lightmapStyles));
+        std::memset(unused.vertexStyles, 255, sizeof(unused.vertexStyles));
+        for (int32_t& l : unused.lightmapNum) l = kLightmapByVertex;
+        bsp.raven.surfaces.insert(bsp.raven.surfaces.begin(), size_t(n), unused);
+    }
+    for (int32_t& i : bsp.raven.brushSideSurfaces)
+        if (i >= 0) i += n;
+}
+
+// q3map2's companions of custom-shader pages: shaders maps/<map>/nomipmapsN
+// that load the pages without mipmaps (8 stages of animMap over 8 pages
+// each), drawn by flare surfaces put first in the surface list so the engine
+// loads them before the pages' other users. Returns their script text.
+}  // namespace
+
+std::string addNomipmapSurfaces(Bsp& bsp, const std::string& mapName, const std::set<int>& pages) {
+    if (pages.empty()) return {};
+    const std::string dir = "maps/" + mapName + "/";
+    std::string out = "\n// Each page's image loaded without mipmaps:\n\n";
+    size_t shaders = 0;
+    for (auto it = pages.begin(); it != pages.end();) {
+        out += format("%snomipmaps%zu\n{\n\tnomipmaps\n", dir.c_str(), shaders++);
+        for (int stage = 0; stage < 8 && it != pages.end(); ++stage) {
+            out += "\t{\n\t\tanimmap .0042";
+            for (int k = 0; k < 8 && it != pages.end(); ++k, ++it) out += format(" %slm_%04d.tga", dir.c_str(), *it);
+            out += "\n\t}\n";
+        }
+        out += "}\n\n";
+    }
+    std::vector<BspSurface> flares(shaders);
+    for (size_t k = 0; k < shaders; ++k) {
+        flares[k] = BspSurface{};
+        flares[k].shaderNum = emitShader(bsp, format("%snomipmaps%zu", dir.c_str(), k), 1, 0);
+        flares[k].fogNum = -1;
+        flares[k].surfaceType = SurfaceFlare;
+        flares[k].lightmapNum = kLightmapByVertex;
+    }
+    prependSurfaces(bsp, flares);
+    return out;
+}
+
+std::string referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
+                                    const std::string& mapName, std::set<int>& pages) {
+    CustomShaders custom(mapName);
+    for (size_t i = 0; i < bsp.surfaces.size(); ++i) {
+        BspSurface& s = bsp.surfaces[i];
+        if (s.lightmapNum < 0) continue;
+        const int page = s.lightmapNum;
+        s.lightmapNum = kLightmapByVertex;
+        if (i >= settings.size() || !settings[i].shader || s.shaderNum < 0 || size_t(s.shaderNum) >= bsp.shaders.size())
+            continue;
+        const std::string name = custom.make(*settings[i].shader, "$lightmap",
+                                             format("maps/%s/lm_%04d.tga\n\t\ttcgen lightmap", mapName.c_str(), page));
+        if (name.empty()) continue;
+        if (name.size() >= sizeof(BspShader::name))
+            throw std::runtime_error(format("custom shader name %s is longer than the %zu characters a BSP holds: "
+                                            "shorten the map's name", name.c_str(), sizeof(BspShader::name) - 1));
+        const BspShader& own = bsp.shaders[size_t(s.shaderNum)];
+        s.shaderNum = emitShader(bsp, name, own.contentFlags, own.surfaceFlags);
+        pages.insert(page);
+    }
+    return custom.empty() ? std::string() : custom.script();
+}
 
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
                                const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool,

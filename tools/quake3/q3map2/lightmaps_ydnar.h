@@ -3,6 +3,7 @@
 // light into pages, with uniform and identical lightmaps collapsed.
 #pragma once
 
+#include <set>
 #include <vector>
 
 #include "color_convert.h"
@@ -62,6 +63,21 @@ LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings
 // them into pages and writes drawvert lightmap st and surface lightmapNum.
 // Raw lightmaps flagged in `byVertex` (-approx) get no page: their surfaces
 // stay vertex lit.
+// -extlmhacksize: every lightmapped surface is drawn by a custom shader whose
+// lightmap stage draws its external page (maps/<map>/lm_NNNN.tga with tcgen
+// lightmap; custom_shaders.h), and its lightmap number becomes -3 as q3map2
+// writes it. A surface whose shader has no lightmap stage keeps its shader.
+// Returns the script text of the shaders made (empty when none were) and
+// adds the pages they draw to `pages`.
+std::string referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
+                                    const std::string& mapName, std::set<int>& pages);
+// q3map2's companions of those pages: shaders maps/<map>/nomipmapsN that load
+// them without mipmaps (8 stages of animMap over 8 pages each), drawn by flare
+// surfaces put first in the surface list (every surface index moves up) so
+// the engine loads them before the pages' other users. Returns their script
+// text. Last of all the BSP edits: the surfaces' indices change.
+std::string addNomipmapSurfaces(Bsp& bsp, const std::string& mapName, const std::set<int>& pages);
+
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
                                const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool = nullptr,
                                const std::vector<uint8_t>* byVertex = nullptr);

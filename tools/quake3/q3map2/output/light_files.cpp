@@ -12,6 +12,10 @@
 
 namespace q3 {
 
+std::filesystem::path customShaderFile(const std::filesystem::path& bsp, const std::string& shaderDir) {
+    return bsp.parent_path().parent_path() / shaderDir / ("q3map2_" + bsp.stem().string() + ".shader");
+}
+
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt) {
     AtomicFileSet files(WriteFaults{});
     if (run.external()) {
@@ -36,6 +40,9 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputF
             files.add(in.paths.bsp.parent_path() / in.paths.name / lightmapPageFileName(p),
                       encodeLightmapPage(run.bsp.lightmaps.data() + p * run.bsp.lightmapPageBytes(),
                                          run.bsp.lightmapPageSize));
+    if (!run.customShaderScript.empty())
+        files.add(customShaderFile(in.paths.bsp, opt.shaderDir),
+                  std::vector<uint8_t>(run.customShaderScript.begin(), run.customShaderScript.end()));
     files.add(in.paths.bsp, serializeBsp(run.bsp));
     files.commit();
 }

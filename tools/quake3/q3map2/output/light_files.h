@@ -19,14 +19,19 @@ struct OutputFileSettings {
     bool ioq3Hdr = true;      // with -hdr: ioquake3 opengl2's loose files
     float gridScale = 1, gridAmbientScale = 1, vertexScale = 1;  // their raw floats are scaled as the bytes are
     bool exportPages = false;  // -export: lump 14's pages as maps/<map>/lightmap_NNNN.tga
+    std::string shaderDir = "scripts";  // custom shaders: <shaderDir>/q3map2_<map>.shader beside maps/
     static OutputFileSettings from(const LightOptions& o) {
         return {o.lightmapDir, o.deluxe, o.hdr, o.rnm, o.ioq3Hdr, o.gridScale, o.gridAmbientScale, o.vertexScale,
-                o.exportLightmaps};
+                o.exportLightmaps, o.shaderDir};
     }
 };
 
-// Writes the BSP (and external lightmaps, and the -hdr sidecars) through
-// one atomic file set.
+// Where q3map2 puts a map's custom shaders: <shaderDir>/q3map2_<map>.shader
+// in the folder above the BSP's.
+std::filesystem::path customShaderFile(const std::filesystem::path& bsp, const std::string& shaderDir);
+
+// Writes the BSP (and external lightmaps, the custom shader script and the
+// -hdr sidecars) through one atomic file set.
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt);
 
 // The -hdr sidecars (file name inside maps/<map>/ and contents).

@@ -3,6 +3,7 @@
 // writers and tests read.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "common/progress.h"
@@ -25,6 +26,9 @@ struct LightRun {
     RunSummary summary;
     bool external_ = false;
     bool external() const { return external_; }
+    // Custom shaders the run made (-extlmhacksize), the text of their script
+    // file; empty when none.
+    std::string customShaderScript;
 };
 
 }  // namespace q3

@@ -332,7 +332,22 @@ void files(std::vector<S>& t) {
                      "do not share identical lightmaps or give those of at most 2 x 2 luxels one colour"));
     t.push_back(accepted<O>(kFiles, {"-style", "-styles"}, Flag, "on", "light styles", NotYet));
     t.push_back(accepted<O>(kFiles, {"-nostyle", "-nostyles"}, Flag, "off", "no light styles", NotYet));
-    t.push_back(accepted<O>(kFiles, {"-extlmhacksize"}, OptNum, "off", "external lightmap shader hack", NotYet));
+    S hack;
+    hack.group = kFiles;
+    hack.options = {"-extlmhacksize"};
+    hack.kind = Num;
+    hack.unit = "luxels";
+    hack.help = "page size (power of two) as -lightmapsize, but pages of another size than the game's are referenced "
+                "by custom shaders (scripts/q3map2_<map>.shader: each lightmapped surface's shader with its lightmap "
+                "stage drawing maps/<map>/lm_NNNN.tga), for engines that cannot read external lightmaps";
+    hack.defaultNote = "off";
+    hack.apply = [](O& o, const Args& a) {
+        o.lightmapSize = int(*parseNumber(a[0]));
+        o.extLightmapHack = true;
+        return std::string();
+    };
+    hack.show = [](const O& o) { return o.extLightmapHack ? std::to_string(o.lightmapSize) : std::string("off"); };
+    t.push_back(hack);
     t.push_back(flag(kFiles, {"-export"}, &O::exportLightmaps, true,
                      "also write the BSP's lightmap pages as maps/<map>/lightmap_NNNN.tga (as q3map2 -export; not with "
                      "external lightmaps)"));
@@ -466,6 +481,7 @@ LightOptions lightDefaults(const GameProfile& g) {
     LightOptions o;
     o.wolfLinear = g.wolfLight;
     o.lightmapSize = o.nativeLightmapSize = g.lightmapSize;
+    o.shaderDir = g.shaderDir;
     o.gamma = g.gamma;
     o.exposure = g.exposure;
     o.compensate = g.compensate;

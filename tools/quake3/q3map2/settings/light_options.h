@@ -81,6 +81,11 @@ struct LightOptions {
     // Layout and files.
     int lightmapSize = 128;
     int nativeLightmapSize = 128;  // the game's page size: another writes external pages
+    // -extlmhacksize: pages of another size than the game's referenced by
+    // custom shaders (maps/<map>/lm_NNNN.tga in a stage of their own) rather
+    // than by surface lightmap numbers, for engines without external pages.
+    bool extLightmapHack = false;
+    std::string shaderDir = "scripts";  // the game's shader script folder (custom shaders go there)
     bool external = false;
     bool exportLightmaps = false;  // -export: the pages as lightmap_NNNN.tga too
     bool fill = false, fillPink = false;  // -fill, -fillpink
