@@ -4,8 +4,10 @@
 # bounce set, and each bounce run is compared with the same tool's run
 # without it (build/bin/lightmap_compare: median ratio and Pearson at every
 # lightmapped vertex). Prints a markdown table; each map's figures are kept
-# in CACHE (default build/bounce-table) so an interrupted run goes on where
-# it stopped, and TOOLS=ours (or upstream) runs one side only.
+# (this stage's in CACHE, default build/bounce-table; upstream's, which do
+# not change, in UPSTREAM_CACHE, default tests/data/upstream-bounce) so an
+# interrupted run goes on where it stopped, and TOOLS=ours (or upstream)
+# runs one side only.
 #   UPSTREAM=/path/q3map2 UPSTREAM_BASE=/path scripts/bounce-table.sh [map ...]
 # UPSTREAM_BASE is a base path whose baseoa/scripts/shaderlist.txt names
 # every script (as scripts/ab-upstream.sh needs); upstream gets the .srf and
@@ -15,11 +17,12 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
 base=/usr/share/games/openarena
 cache="${CACHE:-$build/bounce-table}"
+upcache="${UPSTREAM_CACHE:-$root/tests/data/upstream-bounce}"
 tools="${TOOLS:-ours upstream}"
 threads="${THREADS:-2}"
 common="-fast -patchshadows"
 sets=("-bounce 8" "-bounce 8 -fastbounce -bouncescale 1" "-bounce 8 -bouncescale 3")
-mkdir -p "$cache"
+mkdir -p "$cache" "$upcache"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/orig" "$work/run/baseoa/maps"
@@ -62,6 +65,7 @@ compare() {
 measure() {
     local tool="$1" m="$2"
     local out="$cache/$m.$tool"
+    [[ "$tool" == upstream ]] && out="$upcache/$m.upstream"
     [[ -s "$out" ]] && return
     local d="$work/run/baseoa/maps" f="$work/orig/$m.bsp"
     cp "$f" "$d/$m.bsp"
@@ -91,9 +95,9 @@ done
 printf "| map | set | upstream median | this median | upstream Pearson | this Pearson |\n"
 printf "| --- | --- | ---: | ---: | ---: | ---: |\n"
 for m in "${maps[@]}"; do
-    [[ -s "$cache/$m.ours" || -s "$cache/$m.upstream" ]] || continue
+    [[ -s "$cache/$m.ours" || -s "$upcache/$m.upstream" ]] || continue
     for i in 0 1 2; do
-        read -r um up < <(sed -n "$((i + 1))p" "$cache/$m.upstream" 2>/dev/null || echo "- -")
+        read -r um up < <(sed -n "$((i + 1))p" "$upcache/$m.upstream" 2>/dev/null || echo "- -")
         read -r om op < <(sed -n "$((i + 1))p" "$cache/$m.ours" 2>/dev/null || echo "- -")
         printf "| %s | %s | %s | %s | %s | %s |\n" "$m" "${sets[$i]}" "${um:--}" "${om:--}" "${up:--}" "${op:--}"
     done

@@ -718,6 +718,46 @@ TEST(LightAnalytic, AdaptiveSamplesRefineOnlyShadowEdges) {
     EXPECT_GE(between, 2);
 }
 
+// -samplessearchboxsize B: a refined luxel's four sub-samples sit B quarter
+// luxels off its centre along both lightmap axes. In the sun-through-a-hole
+// room, a luxel that -samples 2 changes is then exactly the mean of its own
+// light and its four sub-samples', each lit or not as the ray to the sun
+// passes the hole (inside it at the slab's bottom and top faces): at B = 1
+// and B = 2 alike, with different luxels and values for the two.
+TEST(LightAnalytic, SamplesSearchBoxSetsTheSubSampleOffsets) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const float z0 = 400;
+    BoxMap m = sunHoleRoom(z0);
+    std::filesystem::path bsp = m.write(t.path(), "sun");
+    LitMap plain = lightMap(bsp, "");
+    const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
+    const float run = 1.0f / std::tan(glm::radians(60.0f));
+    auto litAt = [&](float x, float z) {
+        const float bottom = x + (z0 - z) * run, top = x + (z0 + 16 - z) * run;
+        return bottom > -64 && bottom < 64 && top > -64 && top < 64 ? 1.0f : 0.0f;
+    };
+    std::map<int, std::vector<float>> changed;
+    for (int box : {1, 2}) {
+        LitMap refined = lightMap(bsp, "-samples 2 -samplessearchboxsize " + std::to_string(box));
+        const float offset = 0.25f * float(box) * 16.0f;
+        std::set<size_t> seen;
+        for (float x = -400; x <= 0; x += 4) {
+            auto a = probeLuxel(plain.run, plain.run.bsp, {x, 0, 0}, {0, 0, 1});
+            auto b = probeLuxel(refined.run, refined.run.bsp, {x, 0, 0}, {0, 0, 1});
+            ASSERT_TRUE(a && b);
+            if (b->value.x == a->value.x || !seen.insert(a->index).second) continue;
+            const glm::vec3 o = a->origin;
+            const float subs = 2 * litAt(o.x - offset, o.z) + 2 * litAt(o.x + offset, o.z);
+            const float want = (litAt(o.x, o.z) + subs) / 5.0f * sunAdd;
+            EXPECT_NEAR(b->value.x, want, 0.01f * sunAdd) << "box " << box << " x=" << o.x;
+            changed[box].push_back(o.x * 1000 + b->value.x);
+        }
+        EXPECT_GE(changed[box].size(), size_t(box)) << "box " << box;  // the wider box reaches both edges
+    }
+    EXPECT_NE(changed[1], changed[2]);
+}
+
 namespace {
 
 // A one-row raw lightmap of `w` mapped luxels (for the filter's maths).
