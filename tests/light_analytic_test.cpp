@@ -17,6 +17,7 @@
 #include "support/light_probe.h"
 #include "support/test_support.h"
 #include "bsp/bsp_file.h"
+#include "image/tga_write.h"
 #include <stb/stb_image_write.h>
 #include "light_dirt.h"
 #include "light_filter.h"
@@ -992,4 +993,72 @@ TEST(LightFeatures, DirtFilterRunsInPlaceAndSkipsFullyOccludedNeighbours) {
     EXPECT_FLOAT_EQ(dirt[0], 1.0f);
     EXPECT_FLOAT_EQ(dirt[1], 0.4f);
     EXPECT_FLOAT_EQ(dirt[2], 0.3f);
+}
+
+namespace {
+
+// A room under a white-sun sky (kShaders' textures/test/sky), with a patch of
+// a second sky shader on a wall whose sun is red, from the same direction.
+BoxMap twoSkyRoom() {
+    BoxMap m;
+    m.ceilingShader = "textures/test/sky";
+    m.quads.push_back({{{-255, -32, 100}, {-255, 32, 100}, {-255, 32, 164}, {-255, -32, 164}}, "textures/test/redsky"});
+    return m;
+}
+
+const char* kRedSky = R"(
+textures/test/redsky
+{
+	surfaceparm sky
+	surfaceparm noimpact
+	surfaceparm nolightmap
+	q3map_sun 1 0 0 100 0 60
+}
+)";
+
+}  // namespace
+
+// As q3map2: a shader's sun shines only through that shader's own sky
+// surfaces. The floor under the white sky gets the white sun alone (red =
+// green = 100 sin 60); with -onesky every sky lets every sun through and red
+// doubles.
+TEST(LightAnalytic, ASunShinesThroughItsOwnSkyOnly) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kShaders) + kRedSky);
+    std::filesystem::path bsp = twoSkyRoom().write(t.path(), "skies");
+    const float sunAdd = 100.0f * std::sin(glm::radians(60.0f));
+    LitMap own = lightMap(bsp, "");
+    LitMap any = lightMap(bsp, "-onesky");
+    auto a = probeLuxel(own.run, own.run.bsp, {0, 0, 0}, {0, 0, 1});
+    auto b = probeLuxel(any.run, any.run.bsp, {0, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(a->value.x, sunAdd, 0.01f * sunAdd);
+    EXPECT_NEAR(a->value.y, sunAdd, 0.01f * sunAdd);
+    EXPECT_NEAR(b->value.x, 2 * sunAdd, 0.01f * sunAdd);
+    EXPECT_NEAR(b->value.y, sunAdd, 0.01f * sunAdd);
+}
+
+// q3map_skyLight takes each sun's colour from the sky box towards it: six
+// faces of one colour (200 100 50) give every sun that colour over its
+// largest channel, so the floor's light is 1 : 0.5 : 0.25 whatever
+// q3map_lightRGB says; sample_color 0 keeps q3map_lightRGB's white.
+TEST(LightAnalytic, SkyLightTakesTheSkyBoxColour) {
+    for (int sample : {1, 0}) {
+        TempDir t;
+        std::vector<uint8_t> rgb(8 * 8 * 3);
+        for (size_t i = 0; i < rgb.size(); i += 3) rgb[i] = 200, rgb[i + 1] = 100, rgb[i + 2] = 50;
+        for (const char* f : {"_lf", "_rt", "_ft", "_bk", "_up", "_dn"})
+            writeFile(t / (std::string("baseq3/env/box") + f + ".tga"), encodeTga24(rgb, 8, 8));
+        writeShaders(t.path(), std::string(kShaders) + "\ntextures/test/domesky\n{\n\tsurfaceparm sky\n\tsurfaceparm "
+                                                       "nolightmap\n\tq3map_lightRGB 1 1 1\n\tq3map_skyLight 100 3 0 90 " +
+                                   std::to_string(sample) + "\n\tskyParms env/box 512 -\n}\n");
+        BoxMap m;
+        m.ceilingShader = "textures/test/domesky";
+        LitMap lit = lightMap(m.write(t.path(), "dome"), "");
+        auto p = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
+        ASSERT_TRUE(p && p->value.x > 1);
+        const float g = sample ? 0.5f : 1.0f, b = sample ? 0.25f : 1.0f;
+        EXPECT_NEAR(p->value.y / p->value.x, g, 0.01f) << "sample_color " << sample;
+        EXPECT_NEAR(p->value.z / p->value.x, b, 0.01f) << "sample_color " << sample;
+    }
 }

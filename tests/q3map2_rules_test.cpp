@@ -149,10 +149,13 @@ TEST(Q3map2Rules, WhichSurfacesCastShadows) {
     }
 }
 
-// A sun's rays reach any sky surface, not only the sky shader that declares
-// the sun: in a map with two skies, each sun shines through both (oasago1's
-// nitesky and tim_dm14red).
-TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
+// A sun's rays reach only the sky surfaces of the shader that declares it
+// (upstream q3map2 since 2025; -onesky is the older rule, under which the
+// OpenArena maps were lit: every sky lets every sun through). Sky A over
+// the room with sun A (straight down), sky B on a wall with sun B (60
+// degrees up from +x): the floor gets sun A alone, 100; with -onesky sun B
+// too, 100 (1 + sin 60), as when sky A declares both suns.
+TEST(Q3map2Rules, ASunShinesThroughItsOwnSkyUnlessOneSky) {
     const std::string walls = kWallShader;
     auto sky = [](const char* name, const char* suns) {
         return std::string(name) + "\n{\n\tsurfaceparm sky\n\tsurfaceparm noimpact\n\tsurfaceparm nolightmap\n" + suns +
@@ -160,12 +163,10 @@ TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
     };
     const char* sunA = "\tq3map_sun 1 1 1 100 0 90\n";   // straight down
     const char* sunB = "\tq3map_sun 1 1 1 100 0 60\n";   // from +x, 60 degrees up
-    float floorLight[2] = {0, 0};
-    for (int twoSkies = 0; twoSkies < 2; ++twoSkies) {
+    float floorLight[3] = {0, 0, 0};
+    for (int run = 0; run < 3; ++run) {
+        const bool twoSkies = run > 0;
         TempDir t;
-        // One sky with both suns over the room and a sunless one on a wall,
-        // or a sky with sun A over the room and a second sky with sun B on
-        // the wall.
         writeShaders(t.path(), walls + sky("textures/test/skya", twoSkies ? sunA : (std::string(sunA) + sunB).c_str()) +
                                    sky("textures/test/skyb", twoSkies ? sunB : ""));
         BoxMap m;
@@ -173,15 +174,14 @@ TEST(Q3map2Rules, ASunShinesThroughEverySkyNotOnlyItsOwn) {
         m.polygons.push_back({{{-255, -32, 32}, {-255, 32, 32}, {-255, 32, 96}, {-255, -32, 96}},
                               {1, 0, 0},
                               "textures/test/skyb"});
-        LitMap lit = lightMap(m.write(t.path(), twoSkies ? "two" : "one"), "-fast");
+        LitMap lit = lightMap(m.write(t.path(), twoSkies ? "two" : "one"), run == 2 ? "-fast -onesky" : "-fast");
         auto p = probeLuxel(lit.run, lit.run.bsp, {0, 0, 0}, {0, 0, 1});
         ASSERT_TRUE(p.has_value());
-        floorLight[twoSkies] = p->value.x;
+        floorLight[run] = p->value.x;
     }
-    // Both suns reach the floor through the ceiling sky either way: 100 and
-    // 100 * sin(60 degrees).
     EXPECT_NEAR(floorLight[0], 100.0f * (1.0f + std::sin(60.0f * 3.14159265f / 180.0f)), 2.0f);
-    EXPECT_NEAR(floorLight[1], floorLight[0], 0.01f * floorLight[0]) << "sun B shines through sky A";
+    EXPECT_NEAR(floorLight[1], 100.0f, 1.0f) << "sun B only through sky B";
+    EXPECT_NEAR(floorLight[2], floorLight[0], 0.01f * floorLight[0]) << "-onesky: sun B through sky A";
 }
 
 // q3map2 turns a sun's degrees into its direction in double precision: a

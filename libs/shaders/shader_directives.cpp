@@ -33,6 +33,7 @@ void sun(ShaderInfo& si, const A& a) {
         if (a.words.size() > 6) s.devianceDegrees = a.number(6).value_or(0);
         if (a.words.size() > 7) s.samples = std::max(1, int(a.number(7).value_or(1)));
     }
+    s.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
     si.suns.push_back(s);
 }
 
@@ -55,10 +56,20 @@ std::vector<ShaderDirective> lightDirectives() {
     return {
         {{"q3map_sun", "q3map_sunExt"}, "r g b intensity degrees elevation [deviance samples]",
          "a sun; q3map_sunExt adds its jitter (degrees) and sample count", "1 1 1 100 45 60", sun},
-        {{"q3map_skyLight"}, "value iterations", "a dome of suns over the sky", "100 3",
+        {{"q3map_skyLight"}, "value iterations [horizon_min horizon_max sample_color]",
+         "a dome of suns over the sky between two elevations (0 and 90 degrees), coloured by the sky box "
+         "in each sun's direction unless sample_color is 0",
+         "100 3",
          [](ShaderInfo& si, const A& a) {
              auto v = a.number(0), it = a.number(1);
-             if (v && it) si.skyLights.push_back({*v, std::max(1, int(*it))});
+             if (!v || !it) return;
+             SkyLightParams sky;
+             sky.value = std::max(0.0f, *v);
+             sky.iterations = std::max(2, int(*it));
+             if (a.words.size() > 2) sky.horizonMin = std::clamp(int(a.number(2).value_or(0)), -90, 90);
+             if (a.words.size() > 3) sky.horizonMax = std::clamp(int(a.number(3).value_or(90)), -90, 90);
+             if (a.words.size() > 4) sky.sampleColor = int(a.number(4).value_or(1)) != 0;
+             si.skyLights.push_back(sky);
          }},
         {{"q3map_surfacelight", "light"}, "value", "the surface emits area light", "100",
          [](ShaderInfo& si, const A& a) {

@@ -59,12 +59,17 @@ struct SunParams {
     float elevationDegrees = 0;
     float devianceDegrees = 0;  // q3map_sunExt only
     int samples = 1;
+    // The shader's light filter radius (q3map_lightmapFilterRadius's second
+    // value) as it stood when the sun's line was read, as q3map2 takes it.
+    float filterRadius = 0;
     bool operator==(const SunParams&) const = default;
 };
 
 struct SkyLightParams {
     float value = 0;
-    int iterations = 1;
+    int iterations = 2;
+    int horizonMin = 0, horizonMax = 90;  // elevations the dome spans, degrees
+    bool sampleColor = true;              // suns coloured by the sky box in their direction
     bool operator==(const SkyLightParams&) const = default;
 };
 

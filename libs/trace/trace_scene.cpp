@@ -63,8 +63,15 @@ float TraceScene::walkSpecialFrom(const Ray& ray, Hit h, Transmission& out, bool
                 out.skyShader = m.skyShader;
                 return h.t;
             }
-            out.color = glm::vec3(0);  // another sky, or a point light's ray leaving the world
-            return -1;
+            if (!stopAtSky) {
+                out.color = glm::vec3(0);  // a point light's ray leaving the world
+                return -1;
+            }
+            // Another shader's sky: the ray goes on through it.
+            glm::vec3 p = r.origin + r.dir * h.t;
+            r.tmin = h.t + rayEpsilon(p);
+            if (r.tmin >= r.tmax) return -1;
+            continue;
         }
         if (m.image) {
             float w = 1 - h.u - h.v;

@@ -35,7 +35,7 @@ q3_stage_library(q3l_sampling sampling
   SOURCES directions.cpp tangent_frames.cpp form_factor.cpp rnm_basis.cpp
   LINKS q3common glm::glm)
 q3_stage_library(q3l_sources sources
-  SOURCES entity_lights.cpp surface_lights.cpp sun_lights.cpp light_falloff.cpp light_envelopes.cpp
+  SOURCES entity_lights.cpp surface_lights.cpp sun_lights.cpp sky_probes.cpp light_falloff.cpp light_envelopes.cpp
   LINKS q3l_inputs q3l_sampling q3bsp)
 q3_stage_library(q3l_model model
   SOURCES light_visibility.cpp illuminator.cpp point_contributions.cpp light_cuts.cpp light_tree.cpp light_reach_index.cpp

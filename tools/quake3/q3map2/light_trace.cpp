@@ -44,7 +44,7 @@ private:
         if (sky) {
             TraceMaterial m;
             m.kind = TraceMaterialKind::Sky;
-            m.skyShader = shaderNum;
+            m.skyShader = firstShaderIndex(in_.bsp, shaderNum);
             g_.materials.push_back(m);
             return uint32_t(g_.materials.size() - 1);
         }

@@ -105,4 +105,12 @@ void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const Vfs
         unresolved, drawn, scriptFiles, vfs.fileCount(), searched.c_str()));
 }
 
+int firstShaderIndex(const Bsp& bsp, int shaderNum) {
+    if (shaderNum < 0 || size_t(shaderNum) >= bsp.shaders.size()) return shaderNum;
+    const std::string name = toLower(bsp.shaders[size_t(shaderNum)].nameString());
+    for (int k = 0; k < shaderNum; ++k)
+        if (toLower(bsp.shaders[size_t(k)].nameString()) == name) return k;
+    return shaderNum;
+}
+
 }  // namespace q3

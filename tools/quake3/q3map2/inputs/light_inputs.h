@@ -46,6 +46,11 @@ struct ShaderUsage;
 void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,
                          bool force);
 
+// The first entry of the BSP's shader lump with the same name as entry
+// `shaderNum` (names compared in any case): one index per shader, whatever
+// flags its entries carry (a sky's suns and its surfaces meet by it).
+int firstShaderIndex(const Bsp& bsp, int shaderNum);
+
 // A warning when the BSP's format or version is not the one -game writes.
 void warnFormatMismatch(const Bsp& bsp, const GameProfile& game, const std::filesystem::path& file, Log& log);
 

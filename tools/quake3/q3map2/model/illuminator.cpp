@@ -163,7 +163,7 @@ uint64_t Illuminator::traceAndDeposit(const Light& l, SampleRun& run) const {
     if (sc.idx.empty()) return 0;
     const ShadowTest test = shadowTest(l, run.flags);
     sc.trans.resize(sc.rays.size());
-    visibility_.trace(sc.rays, test, sc.trans, sc.occ);
+    visibility_.trace(sc.rays, test, sc.trans, sc.occ, l.skyShader);
     for (size_t k = 0; k < sc.idx.size(); ++k) {
         if (sc.trans[k].blocked()) continue;
         const glm::vec3 c = sc.colors[k] * sc.trans[k].color;

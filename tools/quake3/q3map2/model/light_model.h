@@ -40,6 +40,7 @@ struct LightArrival {
     float add = 0;           // the scalar intensity
     Ray shadow;              // to the light (suns: towards the sky)
     bool sun = false;
+    int skyShader = -1;  // suns: the sky their ray must reach (Light::skyShader)
     // The receiver cosine `color` contains (n . dir for most lights, 1 for a
     // light without angle attenuation or a point in space); RNM divides it
     // out to give each basis direction its own cosine.
@@ -232,6 +233,7 @@ inline Reach LightModel::sunArrival(const Light& l, const Receiver& r, LightArri
     out.add = add;
     out.dir = l.normal;
     out.sun = true;
+    out.skyShader = l.skyShader;
     out.cosine = 1;
     if constexpr (Surface)
         if (l.attenAngle) out.cosine = std::fabs(glm::dot(r.normal, l.normal));

@@ -10,7 +10,7 @@ void LightVisibility::visibleCounts(int cluster, std::span<const int> lightClust
 }
 
 void LightVisibility::trace(std::span<const Ray> rays, ShadowTest test, std::span<Transmission> out,
-                            std::vector<uint8_t>& scratch) const {
+                            std::vector<uint8_t>& scratch, int skyShader) const {
     switch (test) {
     case ShadowTest::None:
         for (size_t i = 0; i < rays.size(); ++i) out[i] = Transmission{};
@@ -24,7 +24,7 @@ void LightVisibility::trace(std::span<const Ray> rays, ShadowTest test, std::spa
         }
         return;
     case ShadowTest::Transmission: scene_->transmissionBatch(rays, out); return;
-    case ShadowTest::Sky: scene_->toSkyBatch(rays, -1, out); return;
+    case ShadowTest::Sky: scene_->toSkyBatch(rays, skyShader, out); return;
     }
 }
 

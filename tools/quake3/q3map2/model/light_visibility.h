@@ -93,10 +93,10 @@ public:
         return scene_->hasSpecial() ? ShadowTest::Transmission : ShadowTest::Opaque;
     }
     // What each ray lets through (colour 1 when nothing is in the way, 0
-    // when something opaque is). Sky rays may reach any sky surface: a map
-    // with two skies gets both suns through each, as in q3map2.
+    // when something opaque is). Sky rays must reach a sky surface of
+    // `skyShader` (passing through other skies), or any sky when it is -1.
     void trace(std::span<const Ray> rays, ShadowTest test, std::span<Transmission> out,
-               std::vector<uint8_t>& scratch) const;
+               std::vector<uint8_t>& scratch, int skyShader = -1) const;
 
 private:
     const BspTree& tree_;

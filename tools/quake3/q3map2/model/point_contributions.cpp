@@ -15,18 +15,24 @@ namespace q3 {
 void Illuminator::tracePending(const PointPending* pending, size_t count, PointScratch& sc) const {
     sc.trans.assign(count, Transmission{});
     if (settings_.notrace) return;
-    // Two batches: the suns' rays to the sky, the other lights' to the lights.
-    for (const bool sun : {false, true}) {
+    // Batches: the other lights' rays to the lights, then the suns' rays to
+    // the sky, one batch per sky they must reach (in the order first met).
+    std::vector<int> skies;
+    for (size_t i = 0; i < count; ++i)
+        if (pending[i].arrival.sun && std::find(skies.begin(), skies.end(), pending[i].arrival.skyShader) == skies.end())
+            skies.push_back(pending[i].arrival.skyShader);
+    for (int batch = -1; batch < int(skies.size()); ++batch) {
+        const bool sun = batch >= 0;
         sc.rays.clear();
         sc.which.clear();
         for (size_t i = 0; i < count; ++i)
-            if (pending[i].arrival.sun == sun) {
+            if (pending[i].arrival.sun == sun && (!sun || pending[i].arrival.skyShader == skies[size_t(batch)])) {
                 sc.rays.push_back(pending[i].arrival.shadow);
                 sc.which.push_back(i);
             }
         if (sc.rays.empty()) continue;
         sc.traced.resize(sc.rays.size());
-        visibility_.trace(sc.rays, pointShadowTest(sun), sc.traced, sc.occluded);
+        visibility_.trace(sc.rays, pointShadowTest(sun), sc.traced, sc.occluded, sun ? skies[size_t(batch)] : -1);
         for (size_t k = 0; k < sc.which.size(); ++k) sc.trans[sc.which[k]] = sc.traced[k];
     }
     rays_.fetch_add(count, std::memory_order_relaxed);

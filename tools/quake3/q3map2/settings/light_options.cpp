@@ -140,8 +140,9 @@ void quality(std::vector<S>& t) {
     t.push_back(flag(kQuality, {"-notrace"}, &O::notrace, true, "no shadows"));
     t.push_back(withKeys(flag(kQuality, {"-patchshadows"}, &O::patchShadows, true, "patches cast shadows"),
                          {&kShaderPatchShadows}));
-    t.push_back(accepted<O>(kQuality, {"-onesky"}, Flag, "off",
-                            "every sky surface emits every sun (always so, as in q3map2)", Ignore));
+    t.push_back(flag(kQuality, {"-onesky"}, &O::oneSky, true,
+                     "every sky surface lets every shader's suns and sky light through (without it, as in q3map2, a "
+                     "shader's suns reach only through its own sky surfaces)"));
     t.push_back(accepted<O>(kQuality, {"-cheap"}, Flag, "off",
                             "q3map2's shortcut that stops adding lights to a vertex once it is white in every channel "
                             "(and -cheapgrid); here every light is added: such a vertex is white in the bytes either "

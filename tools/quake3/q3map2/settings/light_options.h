@@ -25,6 +25,7 @@ struct LightOptions {
     bool wolfLinear = false;     // -wolf: linear falloff by default
     bool fast = false, faster = false, fastGrid = false;
     bool fastBounce = false;
+    bool oneSky = false;      // -onesky: any sky surface lets any shader's suns through
     bool dumpBounceLights = false;  // -dump: each bounce's lights as maps/<map>_bounce_NNN.map  // -fastbounce (and -fast, -faster): -fast for q3map2's bounce lights
     // Many lights: the light grid takes area lights through a cut of the
     // light tree, each node's bound at most this fraction of a point's light

@@ -92,6 +92,7 @@ SourceSettings SourceSettings::from(const LightOptions& o) {
     // q3map2 moves the cut-off to what one byte step of sRGB output is.
     if (o.srgbLight) s.falloffTolerance = srgbToLinear(kFalloffTolerance / 255.0f) * 255.0f;
     s.backsplashScale = o.backsplashScale;
+    s.oneSky = o.oneSky;
     if (o.backsplashDistance) s.backsplashDistance = *o.backsplashDistance;
     return s;
 }

@@ -52,6 +52,10 @@ struct Light {
     float radius = 0;        // area lights: farthest winding point from origin
     int cluster = -1;
     int32_t emitterSurface = -1;
+    // Suns and sky domes of a shader: the (first) BSP shader index of that
+    // shader, whose sky surfaces alone let them through, as in q3map2 (-1:
+    // any sky surface, as for entity suns and with -onesky).
+    int skyShader = -1;
     glm::vec3 pvsMins{-kWorldEnvelope}, pvsMaxs{kWorldEnvelope};
 
     // Source-style falloff (light_falloff.cpp): 1 / (c + l d + q d^2), d >= 1.
@@ -95,6 +99,7 @@ struct SourceSettings {
     // A contribution at or under this is dropped (-fast); with sRGB
     // lightmaps one byte step of the encoded value, in linear light.
     float falloffTolerance = kFalloffTolerance;
+    bool oneSky = false;  // -onesky: shader suns pass any sky surface
     static SourceSettings from(const LightOptions& o);
 };
 

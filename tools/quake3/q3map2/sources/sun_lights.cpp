@@ -1,6 +1,7 @@
 #include "sun_lights.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -28,26 +29,47 @@ void appendSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::
     }
 }
 
-void appendSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale) {
-    if (sky.value <= 0 || sky.iterations < 2) return;
+void appendSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale,
+                   const SkyProbes* probes) {
+    if (sky.value <= 0 || sky.iterations < 2 || sky.horizonMin > sky.horizonMax) return;
+    const bool bottom = sky.horizonMin == -90, top = sky.horizonMax == 90;
     const int angleSteps = (sky.iterations - 1) * 4;
     const float eleStep = 90.0f / float(sky.iterations);
-    const float eleMin = eleStep * 0.5f, eleMax = 90.0f - eleStep * 1.5f;
-    const int elevationSteps = int(1 + std::max(0.0f, (eleMax - eleMin) / eleStep));
-    const int numSuns = angleSteps * elevationSteps + 1;
-    const float photons = sky.value / float(numSuns) * skyScale;
+    const float eleMin = bottom ? -90.0f + eleStep * 1.5f : float(sky.horizonMin) + eleStep * 0.5f;
+    const float eleMax = top ? 90.0f - eleStep * 1.5f : float(sky.horizonMax) - eleStep * 0.5f;
+    const int elevationSteps = int(std::lrint(1 + std::max(0.0f, (eleMax - eleMin) / eleStep)));
+    const int numSuns = angleSteps * elevationSteps + int(bottom) + int(top);
+    const float photons = sky.value / float(numSuns) *
+                          float(std::max(0.25, double(sky.horizonMax - sky.horizonMin) / 90.0)) * skyScale;
     const float angleStep = radiansOf(360.0f / float(angleSteps)), elevationStep = radiansOf(eleStep);
-    float elevation = radiansOf(eleMin), angle = 0;
-    std::mt19937 unused(0);
+    std::vector<glm::vec3> dirs;
+    float elevation = radiansOf(std::min(eleMin, float(sky.horizonMax))), angle = 0;
     for (int i = 0; i < elevationSteps; ++i) {
         for (int j = 0; j < angleSteps; ++j) {
-            appendSuns(out, sphericalDirection(angle, elevation), color, photons, 0, 1, unused);
+            dirs.push_back(sphericalDirection(angle, elevation));
             angle += angleStep;
         }
         elevation += elevationStep;
         angle += angleStep / float(elevationSteps);
     }
-    appendSuns(out, glm::vec3(0, 0, 1), color, photons, 0, 1, unused);
+    if (bottom) dirs.push_back(glm::vec3(0, 0, -1));
+    if (top) dirs.push_back(glm::vec3(0, 0, 1));
+    // With the sky box's colours, each sun takes the box's colour towards it,
+    // all of them divided by the largest channel among them.
+    std::vector<glm::vec3> colors(dirs.size(), color);
+    if (probes && !probes->empty()) {
+        const glm::vec3 limit = sky.horizonMin >= 0 ? glm::vec3(0, 0, 1)
+                                : sky.horizonMax <= 0 ? glm::vec3(0, 0, -1) : glm::vec3(0);
+        float peak = 0;
+        for (size_t k = 0; k < dirs.size(); ++k) {
+            colors[k] = probes->colorAt(dirs[k], limit);
+            peak = std::max({peak, colors[k].x, colors[k].y, colors[k].z});
+        }
+        if (peak != 0)
+            for (glm::vec3& c : colors) c /= peak;
+    }
+    std::mt19937 unused(0);
+    for (size_t k = 0; k < dirs.size(); ++k) appendSuns(out, dirs[k], colors[k], photons, 0, 1, unused);
 }
 
 void appendSkyAmbient(std::vector<Light>& out, const glm::vec3& color, float brightness, float skyScale, float scale) {

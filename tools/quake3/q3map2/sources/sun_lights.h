@@ -10,6 +10,7 @@
 
 #include "light_sources.h"
 #include "shaders/shader_info.h"
+#include "sky_probes.h"
 
 namespace q3 {
 
@@ -19,10 +20,14 @@ namespace q3 {
 void appendSuns(std::vector<Light>& out, const glm::vec3& direction, const glm::vec3& color, float photonsEach,
                 float deviance, int samples, std::mt19937& rng);
 
-// q3map2's sky dome: (iterations - 1) * 4 azimuths per elevation ring,
-// rings from half an elevation step up to the top, and one sun straight up,
-// the value shared among them.
-void appendSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale);
+// q3map2's sky dome: (iterations - 1) * 4 azimuths per elevation ring, the
+// rings half an elevation step inside the horizons (a step and a half from
+// a pole the dome reaches, where one sun stands straight up or down), the
+// value shared among the suns (times the elevations spanned over 90, at
+// least a quarter). With `probes` each sun takes the sky box's colour
+// towards it, all divided by the largest channel among them; else `color`.
+void appendSkyDome(std::vector<Light>& out, const SkyLightParams& sky, const glm::vec3& color, float skyScale,
+                   const SkyProbes* probes = nullptr);
 
 // Source's sky ambient: suns over 162 cosine-weighted directions of the
 // upper hemisphere, so an open surface facing up receives `brightness` (times

@@ -4,6 +4,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <map>
+#include <optional>
 #include <random>
 
 #include "bsp/patch_mesh.h"
@@ -144,20 +145,48 @@ glm::vec3 shaderLightColor(const ShaderInfo& si, ImageCache& images, bool srgbCo
 namespace {
 
 // A shader's suns (unless `noShaderSun`) and sky domes, once per shader.
-void shaderSkies(const ShaderInfo& si, int shaderNum, const SourceSettings& opt, bool noShaderSun, ImageCache& images,
-                 std::vector<Light>& out) {
+void shaderSkies(const ShaderInfo& si, int shaderNum, int skyIndex, const SourceSettings& opt, bool noShaderSun,
+                 ImageCache& images, std::vector<Light>& out, Log* log) {
     std::mt19937 rng(uint32_t(0x5eed0000u + uint32_t(shaderNum)));
+    // As in q3map2, a shader's suns and sky domes are filtered over its light
+    // filter radius (q3map_lightmapFilterRadius's second value): a sun by the
+    // radius read before its line, shared among its samples; a dome by the
+    // shader's final one.
+    // Unless -onesky, they reach only through the shader's own sky surfaces.
+    const int sky = opt.oneSky ? -1 : skyIndex;
+    auto filtered = [&out, sky](size_t from, float radius) {
+        for (size_t k = from; k < out.size(); ++k) {
+            out[k].filterRadius = radius;
+            out[k].skyShader = sky;
+        }
+    };
     if (!noShaderSun)
         for (const SunParams& sun : si.suns) {
             const int samples = std::max(1, sun.samples);
+            const size_t from = out.size();
             appendSuns(out, sunDirection(sun.yawDegrees, sun.elevationDegrees),
                        normalizeColor(decodedColor({sun.color[0], sun.color[1], sun.color[2]}, opt.srgbColors)),
                        sun.intensity * opt.scale / float(samples) * opt.skyScale, sun.devianceDegrees * kPi / 180.0f,
                        samples, rng);
+            filtered(from, sun.filterRadius / float(samples));
         }
     const glm::vec3 skyColor = shaderLightColor(si, images, opt.srgbColors);
-    for (const SkyLightParams& sky : si.skyLights)
-        appendSkyDome(out, SkyLightParams{sky.value * opt.scale, sky.iterations}, skyColor, opt.skyScale);
+    for (const SkyLightParams& sky : si.skyLights) {
+        const size_t from = out.size();
+        SkyLightParams scaled = sky;
+        scaled.value = sky.value * opt.scale;
+        // The sky box: skyParms' far box, unless "-" or "full".
+        std::optional<SkyProbes> probes;
+        if (sky.sampleColor && !si.skyParms.empty() && si.skyParms[0] != "-" && toLower(si.skyParms[0]) != "full") {
+            std::string missing;
+            probes.emplace(si.skyParms[0], images, &missing);
+            if (probes->empty() && log)
+                log->warning(format("shader %s: sky image %s not found; its q3map_skyLight takes the shader's colour",
+                                    si.name.c_str(), missing.c_str()));
+        }
+        appendSkyDome(out, scaled, skyColor, opt.skyScale, probes ? &*probes : nullptr);
+        filtered(from, std::max(0.0f, si.lightFilterRadius.value_or(0.0f)));
+    }
 }
 
 // Sprites (flames, coronas) light like a point light at their centre.
@@ -217,9 +246,11 @@ std::vector<Light> createSurfaceLights(const LightInputs& in, const SourceSettin
     for (size_t i = 0; i < b.surfaces.size(); ++i) {
         const BspSurface& s = b.surfaces[i];
         const ShaderInfo& si = in.surfaceShaders[size_t(s.shaderNum)];
-        if (!sunDone[size_t(s.shaderNum)] && (!si.suns.empty() || !si.skyLights.empty())) {
-            sunDone[size_t(s.shaderNum)] = true;
-            shaderSkies(si, s.shaderNum, opt, noShaderSun, *in.images, out);
+        // Once per shader (as q3map2's, by name), whatever entries it has.
+        const int first = firstShaderIndex(b, s.shaderNum);
+        if (!sunDone[size_t(first)] && (!si.suns.empty() || !si.skyLights.empty())) {
+            sunDone[size_t(first)] = true;
+            shaderSkies(si, s.shaderNum, first, opt, noShaderSun, *in.images, out, &log);
         }
         if (si.surfaceLight <= 0) continue;
         if (s.surfaceType != SurfacePlanar && s.surfaceType != SurfaceTriangles && s.surfaceType != SurfacePatch) continue;
