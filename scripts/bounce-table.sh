@@ -92,13 +92,23 @@ for m in "${maps[@]}"; do
     for t in $tools; do measure "$t" "$m"; done
 done
 
-printf "| map | set | upstream median | this median | upstream Pearson | this Pearson |\n"
-printf "| --- | --- | ---: | ---: | ---: | ---: |\n"
+# The floors: this stage's median ratio within 5% of upstream's and its
+# Pearson within 0.02, per map and set.
+printf "| map | set | upstream median | this median | upstream Pearson | this Pearson | floors |\n"
+printf "| --- | --- | ---: | ---: | ---: | ---: | --- |\n"
+met=0; rows=0
 for m in "${maps[@]}"; do
-    [[ -s "$cache/$m.ours" || -s "$upcache/$m.upstream" ]] || continue
+    [[ -s "$cache/$m.ours" && -s "$upcache/$m.upstream" ]] || continue
     for i in 0 1 2; do
-        read -r um up < <(sed -n "$((i + 1))p" "$upcache/$m.upstream" 2>/dev/null || echo "- -")
-        read -r om op < <(sed -n "$((i + 1))p" "$cache/$m.ours" 2>/dev/null || echo "- -")
-        printf "| %s | %s | %s | %s | %s | %s |\n" "$m" "${sets[$i]}" "${um:--}" "${om:--}" "${up:--}" "${op:--}"
+        read -r um up < <(sed -n "$((i + 1))p" "$upcache/$m.upstream")
+        read -r om op < <(sed -n "$((i + 1))p" "$cache/$m.ours")
+        ok=$(awk -v um="$um" -v om="$om" -v up="$up" -v op="$op" 'BEGIN {
+            if (um == "fail" || om == "fail") { print "-"; exit }
+            dm = (om - um) / um; if (dm < 0) dm = -dm; dp = op - up; if (dp < 0) dp = -dp
+            print (dm <= 0.05 && dp <= 0.02) ? "met" : "missed" }')
+        rows=$((rows + 1)); [[ "$ok" == met ]] && met=$((met + 1))
+        printf "| %s | %s | %s | %s | %s | %s | %s |\n" "$m" "${sets[$i]}" "$um" "$om" "$up" "$op" "$ok"
     done
 done
+echo
+echo "floors met in $met of $rows map and set pairs"

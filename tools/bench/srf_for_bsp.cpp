@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
     std::vector<SurfaceSettings> ss = resolveSurfaceSettings(in, opt, log);
     SurfaceExtras x;
     x.defaults.sampleSize = opt.sampleSize;
+    // q3map2's BSP stage writes worldspawn's ambient (_color x _ambient) as
+    // the default surface's; its light stage takes the ambient from there.
+    const glm::vec3 ambient = readWorldSettings(in.entities, opt.srgbColors).ambient;
+    x.defaults.ambientColor = Vec3f{ambient.x, ambient.y, ambient.z};
     for (size_t i = 0; i < ss.size(); ++i) {
         SurfaceExtra e = x.defaults;
         e.shader = in.bsp.shaders[size_t(in.bsp.surfaces[i].shaderNum)].name;
