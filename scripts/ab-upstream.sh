@@ -25,14 +25,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/orig" "$work/up/baseoa/maps" "$work/ours/baseoa/maps"
 for pk3 in "$base"/baseoa/*.pk3; do unzip -o -q -j "$pk3" "maps/*.bsp" -d "$work/orig" 2>/dev/null; done
-entities() {
-    /usr/bin/python3 - "$1" <<'EOF'
-import struct, sys
-data = open(sys.argv[1], 'rb').read()
-off, length = struct.unpack_from('<ii', data, 8)
-sys.stdout.write(data[off:off + length].split(b'\0')[0].decode('latin-1'))
-EOF
-}
+entities() { /usr/bin/python3 "$root/scripts/bsp-entities.py" "$1"; }
 printf "| map | upstream s | s | this vs upstream | upstream vs shipped | this vs shipped |\n| --- | ---: | ---: | --- | --- | --- |\n"
 for m in "$@"; do
     f="$work/orig/$m.bsp"

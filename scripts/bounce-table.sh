@@ -32,14 +32,7 @@ if [[ ${#maps[@]} -eq 0 ]]; then
     for f in "$work"/orig/*.bsp; do maps+=("$(basename "$f" .bsp)"); done
 fi
 
-entities() {
-    /usr/bin/python3 - "$1" <<'EOF'
-import struct, sys
-data = open(sys.argv[1], 'rb').read()
-off, length = struct.unpack_from('<ii', data, 8)
-sys.stdout.write(data[off:off + length].split(b'\0')[0].decode('latin-1'))
-EOF
-}
+entities() { /usr/bin/python3 "$root/scripts/bsp-entities.py" "$1"; }
 
 # light TOOL BSP OPTIONS...: relights BSP in place.
 light() {
