@@ -224,6 +224,22 @@ def main(outdir):
          [box((-112, -16, 80), (-80, 16, 112), W), box((-100, -4, 92), (-92, 4, 100), "common/origin")]),
         player((-192, -192, 32))])
 
+    # Light styles: a static light in the middle, and two spots on the floor
+    # that the engine animates: style 1 with q3map2's default flicker, style
+    # 2 switched on and off by worldspawn's _style2rgbGen (a square wave).
+    maps["style_room"] = ("A room with a static light (300) and two styled spots on the floor: style 1\n"
+                          "// flickers (q3map2's default wave), style 2 blinks (worldspawn _style2rgbGen).",
+                          [("_style2rgbGen", "wave square 0 1 0 0.5")],
+                          room((-256, -256, 0), (256, 256, 256), W, F), [
+        [("classname", "light"), ("origin", "0 0 192"), ("light", "300")],
+        [("classname", "light"), ("origin", "-160 0 192"), ("light", "600"), ("target", "flicker"),
+         ("radius", "48"), ("style", "1")],
+        [("classname", "info_null"), ("origin", "-160 0 0"), ("targetname", "flicker")],
+        [("classname", "light"), ("origin", "160 0 192"), ("light", "600"), ("target", "blink"),
+         ("radius", "48"), ("_style", "2")],
+        [("classname", "info_null"), ("origin", "160 0 0"), ("targetname", "blink")],
+        player((-192, -192, 32))])
+
     for name, (title, keys, brushes, ents) in maps.items():
         write_map(os.path.join(outdir, name + ".map"), title, keys, brushes, ents)
         print(os.path.join(outdir, name + ".map"))

@@ -26,7 +26,7 @@ function(q3_use_write_faults name)
   add_dependencies(${name} write_faults_preload)
   target_compile_definitions(${name} PRIVATE WRITE_FAULTS_PRELOAD="$<TARGET_FILE:write_faults_preload>")
 endfunction()
-add_library(q3testsupport STATIC support/box_map.cpp support/light_probe.cpp support/sample_maps.cpp support/luxel_locator.cpp)
+add_library(q3testsupport STATIC support/style_probe.cpp support/box_map.cpp support/light_probe.cpp support/sample_maps.cpp support/luxel_locator.cpp)
 target_link_libraries(q3testsupport PUBLIC q3testcore q3l_commands)
 
 # Fast tests (label "unit") and the real-corpus group (label "corpus").
@@ -129,3 +129,5 @@ q3_test(settings_test LABEL unit SOURCES settings_test.cpp)
 # No function of the stages over 80 lines (clang-tidy over the compile commands).
 add_test(NAME function_sizes COMMAND ${PROJECT_SOURCE_DIR}/scripts/function-sizes.sh ${CMAKE_BINARY_DIR} 80)
 set_tests_properties(function_sizes PROPERTIES LABELS lint TIMEOUT 900 SKIP_RETURN_CODE 77)
+q3_test(light_styles_test LABEL unit SOURCES light_styles_test.cpp)
+add_dependencies(light_styles_test q3map2)

@@ -88,9 +88,10 @@ TEST(LightOptions, AcceptsEveryOptionOfQ3map2LightHelp) {
     EXPECT_EQ(r.options.bounce, 2);
     EXPECT_TRUE(r.options.radiosity);
     EXPECT_TRUE(r.options.rnm);
-    // Unimplemented ones are named in a warning, never an error.
     EXPECT_TRUE(r.options.extLightmapHack);
-    EXPECT_TRUE(log.contains("option -style is not supported yet"));
+    // Every one of them is implemented: none is named as not supported.
+    EXPECT_FALSE(r.options.noStyles);  // -nostyle, then -style
+    EXPECT_FALSE(log.contains("not supported yet"));
 }
 
 TEST(LightOptions, UnknownOptionsWarnAndBadValuesAreErrors) {

@@ -34,6 +34,7 @@ void sun(ShaderInfo& si, const A& a) {
         if (a.words.size() > 7) s.samples = std::max(1, int(a.number(7).value_or(1)));
     }
     s.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
+    s.style = si.lightStyle;
     si.suns.push_back(s);
 }
 
@@ -120,6 +121,14 @@ std::vector<ShaderDirective> lightmapDirectives() {
              if (lm) si.lightmapFilterRadius = *lm;
              if (lt) si.lightFilterRadius = *lt;
          }},
+        {{directive::kLightStyle}, "style", "the light style of the shader's lights (0..254; animated by "
+         "_style<N>rgbGen)", "1",
+         [](ShaderInfo& si, const A& a) {
+             if (auto v = a.number(0)) si.lightStyle = std::clamp(int(*v), 0, 255);
+         }},
+        {{directive::kStyleMarker, "q3map_styleMarker2"}, "",
+         "where the stages of styled lightmaps go (q3map_styleMarker2: with depthFunc equal)", "",
+         [](ShaderInfo& si, const A& a) { si.styleMarker = iequals(a.key, "q3map_styleMarker2") ? 2 : 1; }},
         {{directive::kVertexScale}, "factor", "scales the vertex light", "2",
          [](ShaderInfo& si, const A& a) {
              if (auto v = a.number(0)) si.vertexScale = *v;

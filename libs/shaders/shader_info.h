@@ -62,6 +62,8 @@ struct SunParams {
     // The shader's light filter radius (q3map_lightmapFilterRadius's second
     // value) as it stood when the sun's line was read, as q3map2 takes it.
     float filterRadius = 0;
+    // The shader's light style (q3map_lightStyle) as it stood then, likewise.
+    int style = 0;
     bool operator==(const SunParams&) const = default;
 };
 
@@ -116,6 +118,12 @@ struct ShaderInfo {
     std::optional<float> bounceScale;
     std::optional<int> bouncePatchSize;  // q3map_bouncePatchSize: luxels per radiosity patch side
     bool noDirty = false;
+    // q3map_lightStyle: the style its surface lights, sprites, suns and sky
+    // domes light in (0 static, 1..254 animated by the engine; 255 none).
+    int lightStyle = 0;
+    // q3map_styleMarker (1) / q3map_styleMarker2 (2, the styled stages with
+    // depthFunc equal): where q3map2 puts the stages of styled lightmaps.
+    int styleMarker = 0;
     std::string normalImage;
     std::string ssbumpImage;   // q3map_ssbumpImage: a self-shadowed bump map (basis weights)
     std::optional<bool> rnm;   // q3map_rnm 0|1: bumped for -rnm or not, whatever the images say

@@ -13,10 +13,9 @@ namespace {
 
 glm::vec3 vec(const q3::Vec3f& v) { return {v.x, v.y, v.z}; }
 
-// Bilinear, clamped to the page, texel centres at half-integers.
-glm::vec3 samplePage(const q3::Bsp& bsp, int page, float s, float t) {
-    const int P = bsp.lightmapPageSize;
-    const uint8_t* px = bsp.lightmaps.data() + size_t(page) * bsp.lightmapPageBytes();
+}  // namespace
+
+glm::vec3 samplePageBytes(const uint8_t* px, int P, float s, float t) {
     const float x = s * float(P) - 0.5f, y = t * float(P) - 0.5f;
     const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
     const float fx = x - float(x0), fy = y - float(y0);
@@ -29,6 +28,12 @@ glm::vec3 samplePage(const q3::Bsp& bsp, int page, float s, float t) {
             out += w * glm::vec3(p[0], p[1], p[2]);
         }
     return out;
+}
+
+namespace {
+
+glm::vec3 samplePage(const q3::Bsp& bsp, int page, float s, float t) {
+    return samplePageBytes(bsp.lightmaps.data() + size_t(page) * bsp.lightmapPageBytes(), bsp.lightmapPageSize, s, t);
 }
 
 }  // namespace
@@ -67,6 +72,8 @@ std::optional<LuxelProbe> probeLightmap(const q3::Bsp& bsp, const glm::vec3& poi
             probe.value = (probe.rgb.x + probe.rgb.y + probe.rgb.z) / 3.0f;
             probe.surface = int(si);
             probe.distance = std::fabs(d);
+            probe.st[0] = st[0];
+            probe.st[1] = st[1];
             best = probe;
         });
     }

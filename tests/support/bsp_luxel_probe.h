@@ -18,7 +18,12 @@ struct LuxelProbe {
     glm::vec3 rgb{0};
     int surface = -1;
     float distance = 0;   // from the point to the triangle's plane
+    float st[2] = {0, 0};  // the lightmap coordinates there
 };
+
+// Bilinear sample of an RGB page of P x P texels at lightmap coordinates st
+// (texel centres at half-integers, clamped to the page), on the byte scale.
+glm::vec3 samplePageBytes(const uint8_t* page, int P, float s, float t);
 
 // Triangles within `maxDistance` of the point along the normal, whose plane
 // faces within about 25 degrees of `normal`; the nearest wins. Pages are the

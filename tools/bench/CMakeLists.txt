@@ -17,3 +17,6 @@ set_target_properties(srf_for_bsp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 add_executable(luxel_probe luxel_probe.cpp)
 target_link_libraries(luxel_probe PRIVATE q3testsupport)
 set_target_properties(luxel_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(style_probe style_probe.cpp)
+target_link_libraries(style_probe PRIVATE q3testsupport)
+set_target_properties(style_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -29,13 +29,13 @@ q3_stage_library(q3l_settings settings
   SOURCES map_keys.cpp game_profiles.cpp light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
   LINKS q3bsp q3shaders q3trace)
 q3_stage_library(q3l_inputs inputs
-  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp model_placement.cpp
+  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp model_placement.cpp custom_shader_origins.cpp
   LINKS q3l_settings q3bsp q3shaders q3image q3vfs)
 q3_stage_library(q3l_sampling sampling
   SOURCES directions.cpp tangent_frames.cpp form_factor.cpp rnm_basis.cpp
   LINKS q3common glm::glm)
 q3_stage_library(q3l_sources sources
-  SOURCES entity_lights.cpp surface_lights.cpp sun_lights.cpp sky_probes.cpp light_falloff.cpp light_envelopes.cpp
+  SOURCES entity_lights.cpp surface_lights.cpp sun_lights.cpp sky_probes.cpp light_falloff.cpp light_envelopes.cpp styled_lights.cpp
   LINKS q3l_inputs q3l_sampling q3bsp)
 q3_stage_library(q3l_model model
   SOURCES light_visibility.cpp illuminator.cpp point_contributions.cpp light_cuts.cpp light_tree.cpp light_reach_index.cpp
@@ -51,7 +51,7 @@ q3_stage_library(q3l_radiosity radiosity
   SOURCES radiosity_patches.cpp radiosity_transfers.cpp radiosity_solver.cpp radiosity_gather.cpp bounce_lights.cpp
   LINKS q3l_surfaces q3l_sampling q3threads)
 q3_stage_library(q3l_output output
-  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp raven_styles.cpp page_fill.cpp debug_colours.cpp vertex_approx.cpp custom_shaders.cpp
+  SOURCES light_finish.cpp light_dirt.cpp light_floodlight.cpp sample_cone.cpp color_convert.cpp raven_styles.cpp page_fill.cpp debug_colours.cpp vertex_approx.cpp custom_shaders.cpp light_styles.cpp
           vertex_colors.cpp grid_encode.cpp light_files.cpp
   LINKS q3l_surfaces q3l_grid q3hdr q3image)
 

@@ -13,6 +13,8 @@
 #include "light_floodlight.h"
 #include "light_grid.h"
 #include "light_phong.h"
+#include "light_styles.h"
+#include "styled_lights.h"
 #include "light_trace.h"
 #include "light_ydnar.h"
 #include "lightmaps_ydnar.h"
@@ -83,75 +85,94 @@ void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     run.summary.addCount("luxels", luxels);
 }
 
-// Light from every light source on luxels.
+// The stores one set of lights fills: static light (style 0, the run's
+// own stores) or one light style's.
+struct LightLayer {
+    std::vector<LuxelStore>& stores;
+    VertexStore& vertexes;
+    int style = 0;
+};
+
+// Light from every light source of the layer on luxels.
 void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
-                ThreadPool& pool, Log& log, LightRun& run) {
-    const LightmapLayout& layout = run.layout;
-    run.stores.resize(layout.raws.size());
+                ThreadPool& pool, Log& log, const LightmapLayout& layout, LightLayer layer) {
+    layer.stores.resize(layout.raws.size());
     size_t luxels = 0;
     for (const RawLightmap& r : layout.raws) luxels += r.luxelCount();
     if (!opt.noLightmaps) {
         LuxelLightingContext ctx{in.bsp, tree, illum, LuxelSettings::from(opt)};
-        Progress progress(log, "illuminating luxels", luxels);
+        Progress progress(log, layer.style ? format("illuminating luxels, style %d", layer.style) : "illuminating luxels",
+                          luxels);
         pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
-            lightLuxelsDirect(layout.raws[i], run.stores[i], ctx);
+            lightLuxelsDirect(layout.raws[i], layer.stores[i], ctx);
             progress.advance(layout.raws[i].luxelCount());
         }, 1);
     } else {
         for (size_t i = 0; i < layout.raws.size(); ++i)
-            run.stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
+            layer.stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
     }
 }
 
-// Light from every light source on the vertices of vertex-lit surfaces.
-void vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
-                const Illuminator* unshadowed, ThreadPool& pool, LightRun& run) {
-    run.vertexes.resize(in.bsp.drawVerts.size(), opt.rnm);
+// Light from every light source of the layer on the vertices of vertex-lit
+// surfaces. Returns the vertexes lit.
+size_t vertexPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
+                  const Illuminator* unshadowed, ThreadPool& pool, const std::vector<SurfaceSettings>& settings,
+                  LightLayer layer) {
+    layer.vertexes.resize(in.bsp.drawVerts.size(), opt.rnm);
     VertexLightStats stats;
-    lightVertexesDirect(in.bsp, run.settings, illum, tree, VertexLightSettings::from(opt), pool, run.vertexes, &stats,
+    lightVertexesDirect(in.bsp, settings, illum, tree, VertexLightSettings::from(opt), pool, layer.vertexes, &stats,
                         unshadowed);
-    run.summary.addCount("vertexes lit", stats.litVertexes);
+    return stats.litVertexes;
 }
 
 // The finishing terms on a set of stores (the run's, or a copy).
 struct FinishInputs {
     glm::vec3 minLight{0}, minVertex{0};
     bool bounceOnly = false;
+    bool styled = false;  // a light style's stores: no ambient, floodlight or minimum light, as q3map2's
 };
 void finishStores(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
                   const WorldSettings& world, const FinishInputs& fi, const std::vector<SurfaceSettings>& surfaces,
                   const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
                   ThreadPool& pool) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors, opt.floodlightLowQuality);
+    if (fi.styled) flood.reset();
     FinishSettings settings = FinishSettings::from(opt);
     settings.bounceOnly = fi.bounceOnly;
-    FinishContext ctx{scene, settings, world.ambient, fi.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
+    if (fi.styled) settings.debug = {};
+    const glm::vec3 ambient = fi.styled ? glm::vec3(0) : world.ambient;
+    FinishContext ctx{scene, settings, ambient, fi.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
     ctx.solidAt = [&](const glm::vec3& p) {
         const float q[3] = {p.x, p.y, p.z};
         const int leaf = tree.leafForPoint(q);
         return leaf < 0 || size_t(leaf) >= in.bsp.leafs.size() || in.bsp.leafs[size_t(leaf)].cluster < 0;
     };
     pool.forEach(layout.raws.size(), [&](size_t i, unsigned) { finishLuxels(layout.raws[i], i, stores[i], ctx); }, 1);
-    finishVertexes(in.bsp, surfaces, layout, stores, vertexes, world.ambient, fi.minVertex, settings);
+    finishVertexes(in.bsp, surfaces, layout, stores, vertexes, ambient, fi.minVertex, settings);
 }
 
-// Ambient, floodlight, dirt, minimum light and seams, once, after all light.
+// Ambient, floodlight, dirt, minimum light and seams, once, after all light
+// (a light style's layer: dirt and seams only).
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                const WorldSettings& world, ThreadPool& pool, LightRun& run) {
-    finishStores(in, opt, scene, tree, world, {world.minLight, world.minVertex, opt.bounceOnly}, run.settings,
-                 run.layout, run.stores, run.vertexes, pool);
-    // q3map2's colour for the smallest lightmaps (-nocollapse keeps their luxels).
-    if (!opt.noCollapse) flattenSmallLightmaps(run.layout, run.stores);
+                const WorldSettings& world, ThreadPool& pool, LightRun& run, LightLayer layer) {
+    FinishInputs fi{world.minLight, world.minVertex, opt.bounceOnly};
+    if (layer.style) fi = {glm::vec3(0), glm::vec3(0), opt.bounceOnly, true};
+    finishStores(in, opt, scene, tree, world, fi, run.settings, run.layout, layer.stores, layer.vertexes, pool);
+    // q3map2's colour for the smallest lightmaps (-nocollapse, and any
+    // styled light in the map, keep their luxels).
+    if (!opt.noCollapse && run.styles.empty() && !layer.style) flattenSmallLightmaps(run.layout, layer.stores);
 }
 
 // What q3map2's first bounce reflects: the direct light with ambient,
 // floodlight and dirt (not minimum light, which q3map2 applies as it writes
 // the lightmaps), finished on a copy of the stores.
 PassLight firstPassLight(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                         const WorldSettings& world, ThreadPool& pool, const LightRun& run) {
-    std::vector<LuxelStore> stores = run.stores;
-    VertexStore vertexes = run.vertexes;
-    finishStores(in, opt, scene, tree, world, {}, run.settings, run.layout, stores, vertexes, pool);
+                         const WorldSettings& world, ThreadPool& pool, const LightRun& run, LightLayer layer) {
+    std::vector<LuxelStore> stores = layer.stores;
+    VertexStore vertexes = layer.vertexes;
+    FinishInputs fi;
+    fi.styled = layer.style != 0;
+    finishStores(in, opt, scene, tree, world, fi, run.settings, run.layout, stores, vertexes, pool);
     PassLight p;
     p.luxels.resize(stores.size());
     for (size_t i = 0; i < stores.size(); ++i) p.luxels[i] = passLuxels(run.layout.raws[i], stores[i].light);
@@ -160,15 +181,18 @@ PassLight firstPassLight(const LightInputs& in, const LightOptions& opt, const T
 }
 
 // Bounced light: q3map2's bounce passes (-bounce N) or patch radiosity
-// (-radiosity); returns the solution the grid gathers from (radiosity only).
+// (-radiosity); returns the solution the grid gathers from (radiosity of
+// static light only). A light style's light bounces on its own, into its
+// own layer: its bounce is never static light, and the grid has none of it.
 std::unique_ptr<BouncedLight> bounceStage(const LightInputs& in, const LightOptions& opt, const TraceScene& scene,
                                           const BspTree& tree, const WorldSettings& world, ThreadPool& pool, Log& log,
-                                          std::vector<Light>& gridLights, LightRun& run) {
+                                          std::vector<Light>& gridLights, LightRun& run, LightLayer layer) {
     if (opt.sunOnly) return nullptr;
     if (std::optional<Q3map2BounceSettings> qb = Q3map2BounceSettings::from(opt)) {
-        PassLight first = firstPassLight(in, opt, scene, tree, world, pool, run);
-        Q3map2BounceStats st = q3map2Bounce(in, run.settings, run.layout, run.stores, run.vertexes, scene, tree,
-                                            std::move(first), *qb, pool, log, &gridLights);
+        PassLight first = firstPassLight(in, opt, scene, tree, world, pool, run, layer);
+        Q3map2BounceStats st = q3map2Bounce(in, run.settings, run.layout, layer.stores, layer.vertexes, scene, tree,
+                                            std::move(first), *qb, pool, log, layer.style ? nullptr : &gridLights);
+        if (layer.style) return nullptr;
         run.summary.addCount("bounces", uint64_t(st.bounces));
         run.summary.addCount("bounce lights", st.lights);
         run.summary.addCount("bounce rays", st.rays);
@@ -178,7 +202,8 @@ std::unique_ptr<BouncedLight> bounceStage(const LightInputs& in, const LightOpti
     if (!bs) return nullptr;
     BounceStats stats;
     std::unique_ptr<BouncedLight> bounced =
-        bouncePass(in, run.settings, run.layout, run.stores, run.vertexes, scene, *bs, pool, log, &stats);
+        bouncePass(in, run.settings, run.layout, layer.stores, layer.vertexes, scene, *bs, pool, log, &stats);
+    if (layer.style) return nullptr;
     run.summary.addCount("radiosity patches", stats.patches);
     run.summary.addCount("radiosity transfers", stats.transfers);
     run.summary.addCount("radiosity bounces", uint64_t(stats.log.bounces));
@@ -218,7 +243,7 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
 
 // Bytes from the float stores: lightmap pages (lump 14 or external), vertex
 // colours, the grid lump, and the entity lump when it changed.
-void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, ThreadPool& pool,
+void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, ThreadPool& pool, Log& log,
                 LightRun& run) {
     ColorConversion cc = ColorConversion::fromOptions(opt);
     Bsp& out = run.bsp;
@@ -226,16 +251,41 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     // lightmaps out of lump 14 (maps/<map>/lm_NNNN.tga instead).
     run.external_ = opt.external || opt.lightmapSize != opt.nativeLightmapSize;
     // -approx: lightmaps the vertex colours already give are dropped.
-    const std::vector<uint8_t> byVertex =
+    // Light styles: the styled lightmaps each raw lightmap keeps; a lightmap
+    // with styles is never approximated by vertex light (q3map2's rule).
+    const std::vector<std::vector<StyleSlot>> slots = assignStyleSlots(run.layout, run.styles, log);
+    std::vector<std::vector<StyledStore>> styled(run.layout.raws.size());
+    size_t styledCount = 0;
+    for (size_t r = 0; r < slots.size(); ++r)
+        for (const StyleSlot& s : slots[r]) {
+            styled[r].push_back({s.style, &run.styles[s.layer].stores[r]});
+            ++styledCount;
+        }
+    std::vector<uint8_t> byVertex =
         approximatedLightmaps(in.bsp, run.settings, run.layout, run.stores, run.vertexes, opt.approx, cc);
+    for (size_t r = 0; r < byVertex.size() && r < styled.size(); ++r)
+        if (!styled[r].empty()) byVertex[r] = 0;
     const size_t approximated = size_t(std::count(byVertex.begin(), byVertex.end(), uint8_t(1)));
     if (opt.approx > 0) run.summary.addCount("lightmaps approximated by vertex light", approximated);
-    run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool, &byVertex);
+    run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool, &byVertex, &styled);
+    CustomShaders custom(in.paths.name);
+    std::vector<uint8_t> styledSurfaces;
+    if (styledCount) {
+        const Entity none;
+        const StyleShaderSettings ss{in.paths.name, run.entities.empty() ? none : run.entities[0], run.external_,
+                                     opt.deluxe};
+        styledSurfaces = addStyleShaders(out, run.settings, run.layout, run.stored, ss, custom);
+        run.summary.addCount("styled lightmaps", styledCount);
+        log.info(format("%zu styled lightmaps on %zu pages, %zu styled surfaces", styledCount,
+                        run.stored.stylePages.size(),
+                        size_t(std::count(styledSurfaces.begin(), styledSurfaces.end(), uint8_t(1)))));
+    }
     // -extlmhacksize: unless -external or -lightmapdir ask for the native
     // external pages, as in q3map2.
     std::set<int> hackPages;
     if (opt.extLightmapHack && run.external_ && !opt.external && opt.lightmapDir.empty())
-        run.customShaderScript = referencePagesByShaders(out, run.settings, in.paths.name, hackPages);
+        referencePagesByShaders(out, run.settings, in.paths.name, custom, hackPages, styledSurfaces);
+    if (!custom.empty()) run.customShaderScript = custom.script();
     out.lightmaps.clear();
     if (!run.external())
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {
@@ -295,9 +345,25 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     layoutPass(in, opt, world, models, casting, tree, pool, log, run);
     clock.end("lightmap layout");
 
+    // Static light (style 0) in the run's stores; every other style's
+    // lights in a layer of their own, lit, bounced and finished the same way.
+    std::map<int, std::vector<Light>> styled = splitLightStyles(lights, gridLights);
+    for (const auto& [style, group] : styled) {
+        run.styles.push_back(StyleLight{style, {}, {}});
+        log.info(format("light style %d: %zu lights", style, group.size()));
+    }
+    const LightLayer staticLayer{run.stores, run.vertexes, 0};
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
     Illuminator illum(*scene, tree, lights, IlluminationSettings::from(opt));
-    directPass(in, opt, tree, illum, pool, log, run);
+    directPass(in, opt, tree, illum, pool, log, run.layout, staticLayer);
+    std::vector<std::unique_ptr<Illuminator>> styleIllum;
+    size_t layer = 0;
+    for (auto& [style, group] : styled) {
+        setupEnvelopes(group, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
+        styleIllum.push_back(std::make_unique<Illuminator>(*scene, tree, group, IlluminationSettings::from(opt)));
+        StyleLight& sl = run.styles[layer++];
+        directPass(in, opt, tree, *styleIllum.back(), pool, log, run.layout, {sl.stores, sl.vertexes, style});
+    }
     clock.end("direct light");
     std::unique_ptr<Illuminator> unshadowed;  // -cpma: lightmapped surfaces' vertexes, no shadows
     if (opt.cpma) {
@@ -305,21 +371,29 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
         flat.notrace = true;
         unshadowed = std::make_unique<Illuminator>(*scene, tree, lights, flat);
     }
-    vertexPass(in, opt, tree, illum, unshadowed.get(), pool, run);
+    run.summary.addCount("vertexes lit", vertexPass(in, opt, tree, illum, unshadowed.get(), pool, run.settings, staticLayer));
+    for (size_t k = 0; k < run.styles.size(); ++k)
+        vertexPass(in, opt, tree, *styleIllum[k], nullptr, pool, run.settings,
+                   {run.styles[k].stores, run.styles[k].vertexes, run.styles[k].style});
     clock.end("vertex light");
 
-    std::unique_ptr<BouncedLight> bounced = bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run);
+    std::unique_ptr<BouncedLight> bounced =
+        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, staticLayer);
+    for (StyleLight& sl : run.styles)
+        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, {sl.stores, sl.vertexes, sl.style});
     if (opt.radiosity || opt.bounce > 0) clock.end("bounced light");
 
-    finishPass(in, opt, *scene, tree, world, pool, run);
+    finishPass(in, opt, *scene, tree, world, pool, run, staticLayer);
+    for (StyleLight& sl : run.styles) finishPass(in, opt, *scene, tree, world, pool, run, {sl.stores, sl.vertexes, sl.style});
     clock.end("finishing");
 
     uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run);
     clock.end("light grid");
 
-    encodePass(in, opt, world, pool, run);
+    encodePass(in, opt, world, pool, log, run);
     clock.end("encode");
     rays += illum.raysTraced();
+    for (const auto& si : styleIllum) rays += si->raysTraced();
     run.summary.addCount("lights", lights.size());
     run.summary.addCount("lights culled", counts.culled);
     run.summary.addCount("rays traced", rays);

@@ -342,35 +342,45 @@ struct Page {
     int nextY = 0;
 };
 
-// First fit over pages, tightest shelf within a page; new shelves open below.
-bool placeRect(std::vector<Page>& pages, int size, int w, int h, int& page, int& px, int& py) {
+// The tightest shelf of one page that takes w x h, else a new shelf below.
+bool placeOnPage(Page& pg, int size, int w, int h, int& px, int& py) {
+    int bestShelf = -1;
+    for (size_t s = 0; s < pg.shelves.size(); ++s) {
+        const Shelf& sh = pg.shelves[s];
+        if (sh.height >= h && sh.x + w <= size && (bestShelf < 0 || sh.height < pg.shelves[size_t(bestShelf)].height))
+            bestShelf = int(s);
+    }
+    if (bestShelf >= 0) {
+        Shelf& sh = pg.shelves[size_t(bestShelf)];
+        px = sh.x;
+        py = sh.y;
+        sh.x += w;
+        return true;
+    }
+    if (pg.nextY + h <= size && w <= size) {
+        pg.shelves.push_back({pg.nextY, h, w});
+        px = 0;
+        py = pg.nextY;
+        pg.nextY += h;
+        return true;
+    }
+    return false;
+}
+
+// First fit over pages (`preferred` tried first when given); new pages open
+// as needed.
+bool placeRect(std::vector<Page>& pages, int size, int w, int h, int& page, int& px, int& py, int preferred = -1) {
+    if (preferred >= 0 && size_t(preferred) < pages.size() && placeOnPage(pages[size_t(preferred)], size, w, h, px, py)) {
+        page = preferred;
+        return true;
+    }
     for (size_t p = 0;; ++p) {
         if (p == pages.size()) pages.emplace_back();
-        Page& pg = pages[p];
-        int bestShelf = -1;
-        for (size_t s = 0; s < pg.shelves.size(); ++s) {
-            const Shelf& sh = pg.shelves[s];
-            if (sh.height >= h && sh.x + w <= size &&
-                (bestShelf < 0 || sh.height < pg.shelves[size_t(bestShelf)].height))
-                bestShelf = int(s);
-        }
-        if (bestShelf >= 0) {
-            Shelf& sh = pg.shelves[size_t(bestShelf)];
+        if (placeOnPage(pages[p], size, w, h, px, py)) {
             page = int(p);
-            px = sh.x;
-            py = sh.y;
-            sh.x += w;
             return true;
         }
-        if (pg.nextY + h <= size && w <= size) {
-            pg.shelves.push_back({pg.nextY, h, w});
-            page = int(p);
-            px = 0;
-            py = pg.nextY;
-            pg.nextY += h;
-            return true;
-        }
-        if (pg.shelves.empty()) return false;  // does not fit an empty page
+        if (pages[p].shelves.empty()) return false;  // does not fit an empty page
     }
 }
 
@@ -378,8 +388,11 @@ bool placeRect(std::vector<Page>& pages, int size, int w, int h, int& page, int&
 
 namespace {
 
-// One raw lightmap as bytes, and where it went.
+// One raw lightmap (or one of its styled lightmaps) as bytes, and where it went.
 struct Encoded {
+    size_t raw = 0;       // its raw lightmap
+    const LuxelStore* store = nullptr;
+    int slot = 0, style = 0;  // 0: static light
     int w = 0, h = 0;
     std::vector<uint8_t> rgb, dir;
     std::vector<float> hdrDir;  // with -deluxe and -hdr: unit directions
@@ -394,26 +407,26 @@ struct Encoded {
 // collapsed lightmap's one texel is luxel 0).
 struct StoreContext {
     const LightmapLayout& layout;
-    const std::vector<LuxelStore>& stores;
+    const std::vector<Encoded>& enc;
     const StoreSettings& opt;
     const ColorConversion& cc;
     bool collapse;
-    float scale(size_t r) const { return layout.raws[r].brightness * opt.brightness; }
-    float linear(size_t r, size_t i, int c) const { return stores[r].light[i][c] * scale(r) / 255.0f; }
+    float scale(size_t e) const { return layout.raws[enc[e].raw].brightness * opt.brightness; }
+    float linear(size_t e, size_t i, int c) const { return enc[e].store->light[i][c] * scale(e) / 255.0f; }
     // Basis direction b's value, the flat one where the surface is not bumped.
-    float linearBasis(size_t r, size_t b, size_t i, int c) const {
-        const LuxelStore& st = stores[r];
-        return (st.bumped() ? st.basis[b][i][c] : st.light[i][c]) * scale(r) / 255.0f;
+    float linearBasis(size_t e, size_t b, size_t i, int c) const {
+        const LuxelStore& st = *enc[e].store;
+        return (st.bumped() ? st.basis[b][i][c] : st.light[i][c]) * scale(e) / 255.0f;
     }
 };
 
-// Bytes (and deluxe directions) of raw lightmap r; a uniform lightmap,
+// Bytes (and deluxe directions) of encoded lightmap r; a uniform lightmap,
 // equal in bytes and within one byte step in floats (so a saturated one
 // keeps its HDR detail; the decision does not depend on -hdr), becomes one
 // texel.
 void encodeRaw(const StoreContext& ctx, size_t r, Encoded& e) {
-    const RawLightmap& raw = ctx.layout.raws[r];
-    const LuxelStore& st = ctx.stores[r];
+    const RawLightmap& raw = ctx.layout.raws[e.raw];
+    const LuxelStore& st = *e.store;
     e.w = raw.width;
     e.h = raw.height;
     e.rgb.resize(raw.luxelCount() * 3);
@@ -459,7 +472,7 @@ size_t shareIdentical(const StoreContext& ctx, std::vector<Encoded>& enc) {
     size_t shared = 0;
     std::unordered_map<std::string, int> seen;
     for (size_t r = 0; r < enc.size(); ++r) {
-        if (ctx.stores[r].bumped() || enc[r].byVertex) continue;  // its basis light is its own; no page
+        if (enc[r].store->bumped() || enc[r].byVertex || enc[r].slot) continue;  // its basis light is its own; no page
         std::string key = format("%dx%d:", enc[r].w, enc[r].h) + std::string(enc[r].rgb.begin(), enc[r].rgb.end());
         auto [it, fresh] = seen.emplace(std::move(key), int(r));
         if (fresh) continue;
@@ -475,19 +488,23 @@ size_t shareIdentical(const StoreContext& ctx, std::vector<Encoded>& enc) {
     return shared;
 }
 
-// Places every unshared lightmap on a page, tall ones first; returns the
-// order they were placed in and fills the page count and used texels.
+// Places every unshared lightmap on a page, tall ones first, then the
+// styled lightmaps, each on its static lightmap's page where it fits;
+// returns the order they were placed in and fills the page count and used
+// texels.
 std::vector<size_t> packPages(std::vector<Encoded>& enc, int pageSize, size_t& pageCount, size_t& usedTexels) {
     std::vector<size_t> order;
     for (size_t r = 0; r < enc.size(); ++r)
         if (enc[r].sameAs < 0 && !enc[r].byVertex) order.push_back(r);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        if ((enc[a].slot != 0) != (enc[b].slot != 0)) return enc[a].slot == 0;
         return enc[a].h != enc[b].h ? enc[a].h > enc[b].h : enc[a].w > enc[b].w;
     });
     std::vector<Page> pages;
     for (size_t r : order) {
         Encoded& e = enc[r];
-        if (!placeRect(pages, pageSize, e.w, e.h, e.page, e.x, e.y))
+        const int preferred = e.slot ? enc[e.raw].page : -1;
+        if (!placeRect(pages, pageSize, e.w, e.h, e.page, e.x, e.y, preferred))
             throw std::runtime_error(format("lightmap of %dx%d does not fit a %d page", e.w, e.h, pageSize));
         usedTexels += size_t(e.w) * size_t(e.h);
     }
@@ -551,7 +568,7 @@ void fillUnused(const std::vector<Encoded>& enc, const std::vector<size_t>& orde
 // without a lightmap is marked vertex lit, as q3map2 marks it.
 void writeSurfaceLightmaps(Bsp& bsp, const StoreContext& ctx, const std::vector<Encoded>& enc, int pageSize) {
     for (BspSurface& s : bsp.surfaces) s.lightmapNum = kLightmapByVertex;
-    for (size_t r = 0; r < ctx.layout.raws.size(); ++r) {
+    for (size_t r = 0; r < ctx.layout.raws.size(); ++r) {  // the first encoded lightmaps are the raws' static ones
         const RawLightmap& raw = ctx.layout.raws[r];
         if (enc[r].byVertex) continue;  // its surfaces stay vertex lit
         const Encoded& e = enc[enc[r].sameAs >= 0 ? size_t(enc[r].sameAs) : r];
@@ -638,12 +655,70 @@ std::string addNomipmapSurfaces(Bsp& bsp, const std::string& mapName, const std:
     return out;
 }
 
-std::string referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
-                                    const std::string& mapName, std::set<int>& pages) {
-    CustomShaders custom(mapName);
+namespace {
+
+// The custom shader `name` for surface s, emitted with its shader's flags;
+// refuses a name longer than the BSP holds.
+void useCustomShader(Bsp& bsp, BspSurface& s, const std::string& name) {
+    if (name.size() >= sizeof(BspShader::name))
+        throw std::runtime_error(format("custom shader name %s is longer than the %zu characters a BSP holds: "
+                                        "shorten the map's name", name.c_str(), sizeof(BspShader::name) - 1));
+    const BspShader& own = bsp.shaders[size_t(s.shaderNum)];
+    s.shaderNum = emitShader(bsp, name, own.contentFlags, own.surfaceFlags);
+}
+
+}  // namespace
+
+int externalPageNumber(const StoredLightmaps& stored, int page, bool allExternal, bool deluxe) {
+    int n = page;
+    if (!allExternal) n = int(std::distance(stored.stylePages.begin(), stored.stylePages.lower_bound(page)));
+    return deluxe ? 2 * n : n;
+}
+
+std::vector<uint8_t> addStyleShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
+                                     const LightmapLayout& layout, const StoredLightmaps& stored,
+                                     const StyleShaderSettings& opt, CustomShaders& custom) {
+    std::vector<uint8_t> styledSurface(bsp.surfaces.size(), 0);
+    std::vector<std::vector<const StyledPlacement*>> byRaw(layout.raws.size());
+    for (const StyledPlacement& p : stored.styled) byRaw[p.raw].push_back(&p);
+    for (size_t r = 0; r < layout.raws.size(); ++r) {
+        if (byRaw[r].empty()) continue;
+        const float P = float(stored.pageSize);
+        for (uint32_t si : layout.raws[r].surfaces) {
+            BspSurface& s = bsp.surfaces[si];
+            if (s.lightmapNum < 0 || si >= settings.size() || !settings[si].shader || s.shaderNum < 0 ||
+                size_t(s.shaderNum) >= bsp.shaders.size())
+                continue;
+            styledSurface[si] = 1;
+            const ShaderInfo& shader = *settings[si].shader;
+            std::vector<StyleStage> stages;
+            for (const StyledPlacement* p : byRaw[r]) {
+                StyleStage st;
+                st.map = p->page == p->basePage
+                             ? std::string("$lightmap")
+                             : format("maps/%s/lm_%04d.tga", opt.mapName.c_str(),
+                                      externalPageNumber(stored, p->page, opt.allExternal, opt.deluxe));
+                st.style = p->style;
+                st.rgbGen = styleRgbGen(opt.world, p->style);
+                st.alphaGen = styleAlphaGen(opt.world, p->style);
+                st.depthEqual = shader.styleMarker == 2;
+                st.ds = float(p->x - p->baseX) / P;
+                st.dt = float(p->y - p->baseY) / P;
+                stages.push_back(st);
+            }
+            const std::string name = custom.make(shader, shader.styleMarker == 2 ? "q3map_styleMarker2" : "q3map_styleMarker",
+                                                 styleStagesText(stages));
+            if (!name.empty()) useCustomShader(bsp, s, name);
+        }
+    }
+    return styledSurface;
+}
+
+void referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings, const std::string& mapName,
+                             CustomShaders& custom, std::set<int>& pages, const std::vector<uint8_t>& skip) {
     for (size_t i = 0; i < bsp.surfaces.size(); ++i) {
         BspSurface& s = bsp.surfaces[i];
-        if (s.lightmapNum < 0) continue;
+        if (s.lightmapNum < 0 || (i < skip.size() && skip[i])) continue;
         const int page = s.lightmapNum;
         s.lightmapNum = kLightmapByVertex;
         if (i >= settings.size() || !settings[i].shader || s.shaderNum < 0 || size_t(s.shaderNum) >= bsp.shaders.size())
@@ -651,30 +726,43 @@ std::string referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>
         const std::string name = custom.make(*settings[i].shader, "$lightmap",
                                              format("maps/%s/lm_%04d.tga\n\t\ttcgen lightmap", mapName.c_str(), page));
         if (name.empty()) continue;
-        if (name.size() >= sizeof(BspShader::name))
-            throw std::runtime_error(format("custom shader name %s is longer than the %zu characters a BSP holds: "
-                                            "shorten the map's name", name.c_str(), sizeof(BspShader::name) - 1));
-        const BspShader& own = bsp.shaders[size_t(s.shaderNum)];
-        s.shaderNum = emitShader(bsp, name, own.contentFlags, own.surfaceFlags);
+        useCustomShader(bsp, s, name);
         pages.insert(page);
     }
-    return custom.empty() ? std::string() : custom.script();
 }
 
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
                                const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool,
-                               const std::vector<uint8_t>* byVertex) {
+                               const std::vector<uint8_t>* byVertex, const std::vector<std::vector<StyledStore>>* styled) {
     StoredLightmaps out;
     out.pageSize = opt.lightmapSize;
     const int P = out.pageSize;
-    const StoreContext ctx{layout, stores, opt, cc, !opt.noCollapse && !opt.deluxe};
+    // The raws' static lightmaps first, then their styled ones.
     std::vector<Encoded> enc(layout.raws.size());
+    for (size_t r = 0; r < enc.size(); ++r) {
+        enc[r].raw = r;
+        enc[r].store = &stores[r];
+    }
+    bool anyStyled = false;
+    if (styled)
+        for (size_t r = 0; r < styled->size() && r < layout.raws.size(); ++r)
+            for (size_t k = 0; k < (*styled)[r].size(); ++k) {
+                Encoded e;
+                e.raw = r;
+                e.store = (*styled)[r][k].store;
+                e.slot = int(k) + 1;
+                e.style = (*styled)[r][k].style;
+                enc.push_back(e);
+                anyStyled = true;
+            }
+    // As q3map2: a map with styled light collapses no lightmap.
+    const StoreContext ctx{layout, enc, opt, cc, !opt.noCollapse && !opt.deluxe && !anyStyled};
     auto encode = [&](size_t r, unsigned) { encodeRaw(ctx, r, enc[r]); };
     if (pool) pool->forEach(enc.size(), encode, 8);
     else
         for (size_t r = 0; r < enc.size(); ++r) encode(r, 0);
     if (byVertex)
-        for (size_t r = 0; r < enc.size() && r < byVertex->size(); ++r) enc[r].byVertex = (*byVertex)[r] != 0;
+        for (size_t r = 0; r < layout.raws.size() && r < byVertex->size(); ++r) enc[r].byVertex = (*byVertex)[r] != 0;
     for (const Encoded& e : enc) out.collapsedUniform += e.uniform;
     if (ctx.collapse) out.shared = shareIdentical(ctx, enc);
     size_t pageCount = 0;
@@ -691,6 +779,12 @@ StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std
     fillPages(ctx, enc, order, out);
     if (opt.fill || opt.fillPink) fillUnused(enc, order, out, opt.fill);
     writeSurfaceLightmaps(bsp, ctx, enc, P);
+    for (size_t k = layout.raws.size(); k < enc.size(); ++k) {
+        const Encoded& e = enc[k];
+        const Encoded& base = enc[e.raw];
+        out.styled.push_back({e.raw, e.slot, e.style, e.page, e.x, e.y, base.page, base.x, base.y});
+        out.stylePages.insert(e.page);
+    }
     return out;
 }
 

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "color_convert.h"
+#include "custom_shaders.h"
+#include "light_styles.h"
 #include "common/log.h"
 #include "light_options.h"
 #include "raw_lightmap.h"
@@ -69,8 +71,30 @@ LightmapLayout layoutLightmaps(const Bsp& bsp, const std::vector<SurfaceSettings
 // writes it. A surface whose shader has no lightmap stage keeps its shader.
 // Returns the script text of the shaders made (empty when none were) and
 // adds the pages they draw to `pages`.
-std::string referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
-                                    const std::string& mapName, std::set<int>& pages);
+// Surfaces flagged in `skip` (styled ones) keep their shaders, as in q3map2.
+void referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings, const std::string& mapName,
+                             CustomShaders& custom, std::set<int>& pages, const std::vector<uint8_t>& skip);
+
+// What the styled surfaces' shaders read.
+struct StyleShaderSettings {
+    std::string mapName;
+    const Entity& world;       // _style<N>rgbGen, _style<N>alphaGen
+    bool allExternal = false;  // every page is an external image (-external, a page size but 128)
+    bool deluxe = false;       // each page's deluxe page takes the next image number
+};
+
+// The image number of `page` among the external lightmap images
+// (maps/<map>/lm_NNNN.tga): every page's when all are external, else only
+// the pages holding styled lightmaps are, numbered in page order.
+int externalPageNumber(const StoredLightmaps& stored, int page, bool allExternal, bool deluxe);
+
+// q3map2's styled surfaces (light_styles.h): every lightmapped surface whose
+// raw lightmap has styled lightmaps gets the custom shader with one stage
+// per style (a shader without the style marker keeps its own, as in
+// q3map2). Returns, per surface, whether it is styled.
+std::vector<uint8_t> addStyleShaders(Bsp& bsp, const std::vector<SurfaceSettings>& settings,
+                                     const LightmapLayout& layout, const StoredLightmaps& stored,
+                                     const StyleShaderSettings& opt, CustomShaders& custom);
 // q3map2's companions of those pages: shaders maps/<map>/nomipmapsN that load
 // them without mipmaps (8 stages of animMap over 8 pages each), drawn by flare
 // surfaces put first in the surface list (every surface index moves up) so
@@ -78,8 +102,18 @@ std::string referencePagesByShaders(Bsp& bsp, const std::vector<SurfaceSettings>
 // text. Last of all the BSP edits: the surfaces' indices change.
 std::string addNomipmapSurfaces(Bsp& bsp, const std::string& mapName, const std::set<int>& pages);
 
+// One styled lightmap of a raw lightmap: its style and finished light.
+struct StyledStore {
+    int style = 0;
+    const LuxelStore* store = nullptr;
+};
+
+// `styled`: per raw lightmap its styled lightmaps (at most three, in slot
+// order), placed after every static one, each on its static lightmap's page
+// when it fits (StoredLightmaps::styled says where).
 StoredLightmaps storeLightmaps(Bsp& bsp, const LightmapLayout& layout, const std::vector<LuxelStore>& stores,
                                const StoreSettings& opt, const ColorConversion& cc, ThreadPool* pool = nullptr,
-                               const std::vector<uint8_t>* byVertex = nullptr);
+                               const std::vector<uint8_t>* byVertex = nullptr,
+                               const std::vector<std::vector<StyledStore>>* styled = nullptr);
 
 }  // namespace q3

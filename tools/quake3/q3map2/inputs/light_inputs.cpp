@@ -1,5 +1,6 @@
 #include "light_inputs.h"
 
+#include "custom_shader_origins.h"
 #include "world_settings.h"
 
 #include "bsp/bsp_file.h"
@@ -22,6 +23,10 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
                                             : ""));
     in.bsp = readBspFile(in.paths.bsp);
     in.bsp.lightmapPageSize = common.profile->lightmapSize;
+    restoreCustomShaders(in.bsp,
+                         in.paths.bsp.parent_path().parent_path() / common.profile->shaderDir /
+                             ("q3map2_" + in.paths.name + ".shader"),
+                         in.paths.name, log);
     warnFormatMismatch(in.bsp, *common.profile, in.paths.bsp, log);
     in.entities = parseEntities(in.bsp.entityText(), in.paths.bsp.string() + " (entities)", log);
     in.placement = placeModelsAtOrigins(in.bsp, in.entities);

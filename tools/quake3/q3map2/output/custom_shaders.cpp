@@ -33,14 +33,17 @@ std::string CustomShaders::make(const ShaderInfo& si, const std::string& find, c
     const auto digest = md4(reinterpret_cast<const uint8_t*>(text.data()), text.size());
     std::string name = mapName_ + "/";
     for (uint8_t b : digest) name += format("%02X", unsigned(b));
-    if (text_.emplace(name, text).second) order_.push_back(name);
+    if (text_.emplace(name, text).second) {
+        order_.push_back(name);
+        origin_[name] = si.name;
+    }
     return name;
 }
 
 std::string CustomShaders::script() const {
     std::string out = "// Shaders the light stage made for maps/" + mapName_ +
                       ".bsp; every relight writes this file again.\n\n";
-    for (const std::string& name : order_) out += name + text_.at(name) + "\n";
+    for (const std::string& name : order_) out += "// from " + origin_.at(name) + "\n" + name + text_.at(name) + "\n";
     return out;
 }
 

@@ -29,13 +29,16 @@ public:
 
     bool empty() const { return order_.empty(); }
     // The script file: a comment naming the map, then every custom shader in
-    // the order they were made (q3map2's order).
+    // the order they were made (q3map2's order), each after a comment line
+    // "// from <shader>" naming the shader it was made from, which a later
+    // relight of the same BSP reads back (custom_shader_origins.h).
     std::string script() const;
 
 private:
     std::string mapName_;
     std::vector<std::string> order_;
     std::map<std::string, std::string> text_;
+    std::map<std::string, std::string> origin_;
 };
 
 }  // namespace q3

@@ -18,9 +18,21 @@ std::filesystem::path customShaderFile(const std::filesystem::path& bsp, const s
 
 void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt) {
     AtomicFileSet files(WriteFaults{});
+    const std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
+                                                              : std::filesystem::path(opt.lightmapDir);
+    if (!run.external()) {
+        // Pages with styled lightmaps are images too: the styled stages draw
+        // them (numbered among themselves, as q3map2 numbers them).
+        int index = 0;
+        for (int p : run.stored.stylePages) {
+            files.add(dir / format("lm_%04d.tga", index++),
+                      encodeTga24(run.stored.pages[size_t(p)], run.stored.pageSize, run.stored.pageSize));
+            if (opt.deluxe)
+                files.add(dir / format("lm_%04d.tga", index++),
+                          encodeTga24(run.stored.deluxePages[size_t(p)], run.stored.pageSize, run.stored.pageSize));
+        }
+    }
     if (run.external()) {
-        std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
-                                                            : std::filesystem::path(opt.lightmapDir);
         int index = 0;
         for (size_t p = 0; p < run.stored.pages.size(); ++p) {
             files.add(dir / format("lm_%04d.tga", index++),

@@ -23,6 +23,9 @@ struct LightRun {
     StoredLightmaps stored;
     std::vector<GridSample> grid;
     VertexStore vertexes;
+    // Every other light style's light, by ascending style (light_styles.h
+    // decides which of them each lightmap keeps).
+    std::vector<StyleLight> styles;
     RunSummary summary;
     bool external_ = false;
     bool external() const { return external_; }

@@ -5,9 +5,18 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <set>
 #include <vector>
 
 namespace q3 {
+
+// Where a styled lightmap went, beside its raw lightmap's static one.
+struct StyledPlacement {
+    size_t raw = 0;
+    int slot = 1, style = 0;       // slot 1..3 of the raw lightmap, its light style
+    int page = 0, x = 0, y = 0;    // the styled lightmap's page and texel origin
+    int basePage = 0, baseX = 0, baseY = 0;  // the static lightmap's
+};
 
 // Result of storage: what ends up in lump 14 (or external files).
 struct StoredLightmaps {
@@ -20,6 +29,11 @@ struct StoredLightmaps {
     // With -rnm: per basis direction the same pages' basis light (texels of
     // surfaces that are not bumped hold the flat value).
     std::array<std::vector<std::vector<float>>, 3> hdrBasisPages;
+    // The styled lightmaps (light styles), and the pages they are on: those
+    // pages are also written as external images, which the styled stages of
+    // the surfaces' shaders draw (maps/<map>/lm_NNNN.tga), as in q3map2.
+    std::vector<StyledPlacement> styled;
+    std::set<int> stylePages;
     size_t usedTexels = 0;
     size_t collapsedUniform = 0, shared = 0;
     double packingRatio() const {

@@ -331,8 +331,11 @@ void files(std::vector<S>& t) {
     t.push_back(mode);
     t.push_back(flag(kFiles, {"-nocollapse"}, &O::noCollapse, true,
                      "do not share identical lightmaps or give those of at most 2 x 2 luxels one colour"));
-    t.push_back(accepted<O>(kFiles, {"-style", "-styles"}, Flag, "on", "light styles", NotYet));
-    t.push_back(accepted<O>(kFiles, {"-nostyle", "-nostyles"}, Flag, "off", "no light styles", NotYet));
+    t.push_back(flag(kFiles, {"-style", "-styles"}, &O::noStyles, false,
+                     "light styles of suns, skies and surface lights (the default, but for games without styles)"));
+    t.push_back(flag(kFiles, {"-nostyle", "-nostyles"}, &O::noStyles, true,
+                     "suns, skies and surface lights static whatever their shader's q3map_lightStyle (light "
+                     "entities keep their styles, as in q3map2)"));
     S hack;
     hack.group = kFiles;
     hack.options = {"-extlmhacksize"};

@@ -94,7 +94,7 @@ struct LightOptions {
     bool noCollapse = false;
     bool deluxe = false;
     int deluxeMode = 0;  // the game's: 1 tangent space
-    bool noStyles = false;  // the game's (light styles: not yet)
+    bool noStyles = false;  // -nostyle, or the game's: suns, skies and surface lights static
     bool noGrid = false, noLightmaps = false, noVertex = false;
     std::optional<float> constantVertexLight;
     // Bounced light (light_bounce.h).

@@ -70,6 +70,10 @@ const MapKey kLightDeviance =
 const MapKey kLightSamples =
     key(L, {"_samples"}, "N", "1", "jittered copies of the light, each with 1/N of its intensity", "4");
 const MapKey kLightScale = key(L, {"scale"}, "N", "1", "multiplies the intensity", "2");
+const MapKey kLightStyle = key(L, {"_style", "style"}, "0..254", "0",
+                               "light style: the light gets lightmaps of its own that the engine animates with "
+                               "worldspawn's _style<N>rgbGen (default a flicker)",
+                               "1");
 const MapKey kLightTarget =
     key(L, {"target"}, "name", "-", "makes a spot aimed at the entity with that targetname", "t");
 const MapKey kSpotRadius = key(L, {"radius"}, "N", "64", "spot: cone radius at the target, plus 16 units", "128");
@@ -123,6 +127,8 @@ const MapKey kShaderVertexScale = shaderKey(directive::kVertexScale, "1");
 const MapKey kShaderNoVertexLight = shaderKey(directive::kNoVertexLight, "-");
 const MapKey kShaderBounceScale = shaderKey(directive::kBounceScale, "1");
 const MapKey kShaderBouncePatchSize = shaderKey(directive::kBouncePatchSize, "-bouncepatchsize");
+const MapKey kShaderLightStyle = shaderKey(directive::kLightStyle, "0");
+const MapKey kShaderStyleMarker = shaderKey(directive::kStyleMarker, "-");
 
 const std::vector<const MapKey*>& mapKeys() {
     static const std::vector<const MapKey*> all = {
@@ -130,13 +136,13 @@ const std::vector<const MapKey*>& mapKeys() {
         &kWorldFloodlight, &kNoShaderSun, &kKeepLights,
         &kSampleSize, &kLightmapScale, &kCastShadows, &kReceiveShadows,
         &kLightIntensity, &kLightColor, &kSpawnflags, &kLightFade, &kLightAngleScale, &kLightExtraDist,
-        &kLightFilterRadius, &kLightDeviance, &kLightSamples, &kLightScale, &kLightTarget, &kSpotRadius, &kSpotSun,
+        &kLightFilterRadius, &kLightDeviance, &kLightSamples, &kLightScale, &kLightStyle, &kLightTarget, &kSpotRadius, &kSpotSun,
         &kSourceLight, &kSourceAmbient, &kConstantAttn, &kLinearAttn, &kQuadraticAttn, &kFiftyPercentDistance,
         &kZeroPercentDistance, &kHardFalloff, &kFalloffStart, &kFalloffEnd, &kCone, &kInnerCone, &kConeExponent,
         &kPitch, &kAngles, &kAngle, &kSunSpreadAngle,
         &kShaderSampleSize, &kShaderBacksplash, &kShaderPatchShadows, &kShaderFilterRadius, &kShaderShadeAngle,
         &kShaderNoDirty, &kShaderBrightness, &kShaderVertexScale, &kShaderNoVertexLight, &kShaderBounceScale,
-        &kShaderBouncePatchSize};
+        &kShaderBouncePatchSize, &kShaderLightStyle, &kShaderStyleMarker};
     return all;
 }
 

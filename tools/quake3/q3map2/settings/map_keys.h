@@ -79,14 +79,14 @@ extern const MapKey kSampleSize, kLightmapScale;
 extern const MapKey kCastShadows, kReceiveShadows;
 // Light entities (light, lightJunior, light_spot, light_environment).
 extern const MapKey kLightIntensity, kLightColor, kSpawnflags, kLightFade, kLightAngleScale, kLightExtraDist,
-    kLightFilterRadius, kLightDeviance, kLightSamples, kLightScale, kLightTarget, kSpotRadius, kSpotSun, kSourceLight,
+    kLightFilterRadius, kLightDeviance, kLightSamples, kLightScale, kLightStyle, kLightTarget, kSpotRadius, kSpotSun, kSourceLight,
     kSourceAmbient, kConstantAttn, kLinearAttn, kQuadraticAttn, kFiftyPercentDistance, kZeroPercentDistance,
     kHardFalloff, kFalloffStart, kFalloffEnd, kCone, kInnerCone, kConeExponent, kPitch, kAngles, kAngle,
     kSunSpreadAngle;
 // Shader directives the light stage reads (libs/shaders parses them).
 extern const MapKey kShaderSampleSize, kShaderBacksplash, kShaderPatchShadows, kShaderFilterRadius, kShaderShadeAngle,
     kShaderNoDirty, kShaderBrightness, kShaderVertexScale, kShaderNoVertexLight, kShaderBounceScale,
-    kShaderBouncePatchSize;
+    kShaderBouncePatchSize, kShaderLightStyle, kShaderStyleMarker;
 
 // Every key, in the order docs/options.md lists them.
 const std::vector<const MapKey*>& mapKeys();

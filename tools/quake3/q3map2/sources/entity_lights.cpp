@@ -228,8 +228,10 @@ bool q3map2Spot(const Entity& e, size_t ei, const std::vector<Entity>& entities,
     if (kSpotSun.number(e).value_or(0) == 0) return true;
     // A spot with _sun is a sun shining along the spot's axis.
     std::mt19937 rng(uint32_t(0x50000 + ei));
+    const size_t from = out.size();
     appendSuns(out, -l.normal, l.color, intensity * opt.skyScale * opt.scale, deviance * 3.14159265358979323846f / 180.0f,
                samples, rng);
+    for (size_t k = from; k < out.size(); ++k) out[k].style = opt.noStyles ? 0 : l.style;
     becameSun = true;
     return true;
 }
@@ -250,6 +252,10 @@ std::vector<Light> createEntityLights(const std::vector<Entity>& entities, const
             continue;
         }
         Light l = entityLightBase(e, junior, opt);
+        l.style = int(kLightStyle.number(e).value_or(0));
+        if (l.style < 0 || l.style >= kStyleNone)
+            throw std::runtime_error(format("light entity %zu (%s at %s): invalid light style %d (styles are 0 to %d)",
+                                            ei, cls.c_str(), e.value("origin").c_str(), l.style, kStyleNone - 1));
         float intensity = float(kLightIntensity.number(e).value_or(300));
         if (intensity == 0) intensity = 300;
         if (float sc = float(kLightScale.number(e).value_or(0)); sc != 0) intensity *= sc;

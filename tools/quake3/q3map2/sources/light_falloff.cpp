@@ -93,6 +93,7 @@ SourceSettings SourceSettings::from(const LightOptions& o) {
     if (o.srgbLight) s.falloffTolerance = srgbToLinear(kFalloffTolerance / 255.0f) * 255.0f;
     s.backsplashScale = o.backsplashScale;
     s.oneSky = o.oneSky;
+    s.noStyles = o.noStyles;
     if (o.backsplashDistance) s.backsplashDistance = *o.backsplashDistance;
     return s;
 }

@@ -56,6 +56,9 @@ struct Light {
     // shader, whose sky surfaces alone let them through, as in q3map2 (-1:
     // any sky surface, as for entity suns and with -onesky).
     int skyShader = -1;
+    // The light style (0 static light; 1..254 a lightmap of its own that
+    // the engine animates), as q3map2 reads it for each kind of light.
+    int style = 0;
     glm::vec3 pvsMins{-kWorldEnvelope}, pvsMaxs{kWorldEnvelope};
 
     // Source-style falloff (light_falloff.cpp): 1 / (c + l d + q d^2), d >= 1.
@@ -100,6 +103,9 @@ struct SourceSettings {
     // lightmaps one byte step of the encoded value, in linear light.
     float falloffTolerance = kFalloffTolerance;
     bool oneSky = false;  // -onesky: shader suns pass any sky surface
+    // -nostyle (and games without styles): suns, skies and surface lights
+    // static; light entities and sprites keep their styles, as in q3map2.
+    bool noStyles = false;
     static SourceSettings from(const LightOptions& o);
 };
 

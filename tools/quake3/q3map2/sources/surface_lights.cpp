@@ -110,6 +110,7 @@ void emitArea(std::vector<Light>& out, const AreaSource& src, const Polygon& w, 
     l.twoSided = src.twoSided;
     l.emitterSurface = src.surface;
     l.filterRadius = std::max(0.0f, src.si->lightFilterRadius.value_or(0.0f));
+    l.style = opt.noStyles || src.si->lightStyle >= kStyleNone ? 0 : src.si->lightStyle;
     out.push_back(l);
     if (src.backsplashFraction > 0 && !src.si->has(ParmSky)) {
         Light s = l;
@@ -154,10 +155,11 @@ void shaderSkies(const ShaderInfo& si, int shaderNum, int skyIndex, const Source
     // shader's final one.
     // Unless -onesky, they reach only through the shader's own sky surfaces.
     const int sky = opt.oneSky ? -1 : skyIndex;
-    auto filtered = [&out, sky](size_t from, float radius) {
+    auto filtered = [&out, sky, &opt](size_t from, float radius, int style) {
         for (size_t k = from; k < out.size(); ++k) {
             out[k].filterRadius = radius;
             out[k].skyShader = sky;
+            out[k].style = opt.noStyles ? 0 : style;
         }
     };
     if (!noShaderSun)
@@ -168,7 +170,7 @@ void shaderSkies(const ShaderInfo& si, int shaderNum, int skyIndex, const Source
                        normalizeColor(decodedColor({sun.color[0], sun.color[1], sun.color[2]}, opt.srgbColors)),
                        sun.intensity * opt.scale / float(samples) * opt.skyScale, sun.devianceDegrees * kPi / 180.0f,
                        samples, rng);
-            filtered(from, sun.filterRadius / float(samples));
+            filtered(from, sun.filterRadius / float(samples), sun.style);
         }
     const glm::vec3 skyColor = shaderLightColor(si, images, opt.srgbColors);
     for (const SkyLightParams& sky : si.skyLights) {
@@ -185,7 +187,7 @@ void shaderSkies(const ShaderInfo& si, int shaderNum, int skyIndex, const Source
                                     si.name.c_str(), missing.c_str()));
         }
         appendSkyDome(out, scaled, skyColor, opt.skyScale, probes ? &*probes : nullptr);
-        filtered(from, std::max(0.0f, si.lightFilterRadius.value_or(0.0f)));
+        filtered(from, std::max(0.0f, si.lightFilterRadius.value_or(0.0f)), si.lightStyle);
     }
 }
 
@@ -205,6 +207,7 @@ Light spriteLight(const Bsp& b, const BspSurface& s, const ShaderInfo& si, const
     l.falloffTolerance = opt.falloffTolerance;
     l.color = shaderLightColor(si, images, opt.srgbColors);
     l.filterRadius = std::max(0.0f, si.lightFilterRadius.value_or(0.0f));
+    l.style = si.lightStyle < kStyleNone ? si.lightStyle : 0;  // sprites keep theirs under -nostyle
     return l;
 }
 

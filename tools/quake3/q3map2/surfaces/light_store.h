@@ -70,4 +70,13 @@ struct VertexStore {
     glm::vec3 raw(size_t i) const { return indirect.empty() ? direct[i] : direct[i] + indirect[i]; }
 };
 
+// The light of one light style but 0 (q3map2's styled lightmaps): the
+// same stores, lit only by that style's lights and their bounce, finished
+// without ambient, floodlight or minimum light (dirt and seams as style 0).
+struct StyleLight {
+    int style = 0;
+    std::vector<LuxelStore> stores;  // one per raw lightmap
+    VertexStore vertexes;
+};
+
 }  // namespace q3
