@@ -11,6 +11,7 @@
 #include "bsp/bsp_file.h"
 #include "common/strings.h"
 #include "light_styles.h"
+#include "support/bsp_luxel_probe.h"
 #include "support/light_probe.h"
 #include "support/sample_maps.h"
 #include "support/style_probe.h"
@@ -162,7 +163,9 @@ TEST(LightStyles, StyledLightAndItsBounceNeverReachTheStaticLight) {
         auto ceiling = q3test::probeLuxel(a.run, a.inputs.bsp, {160, 0, 256}, {0, 0, -1});
         ASSERT_TRUE(ceiling.has_value());
         const glm::vec3 bounced = a.run.styles[1].stores[ceiling->raw].light[ceiling->index];
-        if (std::string(options).find("-bounce") != std::string::npos) EXPECT_GT(bounced.x, 0.5f) << options;
+        if (std::string(options).find("-bounce") != std::string::npos) {
+            EXPECT_GT(bounced.x, 0.5f) << options;
+        }
     }
 }
 
@@ -239,4 +242,53 @@ TEST(LightStyles, ByteIdenticalAtAnyThreadCountAndOnRelight) {
         outputs.push_back(std::move(all));
     }
     EXPECT_TRUE(outputs[0] == outputs[1]);
+}
+
+// The Raven formats keep styles natively: the floor of style_room compiled
+// for Jedi Academy has styles 0, 1, 2 in its lightmap and vertex slots,
+// each styled slot's page and coordinates hold that style's spot, no
+// custom shader or page image is written, and grid cells near the spots
+// carry their styles.
+TEST(LightStyles, RavenBspsKeepStylesInTheirSlots) {
+    q3test::TempDir dir;
+    const fs::path maps = dir.path() / "base" / "maps";
+    fs::create_directories(maps);
+    const fs::path game = q3test::makeSampleGame(dir.path() / "q3").parent_path();
+    for (const char* d : {"scripts", "textures"}) fs::copy(game / d, maps.parent_path() / d, fs::copy_options::recursive);
+    fs::copy_file(q3test::sampleMapsDir() / "style_room.map", maps / "style_room.map");
+    auto b = q3test::runCommand({Q3MAP2_BINARY, "-game", "ja", "-bsp", (maps / "style_room.map").string()});
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    const fs::path bspPath = maps / "style_room.bsp";
+    auto r = q3test::runCommand({Q3MAP2_BINARY, "-game", "ja", "-light", "-fs_basepath", dir.path().string(), bspPath.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_FALSE(fs::exists(maps.parent_path() / "scripts" / "q3map2_style_room.shader"));
+    EXPECT_FALSE(fs::exists(maps / "style_room" / "lm_0000.tga"));
+    const Bsp bsp = readBsp(bspPath);
+    ASSERT_TRUE(isRaven(bsp.format));
+    auto p = q3test::probeLightmap(bsp, {-160, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(p.has_value());
+    const BspSurface& s = bsp.surfaces[size_t(p->surface)];
+    const RavenSurface& rs = bsp.raven.surfaces[size_t(p->surface)];
+    EXPECT_EQ(std::vector<int>(rs.lightmapStyles, rs.lightmapStyles + 4), (std::vector<int>{0, 1, 2, 255}));
+    EXPECT_EQ(std::vector<int>(rs.vertexStyles, rs.vertexStyles + 4), (std::vector<int>{0, 1, 2, 255}));
+    // Slot k's coordinates are slot 0's moved by the same offset at every vertex.
+    const BspDrawVert& dv = bsp.drawVerts[size_t(s.firstVert)];
+    const RavenVertex& rv = bsp.raven.verts[size_t(s.firstVert)];
+    auto styled = [&](int slot, glm::vec3 at) {
+        auto q = q3test::probeLightmap(bsp, at, {0, 0, 1});
+        const float ds = rv.lightmap[slot - 1][0] - dv.lightmap[0], dt = rv.lightmap[slot - 1][1] - dv.lightmap[1];
+        const glm::vec3 c = q3test::samplePageBytes(bsp.lightmaps.data() + size_t(rs.lightmapNum[slot - 1]) * bsp.lightmapPageBytes(),
+                                                    bsp.lightmapPageSize, q->st[0] + ds, q->st[1] + dt);
+        return (c.x + c.y + c.z) / 3.0f;
+    };
+    EXPECT_NEAR(styled(1, {-160, 0, 0}), spotValue(600, {-160, 0, 192}, {-160, 0, 0}), 2.0f);
+    EXPECT_LE(styled(2, {-160, 0, 0}), 0.5f);
+    EXPECT_NEAR(styled(2, {160, 0, 0}), spotValue(600, {160, 0, 192}, {160, 0, 0}), 2.0f);
+    size_t style1Cells = 0, style2Cells = 0;
+    for (const RavenGridPoint& g : bsp.raven.grid) {
+        style1Cells += g.styles[1] == 1;
+        style2Cells += g.styles[1] == 2 || g.styles[2] == 2;
+    }
+    EXPECT_GT(style1Cells, 0u);
+    EXPECT_GT(style2Cells, 0u);
 }

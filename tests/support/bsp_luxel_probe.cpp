@@ -38,9 +38,9 @@ glm::vec3 samplePage(const q3::Bsp& bsp, int page, float s, float t) {
 
 }  // namespace
 
-std::optional<LuxelProbe> probeLightmap(const q3::Bsp& bsp, const glm::vec3& point, const glm::vec3& normal,
+std::optional<BspLuxelProbe> probeLightmap(const q3::Bsp& bsp, const glm::vec3& point, const glm::vec3& normal,
                                         float maxDistance) {
-    std::optional<LuxelProbe> best;
+    std::optional<BspLuxelProbe> best;
     const glm::vec3 n = glm::normalize(normal);
     for (size_t si = 0; si < bsp.surfaces.size(); ++si) {
         const q3::BspSurface& s = bsp.surfaces[si];
@@ -67,7 +67,7 @@ std::optional<LuxelProbe> probeLightmap(const q3::Bsp& bsp, const glm::vec3& poi
             if (wa < eps || wb < eps || wc < eps) return;
             const float st[2] = {wa * t.v[0]->lightmap[0] + wb * t.v[1]->lightmap[0] + wc * t.v[2]->lightmap[0],
                                  wa * t.v[0]->lightmap[1] + wb * t.v[1]->lightmap[1] + wc * t.v[2]->lightmap[1]};
-            LuxelProbe probe;
+            BspLuxelProbe probe;
             probe.rgb = samplePage(bsp, s.lightmapNum, st[0], st[1]);
             probe.value = (probe.rgb.x + probe.rgb.y + probe.rgb.z) / 3.0f;
             probe.surface = int(si);

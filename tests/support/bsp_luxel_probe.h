@@ -13,7 +13,7 @@
 
 namespace q3test {
 
-struct LuxelProbe {
+struct BspLuxelProbe {
     float value = 0;      // mean of the three channels, 0..255
     glm::vec3 rgb{0};
     int surface = -1;
@@ -28,7 +28,7 @@ glm::vec3 samplePageBytes(const uint8_t* page, int P, float s, float t);
 // Triangles within `maxDistance` of the point along the normal, whose plane
 // faces within about 25 degrees of `normal`; the nearest wins. Pages are the
 // BSP's lightmapPageSize.
-std::optional<LuxelProbe> probeLightmap(const q3::Bsp& bsp, const glm::vec3& point, const glm::vec3& normal,
+std::optional<BspLuxelProbe> probeLightmap(const q3::Bsp& bsp, const glm::vec3& point, const glm::vec3& normal,
                                         float maxDistance = 4.0f);
 
 }  // namespace q3test

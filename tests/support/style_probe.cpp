@@ -70,7 +70,7 @@ std::vector<StyleStageText> styleStagesOf(const std::string& script, const std::
 std::optional<StyledProbe> probeStyles(const q3::Bsp& bsp, const std::string& script,
                                        const std::filesystem::path& gameDir, const glm::vec3& point,
                                        const glm::vec3& normal) {
-    std::optional<LuxelProbe> base = probeLightmap(bsp, point, normal);
+    std::optional<BspLuxelProbe> base = probeLightmap(bsp, point, normal);
     if (!base) return std::nullopt;
     StyledProbe out;
     out.surface = base->surface;

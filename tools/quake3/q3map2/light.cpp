@@ -241,6 +241,28 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
     return gridIllum.raysTraced();
 }
 
+// Each light style's own grid (no ambient or minimum light, no bounce):
+// the Raven formats' grid styles and the ambient cubes of -hdr's sidecars.
+// Lump 15 of a Quake 3 BSP holds static light only, as q3map2's does.
+uint64_t styleGridPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                       std::map<int, std::vector<Light>> styled, const WorldSettings& world, ThreadPool& pool,
+                       Log& log, LightRun& run) {
+    if (opt.noGrid || in.bsp.models.empty() || run.styles.empty() || !(isRaven(in.bsp.format) || opt.hdr)) return 0;
+    GridLayout grid = layoutGrid(in.bsp, world.gridSize);
+    IlluminationSettings gridSettings = IlluminationSettings::from(opt);
+    if (opt.fastGrid) gridSettings.lightTree = false;
+    const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, glm::vec3(0), glm::vec3(0)};
+    uint64_t rays = 0;
+    for (StyleLight& sl : run.styles) {
+        std::vector<Light>& lights = styled[sl.style];
+        setupEnvelopes(lights, in.bsp, tree, opt.fastGrid, opt.noFastPoint, nullptr);
+        Illuminator illum(scene, tree, lights, gridSettings);
+        run.styleGrids.push_back(computeGrid(grid, illum, gs, pool, log, {}));
+        rays += illum.raysTraced();
+    }
+    return rays;
+}
+
 // Bytes from the float stores: lightmap pages (lump 14 or external), vertex
 // colours, the grid lump, and the entity lump when it changed.
 void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSettings& world, ThreadPool& pool, Log& log,
@@ -270,7 +292,10 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     run.stored = storeLightmaps(out, run.layout, run.stores, StoreSettings::from(opt), cc, &pool, &byVertex, &styled);
     CustomShaders custom(in.paths.name);
     std::vector<uint8_t> styledSurfaces;
-    if (styledCount) {
+    // The Raven formats keep styles natively: no shaders, no page images.
+    const bool raven = isRaven(out.format);
+    if (raven) run.stored.stylePages.clear();
+    if (styledCount && !raven) {
         const Entity none;
         const StyleShaderSettings ss{in.paths.name, run.entities.empty() ? none : run.entities[0], run.external_,
                                      opt.deluxe};
@@ -295,10 +320,16 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
         }
     encodeVertexColors(out, run.settings, run.layout, run.vertexes, VertexColorSettings::from(opt), cc);
     writeStaticSurfaceStyles(out);
+    if (raven && !run.styles.empty()) {
+        writeStyledSurfaces(out, {run.settings, run.layout, run.stored, run.styles, cc, opt.deluxe, opt.vertexScale,
+                                  opt.noVertex});
+        run.summary.addCount("styled lightmaps", styledCount);
+    }
     if (!run.grid.empty() || (!opt.noGrid && !in.bsp.models.empty())) {
         out.lightGrid = encodeGrid(run.grid, opt.gridScale, opt.gridAmbientScale, cc);
         writeStaticGridStyles(out, colorToBytes(glm::max(world.ambient, world.minGrid),
                                                 opt.gridScale * opt.gridAmbientScale, cc));
+        writeStyledGrid(out, run.styles, run.styleGrids, opt.gridScale, opt.gridAmbientScale, cc);
     }
     if (unparseEntities(run.entities) != unparseEntities(in.entities)) out.setEntityText(unparseEntities(run.entities));
     // Movers' vertices back relative to their origins, as they were read
@@ -348,6 +379,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     // Static light (style 0) in the run's stores; every other style's
     // lights in a layer of their own, lit, bounced and finished the same way.
     std::map<int, std::vector<Light>> styled = splitLightStyles(lights, gridLights);
+    const std::map<int, std::vector<Light>> styledGridLights = styled;  // envelopes of their own
     for (const auto& [style, group] : styled) {
         run.styles.push_back(StyleLight{style, {}, {}});
         log.info(format("light style %d: %zu lights", style, group.size()));
@@ -388,6 +420,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     clock.end("finishing");
 
     uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run);
+    rays += styleGridPass(in, opt, *scene, tree, styledGridLights, world, pool, log, run);
     clock.end("light grid");
 
     encodePass(in, opt, world, pool, log, run);

@@ -156,14 +156,20 @@ void gridSidecars(const LightRun& run, Files& out) {
     out.emplace_back("lightgrid.q3lf", encodeFloatSidecar("GRID", 10, grid));
     // The ambient cubes: six RGB faces per grid point, then 1 for a point
     // lit where it stands or 0 for one in solid (its cube from neighbours).
-    std::vector<float> cubes;
-    cubes.reserve(run.grid.size() * 19);
-    for (const GridSample& g : run.grid) {
-        for (const glm::vec3& f : g.cube)
-            for (int c = 0; c < 3; ++c) cubes.push_back(f[c] / 255.0f);
-        cubes.push_back(g.valid ? 1.0f : 0.0f);
-    }
-    out.emplace_back("lightgrid_cube.q3lf", encodeFloatSidecar("CUBE", 19, cubes));
+    auto cubeFile = [](const std::vector<GridSample>& grid) {
+        std::vector<float> cubes;
+        cubes.reserve(grid.size() * 19);
+        for (const GridSample& g : grid) {
+            for (const glm::vec3& f : g.cube)
+                for (int c = 0; c < 3; ++c) cubes.push_back(f[c] / 255.0f);
+            cubes.push_back(g.valid ? 1.0f : 0.0f);
+        }
+        return encodeFloatSidecar("CUBE", 19, cubes);
+    };
+    out.emplace_back("lightgrid_cube.q3lf", cubeFile(run.grid));
+    // Each light style's cubes, the same layout (its light alone, no ambient).
+    for (size_t k = 0; k < run.styleGrids.size() && k < run.styles.size(); ++k)
+        out.emplace_back(format("lightgrid_cube_style%d.q3lf", run.styles[k].style), cubeFile(run.styleGrids[k]));
 }
 
 // ioquake3 opengl2's lightgrid.raw and vertlight.raw.

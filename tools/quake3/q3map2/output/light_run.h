@@ -26,6 +26,10 @@ struct LightRun {
     // Every other light style's light, by ascending style (light_styles.h
     // decides which of them each lightmap keeps).
     std::vector<StyleLight> styles;
+    // Each style's light grid, in the same order (no ambient or minimum
+    // light), for the Raven formats' grid styles and -hdr's cube sidecars;
+    // empty unless one of them is written.
+    std::vector<std::vector<GridSample>> styleGrids;
     RunSummary summary;
     bool external_ = false;
     bool external() const { return external_; }
