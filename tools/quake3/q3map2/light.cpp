@@ -241,6 +241,24 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
     return gridIllum.raysTraced();
 }
 
+// Each light style's layer (in style order) and its direct light on luxels;
+// returns the layers' illuminators, which their vertex pass uses too.
+std::vector<std::unique_ptr<Illuminator>> styledDirectPass(const LightInputs& in, const LightOptions& opt,
+                                                           const TraceScene& scene, const BspTree& tree,
+                                                           std::map<int, std::vector<Light>>& styled, ThreadPool& pool,
+                                                           Log& log, LightCounts& counts, LightRun& run) {
+    std::vector<std::unique_ptr<Illuminator>> illum;
+    for (auto& [style, group] : styled) {
+        log.info(format("light style %d: %zu lights", style, group.size()));
+        run.styles.push_back(StyleLight{style, {}, {}});
+        setupEnvelopes(group, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
+        illum.push_back(std::make_unique<Illuminator>(scene, tree, group, IlluminationSettings::from(opt)));
+        StyleLight& sl = run.styles.back();
+        directPass(in, opt, tree, *illum.back(), pool, log, run.layout, {sl.stores, sl.vertexes, style});
+    }
+    return illum;
+}
+
 // Each light style's own grid (no ambient or minimum light, no bounce):
 // the Raven formats' grid styles and the ambient cubes of -hdr's sidecars.
 // Lump 15 of a Quake 3 BSP holds static light only, as q3map2's does.
@@ -380,22 +398,12 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     // lights in a layer of their own, lit, bounced and finished the same way.
     std::map<int, std::vector<Light>> styled = splitLightStyles(lights, gridLights);
     const std::map<int, std::vector<Light>> styledGridLights = styled;  // envelopes of their own
-    for (const auto& [style, group] : styled) {
-        run.styles.push_back(StyleLight{style, {}, {}});
-        log.info(format("light style %d: %zu lights", style, group.size()));
-    }
     const LightLayer staticLayer{run.stores, run.vertexes, 0};
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
     Illuminator illum(*scene, tree, lights, IlluminationSettings::from(opt));
     directPass(in, opt, tree, illum, pool, log, run.layout, staticLayer);
-    std::vector<std::unique_ptr<Illuminator>> styleIllum;
-    size_t layer = 0;
-    for (auto& [style, group] : styled) {
-        setupEnvelopes(group, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
-        styleIllum.push_back(std::make_unique<Illuminator>(*scene, tree, group, IlluminationSettings::from(opt)));
-        StyleLight& sl = run.styles[layer++];
-        directPass(in, opt, tree, *styleIllum.back(), pool, log, run.layout, {sl.stores, sl.vertexes, style});
-    }
+    std::vector<std::unique_ptr<Illuminator>> styleIllum =
+        styledDirectPass(in, opt, *scene, tree, styled, pool, log, counts, run);
     clock.end("direct light");
     std::unique_ptr<Illuminator> unshadowed;  // -cpma: lightmapped surfaces' vertexes, no shadows
     if (opt.cpma) {
