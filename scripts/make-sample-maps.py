@@ -227,8 +227,11 @@ def main(outdir):
     # Light styles: a static light in the middle, and two spots on the floor
     # that the engine animates: style 1 with q3map2's default flicker, style
     # 2 switched on and off by worldspawn's _style2rgbGen (a square wave).
+    # The second has a targetname: in the Raven formats it is a switchable
+    # light (style 32, switch_style 2), which the game turns on and off.
     maps["style_room"] = ("A room with a static light (300) and two styled spots on the floor: style 1\n"
-                          "// flickers (q3map2's default wave), style 2 blinks (worldspawn _style2rgbGen).",
+                          "// flickers (q3map2's default wave), style 2 blinks (worldspawn _style2rgbGen);\n"
+                          "// the second has a targetname (a switchable light in the Raven formats).",
                           [("_style2rgbGen", "wave square 0 1 0 0.5")],
                           room((-256, -256, 0), (256, 256, 256), W, F), [
         [("classname", "light"), ("origin", "0 0 192"), ("light", "300")],
@@ -236,7 +239,7 @@ def main(outdir):
          ("radius", "48"), ("style", "1")],
         [("classname", "info_null"), ("origin", "-160 0 0"), ("targetname", "flicker")],
         [("classname", "light"), ("origin", "160 0 192"), ("light", "600"), ("target", "blink"),
-         ("radius", "48"), ("_style", "2")],
+         ("radius", "48"), ("_style", "2"), ("targetname", "switch1")],
         [("classname", "info_null"), ("origin", "160 0 0"), ("targetname", "blink")],
         player((-192, -192, 32))])
 

@@ -245,7 +245,9 @@ TEST(LightStyles, ByteIdenticalAtAnyThreadCountAndOnRelight) {
 }
 
 // The Raven formats keep styles natively: the floor of style_room compiled
-// for Jedi Academy has styles 0, 1, 2 in its lightmap and vertex slots,
+// for Jedi Academy has styles 0, 1 and 32 (the switchable light with a
+// targetname, kept in the BSP with switch_style 2) in its lightmap and
+// vertex slots,
 // each styled slot's page and coordinates hold that style's spot, no
 // custom shader or page image is written, and grid cells near the spots
 // carry their styles.
@@ -269,8 +271,18 @@ TEST(LightStyles, RavenBspsKeepStylesInTheirSlots) {
     ASSERT_TRUE(p.has_value());
     const BspSurface& s = bsp.surfaces[size_t(p->surface)];
     const RavenSurface& rs = bsp.raven.surfaces[size_t(p->surface)];
-    EXPECT_EQ(std::vector<int>(rs.lightmapStyles, rs.lightmapStyles + 4), (std::vector<int>{0, 1, 2, 255}));
-    EXPECT_EQ(std::vector<int>(rs.vertexStyles, rs.vertexStyles + 4), (std::vector<int>{0, 1, 2, 255}));
+    EXPECT_EQ(std::vector<int>(rs.lightmapStyles, rs.lightmapStyles + 4), (std::vector<int>{0, 1, 32, 255}));
+    EXPECT_EQ(std::vector<int>(rs.vertexStyles, rs.vertexStyles + 4), (std::vector<int>{0, 1, 32, 255}));
+    CaptureLog log;
+    const std::vector<Entity> ents = parseEntities(bsp.entityText(), "bsp", log);
+    size_t switchable = 0;
+    for (const Entity& e : ents)
+        if (e.value("targetname") == "switch1") {
+            ++switchable;
+            EXPECT_EQ(e.value("style"), "32");
+            EXPECT_EQ(e.value("switch_style"), "2");
+        }
+    EXPECT_EQ(switchable, 1u);
     // Slot k's coordinates are slot 0's moved by the same offset at every vertex.
     const BspDrawVert& dv = bsp.drawVerts[size_t(s.firstVert)];
     const RavenVertex& rv = bsp.raven.verts[size_t(s.firstVert)];
@@ -287,7 +299,7 @@ TEST(LightStyles, RavenBspsKeepStylesInTheirSlots) {
     size_t style1Cells = 0, style2Cells = 0;
     for (const RavenGridPoint& g : bsp.raven.grid) {
         style1Cells += g.styles[1] == 1;
-        style2Cells += g.styles[1] == 2 || g.styles[2] == 2;
+        style2Cells += g.styles[1] == 32 || g.styles[2] == 32;
     }
     EXPECT_GT(style1Cells, 0u);
     EXPECT_GT(style2Cells, 0u);

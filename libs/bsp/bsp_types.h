@@ -32,6 +32,8 @@ const char* lumpName(int lump, BspFormat format = BspFormat::Ibsp);
 // slot has style 255 and lightmap number -3.
 inline constexpr int kStyleSlots = 4;
 inline constexpr uint8_t kStyleNormal = 0, kStyleNone = 255;
+// The Raven formats' switchable lights take styles from this up (q3map2's).
+inline constexpr size_t kMaxSwitchedLights = 32;
 
 enum LumpIndex : int {
     LumpEntities = 0,

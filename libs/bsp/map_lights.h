@@ -22,8 +22,10 @@ bool isLightEntity(const Entity& e);
 
 // `bspEntities` are the BSP's entities, worldspawn first. Unless the BSP
 // kept its lights (worldspawn's _keepLights, `keepLights`) or `mapPath` does
-// not exist, the BSP's own light entities are replaced with the .map's.
+// not exist, the BSP's own light entities are replaced with the .map's;
+// but in the Raven formats (`raven`) lights with a targetname come from the
+// BSP only, where the BSP stage gave them their switchable styles.
 LightEntitySet resolveLightEntities(const std::vector<Entity>& bspEntities, const std::filesystem::path& mapPath,
-                                    bool keepLights, Log& log);
+                                    bool keepLights, Log& log, bool raven = false);
 
 }  // namespace q3

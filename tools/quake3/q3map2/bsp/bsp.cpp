@@ -250,20 +250,55 @@ void emitModels(const BuildMap& bm, Bsp& out) {
     for (int e : bm.modelEntities) addModel(e);
 }
 
-void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, bool keepLightsOption, Bsp& out) {
+// The Raven formats' switchable lights, as q3map2 numbers them: every light
+// with a targetname keeps its entity (the game switches it) and gets style
+// 32 + j, one j per pair of targetname and style in the map's order, its
+// own style kept as switch_style (when not 0). At most 32 such pairs. The
+// style is read as the light stage reads it (_style, then style) and the
+// new one written to both keys: q3map2 reads and writes only "style" here,
+// so a switchable light given _style is baked in one style and switched in
+// another.
+void switchLightStyle(Entity& light, std::vector<std::pair<std::string, int>>& switched, const std::string& source) {
+    const int style = int(kLightStyle.number(light).value_or(0));
+    if (style < 0 || style >= kStyleNone)
+        throw std::runtime_error(format("%s: light with targetname \"%s\": invalid light style %d", source.c_str(),
+                                        light.value("targetname").c_str(), style));
+    const std::pair<std::string, int> key{light.value("targetname"), style};
+    auto it = std::find(switched.begin(), switched.end(), key);
+    if (it == switched.end()) {
+        if (switched.size() == kMaxSwitchedLights)
+            throw std::runtime_error(format("%s: more than %zu lights with targetnames (the format's switched light "
+                                            "styles): give fewer lights a targetname",
+                                            source.c_str(), kMaxSwitchedLights));
+        switched.push_back(key);
+        it = switched.end() - 1;
+    }
+    const std::string now = std::to_string(kMaxSwitchedLights + size_t(it - switched.begin()));
+    light.set("style", now);
+    if (light.has("_style")) light.set("_style", now);
+    if (style != 0) light.set("switch_style", std::to_string(style));
+}
+
+void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, bool keepLightsOption, bool raven,
+                  const std::string& source, Bsp& out) {
     // Entities: lights stay in the .map (the light stage reads them there)
-    // unless worldspawn or -keeplights (the game's default) keeps them;
+    // unless worldspawn or -keeplights (the game's default) keeps them, or
+    // in the Raven formats they have a targetname (switchable lights);
     // misc_model and func_group are consumed.
     const MapEntity& world = bm.map.entities.front();
     const bool keepLights = keepLightsOption || kKeepLights.number(world).value_or(0) != 0;
     std::vector<Entity> ents;
+    std::vector<std::pair<std::string, int>> switched;
     for (size_t ei = 0; ei < bm.map.entities.size(); ++ei) {
         const MapEntity& e = bm.map.entities[ei];
         std::string cls = e.classname();
         if (ei > 0 && (iequals(cls, "func_group") || iequals(cls, "misc_model"))) continue;
-        if (ei > 0 && istartsWith(cls, "light") && !keepLights) continue;
+        const bool light = ei > 0 && istartsWith(cls, "light");
         Entity o;
         o.pairs = e.keys;
+        const bool switchable = light && raven && !o.value("targetname").empty();
+        if (light && !keepLights && !switchable) continue;
+        if (switchable) switchLightStyle(o, switched, source);
         // As q3map2: the option marks the worldspawn, so the light stage
         // takes the lights from the BSP.
         if (ei == 0 && keepLightsOption) o.set(kKeepLights.names.front(), "1");
@@ -319,9 +354,9 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     emitTreeAndBrushes(bm, tree, out);
     SurfaceExtras extras = emitSurfaces(bm, out);
     emitModels(bm, out);
-    emitEntities(bm, modelOf, opt.keepLights, out);
     // The game's format: IBSP 46 or 47, or the Raven layout with every
     // style slot unused until the light stage fills slot 0.
+    emitEntities(bm, modelOf, opt.keepLights, isRaven(common.profile->format), source, out);
     out.format = common.profile->format;
     out.version = common.profile->bspVersion;
     if (isRaven(out.format)) addStaticRavenData(out);

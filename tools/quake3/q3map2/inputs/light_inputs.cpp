@@ -32,7 +32,8 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     in.placement = placeModelsAtOrigins(in.bsp, in.entities);
     if (!in.placement.models.empty())
         log.info(format("%zu brush models with an origin lit where their entities stand", in.placement.models.size()));
-    in.lights = resolveLightEntities(in.entities, in.paths.map, readWorldSettings(in.entities).keepLights, log);
+    in.lights = resolveLightEntities(in.entities, in.paths.map, readWorldSettings(in.entities).keepLights, log,
+                                     isRaven(in.bsp.format));
     if (auto srf = readSrfFile(in.paths.srf, log)) {
         in.extras = std::move(*srf);
         in.haveSrf = true;
