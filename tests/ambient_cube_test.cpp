@@ -15,6 +15,7 @@
 
 #include "common/strings.h"
 #include "hdr/hdr_files.h"
+#include "image/tga_write.h"
 #include "light_grid.h"
 #include "support/box_map.h"
 #include "grid_encode.h"
@@ -208,4 +209,131 @@ TEST(AmbientCube, BouncedLightReachesTheFacesTheLightMisses) {
     float mean = 0;
     for (size_t f = 0; f < 6; ++f) mean += (b.cube[f].x - d.cube[f].x) / 6;
     EXPECT_NEAR(mean, b.ambient.x - d.ambient.x, 0.35f * (b.ambient.x - d.ambient.x));
+}
+
+namespace {
+
+// The furnace: a closed box (512 x 512 x 512) whose six walls all emit
+// q3map_surfacelight 100 (one piece each) and reflect `grey` / 255.
+std::filesystem::path furnaceMap(const TempDir& t, uint8_t grey) {
+    std::vector<uint8_t> rgb(8 * 8 * 3, grey);
+    writeFile(t / "baseq3/textures/test/glow.tga", encodeTga24(rgb, 8, 8));
+    writeShaders(t.path(), "textures/test/glow\n{\n\tq3map_surfacelight 100\n\tq3map_lightRGB 1 1 1\n"
+                           "\tq3map_lightSubdivide 4096\n\tq3map_backsplash 0 0\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.mins = {-256, -256, 0};
+    m.maxs = {256, 256, 512};
+    m.wallShader = "textures/test/glow";
+    m.entities = "{\n\"classname\" \"info_player_deathmatch\"\n\"origin\" \"0 0 64\"\n}\n";
+    return m.write(t.path(), "furnace");
+}
+
+}  // namespace
+
+// Radiance is the same in every direction inside the furnace, so every face
+// of every interior cube gets the same irradiance (that of a luxel on a
+// wall), and with -radiosity 1 / (1 - rho) times it.
+TEST(AmbientCube, TheFurnaceLightsEveryFaceOfEveryCellAlike) {
+    TempDir t;
+    const std::filesystem::path bsp = furnaceMap(t, 128);
+    LitMap direct = lightMap(bsp, ""), bounced = lightMap(bsp, "-radiosity");
+    const GridLayout g = layoutGrid(direct.run.bsp, {64, 64, 128});
+    // A wall luxel's direct light: the irradiance every face should have.
+    auto wall = probeLuxel(direct.run, direct.inputs.bsp, {0, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(wall.has_value());
+    const float e = wall->value.x;
+    ASSERT_GT(e, 10.0f);
+    const double want = 1.0 / (1.0 - 128.0 / 255.0);
+    double worstDirect = 0, worstBounce = 0;
+    size_t cells = 0;
+    for (float x : {-192.0f, -64.0f, 64.0f, 192.0f})
+        for (float z : {128.0f, 256.0f, 384.0f}) {
+            const size_t i = cellAt(g, {x, -128, z});
+            const GridSample &d = direct.run.grid[i], &b = bounced.run.grid[i];
+            ASSERT_TRUE(d.valid && b.valid);
+            if (std::getenv("Q3L_CUBE_DEBUG"))
+                for (size_t f = 0; f < 6; ++f)
+                    std::printf("cell %g %g face %zu direct %.2f total %.2f (wall %.2f) amb %.2f dir %.2f\n", double(x), double(z), f,
+                                double(d.cube[f].x), double(b.cube[f].x), double(e), double(d.ambient.x), double(d.directed.x));
+            for (size_t f = 0; f < 6; ++f) {
+                worstDirect = std::max(worstDirect, std::fabs(double(d.cube[f].x) / e - 1));
+                worstBounce = std::max(worstBounce, std::fabs(double(b.cube[f].x) / double(d.cube[f].x) / want - 1));
+            }
+            ++cells;
+        }
+    std::printf("furnace: %zu cells, faces against a wall luxel worst %.2f%%, -radiosity / direct against %.3f worst %.2f%%\n",
+                cells, 100 * worstDirect, want, 100 * worstBounce);
+    EXPECT_LT(worstDirect, 0.02);
+    EXPECT_LT(worstBounce, 0.02);
+}
+
+// A square emitter 64 units above a cell, facing it: the up face gets the
+// light's add times the analytic form factor of a square to a parallel
+// element under its centre, (4/pi) X / sqrt(1 + X^2) atan(X / sqrt(1 + X^2))
+// with X the half side over the height; the four side faces the integral
+// of cos cos / (pi d^2) over the square (each sees the half in front of
+// it); the down face nothing.
+TEST(AmbientCube, ASquareEmitterLightsTheFacesByItsFormFactors) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kShaders) +
+                               "textures/test/panel\n{\n\tq3map_surfacelight 100\n\tq3map_lightRGB 1 1 1\n"
+                               "\tq3map_lightSubdivide 4096\n\tq3map_backsplash 0 0\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;  // interior -256..256 x -256..256 x 0..256
+    const GridLayout g0 = layoutGrid(m.build(), {64, 64, 128});
+    const size_t i = cellAt(g0, {0, 0, 128});
+    const int bx = g0.bounds[0], by = g0.bounds[1];
+    const glm::vec3 c = g0.mins + glm::vec3(float(int(i) % bx), float((int(i) / bx) % by), float(int(i) / (bx * by))) * g0.size;
+    const float h = 64, a = 48;
+    m.polygons.push_back({{c + glm::vec3(-a, -a, h), c + glm::vec3(a, -a, h), c + glm::vec3(a, a, h), c + glm::vec3(-a, a, h)},
+                          {0, 0, -1},
+                          "textures/test/panel"});
+    LitMap lit = lightMap(m.write(t.path(), "panel"), "");
+    const GridLayout g = layoutGrid(lit.run.bsp, {64, 64, 128});
+    ASSERT_EQ(cellAt(g, c), i);
+    const GridSample& s = lit.run.grid[i];
+    ASSERT_TRUE(s.valid);
+    const float add = 100.0f * 3.0f * 0.25f;  // value x q3map2's form factor scale x area scale
+    const double X = a / h, r = X / std::sqrt(1 + X * X);
+    const double up = add * (4 / 3.14159265358979) * r * std::atan(r);
+    // A side face (+X): the half of the square with x > c.x, cos at the element x / d, at the
+    // emitter h / d, over pi d^2.
+    double side = 0;
+    const int n = 400;
+    for (int u = 0; u < n; ++u)
+        for (int v = 0; v < n; ++v) {
+            const double x = (u + 0.5) * a / n, y = -a + (v + 0.5) * 2 * a / n;
+            const double d2 = x * x + y * y + double(h) * h;
+            side += (x / std::sqrt(d2)) * (h / std::sqrt(d2)) / (3.14159265358979 * d2) * (a / n) * (2 * a / n);
+        }
+    side *= add;
+    std::printf("square emitter: up %.3f (analytic %.3f), sides %.3f %.3f %.3f %.3f (integral %.3f), down %.3f\n",
+                double(s.cube[4].x), up, double(s.cube[0].x), double(s.cube[1].x), double(s.cube[2].x),
+                double(s.cube[3].x), side, double(s.cube[5].x));
+    EXPECT_NEAR(s.cube[4].x, up, 0.02 * up);
+    for (size_t f : {0, 1, 2, 3}) EXPECT_NEAR(s.cube[f].x, side, 0.02 * side) << "face " << f;
+    EXPECT_NEAR(s.cube[5].x, 0.0f, 1e-3f);
+}
+
+// -gridfit cube: lump 15's values fitted to the cube. In the furnace the
+// cube is the same on every face: all ambient, no directed light, no error.
+// A single light along +x: its cube is c n_x^2 on the +x half, whose
+// least-squares fit by A + D max(0, n_x) is A = 0 (clamped), D = the
+// integral of c n_x^3 over that of n_x^2 on the hemisphere, 3c/4.
+TEST(AmbientCube, GridFitCubeFitsTheEnginesModelToTheCube) {
+    TempDir t;
+    const std::filesystem::path bsp = furnaceMap(t, 128);
+    LitMap lit = lightMap(bsp, "-gridfit cube");
+    const GridLayout g = layoutGrid(lit.run.bsp, {64, 64, 128});
+    const GridSample& s = lit.run.grid[cellAt(g, {-64, -128, 256})];
+    ASSERT_TRUE(s.valid);
+    EXPECT_NEAR(s.ambient.x, s.cube[0].x, 0.01f * s.cube[0].x);
+    EXPECT_NEAR(s.directed.x, 0.0f, 0.01f * s.cube[0].x);
+    EXPECT_LT(s.fitError, 0.01f);
+    TempDir t2;
+    LitMap one = pointRoom(t2, {100, 0, 128}, "-gridfit cube");
+    const GridSample& p = one.run.grid[cellAt(layoutGrid(one.run.bsp, {64, 64, 128}), {0, 0, 128})];
+    EXPECT_NEAR(p.dir.x, 1.0f, 1e-3f);
+    EXPECT_NEAR(p.ambient.x, 0.0f, 1e-3f * p.cube[0].x);
+    EXPECT_NEAR(p.directed.x, 0.75f * p.cube[0].x, 0.01f * p.cube[0].x);
+    EXPECT_GT(p.fitError, 0.0f);  // a cube's n_a^2 lobe is not the engine's cosine lobe
 }

@@ -45,7 +45,7 @@ q3_stage_library(q3l_surfaces surfaces
           adaptive_samples.cpp light_filter.cpp vertex_samples.cpp
   LINKS q3l_model q3l_inputs)
 q3_stage_library(q3l_grid grid
-  SOURCES light_grid.cpp
+  SOURCES light_grid.cpp cube_fit.cpp
   LINKS q3l_model q3threads)
 q3_stage_library(q3l_radiosity radiosity
   SOURCES radiosity_patches.cpp radiosity_transfers.cpp radiosity_solver.cpp radiosity_gather.cpp bounce_lights.cpp

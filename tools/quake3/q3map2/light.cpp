@@ -235,7 +235,8 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
     GridBounce bounce;
     if (bounced)
         bounce = [&](const glm::vec3& p) { return bounced->atPoint(p, run.layout, in.bsp, scene); };
-    const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, world.ambient, world.minGrid};
+    const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, world.ambient, world.minGrid,
+                          opt.gridFitCube};
     run.grid = computeGrid(grid, gridIllum, gs, pool, log, bounce);
     run.summary.addCount("grid points", run.grid.size());
     return gridIllum.raysTraced();
@@ -269,7 +270,8 @@ uint64_t styleGridPass(const LightInputs& in, const LightOptions& opt, const Tra
     GridLayout grid = layoutGrid(in.bsp, world.gridSize);
     IlluminationSettings gridSettings = IlluminationSettings::from(opt);
     if (opt.fastGrid) gridSettings.lightTree = false;
-    const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, glm::vec3(0), glm::vec3(0)};
+    const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, glm::vec3(0), glm::vec3(0),
+                          opt.gridFitCube};
     uint64_t rays = 0;
     for (StyleLight& sl : run.styles) {
         std::vector<Light>& lights = styled[sl.style];

@@ -1,5 +1,7 @@
 #include "light_grid.h"
 
+#include "cube_fit.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -115,10 +117,7 @@ void finishCell(GridSample& g, const std::vector<Illuminator::PointContribution>
     AmbientCube& cube = g.cube;
     cube.fill(settings.ambient);
     for (const auto& c : contribs)
-        for (int a = 0; a < 3; ++a) {
-            float t = c.dir[a];
-            cube[size_t(2 * a + (t < 0 ? 1 : 0))] += c.color * std::fabs(t);
-        }
+        for (size_t f = 0; f < 6; ++f) cube[f] += c.color * c.face[f];
     for (const auto& c : contribs) {
         // (a dot of two unit vectors may round past 1; the ambient share
         // 1 - d must not go negative)
@@ -135,6 +134,14 @@ void finishCell(GridSample& g, const std::vector<Illuminator::PointContribution>
     g.ambient = glm::max(g.ambient, settings.minLight);
     for (auto& f : cube) f = glm::max(f, settings.minLight);
     g.dir = mainDir;
+    if (settings.cubeFit) {
+        g.q3map2FitError = cubeModelError(cube, g.ambient, g.directed, g.dir);
+        const CubeFit fit = fitCube(cube);
+        g.ambient = fit.ambient;
+        g.directed = fit.directed;
+        g.dir = fit.dir;
+        g.fitError = fit.relativeError;
+    }
 }
 
 // What every block shares: the grid lights the tree does not hold (in
@@ -282,6 +289,20 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
         }
     });
     fillSolidCubes(grid, out);
+    if (settings.cubeFit) {
+        double sum = 0, worst = 0, q3map2Sum = 0;
+        size_t lit = 0;
+        for (const GridSample& g : out)
+            if (g.valid) {
+                sum += g.fitError;
+                q3map2Sum += g.q3map2FitError;
+                worst = std::max(worst, double(g.fitError));
+                ++lit;
+            }
+        log.info(format("grid fitted to the ambient cubes: RMS error over the sphere %.1f%% of a cell's mean light on "
+                        "average, %.1f%% at worst (%zu cells; q3map2's split %.1f%% on average)",
+                        lit ? 100 * sum / double(lit) : 0.0, 100 * worst, lit, lit ? 100 * q3map2Sum / double(lit) : 0.0));
+    }
     return out;
 }
 

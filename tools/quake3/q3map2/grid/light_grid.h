@@ -45,6 +45,9 @@ struct GridSample {
     // neighbours' mean (fillSolidCubes); `cubeFilled` says so.
     AmbientCube cube{};
     bool cubeFilled = false;
+    // With -gridfit cube: the fit's RMS error over its cube's mean
+    // (cube_fit.h), and q3map2's split's error measured the same way.
+    float fitError = 0, q3map2FitError = 0;
 };
 
 // Bounced light at a grid point: the mean over orientations (added to the
@@ -66,6 +69,9 @@ void fillSolidCubes(const GridLayout& grid, std::vector<GridSample>& samples, in
 struct GridSettings {
     float directionality = 1, ambientDirectionality = 0;
     glm::vec3 ambient{0}, minLight{0};
+    // -gridfit cube: the lump's values fitted to each cell's cube
+    // (cube_fit.h) instead of q3map2's split of the arrivals.
+    bool cubeFit = false;
 };
 
 // Float grid values: what the lump encoder (grid_encode.h) and the HDR

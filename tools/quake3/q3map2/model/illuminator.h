@@ -86,10 +86,23 @@ public:
                     IlluminateScratch* scratch = nullptr) const;
 
     // Contributions of every grid light to a point in space (no surface
-    // normal), each with its direction; for the light grid.
+    // normal), each with its direction; for the light grid. `color` is
+    // q3map2's point model of the light there (an area light's form factor
+    // taken for an element facing it); `face` weighs it onto the six faces
+    // of an ambient cube (+X, -X, +Y, -Y, +Z, -Z): the irradiance each face
+    // gets is color * face. For light from one direction that is the
+    // direction's projection; for an area light each face's own form factor
+    // (over the part of the emitter in front of it) over the point model's.
     struct PointContribution {
         glm::vec3 color, dir;
+        std::array<float, 6> face{};
     };
+    // The projection weights of light arriving along `dir`.
+    static std::array<float, 6> projectedFaces(const glm::vec3& dir);
+    // An area light's face weights at point p, its point-model factor there
+    // `factor` (> 0); the faces see the emitter's front, or with a
+    // two-sided emitter whichever side faces p.
+    static std::array<float, 6> areaFaces(const Light& l, const glm::vec3& p, float factor);
     void pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const;
     // Buffers a worker reuses from point to point (defined below).
     struct PointScratch;
@@ -134,6 +147,9 @@ private:
     // what it has just written costs a store-forwarding stall per light).
     struct PointPending {
         LightArrival arrival;
+        uint32_t light = ~0u;  // an area light's index (~0u: another kind)
+        glm::vec3 point{0};    // where its form factor was taken
+        float factor = 0;      // the point model's form factor
     };
     // Shadow tests of `count` pending lights into scratch.trans.
     void tracePending(const PointPending* pending, size_t count, PointScratch& scratch) const;

@@ -325,8 +325,19 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
                          pointShadowTest()};
     rays_.fetch_add(cutThrough(ctx, CutReceiver<false>{lightTree_, model_, r}, cand, known, fromLast, sc),
                     std::memory_order_relaxed);
+    // A single light of the cut gets its faces' own form factors; a node
+    // standing for many is far and small enough to arrive from one direction.
     for (const CutEntry& e : sc.entries)
-        if (e.gives()) out.push_back({e.color * e.trans, e.dir});
+        if (e.gives()) {
+            PointContribution c{e.color * e.trans, e.dir, projectedFaces(e.dir)};
+            const LightTreeNode& n = lightTree_.node(e.node);
+            if (n.leaf()) {
+                const Light& l = lights_[n.rep];
+                // (a leaf's factor is its light's add, the form factor times l.add)
+                c.face = areaFaces(l, pushedOffEmitter(l, p, glm::dot(p, l.normal) - l.planeDist), e.factor / l.add);
+            }
+            out.push_back(c);
+        }
 }
 
 void Illuminator::surfaceCut(const SurfaceSample& s, const SampleFlags& flags, const CutCandidates& cand, float known,

@@ -38,6 +38,21 @@ void Illuminator::tracePending(const PointPending* pending, size_t count, PointS
     rays_.fetch_add(count, std::memory_order_relaxed);
 }
 
+std::array<float, 6> Illuminator::projectedFaces(const glm::vec3& dir) {
+    std::array<float, 6> f{};
+    for (int a = 0; a < 3; ++a) f[size_t(2 * a + (dir[a] < 0 ? 1 : 0))] = std::fabs(dir[a]);
+    return f;
+}
+
+std::array<float, 6> Illuminator::areaFaces(const Light& l, const glm::vec3& p, float factor) {
+    std::array<float, 6> f = axisFormFactors(p, l.winding);
+    // Behind the emitter's plane (a two-sided one) the factors come out
+    // negative: the back is lit like the front.
+    const float side = glm::dot(p, l.normal) - l.planeDist < 0 ? -1.0f : 1.0f;
+    for (float& x : f) x = factor > 0 ? std::max(0.0f, side * x) / factor : 0.0f;
+    return f;
+}
+
 void Illuminator::pointContributions(const glm::vec3& p, int cluster, std::vector<PointContribution>& out) const {
     std::vector<uint32_t> all(lights_.size());
     for (uint32_t i = 0; i < lights_.size(); ++i) all[i] = i;
@@ -74,7 +89,10 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         for (size_t k = 0; k < n; ++k) {
             FormFactorQuery& q = queries[needing];
             Reach step = model_.reachAt<false>(l, receivers[k], slot(k).arrival, q);
-            if (step == Reach::Arrives) accept(k);
+            if (step == Reach::Arrives) {
+                slot(k).light = ~0u;
+                accept(k);
+            }
             else if (step == Reach::NeedsFormFactor) {
                 facPoints[needing] = q.point;
                 facDirs[needing] = q.normal;
@@ -86,7 +104,12 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
         else pointToPolygonFormFactors({facPoints, needing}, {facDirs, needing}, l.winding, {factors, needing});
         for (size_t j = 0; j < needing; ++j) {
             size_t k = facOwner[j];
-            if (model_.finishArea(l, receivers[k], queries[j], factors[j], slot(k).arrival)) accept(k);
+            PointPending& pending = slot(k);
+            if (!model_.finishArea(l, receivers[k], queries[j], factors[j], pending.arrival)) continue;
+            pending.light = li;
+            pending.point = queries[j].point;
+            pending.factor = std::fabs(factors[j]);
+            accept(k);
         }
     }
     for (size_t k = 0; k < n; ++k) {
@@ -100,6 +123,8 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
                 PointContribution& c = out[k][kept++];
                 c.color = pending[i].arrival.color * sc.trans[i].color;
                 c.dir = pending[i].arrival.dir;
+                c.face = pending[i].light == ~0u ? projectedFaces(c.dir)
+                                                 : areaFaces(lights_[pending[i].light], pending[i].point, pending[i].factor);
             }
         out[k].resize(kept);
     }

@@ -1,5 +1,6 @@
 #include "form_factor.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <emmintrin.h>
@@ -165,6 +166,83 @@ float pointToPolygonFormFactorReference(const glm::vec3& point, const glm::vec3&
     }
     // Seen from the front the edge-plane normals point away from `normal`.
     return float(-total / (2.0 * 3.14159265358979323846));
+}
+
+namespace {
+
+// Lambert's form factor is n . V for a polygon wholly in front of the
+// element, V = -(1/2pi) sum of each edge's plane normal times its angle:
+// edgeTerm's operations with the normal left out, so one pass gives the
+// factor for every normal.
+glm::vec3 formFactorVector(const glm::vec3& point, const glm::vec3* w, size_t n) {
+    glm::vec3 v(0);
+    if (n < 3 || n > kMaxCorners) return v;
+    const glm::vec3 first = w[0] - point;
+    glm::vec3 a = first;
+    for (size_t i = 0; i < n; ++i) {
+        const float a2 = glm::dot(a, a);
+        if (a2 < 1e-12f) return glm::vec3(0);  // on a corner
+        const glm::vec3 b = i + 1 < n ? w[i + 1] - point : first;
+        const glm::vec3 c = glm::cross(a, b);
+        const float c2 = glm::dot(c, c), b2 = glm::dot(b, b), cosine = glm::dot(a, b);
+        if (!(c2 >= 1e-8f * (a2 * b2))) {
+            if (cosine > 0.0f) v += c / std::sqrt(a2 * b2);
+        } else {
+            const float sine = std::sqrt(c2), absCos = std::fabs(cosine);
+            const bool steep = sine > absCos;
+            const float num = steep ? absCos : sine, den = steep ? sine : absCos;
+            const float inv = 1.0f / (den * sine), t = (num * sine) * inv;
+            float angle = atanUnitPolynomial(t * t) * t;
+            angle = steep ? kHalfPi - angle : angle;
+            angle = cosine < 0.0f ? kPi - angle : angle;
+            v += c * (angle * (den * inv));
+        }
+        a = b;
+    }
+    return v * -kInvTwoPi;
+}
+
+// The part of polygon w where sign * (x[axis] - at) >= 0, into `out`
+// (room for w's corners and one more); returns its corner count.
+size_t clippedToHalfSpace(const std::vector<glm::vec3>& w, int axis, float at, float sign, glm::vec3* out) {
+    size_t n = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+        const glm::vec3 &a = w[i], &b = w[(i + 1) % w.size()];
+        const float da = sign * (a[axis] - at), db = sign * (b[axis] - at);
+        if (da >= 0) out[n++] = a;
+        if ((da >= 0) != (db >= 0)) out[n++] = a + (b - a) * (da / (da - db));
+    }
+    return n;
+}
+
+}  // namespace
+
+std::array<float, 6> axisFormFactors(const glm::vec3& point, const std::vector<glm::vec3>& w) {
+    std::array<float, 6> out{};
+    if (w.size() < 3 || w.size() > kMaxCorners) return out;
+    const glm::vec3 whole = formFactorVector(point, w.data(), w.size());
+    glm::vec3 part[kMaxCorners + 1];
+    for (int a = 0; a < 3; ++a) {
+        float lo = 1e30f, hi = -1e30f;
+        for (const glm::vec3& p : w) {
+            lo = std::min(lo, p[a] - point[a]);
+            hi = std::max(hi, p[a] - point[a]);
+        }
+        if (lo >= 0) {
+            out[size_t(2 * a)] = whole[a];
+        } else if (hi <= 0) {
+            out[size_t(2 * a + 1)] = -whole[a];
+        } else {
+            // The polygon crosses this pair of faces' plane: each face sees
+            // the part in front of it.
+            // A convex polygon clipped by a plane gains at most one corner.
+            size_t n = clippedToHalfSpace(w, a, point[a], 1, part);
+            out[size_t(2 * a)] = formFactorVector(point, part, std::min(n, kMaxCorners))[a];
+            n = clippedToHalfSpace(w, a, point[a], -1, part);
+            out[size_t(2 * a + 1)] = -formFactorVector(point, part, std::min(n, kMaxCorners))[a];
+        }
+    }
+    return out;
 }
 
 }  // namespace q3

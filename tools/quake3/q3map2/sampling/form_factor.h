@@ -3,6 +3,7 @@
 // their envelopes.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,13 @@ float pointToPolygonFormFactor(const glm::vec3& point, const glm::vec3& normal, 
 // SSE lanes; each result is bit for bit the single-element one.
 void pointToPolygonFormFactors(std::span<const glm::vec3> points, std::span<const glm::vec3> normals,
                                const std::vector<glm::vec3>& w, std::span<float> out);
+
+// The form factors to a polygon of six elements at `point` facing +X, -X,
+// +Y, -Y, +Z and -Z (an ambient cube's faces), each over the part of the
+// polygon in front of the element: the irradiance per unit radiance each
+// face gets, exact for a polygon that crosses a face's plane too. Signed as
+// pointToPolygonFormFactor (negative from behind the emitter).
+std::array<float, 6> axisFormFactors(const glm::vec3& point, const std::vector<glm::vec3>& w);
 
 // The textbook evaluation (normalised corner directions, libm atan2) the
 // fast ones are tested against.

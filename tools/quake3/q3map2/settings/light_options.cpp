@@ -447,6 +447,23 @@ void own(std::vector<S>& t) {
                      "light each vertex of a vertex-lit surface over the part of its triangles it stands for, not at "
                      "one point beside it as q3map2 does (docs/models.md)"));
     t.push_back(flag(kOwn, {"-noioq3hdr"}, &O::ioq3Hdr, false, "with -hdr, leave out ioquake3 opengl2's files"));
+    S fit;
+    fit.group = kOwn;
+    fit.options = {"-gridfit"};
+    fit.kind = SettingKind::Word;
+    fit.unit = "q3map2|cube";
+    fit.help = "how lump 15's ambient, directed light and direction are made: q3map2's split of the light "
+               "arriving at a cell (the default, as shipped grids), or the least-squares fit of the engine's "
+               "model to the cell's ambient cube (area, sky and bounced light held exactly; docs/ambient-cubes.md)";
+    fit.example = "cube";
+    fit.apply = [](O& o, const Args& a) {
+        if (iequals(a[0], "q3map2")) o.gridFitCube = false;
+        else if (iequals(a[0], "cube")) o.gridFitCube = true;
+        else return format("-gridfit takes q3map2 or cube, not \"%s\"", a[0].c_str());
+        return std::string();
+    };
+    fit.show = [](const O& o) { return std::string(o.gridFitCube ? "cube" : "q3map2"); };
+    t.push_back(fit);
     S trace;
     trace.group = kOwn;
     trace.options = {"-trace"};

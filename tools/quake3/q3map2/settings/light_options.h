@@ -79,6 +79,7 @@ struct LightOptions {
     bool lightAngleHL = false;  // half-Lambert angle attenuation
     float vertexScale = 1;
     float gridScale = 1, gridAmbientScale = 1, gridDirectionality = 1, gridAmbientDirectionality = 0;
+    bool gridFitCube = false;  // -gridfit cube: lump 15 fitted to the ambient cubes
     // Layout and files.
     int lightmapSize = 128;
     int nativeLightmapSize = 128;  // the game's page size: another writes external pages
