@@ -301,3 +301,32 @@ TEST(Messages, OutputThroughAPipeArrivesLineByLine) {
     EXPECT_GT(beforeEnd, 1.0) << "the lines came only when the process ended";
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 }
+
+// A relight removes the files an earlier run wrote beside the BSP and this
+// one does not (the -hdr sidecars of a run with -hdr), says so, and leaves
+// files it did not write alone; with -hdr again every sidecar is rewritten.
+TEST(OutputFile, ARelightRemovesTheSidecarsItNoLongerWrites) {
+    TempDir t;
+    const fs::path bsp = room(t);
+    const fs::path dir = bsp.parent_path() / "room";
+    RunResult hdr = q3map2({"-light", "-fast", "-hdr", bsp.string()});
+    ASSERT_EQ(hdr.exitCode, 0) << hdr.output;
+    ASSERT_TRUE(fs::exists(dir / "lm_0000.exr"));
+    ASSERT_TRUE(fs::exists(dir / "lightgrid.raw"));
+    ASSERT_TRUE(fs::exists(dir / "q3light-files.txt"));
+    writeFile(dir / "notes.txt", std::string("a mapper's own file"));
+    writeFile(dir / "lm_0000.png", std::string("-preview -lightpages wrote this"));
+    RunResult plain = q3map2({"-light", "-fast", "-scale", "0.1", bsp.string()});
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_TRUE(mentions(plain, "files an earlier light run wrote and this one does not")) << plain.output;
+    for (const char* f : {"lm_0000.exr", "lm_0000.hdr", "lightmaps.rgbe", "lightgrid.raw", "vertlight.raw",
+                          "lightgrid.q3lf", "lightgrid_cube.q3lf", "vertexlight.q3lf", "q3light-files.txt"})
+        EXPECT_FALSE(fs::exists(dir / f)) << f;
+    EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+    EXPECT_TRUE(fs::exists(dir / "lm_0000.png"));
+    // -hdr again: the sidecars are back, from this run's light.
+    RunResult again = q3map2({"-light", "-fast", "-hdr", bsp.string()});
+    ASSERT_EQ(again.exitCode, 0) << again.output;
+    EXPECT_TRUE(fs::exists(dir / "lm_0000.exr"));
+    EXPECT_FALSE(mentions(again, "files an earlier light run wrote"));
+}

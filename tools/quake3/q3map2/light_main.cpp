@@ -62,7 +62,7 @@ int lightMain(const CommandLine& cl, Log& log) {
     }
     auto t1 = std::chrono::steady_clock::now();
     try {
-        writeLightOutputs(run, in, OutputFileSettings::from(opt));
+        writeLightOutputs(run, in, OutputFileSettings::from(opt), log);
     } catch (const std::exception& e) {
         log.error(e.what());
         return 1;

@@ -1,6 +1,8 @@
 #include "light_files.h"
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 
 #include "bsp/bsp_file.h"
 #include "common/safe_file.h"
@@ -16,8 +18,67 @@ std::filesystem::path customShaderFile(const std::filesystem::path& bsp, const s
     return bsp.parent_path().parent_path() / shaderDir / ("q3map2_" + bsp.stem().string() + ".shader");
 }
 
-void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt) {
-    AtomicFileSet files(WriteFaults{});
+std::filesystem::path writtenFilesList(const std::filesystem::path& bsp) {
+    return bsp.parent_path() / bsp.stem() / "q3light-files.txt";
+}
+
+namespace {
+
+// The set of files a run writes, remembered by path (the BSP aside).
+class OutputFiles {
+public:
+    void add(const std::filesystem::path& p, const std::vector<uint8_t>& bytes) {
+        files_.add(p, bytes);
+        written_.push_back(p.lexically_normal());
+    }
+    AtomicFileSet& set() { return files_; }
+    const std::vector<std::filesystem::path>& written() const { return written_; }
+
+private:
+    AtomicFileSet files_{WriteFaults{}};
+    std::vector<std::filesystem::path> written_;
+};
+
+std::vector<std::filesystem::path> readWrittenList(const std::filesystem::path& list) {
+    std::vector<std::filesystem::path> out;
+    std::ifstream f(list);
+    std::string line;
+    while (std::getline(f, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty() || line[0] == '#') continue;
+        std::filesystem::path p(line);
+        out.push_back((p.is_absolute() ? p : list.parent_path().parent_path() / p).lexically_normal());
+    }
+    return out;
+}
+
+std::vector<uint8_t> writtenListText(const std::vector<std::filesystem::path>& written, const std::filesystem::path& bspDir) {
+    std::string text = "# Files the light stage wrote for this map besides the BSP (a relight removes the ones it\n"
+                       "# no longer writes; files not named here are never touched).\n";
+    for (const std::filesystem::path& p : written) {
+        const std::filesystem::path rel = p.lexically_relative(bspDir);
+        text += (rel.empty() ? p : rel).generic_string() + "\n";
+    }
+    return std::vector<uint8_t>(text.begin(), text.end());
+}
+
+// Removes what the old list names and the new run did not write.
+std::vector<std::filesystem::path> removeStale(const std::vector<std::filesystem::path>& old,
+                                               const std::vector<std::filesystem::path>& written) {
+    std::vector<std::filesystem::path> removed;
+    for (const std::filesystem::path& p : old) {
+        if (std::find(written.begin(), written.end(), p) != written.end()) continue;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(p, ec) && std::filesystem::remove(p, ec)) removed.push_back(p);
+    }
+    return removed;
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> writeLightOutputs(const LightRun& run, const LightInputs& in,
+                                                     const OutputFileSettings& opt, Log& log) {
+    OutputFiles files;
     const std::filesystem::path dir = opt.lightmapDir.empty() ? in.paths.bsp.parent_path() / in.paths.name
                                                               : std::filesystem::path(opt.lightmapDir);
     if (!run.external()) {
@@ -55,8 +116,26 @@ void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputF
     if (!run.customShaderScript.empty())
         files.add(customShaderFile(in.paths.bsp, opt.shaderDir),
                   std::vector<uint8_t>(run.customShaderScript.begin(), run.customShaderScript.end()));
-    files.add(in.paths.bsp, serializeBsp(run.bsp));
-    files.commit();
+    const std::filesystem::path list = writtenFilesList(in.paths.bsp);
+    const std::vector<std::filesystem::path> old = readWrittenList(list);
+    const std::vector<std::filesystem::path> written = files.written();
+    if (!written.empty()) files.set().add(list, writtenListText(written, in.paths.bsp.parent_path()));
+    files.set().add(in.paths.bsp, serializeBsp(run.bsp));
+    files.set().commit();
+    std::vector<std::filesystem::path> removed = removeStale(old, written);
+    std::error_code ec;
+    if (written.empty() && std::filesystem::is_regular_file(list, ec)) {
+        std::filesystem::remove(list, ec);
+        std::filesystem::remove(list.parent_path(), ec);  // only when empty
+    }
+    if (!removed.empty()) {
+        std::string names;
+        for (size_t k = 0; k < removed.size() && k < 6; ++k) names += (k ? ", " : "") + removed[k].filename().string();
+        if (removed.size() > 6) names += ", ...";
+        log.info(format("removed %zu files an earlier light run wrote and this one does not (%s): %s", removed.size(),
+                        list.string().c_str(), names.c_str()));
+    }
+    return removed;
 }
 
 namespace {

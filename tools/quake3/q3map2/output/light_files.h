@@ -31,8 +31,18 @@ struct OutputFileSettings {
 std::filesystem::path customShaderFile(const std::filesystem::path& bsp, const std::string& shaderDir);
 
 // Writes the BSP (and external lightmaps, the custom shader script and the
-// -hdr sidecars) through one atomic file set.
-void writeLightOutputs(const LightRun& run, const LightInputs& in, const OutputFileSettings& opt);
+// -hdr sidecars) through one atomic file set. The files other than the BSP
+// are listed in maps/<map>/q3light-files.txt; files an earlier run listed
+// there that this run does not write (-hdr sidecars of a run with -hdr,
+// pages of a run with more of them, a custom shader script no longer made)
+// are removed after the new files are in place, and named in `log`. A file
+// this stage did not list is never touched. Returns the files removed.
+std::vector<std::filesystem::path> writeLightOutputs(const LightRun& run, const LightInputs& in,
+                                                     const OutputFileSettings& opt, Log& log);
+
+// The list of files a light run wrote beside the BSP (one path a line,
+// relative to the BSP's folder, after comment lines starting with #).
+std::filesystem::path writtenFilesList(const std::filesystem::path& bsp);
 
 // The -hdr sidecars (file name inside maps/<map>/ and contents).
 std::vector<std::pair<std::string, std::vector<uint8_t>>> hdrSidecars(const LightRun& run,
