@@ -4,6 +4,7 @@
 // four styles a surface; -nostyle; bad styles refused.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <regex>
@@ -220,28 +221,53 @@ TEST(LightStyles, ABadStyleIsRefusedAndTheBspKept) {
     EXPECT_EQ(q3test::readFile(bsp), before);
 }
 
-// The same map and options give the same files at 1 and 2 threads; the
-// second run relights the BSP the first wrote, whose styled surfaces draw
-// the custom shaders of the first (put back to their own shaders as it is
-// read), so a relight of a relit map is the relight of the compiled one.
+// The same map and options give the same files at 1 and 2 threads. A
+// relight of the relit BSP (whose styled surfaces draw the custom shaders of
+// the first run, put back to their own shaders as it is read) gives the
+// same files again, but for the compile record in the entity lump.
 TEST(LightStyles, ByteIdenticalAtAnyThreadCountAndOnRelight) {
     q3test::TempDir dir;
-    const fs::path bsp = compiled(dir.path(), "style_room");
-    const fs::path game = bsp.parent_path().parent_path();
+    const fs::path game = dir.path() / "baseq3";
     std::vector<std::vector<uint8_t>> outputs;
-    for (const char* threads : {"1", "2"}) {
+    Bsp relitOnce;
+    auto lightAndRead = [&](const fs::path& bsp, const char* threads, std::vector<uint8_t>& files) {
         auto r = q3test::runCommand({Q3MAP2_BINARY, "-light", "-threads", threads, "-bounce", "2", "-hdr", bsp.string()});
         ASSERT_EQ(r.exitCode, 0) << r.output;
-        std::vector<uint8_t> all = q3test::readFile(bsp);
         for (const fs::path& p : {game / "scripts" / "q3map2_style_room.shader", game / "maps" / "style_room" / "lm_0000.tga",
                                   game / "maps" / "style_room" / "lm_0000.exr"}) {
             const std::vector<uint8_t> f = q3test::readFile(p);
             ASSERT_FALSE(f.empty()) << p;
-            all.insert(all.end(), f.begin(), f.end());
+            files.insert(files.end(), f.begin(), f.end());
         }
+    };
+    for (const char* threads : {"1", "2"}) {
+        const fs::path bsp = compiled(dir.path(), "style_room");
+        std::vector<uint8_t> all = {};
+        lightAndRead(bsp, threads, all);
+        const std::vector<uint8_t> b = q3test::readFile(bsp);
+        all.insert(all.end(), b.begin(), b.end());
         outputs.push_back(std::move(all));
+        relitOnce = readBsp(bsp);
     }
     EXPECT_TRUE(outputs[0] == outputs[1]);
+    const fs::path bsp = game / "maps" / "style_room.bsp";
+    std::vector<uint8_t> again;
+    lightAndRead(bsp, "2", again);
+    Bsp twice = readBsp(bsp);
+    EXPECT_NE(twice.entityText(), relitOnce.entityText());  // "; -light ..." recorded once more
+    EXPECT_EQ(twice.lightmaps, relitOnce.lightmaps);
+    EXPECT_EQ(twice.lightGrid, relitOnce.lightGrid);
+    ASSERT_EQ(twice.shaders.size(), relitOnce.shaders.size());
+    for (size_t k = 0; k < twice.shaders.size(); ++k) EXPECT_EQ(twice.shaders[k].nameString(), relitOnce.shaders[k].nameString());
+    ASSERT_EQ(twice.surfaces.size(), relitOnce.surfaces.size());
+    for (size_t k = 0; k < twice.surfaces.size(); ++k) {
+        EXPECT_EQ(twice.surfaces[k].shaderNum, relitOnce.surfaces[k].shaderNum);
+        EXPECT_EQ(twice.surfaces[k].lightmapNum, relitOnce.surfaces[k].lightmapNum);
+    }
+    ASSERT_EQ(twice.drawVerts.size(), relitOnce.drawVerts.size());
+    EXPECT_EQ(std::memcmp(twice.drawVerts.data(), relitOnce.drawVerts.data(), twice.drawVerts.size() * sizeof(BspDrawVert)), 0);
+    std::vector<uint8_t> firstFiles(outputs[1].begin(), outputs[1].begin() + long(again.size()));
+    EXPECT_TRUE(again == firstFiles);
 }
 
 // The Raven formats keep styles natively: the floor of style_room compiled

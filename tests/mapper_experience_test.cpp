@@ -14,7 +14,11 @@
 #include <unistd.h>
 
 #include "bsp/bsp_file.h"
+#include "bsp/entities.h"
 #include "common/md4.h"
+#include "common/log.h"
+#include "common/progress.h"
+#include "common/strings.h"
 #include "fixaas.h"
 #include "support/box_map.h"
 #include "support/test_support.h"
@@ -329,4 +333,83 @@ TEST(OutputFile, ARelightRemovesTheSidecarsItNoLongerWrites) {
     ASSERT_EQ(again.exitCode, 0) << again.output;
     EXPECT_TRUE(fs::exists(dir / "lm_0000.exr"));
     EXPECT_FALSE(mentions(again, "files an earlier light run wrote"));
+}
+
+// Notes that say what matters: -preview without the game's files refuses
+// as -light does (it would draw grey), -ssbump on a missing file says so,
+// a stage this q3map2 lacks lists the ones it has, -lightpages counts pages.
+TEST(Messages, PreviewSsbumpStagesAndPagesSayWhatTheyMean) {
+    TempDir t;
+    const fs::path bsp = room(t);
+    ASSERT_EQ(q3map2({"-light", "-fast", bsp.string()}).exitCode, 0);
+    // The room outside any game tree: no scripts, no images.
+    const fs::path lone = t / "lone.bsp";
+    fs::copy_file(bsp, lone);
+    RunResult grey = q3map2({"-preview", "-camera", "0", "0", "64", "0", "0", lone.string(), (t / "shot.png").string()});
+    EXPECT_NE(grey.exitCode, 0);
+    EXPECT_TRUE(mentions(grey, "the picture would show untextured grey surfaces")) << grey.output;
+    EXPECT_FALSE(fs::exists(t / "shot.png"));
+    RunResult ss = q3map2({"-ssbump", (t / "missing.tga").string(), (t / "out.tga").string()});
+    EXPECT_NE(ss.exitCode, 0);
+    EXPECT_TRUE(mentions(ss, "missing.tga: no such file")) << ss.output;
+    RunResult vis = runCommand({q3map2Binary().string(), "-vis", bsp.string()}, {{"Q3MAP2_UPSTREAM", ""}});
+    EXPECT_TRUE(mentions(vis, "-bsp, -light, -preview, -info, -fixaas and -ssbump")) << vis.output;
+    RunResult pages = q3map2({"-preview", "-lightpages", bsp.string()});
+    ASSERT_EQ(pages.exitCode, 0) << pages.output;
+    const q3::Bsp lit = q3::parseBsp(readFile(bsp), bsp.string(), false);
+    EXPECT_TRUE(mentions(pages, q3::format("%zu lightmap page%s written", lit.lightmapPageCount(),
+                                       lit.lightmapPageCount() == 1 ? "" : "s"))) << pages.output;
+}
+
+// A long stage's progress lines give the time left at the rate so far.
+TEST(Messages, ProgressLinesGiveTheTimeLeft) {
+    q3::CaptureLog log;
+    {
+        q3::Progress p(log, "work", 100);
+        p.advance(10);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+        p.advance(10);  // 20 of 100 after about 1.1 s: about 4.4 s left
+    }
+    EXPECT_TRUE(log.contains("work:  20.0% (20/100"));
+    EXPECT_TRUE(log.contains(" s left)"));
+}
+
+// Lights taken from a .map edited after the BSP was written: a note says so.
+TEST(Messages, AMapNewerThanItsBspIsNoted) {
+    TempDir t;
+    const fs::path bsp = room(t, false);
+    const fs::path map = bsp.parent_path() / "room.map";
+    writeFile(map, std::string("{\n\"classname\" \"worldspawn\"\n}\n{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n}\n"));
+    fs::last_write_time(map, fs::last_write_time(bsp) + std::chrono::seconds(10));
+    RunResult r = q3map2({"-light", "-fast", bsp.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(mentions(r, "room.map was changed after room.bsp was last written")) << r.output;
+}
+
+// The compile record: -bsp writes "_q3map2_cmdline" "-bsp <options>", each
+// -light adds "; -light <options>" (as q3map2), and _q3map2_version.
+TEST(Messages, TheCompileRecordIsKept) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const fs::path maps = t / "baseq3" / "maps";
+    fs::create_directories(maps);
+    writeFile(maps / "r.map", std::string(
+        "{\n\"classname\" \"worldspawn\"\n"
+        "{\n( -16 0 0 ) ( -16 1 0 ) ( -16 0 1 ) test/wall 0 0 0 0.5 0.5 0 0 0\n( 16 0 0 ) ( 16 0 1 ) ( 16 1 0 ) test/wall 0 0 0 0.5 0.5 0 0 0\n"
+        "( 0 -16 0 ) ( 0 -16 1 ) ( 1 -16 0 ) test/wall 0 0 0 0.5 0.5 0 0 0\n( 0 16 0 ) ( 1 16 0 ) ( 0 16 1 ) test/wall 0 0 0 0.5 0.5 0 0 0\n"
+        "( 0 0 -16 ) ( 1 0 -16 ) ( 0 1 -16 ) test/wall 0 0 0 0.5 0.5 0 0 0\n( 0 0 16 ) ( 0 1 16 ) ( 1 0 16 ) test/wall 0 0 0 0.5 0.5 0 0 0\n}\n}\n"));
+    ASSERT_EQ(q3map2({"-bsp", "-samplesize", "8", (maps / "r.map").string()}).exitCode, 0);
+    const fs::path bsp = maps / "r.bsp";
+    auto record = [&] {
+        q3::CaptureLog log;
+        const q3::Bsp b = q3::parseBsp(readFile(bsp), bsp.string(), false);
+        const std::vector<q3::Entity> e = q3::parseEntities(b.entityText(), "bsp", log);
+        return e.empty() ? std::string() : e[0].value("_q3map2_cmdline");
+    };
+    EXPECT_EQ(record(), "-bsp -samplesize 8");
+    ASSERT_EQ(q3map2({"-light", "-fast", "-threads", "1", "-bounce", "2", bsp.string()}).exitCode, 0);
+    EXPECT_EQ(record(), "-bsp -samplesize 8; -light -fast -bounce 2");
+    q3::CaptureLog log;
+    const q3::Bsp b = q3::parseBsp(readFile(bsp), bsp.string(), false);
+    EXPECT_FALSE(q3::parseEntities(b.entityText(), "bsp", log)[0].value("_q3map2_version").empty());
 }

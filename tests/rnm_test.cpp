@@ -403,5 +403,5 @@ TEST(Ssbump, TheStageWritesATga) {
     EXPECT_LT(out->rgba[(4 * 16 + 7) * 4 + 0], out->rgba[(4 * 16 + 12) * 4 + 0]);
     r = runCommand({Q3MAP2_BINARY, "-ssbump", (t / "missing.tga").string(), (t / "s2.tga").string()});
     EXPECT_NE(r.exitCode, 0);
-    EXPECT_NE(r.output.find("missing.tga: cannot be read"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("missing.tga: no such file"), std::string::npos) << r.output;
 }

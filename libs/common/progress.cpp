@@ -28,8 +28,14 @@ void Progress::maybePrint(uint64_t done) {
     std::lock_guard lock(printMutex_);
     double rate = double(done) / (double(ms) / 1000.0);
     double pct = total_ ? 100.0 * double(done) / double(total_) : 100.0;
-    log_.info(format("  %s: %5.1f%% (%llu/%llu, %.0f/s)", name_.c_str(), pct,
-                     (unsigned long long)done, (unsigned long long)total_, rate));
+    // The time left at the rate so far.
+    std::string left;
+    if (rate > 0 && done < total_) {
+        const double s = double(total_ - done) / rate;
+        left = s < 60 ? format(", %.0f s left", s) : format(", %d min %02d s left", int(s) / 60, int(s) % 60);
+    }
+    log_.info(format("  %s: %5.1f%% (%llu/%llu, %.0f/s%s)", name_.c_str(), pct,
+                     (unsigned long long)done, (unsigned long long)total_, rate, left.c_str()));
     printed_ = true;
 }
 

@@ -137,7 +137,10 @@ Vfs Vfs::mount(const VfsConfig& config, Log& log) {
         if (!found && !config.basePaths.empty()) {
             std::string bases;
             for (const fs::path& base : config.basePaths) bases += (bases.empty() ? "" : ", ") + base.string();
-            log.warning(format("game directory %s is under none of the base paths (%s)", game.c_str(), bases.c_str()));
+            log.warning(format("game directory %s is under none of the base paths (%s): shaders and textures are "
+                               "looked up in the others only (it matters if the map uses files of %s; give "
+                               "-fs_basepath the folder that holds %s/)",
+                               game.c_str(), bases.c_str(), game.c_str(), game.c_str()));
         }
     }
     return vfs;

@@ -10,6 +10,7 @@
 #include "common/strings.h"
 #include "fixaas.h"
 #include "light_files.h"
+#include "command_line.h"
 #include "light_options.h"
 
 namespace q3 {
@@ -59,6 +60,11 @@ int lightMain(const CommandLine& cl, Log& log) {
     } catch (const std::exception& e) {
         log.error(e.what());
         return 1;
+    }
+    // The compile record, as q3map2 keeps it: "; -light <options>" added.
+    if (!run.entities.empty()) {
+        recordCommandLine(run.entities[0], "-light", cl.stageArgs);
+        run.bsp.setEntityText(unparseEntities(run.entities));
     }
     auto t1 = std::chrono::steady_clock::now();
     try {

@@ -1,5 +1,6 @@
 #include "bsp.h"
 
+#include "command_line.h"
 #include "map_keys.h"
 
 #include <chrono>
@@ -280,7 +281,7 @@ void switchLightStyle(Entity& light, std::vector<std::pair<std::string, int>>& s
 }
 
 void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, bool keepLightsOption, bool raven,
-                  const std::string& source, Bsp& out) {
+                  const std::string& source, const std::vector<std::string>& stageArgs, Bsp& out) {
     // Entities: lights stay in the .map (the light stage reads them there)
     // unless worldspawn or -keeplights (the game's default) keeps them, or
     // in the Raven formats they have a targetname (switchable lights);
@@ -302,6 +303,7 @@ void emitEntities(const BuildMap& bm, const std::vector<int>& modelOf, bool keep
         // As q3map2: the option marks the worldspawn, so the light stage
         // takes the lights from the BSP.
         if (ei == 0 && keepLightsOption) o.set(kKeepLights.names.front(), "1");
+        if (ei == 0) recordCommandLine(o, "-bsp", stageArgs);
         if (ei > 0 && modelOf[ei] > 0) o.set("model", format("*%d", modelOf[ei]));
         ents.push_back(std::move(o));
     }
@@ -356,7 +358,7 @@ BspStageResult compileMap(const std::filesystem::path& mapFile, const BspOptions
     emitModels(bm, out);
     // The game's format: IBSP 46 or 47, or the Raven layout with every
     // style slot unused until the light stage fills slot 0.
-    emitEntities(bm, modelOf, opt.keepLights, isRaven(common.profile->format), source, out);
+    emitEntities(bm, modelOf, opt.keepLights, isRaven(common.profile->format), source, opt.recordedArgs, out);
     out.format = common.profile->format;
     out.version = common.profile->bspVersion;
     if (isRaven(out.format)) addStaticRavenData(out);
@@ -396,7 +398,9 @@ int bspMain(const CommandLine& cl, Log& log) {
     BspStageResult r;
     try {
         StageTimer t(summary, "compile");
-        r = compileMap(paths.map, parsed.options, cl.common, log);
+        BspOptions withRecord = parsed.options;
+        withRecord.recordedArgs = cl.stageArgs;
+        r = compileMap(paths.map, withRecord, cl.common, log);
     } catch (const MapError& e) {
         log.error(e.what());
         return 1;

@@ -34,6 +34,7 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
         log.info(format("%zu brush models with an origin lit where their entities stand", in.placement.models.size()));
     in.lights = resolveLightEntities(in.entities, in.paths.map, readWorldSettings(in.entities).keepLights, log,
                                      isRaven(in.bsp.format));
+    noteMapNewerThanBsp(in, log);
     if (auto srf = readSrfFile(in.paths.srf, log)) {
         in.extras = std::move(*srf);
         in.haveSrf = true;
@@ -77,6 +78,17 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     return in;
 }
 
+void noteMapNewerThanBsp(const LightInputs& in, Log& log) {
+    if (in.lights.lightSource != in.paths.map.string()) return;
+    std::error_code ec1, ec2;
+    const auto mapTime = std::filesystem::last_write_time(in.paths.map, ec1);
+    const auto bspTime = std::filesystem::last_write_time(in.paths.bsp, ec2);
+    if (ec1 || ec2 || mapTime <= bspTime) return;
+    log.info(format("note: %s was changed after %s was last written: its light entities are lit as they are now; "
+                    "if brushes moved too, compile again with -bsp (the BSP's geometry is the old one)",
+                    in.paths.map.filename().string().c_str(), in.paths.bsp.filename().string().c_str()));
+}
+
 void warnFormatMismatch(const Bsp& bsp, const GameProfile& game, const std::filesystem::path& file, Log& log) {
     if (bsp.format == game.format && bsp.version == game.bspVersion) return;
     // q3map2 refuses such a file; this stage lights it and writes it back
@@ -88,7 +100,7 @@ void warnFormatMismatch(const Bsp& bsp, const GameProfile& game, const std::file
 }
 
 void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,
-                         bool force) {
+                         bool force, const char* consequence, const char* forceDoes) {
     size_t drawn = 0, unresolved = 0;
     for (const ShaderUse& su : usage.shaders) {
         if (!su.needsImage) continue;
@@ -105,10 +117,9 @@ void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const Vfs
     if (searched.empty()) searched = "\n  (no base path: give -fs_basepath)";
     throw std::runtime_error(format(
         "%zu of %zu drawn surfaces use shaders with neither a script nor an image (%zu shader scripts and %zu files "
-        "found in all): the game's files were not found, and lighting now would replace the map's light with grey "
-        "surfaces and no surface lights. Searched:%s\nGive -fs_basepath <the engine's folder> and -fs_game <mod> as "
-        "the game runs the map, or -force to light it anyway.",
-        unresolved, drawn, scriptFiles, vfs.fileCount(), searched.c_str()));
+        "found in all): the game's files were not found, and %s. Searched:%s\nGive -fs_basepath <the engine's folder> "
+        "and -fs_game <mod> as the game runs the map, or -force to %s anyway.",
+        unresolved, drawn, scriptFiles, vfs.fileCount(), consequence, searched.c_str(), forceDoes));
 }
 
 int firstShaderIndex(const Bsp& bsp, int shaderNum) {

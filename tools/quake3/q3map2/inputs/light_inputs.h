@@ -43,8 +43,15 @@ struct ShaderUsage;
 // while some shader needs one, or when most drawn surfaces use shaders with
 // neither a script nor an image. Throws std::runtime_error naming every
 // folder searched, unless `force`.
+// A note when the light entities come from a .map changed after the BSP
+// was last written (an edit since the BSP stage ran).
+void noteMapNewerThanBsp(const LightInputs& in, Log& log);
+
 void checkGameFilesFound(const ShaderUsage& usage, size_t scriptFiles, const VfsConfig& config, const Vfs& vfs,
-                         bool force);
+                         bool force,
+                         const char* consequence = "lighting now would replace the map's light with grey surfaces "
+                                                   "and no surface lights",
+                         const char* forceDoes = "light it");
 
 // The first entry of the BSP's shader lump with the same name as entry
 // `shaderNum` (names compared in any case): one index per shader, whatever

@@ -1,5 +1,8 @@
 #include "preview.h"
 
+#include "light_inputs.h"
+#include "shader_usage.h"
+
 #include "model_placement.h"
 
 #include <chrono>
@@ -87,14 +90,18 @@ int previewMain(const CommandLine& cl, Log& log) {
                                                                     : ldrLighting(bsp, shift);
         if (o.lightPages) {
             auto files = writeLightPages(bsp, sidecars, o.source != PreviewSource::Ldr, o.settings.exposure);
-            log.info(format("preview: %zu lightmap page%s written to %s", files.size(), files.size() == 1 ? "" : "s",
-                            sidecars.string().c_str()));
+            const size_t pages = bsp.lightmapPageCount();
+            log.info(format("preview: %zu lightmap page%s written to %s (%zu file%s)", pages, pages == 1 ? "" : "s",
+                            sidecars.string().c_str(), files.size(), files.size() == 1 ? "" : "s"));
             if (o.output.empty()) return 0;
         }
 
         VfsConfig vc = makeVfsConfig(cl.common.game, paths.bsp, log);
         Vfs vfs = Vfs::mount(vc, log);
         ShaderLibrary shaders = ShaderLibrary::load(vfs, log, cl.common.shaderOrder, cl.common.profile->shaderDir);
+        // As -light: a picture of untextured grey is no preview of the map.
+        checkGameFilesFound(analyzeShaderUsage(bsp, shaders, vfs), shaders.files().size(), vc, vfs, cl.common.force,
+                            "the picture would show untextured grey surfaces", "draw it");
         ImageCache images(vfs);
         PreviewMaterials mats(images, o.picmip, 1.0f / float(1 << o.settings.overBrightBits));
         mats.setWhiteImages(o.lightmapOnly);

@@ -16,6 +16,7 @@ struct BspOptions {
     bool noDetail = false;   // -nodetail: detail brushes left out
     bool leakTest = false;   // -leaktest: a leak is an error
     bool keepLights = false; // -keeplights (the game's default): light entities stay in the BSP
+    std::vector<std::string> recordedArgs;  // the stage's options as given, for the compile record
 };
 
 // The options -game `g` starts from.

@@ -373,4 +373,17 @@ std::vector<std::string> recordedStageOptions(const std::string& cmdline, const 
     return out;
 }
 
+void recordCommandLine(Entity& world, const std::string& stage, const std::vector<std::string>& args) {
+    std::string record = world.value("_q3map2_cmdline");
+    if (!record.empty()) record += "; ";
+    record += stage;
+    for (const std::string& a : args) {
+        record += ' ';
+        for (char c : a)
+            if (c != '\\' && c != '"' && c != ';' && static_cast<unsigned char>(c) >= ' ') record += c;
+    }
+    world.set("_q3map2_cmdline", record);
+    world.set("_q3map2_version", kToolVersion);
+}
+
 }  // namespace q3

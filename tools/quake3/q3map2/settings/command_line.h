@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "bsp/entities.h"
 #include "game_profiles.h"
 #include "setting_table.h"
 #include "shaders/shader_library.h"
@@ -44,6 +45,16 @@ struct CommandLine {
     std::vector<std::string> errors;
     std::vector<std::string> notes;      // accepted-but-ignored common options
 };
+
+// This build's name as the compile record gives it (_q3map2_version).
+inline constexpr char kToolVersion[] = "q3light 1.0 (q3map2 2.5.17n-compatible)";
+
+// The compile record q3map2 keeps in worldspawn: `_q3map2_cmdline` gets
+// "; " (when not empty), the stage and its options, each option with
+// backslashes, quotes, semicolons and control characters left out;
+// `_q3map2_version` the tool's version. A relight reproduces a map's
+// options from it.
+void recordCommandLine(Entity& world, const std::string& stage, const std::vector<std::string>& args);
 
 // The stages of upstream q3map2 this binary hands to Q3MAP2_UPSTREAM.
 bool isUpstreamStage(const std::string& arg);

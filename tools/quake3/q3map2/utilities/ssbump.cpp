@@ -137,9 +137,14 @@ int ssbumpMain(const CommandLine& cl, Log& log) {
         log.error("-ssbump needs the height map and the output: q3map2 -ssbump [options] height.tga out.tga");
         return 2;
     }
+    std::error_code ec;
+    if (!std::filesystem::exists(files[0], ec)) {
+        log.error(files[0] + ": no such file");
+        return 1;
+    }
     std::ifstream in(files[0], std::ios::binary);
     if (!in) {
-        log.error(files[0] + ": cannot be read");
+        log.error(files[0] + ": cannot be read (permissions?)");
         return 1;
     }
     std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

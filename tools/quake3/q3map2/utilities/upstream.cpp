@@ -14,8 +14,8 @@ namespace q3 {
 int runUpstream(const std::string& stage, const std::vector<std::string>& args, Log& log) {
     const char* up = std::getenv("Q3MAP2_UPSTREAM");
     if (!up || !*up) {
-        log.error(format("stage %s is not part of this q3map2, which implements the light stage (-light) "
-                         "and -info. Set Q3MAP2_UPSTREAM to the path of an upstream q3map2 binary "
+        log.error(format("stage %s is not part of this q3map2, whose stages are -bsp, -light, -preview, -info, "
+                         "-fixaas and -ssbump. Set Q3MAP2_UPSTREAM to the path of an upstream q3map2 binary "
                          "(for example export Q3MAP2_UPSTREAM=/opt/netradiant/q3map2) and this command "
                          "will run it with the same arguments.",
                          stage.c_str()));
