@@ -413,3 +413,22 @@ TEST(Messages, TheCompileRecordIsKept) {
     const q3::Bsp b = q3::parseBsp(readFile(bsp), bsp.string(), false);
     EXPECT_FALSE(q3::parseEntities(b.entityText(), "bsp", log)[0].value("_q3map2_version").empty());
 }
+
+// A BSP only inside the game's pk3: -info reads it from there, -light says
+// where it is and how to extract it.
+TEST(Messages, ABspInsideAPk3) {
+    TempDir t;
+    const fs::path bsp = room(t);
+    const std::vector<uint8_t> bytes = readFile(bsp);
+    const fs::path base = t / "game";
+    fs::create_directories(base / "baseq3");
+    writePk3(base / "baseq3" / "maps.pk3", {{"maps/packed.bsp", std::string(bytes.begin(), bytes.end())}});
+    const fs::path wanted = t / "work" / "maps" / "packed.bsp";
+    RunResult info = q3map2({"-fs_basepath", base.string(), "-info", wanted.string()});
+    EXPECT_EQ(info.exitCode, 0) << info.output;
+    EXPECT_TRUE(mentions(info, "read from " + (base / "baseq3" / "maps.pk3").string() + ":maps/packed.bsp")) << info.output;
+    RunResult light = q3map2({"-fs_basepath", base.string(), "-light", wanted.string()});
+    EXPECT_NE(light.exitCode, 0);
+    EXPECT_TRUE(mentions(light, "the map is inside " + (base / "baseq3" / "maps.pk3").string())) << light.output;
+    EXPECT_TRUE(mentions(light, "unzip -j")) << light.output;
+}

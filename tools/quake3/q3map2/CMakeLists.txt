@@ -29,7 +29,7 @@ q3_stage_library(q3l_settings settings
   SOURCES map_keys.cpp game_profiles.cpp light_options.cpp world_settings.cpp command_line.cpp bsp_options.cpp
   LINKS q3bsp q3shaders q3trace)
 q3_stage_library(q3l_inputs inputs
-  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp model_placement.cpp custom_shader_origins.cpp
+  SOURCES map_paths.cpp light_inputs.cpp shader_usage.cpp bump_sources.cpp model_entities.cpp model_placement.cpp custom_shader_origins.cpp archived_bsp.cpp
   LINKS q3l_settings q3bsp q3shaders q3image q3vfs)
 q3_stage_library(q3l_sampling sampling
   SOURCES directions.cpp tangent_frames.cpp form_factor.cpp rnm_basis.cpp

@@ -1,5 +1,6 @@
 #include "light_inputs.h"
 
+#include "archived_bsp.h"
 #include "custom_shader_origins.h"
 #include "world_settings.h"
 
@@ -16,11 +17,12 @@ LightInputs loadLightInputs(const std::filesystem::path& mapArg, const CommonOpt
     std::error_code ec;
     if (std::filesystem::is_directory(in.paths.bsp, ec))
         throw std::runtime_error(format("%s: is a folder, not a BSP file", in.paths.bsp.string().c_str()));
-    if (!std::filesystem::is_regular_file(in.paths.bsp, ec))
-        throw std::runtime_error(format("%s: no such BSP file%s", in.paths.bsp.string().c_str(),
-                                        iequals(mapArg.extension().string(), ".map")
-                                            ? " (compile the .map with -bsp first)"
-                                            : ""));
+    if (!std::filesystem::is_regular_file(in.paths.bsp, ec)) {
+        std::string hint = iequals(mapArg.extension().string(), ".map") ? " (compile the .map with -bsp first)" : "";
+        if (auto archived = findArchivedBsp(in.paths.bsp, common.game, log, false))
+            hint += extractHint(*archived, in.paths.bsp);
+        throw std::runtime_error(format("%s: no such BSP file%s", in.paths.bsp.string().c_str(), hint.c_str()));
+    }
     in.bsp = readBspFile(in.paths.bsp);
     in.bsp.lightmapPageSize = common.profile->lightmapSize;
     restoreCustomShaders(in.bsp,

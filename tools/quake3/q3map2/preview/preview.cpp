@@ -1,5 +1,6 @@
 #include "preview.h"
 
+#include "archived_bsp.h"
 #include "light_inputs.h"
 #include "shader_usage.h"
 
@@ -61,12 +62,16 @@ int previewMain(const CommandLine& cl, Log& log) {
     auto t0 = std::chrono::steady_clock::now();
     MapPaths paths = mapPathsFor(o.map);
     std::error_code ec;
+    std::optional<ArchivedBsp> archived;
     if (!std::filesystem::is_regular_file(paths.bsp, ec)) {
-        log.error(paths.bsp.string() + ": no such BSP file");
-        return 1;
+        archived = findArchivedBsp(paths.bsp, cl.common.game, log, true);
+        if (!archived) {
+            log.error(paths.bsp.string() + ": no such BSP file");
+            return 1;
+        }
     }
     try {
-        Bsp bsp = readBspFile(paths.bsp);
+        Bsp bsp = archived ? parseBsp(archived->bytes, archived->origin) : readBspFile(paths.bsp);
         std::vector<Entity> ents = parseEntities(bsp.entityText(), paths.bsp.string() + " (entities)", log);
         placeModelsAtOrigins(bsp, ents);  // brush entities drawn where they stand, as the engine draws them
         PreviewCamera cam;

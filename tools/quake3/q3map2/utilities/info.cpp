@@ -1,3 +1,4 @@
+#include "archived_bsp.h"
 #include "info.h"
 
 #include "map_keys.h"
@@ -50,7 +51,10 @@ int infoMain(const CommandLine& cl, Log& log) {
         MapPaths paths = mapPathsFor(f);
         Bsp bsp;
         try {
-            bsp = readBspFile(paths.bsp);
+            if (auto archived = findArchivedBsp(paths.bsp, cl.common.game, log, true))
+                bsp = parseBsp(archived->bytes, archived->origin);
+            else
+                bsp = readBspFile(paths.bsp);
         } catch (const BspError& e) {
             log.error(e.what());
             ++failures;
