@@ -172,3 +172,54 @@ TEST(Model, AMissingOrBrokenModelIsNamedAndTheCompileGoesOn) {
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("models/samples/missing.md3 not found"), std::string::npos) << r.output;
 }
+
+// Damaged md3s never reach the importer: the file found crashing it (a
+// surface's vertex offset made negative, tests/fuzz_regressions) and every
+// 32-bit field of a real md3's header and first surface header set to
+// values that break it are each refused with a message naming the file, or
+// read when the change is harmless; none crashes.
+TEST(Model, DamagedMd3sAreRefusedBeforeTheImporterReadsThem) {
+    const std::vector<uint8_t> crash =
+        q3test::readFile(std::filesystem::path(Q3L_SOURCE_DIR) / "tests" / "fuzz_regressions" / "crash_md3_1.md3");
+    ASSERT_EQ(crash.size(), 1404u);
+    try {
+        loadModel(crash, "models/fuzz/m.md3");
+        ADD_FAILURE() << "the damaged md3 was read";
+    } catch (const ModelError& e) {
+        EXPECT_NE(std::string(e.what()).find("models/fuzz/m.md3: not a sound md3: surface 0's vertices lie outside it"),
+                  std::string::npos)
+            << e.what();
+    }
+    if (q3test::openArenaBasePath().empty()) GTEST_SKIP() << "the mutations of menhir1.md3 need the OpenArena packages";
+    const std::vector<uint8_t> good = q3test::readPk3Entry(q3test::openArenaBasePath() / "baseoa" / "pak6-patch085.pk3",
+                                                          "models/mapobjects/cosmoflash/menhir1.md3");
+    ASSERT_EQ(good.size(), 1404u);
+    EXPECT_FALSE(loadModel(good, "menhir1.md3").surfaces.empty());
+    int32_t ofsSurfaces = 0;
+    std::memcpy(&ofsSurfaces, &good[100], 4);
+    std::vector<size_t> fields;
+    for (size_t at = 4; at < 108; at += 4) fields.push_back(at);
+    for (size_t at = 68; at < 108; at += 4) fields.push_back(size_t(ofsSurfaces) + at);
+    size_t refused = 0, read = 0;
+    const int32_t values[] = {-1, 0, 1, 0x7fffffff, int32_t(good.size()), -int32_t(good.size()), 100000};
+    for (size_t at : fields)
+        for (int32_t v : values) {
+            std::vector<uint8_t> bad = good;
+            std::memcpy(&bad[at], &v, 4);
+            try {
+                loadModel(bad, "models/fuzz/m.md3");
+                ++read;
+            } catch (const ModelError& e) {
+                EXPECT_NE(std::string(e.what()).find("models/fuzz/m.md3"), std::string::npos);
+                ++refused;
+            }
+        }
+    // A triangle naming a vertex the surface does not have.
+    std::vector<uint8_t> bad = good;
+    int32_t ofsTris = 0, big = 5000;
+    std::memcpy(&ofsTris, &good[size_t(ofsSurfaces) + 88], 4);
+    std::memcpy(&bad[size_t(ofsSurfaces + ofsTris)], &big, 4);
+    EXPECT_THROW(loadModel(bad, "models/fuzz/m.md3"), ModelError);
+    std::printf("menhir1.md3 with one field changed: %zu refused, %zu read, none crashed\n", refused, read);
+    EXPECT_GT(refused, fields.size());
+}

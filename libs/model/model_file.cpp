@@ -1,5 +1,7 @@
 #include "model/model_file.h"
 
+#include "model/md3_check.h"
+
 #include <algorithm>
 #include <cstring>
 #include <map>
@@ -63,6 +65,10 @@ std::string withoutExtension(std::string p) {
 Model loadModel(const std::vector<uint8_t>& bytes, const std::string& path) {
     const std::string ext = lowerExtension(path);
     if (bytes.empty()) throw ModelError(path + ": empty file");
+    // A damaged md3 must not reach the importer (it reads such files out of bounds).
+    if (ext == "md3")
+        if (std::string problem = md3Problem(bytes); !problem.empty())
+            throw ModelError(path + ": not a sound md3: " + problem);
     Assimp::Importer importer;
     // Keep every vertex and the file's own frame; only polygons become triangles.
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
