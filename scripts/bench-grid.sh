@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The light grid stage's time (the run summary's "light grid" line) of two
 # q3map2 binaries on OpenArena maps, interleaved rounds, 2 threads, with each
-# map's recorded options (else -fast) plus EXTRA. Prints a markdown table
+# map's recorded options (else -fast; OPTS replaces them) plus EXTRA. Prints a markdown table
 # with each round's seconds, the medians and their ratio (B / A).
 #   A=old/q3map2 B=build/bin/q3map2 ROUNDS=3 EXTRA="-hdr" scripts/bench-grid.sh oa_ctf2 oa_thor
 set -euo pipefail
@@ -22,6 +22,7 @@ for m in "$@"; do
     recorded=$( (strings "$work/orig/$m.bsp" | grep -o '"_q3map2_cmdline" "[^"]*"' || true) | head -1 |
                sed -E 's/.*-light //; s/;.*//; s/"$//; s/(^| )-dirt( |$)/ /g')
     [[ -z "$recorded" || "$recorded" == *_q3map2_cmdline* ]] && recorded="-fast"
+    [[ -n "${OPTS:-}" ]] && recorded="$OPTS"
     opts="$recorded ${EXTRA:-}"
     ta="" tb=""
     for ((r = 0; r < rounds; ++r)); do
