@@ -112,14 +112,18 @@ TEST(CorpusRegression, RelitMapsValidateLoadAndKeepTheirLightingStatistics) {
         for (int lump : {LumpShaders, LumpPlanes, LumpNodes, LumpLeafs, LumpLeafSurfaces, LumpLeafBrushes, LumpModels,
                          LumpBrushes, LumpBrushSides, LumpDrawIndexes, LumpFogs, LumpVisibility})
             EXPECT_EQ(lumpBytes(before, lump), lumpBytes(after, lump)) << lumpName(lump);
-        // Entities change only where q3map2's light stage changes them (gridsize).
+        // Entities change only where q3map2's light stage changes them
+        // (gridsize, and the compile record: "; -light <options>" appended).
         std::vector<Entity> relitEnts = parseEntities(relit.entityText(), c.map, log);
         ASSERT_EQ(relitEnts.size(), ents.size());
         for (size_t i = 0; i < ents.size(); ++i)
             for (const auto& kv : ents[i].pairs)
-                if (!iequals(kv.first, "gridsize")) {
+                if (!iequals(kv.first, "gridsize") && !iequals(kv.first, "_q3map2_cmdline") &&
+                    !iequals(kv.first, "_q3map2_version")) {
                     EXPECT_EQ(relitEnts[i].value(kv.first), kv.second) << kv.first;
                 }
+        const std::string recorded = ents[0].value("_q3map2_cmdline"), record = relitEnts[0].value("_q3map2_cmdline");
+        EXPECT_EQ(record.rfind(recorded.empty() ? "-light" : recorded + "; -light", 0), 0u) << record;
         // Drawverts keep position, texture st and normal; surfaces all but
         // their lightmap fields.
         ASSERT_EQ(original.drawVerts.size(), relit.drawVerts.size());
