@@ -52,6 +52,38 @@ std::optional<PreviewCamera> entityCamera(const std::vector<Entity>& ents, bool 
     return std::nullopt;
 }
 
+// The map's BSP from disk, or from the game's archives when only they hold
+// it; nullopt (after the message) when neither does.
+std::optional<Bsp> loadPreviewBsp(const MapPaths& paths, const CommandLine& cl, Log& log) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(paths.bsp, ec)) return readBspFile(paths.bsp);
+    if (auto archived = findArchivedBsp(paths.bsp, cl.common.game, log, true))
+        return parseBsp(archived->bytes, archived->origin);
+    log.error(paths.bsp.string() + ": no such BSP file");
+    return std::nullopt;
+}
+
+// The camera: -camera, else the map's intermission point or first spawn,
+// else the world's centre; nullopt (after the message) when -camera
+// intermission finds none.
+std::optional<PreviewCamera> choosePreviewCamera(const PreviewOptions& o, const Bsp& bsp,
+                                                 const std::vector<Entity>& ents, const MapPaths& paths, Log& log) {
+    PreviewCamera cam;
+    if (o.camera) {
+        cam = *o.camera;
+    } else if (auto c = entityCamera(ents, o.intermission)) {
+        cam = *c;
+    } else if (o.intermission) {
+        log.error(paths.bsp.string() + ": no info_player_intermission to place the camera at (give -camera x y z yaw pitch)");
+        return std::nullopt;
+    } else if (!bsp.models.empty()) {
+        const BspModel& w = bsp.models[0];
+        cam.origin = glm::vec3((w.mins.x + w.maxs.x) / 2, (w.mins.y + w.maxs.y) / 2, (w.mins.z + w.maxs.z) / 2);
+    }
+    cam.fovXDegrees = o.fov;
+    return cam;
+}
+
 }  // namespace
 
 int previewMain(const CommandLine& cl, Log& log) {
@@ -61,32 +93,15 @@ int previewMain(const CommandLine& cl, Log& log) {
     if (!errors.empty()) return 2;
     auto t0 = std::chrono::steady_clock::now();
     MapPaths paths = mapPathsFor(o.map);
-    std::error_code ec;
-    std::optional<ArchivedBsp> archived;
-    if (!std::filesystem::is_regular_file(paths.bsp, ec)) {
-        archived = findArchivedBsp(paths.bsp, cl.common.game, log, true);
-        if (!archived) {
-            log.error(paths.bsp.string() + ": no such BSP file");
-            return 1;
-        }
-    }
     try {
-        Bsp bsp = archived ? parseBsp(archived->bytes, archived->origin) : readBspFile(paths.bsp);
+        std::optional<Bsp> loaded = loadPreviewBsp(paths, cl, log);
+        if (!loaded) return 1;
+        Bsp& bsp = *loaded;
         std::vector<Entity> ents = parseEntities(bsp.entityText(), paths.bsp.string() + " (entities)", log);
         placeModelsAtOrigins(bsp, ents);  // brush entities drawn where they stand, as the engine draws them
-        PreviewCamera cam;
-        if (o.camera) {
-            cam = *o.camera;
-        } else if (auto c = entityCamera(ents, o.intermission)) {
-            cam = *c;
-        } else if (o.intermission) {
-            log.error(paths.bsp.string() + ": no info_player_intermission to place the camera at (give -camera x y z yaw pitch)");
-            return 1;
-        } else if (!bsp.models.empty()) {
-            const BspModel& w = bsp.models[0];
-            cam.origin = glm::vec3((w.mins.x + w.maxs.x) / 2, (w.mins.y + w.maxs.y) / 2, (w.mins.z + w.maxs.z) / 2);
-        }
-        cam.fovXDegrees = o.fov;
+        std::optional<PreviewCamera> chosen = choosePreviewCamera(o, bsp, ents, paths, log);
+        if (!chosen) return 1;
+        const PreviewCamera cam = *chosen;
         if (!o.output.empty()) checkWritable(o.output);
         const std::filesystem::path sidecars = paths.bsp.parent_path() / paths.name;
         const int shift = o.settings.mapOverBrightBits - o.settings.overBrightBits;
