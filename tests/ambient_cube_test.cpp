@@ -213,20 +213,8 @@ TEST(AmbientCube, BouncedLightReachesTheFacesTheLightMisses) {
 
 namespace {
 
-// The furnace: a closed box (512 x 512 x 512) whose six walls all emit
-// q3map_surfacelight 100 (one piece each) and reflect `grey` / 255.
-std::filesystem::path furnaceMap(const TempDir& t, uint8_t grey) {
-    std::vector<uint8_t> rgb(8 * 8 * 3, grey);
-    writeFile(t / "baseq3/textures/test/glow.tga", encodeTga24(rgb, 8, 8));
-    writeShaders(t.path(), "textures/test/glow\n{\n\tq3map_surfacelight 100\n\tq3map_lightRGB 1 1 1\n"
-                           "\tq3map_lightSubdivide 4096\n\tq3map_backsplash 0 0\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
-    BoxMap m;
-    m.mins = {-256, -256, 0};
-    m.maxs = {256, 256, 512};
-    m.wallShader = "textures/test/glow";
-    m.entities = "{\n\"classname\" \"info_player_deathmatch\"\n\"origin\" \"0 0 64\"\n}\n";
-    return m.write(t.path(), "furnace");
-}
+// The furnace (furnaceBox), compiled.
+std::filesystem::path furnaceMap(const TempDir& t, uint8_t grey) { return furnaceBox(t.path(), grey).write(t.path(), "furnace"); }
 
 }  // namespace
 

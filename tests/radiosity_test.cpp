@@ -33,17 +33,7 @@ void writeTexture(const TempDir& t, const std::string& name, uint8_t r, uint8_t 
 }
 
 // Every wall emits (no backsplash, one piece per face) and reflects `grey`.
-BoxMap furnace(const TempDir& t, uint8_t grey) {
-    writeTexture(t, "glow", grey, grey, grey);
-    writeShaders(t.path(), "textures/test/glow\n{\n\tq3map_surfacelight 100\n\tq3map_lightRGB 1 1 1\n"
-                           "\tq3map_lightSubdivide 4096\n\tq3map_backsplash 0 0\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
-    BoxMap m;
-    m.mins = {-256, -256, 0};
-    m.maxs = {256, 256, 512};
-    m.wallShader = "textures/test/glow";
-    m.entities = "{\n\"classname\" \"info_player_deathmatch\"\n\"origin\" \"0 0 64\"\n}\n";
-    return m;
-}
+BoxMap furnace(const TempDir& t, uint8_t grey) { return furnaceBox(t.path(), grey); }
 
 }  // namespace
 

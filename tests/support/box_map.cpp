@@ -5,6 +5,7 @@
 #include <map>
 
 #include "bsp/bsp_file.h"
+#include "image/tga_write.h"
 #include "support/test_support.h"
 
 namespace q3test {
@@ -228,6 +229,18 @@ std::filesystem::path writeMap(const std::filesystem::path& dir, const std::stri
 
 void writeShaders(const std::filesystem::path& dir, const std::string& text) {
     writeFile(dir / "baseq3" / "scripts" / "test.shader", text);
+}
+
+BoxMap furnaceBox(const std::filesystem::path& dir, uint8_t grey) {
+    writeFile(dir / "baseq3" / "textures" / "test" / "glow.tga", q3::encodeTga24(std::vector<uint8_t>(8 * 8 * 3, grey), 8, 8));
+    writeShaders(dir, "textures/test/glow\n{\n\tq3map_surfacelight 100\n\tq3map_lightRGB 1 1 1\n"
+                      "\tq3map_lightSubdivide 4096\n\tq3map_backsplash 0 0\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.mins = {-256, -256, 0};
+    m.maxs = {256, 256, 512};
+    m.wallShader = "textures/test/glow";
+    m.entities = "{\n\"classname\" \"info_player_deathmatch\"\n\"origin\" \"0 0 64\"\n}\n";
+    return m;
 }
 
 }  // namespace q3test

@@ -64,4 +64,9 @@ std::filesystem::path writeMap(const std::filesystem::path& dir, const std::stri
 // Writes scripts/test.shader under <dir>/baseq3.
 void writeShaders(const std::filesystem::path& dir, const std::string& text);
 
+// The furnace: a closed 512-unit box whose six walls all emit
+// q3map_surfacelight 100 (one piece each, no backsplash) and reflect
+// grey / 255 (textures/test/glow, written under <dir>/baseq3).
+BoxMap furnaceBox(const std::filesystem::path& dir, uint8_t grey);
+
 }  // namespace q3test

@@ -162,6 +162,7 @@ public:
         std::vector<Ray> rays;
         std::vector<size_t> which;
         std::vector<uint8_t> occluded;
+        std::vector<int> skies;  // the sky shaders of a point's suns, in the order met
     };
 
 private:

@@ -17,7 +17,8 @@ void Illuminator::tracePending(const PointPending* pending, size_t count, PointS
     if (settings_.notrace) return;
     // Batches: the other lights' rays to the lights, then the suns' rays to
     // the sky, one batch per sky they must reach (in the order first met).
-    std::vector<int> skies;
+    std::vector<int>& skies = sc.skies;
+    skies.clear();
     for (size_t i = 0; i < count; ++i)
         if (pending[i].arrival.sun && std::find(skies.begin(), skies.end(), pending[i].arrival.skyShader) == skies.end())
             skies.push_back(pending[i].arrival.skyShader);
