@@ -1,7 +1,7 @@
 # Reusable pieces, one static library per concept.
 add_library(q3common STATIC
   common/log.cpp common/strings.cpp common/tokenizer.cpp common/safe_file.cpp
-  common/progress.cpp common/md4.cpp)
+  common/progress.cpp common/md4.cpp common/memory_limit.cpp)
 target_include_directories(q3common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(q3common PUBLIC Threads::Threads)
 

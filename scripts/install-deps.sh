@@ -5,12 +5,15 @@ set -euo pipefail
 
 BUILD_PKGS=(cmake g++ make pkg-config libglm-dev libopenexr-dev openexr libembree-dev libjemalloc-dev
             libminizip-dev zlib1g-dev libstb-dev libgtest-dev libxml2-dev libassimp-dev time unzip clang-tidy)
+# clang with its runtimes: the sanitizer builds of the tests (ASan, UBSan,
+# TSan) and the libFuzzer harnesses (scripts/fuzz.sh).
+SANITIZER_PKGS=(clang-19 libclang-rt-19-dev)
 # The real-world corpus: OpenArena maps, shaders and textures, and the
 # dedicated server used to check that relit maps still load.
 CORPUS_PKGS=(openarena-081-maps openarena-085-data openarena-088-data
              openarena-081-textures openarena-data ioquake3-server openarena-server)
 
-want=("${BUILD_PKGS[@]}")
+want=("${BUILD_PKGS[@]}" "${SANITIZER_PKGS[@]}")
 if [[ "${1:-}" != "--build-only" ]]; then
     want+=("${CORPUS_PKGS[@]}")
 fi

@@ -29,7 +29,14 @@ endfunction()
 add_library(q3testsupport STATIC support/style_probe.cpp support/box_map.cpp support/light_probe.cpp support/sample_maps.cpp support/luxel_locator.cpp)
 target_link_libraries(q3testsupport PUBLIC q3testcore q3l_commands)
 
-# Fast tests (label "unit") and the real-corpus group (label "corpus").
+# Fast tests (label "unit") and the real-corpus group (label "corpus"). In
+# a sanitizer build (Q3L_SANITIZE, build-asan) the unit tests also carry the
+# label "sanitize": `ctest -L sanitize` there is the unit group under ASan
+# and UBSan.
+set(Q3L_UNIT_LABELS unit)
+if(Q3L_SANITIZE)
+  list(APPEND Q3L_UNIT_LABELS sanitize)
+endif()
 function(q3_test name)
   cmake_parse_arguments(T "CORE" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -39,7 +46,11 @@ function(q3_test name)
     target_link_libraries(${name} PRIVATE q3testsupport q3testmain ${T_LIBS})
   endif()
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT 900 SKIP_RETURN_CODE 77)
+  set(labels ${T_LABEL})
+  if(T_LABEL STREQUAL "unit")
+    set(labels ${Q3L_UNIT_LABELS})
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 900 SKIP_RETURN_CODE 77)
 endfunction()
 
 q3_test(bsp_file_test CORE LABEL unit SOURCES bsp_file_test.cpp)
@@ -132,3 +143,18 @@ add_test(NAME function_sizes COMMAND ${PROJECT_SOURCE_DIR}/scripts/function-size
 set_tests_properties(function_sizes PROPERTIES LABELS lint TIMEOUT 900 SKIP_RETURN_CODE 77)
 q3_test(light_styles_test LABEL unit SOURCES light_styles_test.cpp)
 add_dependencies(light_styles_test q3map2)
+q3_test(resource_limits_test LABEL unit SOURCES resource_limits_test.cpp LIBS q3light)
+add_dependencies(resource_limits_test q3map2)
+if(Q3L_SANITIZE OR Q3L_TSAN)
+  target_compile_definitions(resource_limits_test PRIVATE Q3L_SANITIZED=1)
+endif()
+
+# Fuzz harnesses for every reader; in this build, replayed over their
+# regression files as unit tests.
+add_subdirectory(fuzz)
+
+# The threaded passes under ThreadSanitizer (a build with -DQ3L_TSAN=ON).
+if(Q3L_TSAN)
+  add_test(NAME tsan_sample_maps COMMAND ${PROJECT_SOURCE_DIR}/scripts/tsan-maps.sh $<TARGET_FILE:q3map2>)
+  set_tests_properties(tsan_sample_maps PROPERTIES LABELS tsan TIMEOUT 1200)
+endif()

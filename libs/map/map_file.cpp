@@ -146,8 +146,9 @@ private:
         double dims[5];
         for (double& d : dims) d = number("patch size");
         expect(")");
-        p.width = int(dims[0]);
-        p.height = int(dims[1]);
+        auto size = [](double d) { return d >= 0 && d <= 1000 ? int(d) : -1; };  // no cast of an absurd double
+        p.width = size(dims[0]);
+        p.height = size(dims[1]);
         if (p.width < 3 || p.height < 3 || p.width % 2 == 0 || p.height % 2 == 0 || p.width > 65 || p.height > 65)
             fail(format("patch size %d x %d: each must be odd, 3..65", p.width, p.height));
         // The file lists columns of the grid: one "( ... )" line per column

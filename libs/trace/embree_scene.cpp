@@ -45,7 +45,11 @@ public:
         // One build thread keeps the BVH, and with it the choice between
         // exactly coincident triangles, the same on every run.
         device_ = rtcNewDevice("threads=1,verbose=0");
-        if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed");
+        if (!device_)
+            throw std::runtime_error(rtcGetDeviceError(nullptr) == RTC_ERROR_OUT_OF_MEMORY
+                                         ? "Embree could not start: out of memory (give the process more memory, "
+                                           "or -trace native)"
+                                         : "Embree could not start a device (-trace native traces without it)");
         rtcSetDeviceMemoryMonitorFunction(
             device_,
             [](void* user, ssize_t bytes, bool) {

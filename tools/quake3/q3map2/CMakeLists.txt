@@ -42,7 +42,7 @@ q3_stage_library(q3l_model model
   LINKS q3l_sources q3l_sampling q3trace)
 q3_stage_library(q3l_surfaces surfaces
   SOURCES surface_settings.cpp shadow_casting.cpp light_phong.cpp raw_lightmap.cpp luxel_mapping.cpp
-          adaptive_samples.cpp light_filter.cpp vertex_samples.cpp
+          adaptive_samples.cpp light_filter.cpp vertex_samples.cpp luxel_memory.cpp
   LINKS q3l_model q3l_inputs)
 q3_stage_library(q3l_grid grid
   SOURCES light_grid.cpp cube_fit.cpp

@@ -4,7 +4,9 @@
 #include "light.h"
 
 #include <chrono>
+#include <stdexcept>
 
+#include "common/memory_limit.h"
 #include "common/progress.h"
 #include "common/strings.h"
 #include "grid_encode.h"
@@ -19,6 +21,7 @@
 #include "light_ydnar.h"
 #include "lightmaps_ydnar.h"
 #include "luxel_mapping.h"
+#include "luxel_memory.h"
 #include "raven_styles.h"
 #include "vertex_approx.h"
 #include "vertex_colors.h"
@@ -63,6 +66,9 @@ void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSetti
         log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
                            "(-debugsamplesize lists them)",
                            layout.grownSurfaces, opt.lightmapSize));
+    if (std::string problem = luxelMemoryProblem(layout, {opt.deluxe, opt.hdr}, memoryLimit());
+        !problem.empty())
+        throw std::runtime_error(in.paths.bsp.string() + ": " + problem);
     {
         Progress progress(log, "mapping luxels", layout.raws.size());
         pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {

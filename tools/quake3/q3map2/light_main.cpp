@@ -1,5 +1,6 @@
 // The light stage's command: q3map2 -light [options] map: options, inputs,
 // the run, the files, and what is reported.
+#include "common/memory_limit.h"
 #include "light.h"
 
 #include <fstream>
@@ -31,7 +32,7 @@ int lightMain(const CommandLine& cl, Log& log) {
     try {
         in = loadLightInputs(cl.files.front(), cl.common, log);
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     BspCheck check = checkBsp(in.bsp, in.paths.bsp.string(), 3);
@@ -47,7 +48,7 @@ int lightMain(const CommandLine& cl, Log& log) {
         if (opt.external || opt.lightmapSize != opt.nativeLightmapSize)
             checkWritable((opt.lightmapDir.empty() ? sidecars : std::filesystem::path(opt.lightmapDir)) / "lm_0000.tga");
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
 
@@ -58,7 +59,7 @@ int lightMain(const CommandLine& cl, Log& log) {
     try {
         run = runLight(in, opt, pool, log);
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     // The compile record, as q3map2 keeps it: "; -light <options>" added.
@@ -70,7 +71,7 @@ int lightMain(const CommandLine& cl, Log& log) {
     try {
         writeLightOutputs(run, in, OutputFileSettings::from(opt), log);
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     run.summary.addStage("load", loadSeconds);

@@ -11,6 +11,7 @@
 #include "vertex_samples.h"
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <glm/common.hpp>
 
@@ -25,10 +26,14 @@ float maxDiff(const glm::vec3& a, const glm::vec3& b) {
     return std::max({d.x, d.y, d.z});
 }
 
-// Lights `count` sub-samples per luxel on an n x n grid inside the luxel and
-// returns their averages; luxels where no sub-sample maps keep `fallback`.
-void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
-                 const std::vector<size_t>& luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
+// Lights n x n sub-samples per luxel and returns their averages; luxels
+// where no sub-sample maps keep their value in `result`. Luxels are taken a
+// batch at a time, so the sub-samples held at once stay near kBatchSamples
+// whatever n is.
+constexpr size_t kBatchSamples = size_t(1) << 16;
+
+void superSampleBatch(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
+                      std::span<const size_t> luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
     std::vector<SurfaceSample> subs;
     std::vector<size_t> owner;
     std::vector<uint32_t> perLuxel(luxels.size(), 0);
@@ -55,6 +60,15 @@ void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const 
     for (size_t j = 0; j < subs.size(); ++j) sum[owner[j]] += lit[j];
     for (size_t k = 0; k < luxels.size(); ++k)
         if (perLuxel[k] != 0) result[luxels[k]] = sum[k] / float(perLuxel[k]);
+}
+
+void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
+                 const std::vector<size_t>& luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
+    const size_t batch = std::max<size_t>(1, kBatchSamples / (size_t(n) * size_t(n)));
+    for (size_t at = 0; at < luxels.size(); at += batch) {
+        const size_t count = std::min(batch, luxels.size() - at);
+        superSampleBatch(raw, ctx, lights, std::span<const size_t>(luxels.data() + at, count), n, result, darkOutside);
+    }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "bsp.h"
+#include "common/memory_limit.h"
 
 #include "command_line.h"
 #include "map_keys.h"
@@ -402,7 +403,7 @@ int bspMain(const CommandLine& cl, Log& log) {
         withRecord.recordedArgs = cl.stageArgs;
         r = compileMap(paths.map, withRecord, cl.common, log);
     } catch (const MapError& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     std::vector<std::string> problems = validateBsp(r.bsp, paths.bsp.string());

@@ -1,4 +1,5 @@
 #include "q3map2_main.h"
+#include "common/memory_limit.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -75,7 +76,7 @@ int q3map2Main(const std::vector<std::string>& args) {
         for (const std::string& n : cl.notes) log.info("note: " + n);
         return runStage(cl, log);
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
 }

@@ -1,4 +1,5 @@
 #include "preview.h"
+#include "common/memory_limit.h"
 
 #include "archived_bsp.h"
 #include "light_inputs.h"
@@ -153,7 +154,7 @@ int previewMain(const CommandLine& cl, Log& log) {
                         std::chrono::duration<double>(t1 - t0).count(), render,
                         render > 0 ? double(frame.rays) / render / 1e6 : 0.0, pool.size(), o.output.c_str()));
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     return 0;

@@ -13,7 +13,6 @@ using settings::accepted;
 using settings::flag;
 using settings::number;
 
-constexpr OptionStatus NotYet = OptionStatus::NotSupportedYet;
 constexpr OptionStatus Ignore = OptionStatus::Ignored;
 constexpr SettingKind Flag = SettingKind::Flag, Num = SettingKind::Number, Two = SettingKind::TwoNumbers,
                       OptNum = SettingKind::OptionalNumber;
@@ -165,13 +164,16 @@ void sampling(std::vector<S>& t) {
                          {&kLightmapScale}));
     t.push_back(number(kSampling, {"-minsamplesize"}, &O::minSampleSize, "units per luxel", "smallest sample size"));
     t.push_back(number(kSampling, {"-super", "-supersample"}, &O::superSample, "samples per axis",
-                       "ordered supersampling: N x N samples per luxel"));
+                       "ordered supersampling: N x N samples per luxel (1..16)", 1, kMaxSuperSample));
     S samples = number(kSampling, {"-samples"}, &O::samples, "levels",
                        "adaptive supersampling of unfiltered lights at their shadow edges (+N: exactly N with "
-                       "-randomsamples)");
+                       "-randomsamples; 1..16: a 16th level's samples lie 1/65536 luxel apart)");
     samples.apply = [](O& o, const Args& a) {
         const auto v = parseNumber(a[0]);
         if (!v) return "-samples: \"" + a[0] + "\" is not a number";
+        if (*v > kMaxSamples)
+            return format("-samples: %s is more than %d levels (each level halves the distance between sub-samples)",
+                          a[0].c_str(), kMaxSamples);
         o.samples = int(*v);
         o.samplesExact = !a[0].empty() && a[0][0] == '+';
         return std::string();
@@ -301,10 +303,32 @@ void grid(std::vector<S>& t) {
     t.push_back(withKeys(novertex, {&kShaderNoVertexLight}));
 }
 
+// A page side must be a power of two the game can upload: q3map2 turns
+// other values into 128 with a warning; this stage refuses them. 8192 keeps
+// a page's buffers (about 10 bytes a texel while it is encoded) under 1 GiB.
+std::string pageSizeError(const char* option, const std::string& text) {
+    const auto v = parseNumber(text);
+    if (!v) return format("%s: \"%s\" is not a number", option, text.c_str());
+    const double n = *v;
+    const bool power = n >= 2 && n <= kMaxLightmapSize && n == std::floor(n) && (int(n) & (int(n) - 1)) == 0;
+    if (!power)
+        return format("%s: %s is not a power of two from 2 to %d (a lightmap page is a square texture)", option,
+                      text.c_str(), kMaxLightmapSize);
+    return std::string();
+}
+
 void files(std::vector<S>& t) {
     t.push_back(flag(kFiles, {"-nolm"}, &O::noLightmaps, true, "no lightmaps: every surface vertex lit"));
-    t.push_back(number(kFiles, {"-lightmapsize"}, &O::lightmapSize, "luxels",
-                       "page size (power of two); any other than the game's (128 but for tenebrae and qfusion) writes external pages"));
+    S size = number(kFiles, {"-lightmapsize"}, &O::lightmapSize, "luxels",
+                    "page size (a power of two, 2..8192); any other than the game's (128 but for tenebrae and qfusion) "
+                    "writes external pages");
+    size.example = "256";
+    size.apply = [](O& o, const Args& a) {
+        const std::string error = pageSizeError("-lightmapsize", a[0]);
+        if (error.empty()) o.lightmapSize = int(*parseNumber(a[0]));
+        return error;
+    };
+    t.push_back(size);
     t.push_back(flag(kFiles, {"-external"}, &O::external, true, "lightmaps as maps/<map>/lm_NNNN.tga, lump 14 empty"));
     S dir;
     dir.group = kFiles;
@@ -345,7 +369,10 @@ void files(std::vector<S>& t) {
                 "by custom shaders (scripts/q3map2_<map>.shader: each lightmapped surface's shader with its lightmap "
                 "stage drawing maps/<map>/lm_NNNN.tga), for engines that cannot read external lightmaps";
     hack.defaultNote = "off";
+    hack.example = "512";
     hack.apply = [](O& o, const Args& a) {
+        const std::string error = pageSizeError("-extlmhacksize", a[0]);
+        if (!error.empty()) return error;
         o.lightmapSize = int(*parseNumber(a[0]));
         o.extLightmapHack = true;
         return std::string();

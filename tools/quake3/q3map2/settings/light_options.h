@@ -17,6 +17,13 @@
 
 namespace q3 {
 
+// Bounds on values whose cost grows without limit: -super N lights N x N
+// sub-samples a luxel, -samples N refines N levels deep, a page of side S
+// holds S x S texels.
+inline constexpr int kMaxSuperSample = 16;
+inline constexpr int kMaxSamples = 16;
+inline constexpr int kMaxLightmapSize = 8192;
+
 struct LightOptions {
     // Light scaling.
     float pointScale = 1, spotScale = 1, areaScale = 1, skyScale = 1;
@@ -24,9 +31,9 @@ struct LightOptions {
     float extraDist = 0;
     bool wolfLinear = false;     // -wolf: linear falloff by default
     bool fast = false, faster = false, fastGrid = false;
-    bool fastBounce = false;
+    bool fastBounce = false;  // -fastbounce (and -fast, -faster): -fast for q3map2's bounce lights
     bool oneSky = false;      // -onesky: any sky surface lets any shader's suns through
-    bool dumpBounceLights = false;  // -dump: each bounce's lights as maps/<map>_bounce_NNN.map  // -fastbounce (and -fast, -faster): -fast for q3map2's bounce lights
+    bool dumpBounceLights = false;  // -dump: each bounce's lights as maps/<map>_bounce_NNN.map
     // Many lights: the light grid takes area lights through a cut of the
     // light tree, each node's bound at most this fraction of a point's light
     // (-nolighttree: every light exhaustively).

@@ -126,11 +126,12 @@ private:
         static const float kDirs[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
         const int w = raw_.width;
         const int maxLevels = samples_ - 1;
-        std::vector<std::vector<Level>> levels(size_t(maxLevels), std::vector<Level>(todo.size()));
+        std::vector<std::vector<Level>> levels;  // a level is added when some luxel reaches it
         std::vector<size_t> active(todo.size());
         for (size_t k = 0; k < todo.size(); ++k) active[k] = k;
         float bias = firstOffset_;
         for (int level = 0; level < maxLevels && !active.empty(); ++level, bias *= 0.5f) {
+            levels.emplace_back(todo.size());
             std::vector<SurfaceSample> subs;
             std::vector<std::pair<size_t, int>> owner;
             for (size_t k : active) {

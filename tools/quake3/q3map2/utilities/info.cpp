@@ -1,4 +1,5 @@
 #include "archived_bsp.h"
+#include "common/memory_limit.h"
 #include "info.h"
 
 #include "map_keys.h"
@@ -56,7 +57,7 @@ int infoMain(const CommandLine& cl, Log& log) {
             else
                 bsp = readBspFile(paths.bsp);
         } catch (const BspError& e) {
-            log.error(e.what());
+            log.error(errorMessage(e));
             ++failures;
             continue;
         }

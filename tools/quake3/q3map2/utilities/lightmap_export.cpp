@@ -1,4 +1,5 @@
 #include "lightmap_export.h"
+#include "common/memory_limit.h"
 
 #include <fstream>
 #include <iterator>
@@ -68,7 +69,7 @@ std::optional<Bsp> stageBsp(const CommandLine& cl, const char* stage, MapPaths& 
         }
         return bsp;
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return std::nullopt;
     }
 }
@@ -85,7 +86,7 @@ int exportMain(const CommandLine& cl, Log& log) {
     try {
         files.commit();
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     log.info(format("%zu lightmap pages written to %s (lightmap_0000.tga ...)", bsp->lightmapPageCount(),
@@ -107,7 +108,7 @@ int importMain(const CommandLine& cl, Log& log) {
     try {
         writeFileAtomic(paths.bsp, serializeBsp(*bsp));
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     log.info(format("%zu lightmap pages read from %s into %s", bsp->lightmapPageCount(), dir.string().c_str(),

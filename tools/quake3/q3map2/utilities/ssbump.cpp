@@ -1,4 +1,5 @@
 #include "ssbump.h"
+#include "common/memory_limit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -161,7 +162,7 @@ int ssbumpMain(const CommandLine& cl, Log& log) {
         log.info(format("ssbump: %s (%dx%d, height %g texels, %d directions) -> %s", files[0].c_str(), img->width,
                         img->height, opt.height, opt.directions, files[1].c_str()));
     } catch (const std::exception& e) {
-        log.error(e.what());
+        log.error(errorMessage(e));
         return 1;
     }
     return 0;
