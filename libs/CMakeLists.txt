@@ -14,7 +14,7 @@ add_library(q3bsp STATIC
   bsp/bsp_info.cpp bsp/patch_mesh.cpp bsp/brush_winding.cpp bsp/winding.cpp bsp/bsp_tree.cpp)
 target_link_libraries(q3bsp PUBLIC glm::glm)
 
-add_library(q3map STATIC map/map_file.cpp model/model_file.cpp model/md3_check.cpp)
+add_library(q3map STATIC map/map_file.cpp model/model_file.cpp model/md3_check.cpp model/isolated_import.cpp)
 target_link_libraries(q3map PUBLIC q3common glm::glm PRIVATE PkgConfig::ASSIMP)
 target_link_libraries(q3bsp PUBLIC q3common)
 

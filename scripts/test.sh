@@ -35,6 +35,7 @@ asan="${ASAN_BUILD_DIR:-$root/build-asan}"
 sanitizer_build "$asan" -DQ3L_SANITIZE=ON
 cmake --build "$asan" -j"$jobs"
 (cd "$asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ASAN_SYMBOLIZER_PATH="$symbolizer" \
+    LSAN_OPTIONS=suppressions="$root/tests/fuzz/lsan.supp" \
     ctest --output-on-failure -j"$jobs" -L sanitize)
 
 tsan="${TSAN_BUILD_DIR:-$root/build-tsan}"

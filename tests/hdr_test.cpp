@@ -228,3 +228,31 @@ TEST(HdrCorpus, PrecisionOnARealMap) {
     EXPECT_LT(half.mean, 2.5e-4);
     EXPECT_LT(rgbe.mean, 1.0 / 64);
 }
+
+// An EXR header whose data window is not a lightmap page (the fuzzer's
+// file claims one of gigapixels) is refused with the file named, before
+// any pixel memory is allocated.
+TEST(HdrFiles, ExrWithAnAbsurdDataWindowIsRefused) {
+    std::vector<uint8_t> bad = q3test::readFile(std::filesystem::path(Q3L_SOURCE_DIR) / "tests" / "fuzz_regressions" /
+                                                "hdr" / "exr_huge_window_oom");
+    ASSERT_FALSE(bad.empty());
+    bad.erase(bad.begin());  // the harness's selector
+    q3test::TempDir dir;
+    const std::string path = (dir.path() / "lm_0000.exr").string();
+    q3test::writeFile(path, bad);
+    int w = 0, h = 0;
+    try {
+        q3::readExr(path, w, h);
+        ADD_FAILURE() << "read";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("lm_0000.exr"), std::string::npos) << e.what();
+    }
+    // A real page still reads.
+    q3::HdrLayer layer;
+    layer.rgb.assign(4 * 4 * 3, 2.0f);
+    q3test::writeFile(path, q3::encodeExr(4, 4, {layer}));
+    const auto layers = q3::readExr(path, w, h);
+    ASSERT_EQ(layers.size(), 1u);
+    EXPECT_EQ(w, 4);
+    EXPECT_FLOAT_EQ(layers[0].rgb[5], 2.0f);
+}

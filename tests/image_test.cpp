@@ -80,3 +80,25 @@ TEST(ImageCorpus, DecodesOpenArenaTextures) {
     EXPECT_GE(tried, 20u);
     EXPECT_EQ(decoded, tried);
 }
+
+// A header's size decides before the decoder allocates: a 36-byte TGA the
+// fuzzer found claiming a picture of gigabytes is refused at once, and a
+// real image at the limit still decodes.
+TEST(Image, HeadersClaimingHugeImagesAreRefusedBeforeDecoding) {
+    std::vector<uint8_t> huge = q3test::readFile(std::filesystem::path(Q3L_SOURCE_DIR) / "tests" / "fuzz_regressions" /
+                                                 "image" / "huge_header_oom");
+    ASSERT_FALSE(huge.empty());
+    huge.erase(huge.begin());  // the harness's format selector
+    EXPECT_FALSE(q3::decodeImage(huge, "textures/fuzz/t.tga").has_value());
+    // An uncompressed 24-bit TGA header: 8193 x 1 is over the limit, 8192 x 1 is not.
+    auto tga = [](int w) {
+        std::vector<uint8_t> b(18 + size_t(w) * 3, 128);
+        const uint8_t header[18] = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, uint8_t(w & 255), uint8_t(w >> 8), 1, 0, 24, 0};
+        std::copy(std::begin(header), std::end(header), b.begin());
+        return b;
+    };
+    EXPECT_FALSE(q3::decodeImage(tga(q3::kMaxImageSide + 1), "over.tga").has_value());
+    const auto ok = q3::decodeImage(tga(q3::kMaxImageSide), "at.tga");
+    ASSERT_TRUE(ok.has_value());
+    EXPECT_EQ(ok->width, q3::kMaxImageSide);
+}

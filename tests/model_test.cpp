@@ -16,6 +16,7 @@
 #include "bsp/bsp_file.h"
 #include "common/log.h"
 #include "common/strings.h"
+#include "model/isolated_import.h"
 #include "model/model_file.h"
 #include "support/sample_maps.h"
 #include "support/test_support.h"
@@ -222,4 +223,29 @@ TEST(Model, DamagedMd3sAreRefusedBeforeTheImporterReadsThem) {
     EXPECT_THROW(loadModel(bad, "models/fuzz/m.md3"), ModelError);
     std::printf("menhir1.md3 with one field changed: %zu refused, %zu read, none crashed\n", refused, read);
     EXPECT_GT(refused, fields.size());
+}
+
+// What the importer itself trips over stays in the child process it reads
+// in: an ase the fuzzer found crashing Assimp is refused with a message
+// naming the file, and the same file whole still reads.
+TEST(Model, ImporterCrashIsARefusalNotACrash) {
+    const std::filesystem::path dir = std::filesystem::path(Q3L_SOURCE_DIR) / "tests" / "fuzz_regressions" / "model";
+    std::vector<uint8_t> bad = q3test::readFile(dir / "ase_assimp_segv");
+    ASSERT_FALSE(bad.empty());
+    bad.erase(bad.begin());  // the harness's format selector
+    try {
+        loadModel(bad, "models/fuzz/bridge.ase");
+        ADD_FAILURE() << "the damaged ase was read";
+    } catch (const ModelError& e) {
+        EXPECT_NE(std::string(e.what()).find("models/fuzz/bridge.ase: the model importer crashed on it"),
+                  std::string::npos)
+            << e.what();
+    }
+    const Model round = deserializeModel(serializeModel(loadModel(
+        std::vector<uint8_t>{'v', ' ', '0', ' ', '0', ' ', '0', '\n', 'v', ' ', '1', ' ', '0', ' ', '0', '\n', 'v', ' ',
+                             '0', ' ', '1', ' ', '0', '\n', 'f', ' ', '1', ' ', '2', ' ', '3', '\n'},
+        "tri.obj")));
+    ASSERT_EQ(round.surfaces.size(), 1u);
+    EXPECT_EQ(round.surfaces[0].indexes.size(), 3u);
+    EXPECT_EQ(round.surfaces[0].verts[1].xyz.x, 1.0f);
 }

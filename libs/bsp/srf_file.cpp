@@ -55,7 +55,19 @@ SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& 
                 log.warning(format("%s:%d: bad %s value", source.c_str(), line, what));
             };
             if (iequals(t, "shader")) {
-                if (tok.nextOnLine(v)) se->shader = v;
+                // A shader name is one word: a quoted value with white space,
+                // quotes or braces in it is not one (and would not write back).
+                auto word = [](const std::string& s) {
+                    for (unsigned char c : s)
+                        if (c <= ' ' || c == '"' || c == '{' || c == '}' || c == 127) return false;
+                    return true;
+                };
+                if (tok.nextOnLine(v)) {
+                    if (word(v))
+                        se->shader = v;
+                    else
+                        bad("shader");
+                }
             } else if (iequals(t, "parent") || iequals(t, "entity") || iequals(t, "castShadows") ||
                        iequals(t, "receiveShadows") || iequals(t, "sampleSize")) {
                 auto n = tok.nextOnLine(v) ? parseInteger(v) : std::nullopt;

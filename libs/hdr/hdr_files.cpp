@@ -1,5 +1,8 @@
 #include "hdr/hdr_files.h"
 
+#include <cstdlib>
+#include <stdexcept>
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -72,13 +75,24 @@ std::vector<uint8_t> encodeExr(int width, int height, const std::vector<HdrLayer
 std::vector<HdrLayer> readExr(const std::string& path, int& width, int& height) {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
-    width = dw.max.x - dw.min.x + 1;
-    height = dw.max.y - dw.min.y + 1;
+    // Pages this tool writes: at most 8192 a side, a few layers. A header
+    // claiming more is refused before anything is allocated for it.
+    constexpr int64_t kMaxSide = 8192, kMaxOrigin = int64_t(1) << 24, kMaxFloats = int64_t(1) << 28;
+    const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, h = int64_t(dw.max.y) - dw.min.y + 1;
+    if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide || std::abs(int64_t(dw.min.x)) > kMaxOrigin ||
+        std::abs(int64_t(dw.min.y)) > kMaxOrigin)
+        throw std::runtime_error(path + ": an EXR data window of " + std::to_string(w) + " x " + std::to_string(h) +
+                                 " is not a lightmap page (1 to 8192 a side)");
+    width = int(w);
+    height = int(h);
     std::vector<std::string> names;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
         std::string n = it.name();
-        if (n.size() >= 1 && n.back() == 'R') names.push_back(n == "R" ? "" : n.substr(0, n.size() - 2));
+        if (n.size() >= 1 && n.back() == 'R') names.push_back(n == "R" || n.size() < 2 ? "" : n.substr(0, n.size() - 2));
     }
+    if (int64_t(names.size()) * 3 * w * h > kMaxFloats)
+        throw std::runtime_error(path + ": " + std::to_string(names.size()) + " layers of " + std::to_string(w) + " x " +
+                                 std::to_string(h) + " are more than this reader holds (2^28 floats)");
     std::vector<HdrLayer> out;
     std::vector<std::vector<float>> planes;
     Imf::FrameBuffer fb;

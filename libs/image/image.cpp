@@ -22,6 +22,10 @@ const uint8_t* Image::texelAt(float s, float t) const {
 std::optional<Image> decodeImage(const std::vector<uint8_t>& bytes, const std::string& name) {
     if (bytes.empty() || bytes.size() > size_t(INT32_MAX)) return std::nullopt;
     int w = 0, h = 0, comp = 0;
+    // A header's size is checked before the decoder allocates for it.
+    if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp) || w < 1 || h < 1 ||
+        w > kMaxImageSide || h > kMaxImageSide)
+        return std::nullopt;
     stbi_uc* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp, 4);
     if (!data) return std::nullopt;
     Image img;

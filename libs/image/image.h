@@ -33,7 +33,12 @@ struct Image {
     const uint8_t* texelAt(float s, float t) const;
 };
 
-// Decodes an image file from memory; nullopt for unknown or broken data.
+// The largest side an image may have (a lightmap page's limit; textures
+// are far smaller): a header claiming more is refused before decoding.
+inline constexpr int kMaxImageSide = 8192;
+
+// Decodes an image file from memory; nullopt for unknown or broken data and
+// for images over kMaxImageSide a side.
 std::optional<Image> decodeImage(const std::vector<uint8_t>& bytes, const std::string& name);
 
 // Tries `path` as given, then with the engine's extensions in order

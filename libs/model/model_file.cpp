@@ -1,5 +1,6 @@
 #include "model/model_file.h"
 
+#include "model/isolated_import.h"
 #include "model/md3_check.h"
 
 #include <algorithm>
@@ -60,15 +61,8 @@ std::string withoutExtension(std::string p) {
     return p;
 }
 
-}  // namespace
-
-Model loadModel(const std::vector<uint8_t>& bytes, const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    if (bytes.empty()) throw ModelError(path + ": empty file");
-    // A damaged md3 must not reach the importer (it reads such files out of bounds).
-    if (ext == "md3")
-        if (std::string problem = md3Problem(bytes); !problem.empty())
-            throw ModelError(path + ": not a sound md3: " + problem);
+// Assimp's reading of the file, triangles grouped by shader.
+Model importWithAssimp(const std::vector<uint8_t>& bytes, const std::string& path, const std::string& ext) {
     Assimp::Importer importer;
     // Keep every vertex and the file's own frame; only polygons become triangles.
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
@@ -139,6 +133,19 @@ Model loadModel(const std::vector<uint8_t>& bytes, const std::string& path) {
     for (const ModelSurface& s : model.surfaces) triangles += s.indexes.size() / 3;
     if (triangles == 0) throw ModelError(path + ": no triangles");
     return model;
+}
+
+}  // namespace
+
+Model loadModel(const std::vector<uint8_t>& bytes, const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    if (bytes.empty()) throw ModelError(path + ": empty file");
+    // A damaged md3 is refused with what is wrong with it; whatever else the
+    // importer trips over, it does so in a child process.
+    if (ext == "md3")
+        if (std::string problem = md3Problem(bytes); !problem.empty())
+            throw ModelError(path + ": not a sound md3: " + problem);
+    return importIsolated(path, [&] { return importWithAssimp(bytes, path, ext); });
 }
 
 }  // namespace q3

@@ -38,8 +38,10 @@ struct ModelError : std::runtime_error {
 };
 
 // Reads a model from its bytes; `path` (a game path) names it in errors and
-// its extension picks the format. Throws ModelError for a file Assimp
-// cannot read or that holds no triangles. An md3's first frame is used.
+// its extension picks the format. Throws ModelError for a file that is not
+// a sound md3, that Assimp cannot read, crashes on or takes over a minute
+// with (it reads in a child process: isolated_import.h), or that holds no
+// triangles. An md3's first frame is used.
 Model loadModel(const std::vector<uint8_t>& bytes, const std::string& path);
 
 }  // namespace q3

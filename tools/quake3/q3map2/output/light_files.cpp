@@ -235,10 +235,10 @@ void gridSidecars(const LightRun& run, Files& out) {
     out.emplace_back("lightgrid.q3lf", encodeFloatSidecar("GRID", 10, grid));
     // The ambient cubes: six RGB faces per grid point, then 1 for a point
     // lit where it stands or 0 for one in solid (its cube from neighbours).
-    auto cubeFile = [](const std::vector<GridSample>& grid) {
+    auto cubeFile = [](const std::vector<GridSample>& points) {
         std::vector<float> cubes;
-        cubes.reserve(grid.size() * 19);
-        for (const GridSample& g : grid) {
+        cubes.reserve(points.size() * 19);
+        for (const GridSample& g : points) {
             for (const glm::vec3& f : g.cube)
                 for (int c = 0; c < 3; ++c) cubes.push_back(f[c] / 255.0f);
             cubes.push_back(g.valid ? 1.0f : 0.0f);

@@ -173,13 +173,13 @@ void shaderSkies(const ShaderInfo& si, int shaderNum, int skyIndex, const Source
             filtered(from, sun.filterRadius / float(samples), sun.style);
         }
     const glm::vec3 skyColor = shaderLightColor(si, images, opt.srgbColors);
-    for (const SkyLightParams& sky : si.skyLights) {
+    for (const SkyLightParams& dome : si.skyLights) {
         const size_t from = out.size();
-        SkyLightParams scaled = sky;
-        scaled.value = sky.value * opt.scale;
+        SkyLightParams scaled = dome;
+        scaled.value = dome.value * opt.scale;
         // The sky box: skyParms' far box, unless "-" or "full".
         std::optional<SkyProbes> probes;
-        if (sky.sampleColor && !si.skyParms.empty() && si.skyParms[0] != "-" && toLower(si.skyParms[0]) != "full") {
+        if (dome.sampleColor && !si.skyParms.empty() && si.skyParms[0] != "-" && toLower(si.skyParms[0]) != "full") {
             std::string missing;
             probes.emplace(si.skyParms[0], images, &missing);
             if (probes->empty() && log)
