@@ -52,10 +52,13 @@ export fuzz root seeds seconds
 printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 
 {
-    echo "harness  executions  seconds  corpus  crashes"
+    echo "harness  executions  seconds  corpus  findings"
     for h in "${harnesses[@]}"; do
-        execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$fuzz/log_$h.txt" | tail -1 | grep -o '[0-9]*$' || echo 0)
-        crashes=$(find "$fuzz/crashes/$h" -type f | wc -l)
-        printf '%-8s %11s %8s %7s %8s\n' "$h" "${execs:-0}" "$seconds" "$(ls "$fuzz/corpus/$h" | wc -l)" "$crashes"
+        log="$fuzz/log_$h.txt"
+        execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+        rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+        ran=$(( ${rate:-0} > 0 ? ${execs:-0} / ${rate:-1} : 0 ))
+        findings=$(find "$fuzz/crashes/$h" -type f | wc -l)
+        printf '%-8s %11s %8s %7s %9s\n' "$h" "${execs:-0}" "$ran" "$(ls "$fuzz/corpus/$h" | wc -l)" "$findings"
     done
 } | tee "$fuzz/report.txt"

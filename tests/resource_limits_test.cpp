@@ -69,6 +69,7 @@ TEST(ResourceLimits, UnboundedOptionValuesAreRefusedByName) {
         {"-lightmapsize 100", "-lightmapsize: 100 is not a power of two"},
         {"-extlmhacksize 3", "-extlmhacksize: 3 is not a power of two"},
         {"-threads 100000", "-threads"},
+        {"-radiosity -bouncerays 100000000", "-bouncerays: 100000000 is outside 16..65536"},
     };
     for (const auto& [options, message] : cases) {
         const q3test::RunResult r = light(c, options);

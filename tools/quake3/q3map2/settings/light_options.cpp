@@ -427,7 +427,9 @@ void bounce(std::vector<S>& t) {
     t.push_back(withKeys(number(kBounce, {"-bouncepatchsize"}, &O::bouncePatchSize, "luxels",
                                 "radiosity patch side, in luxels"),
                          {&kShaderBouncePatchSize}));
-    t.push_back(number(kBounce, {"-bouncerays"}, &O::bounceRays, "rays", "rays per patch that find what it sees"));
+    t.push_back(number(kBounce, {"-bouncerays"}, &O::bounceRays, "rays",
+                       "rays per patch that find what it sees (16..65536; each thread holds a patch's rays at once)", 16,
+                       65536));
     t.push_back(flag(kBounce, {"-fastbounce"}, &O::fastBounce, true,
                      "-fast for -bounce's area lights: their light below the falloff tolerance is dropped"));
     t.push_back(accepted<O>(kBounce, {"-nobouncestore"}, Flag, "off",
