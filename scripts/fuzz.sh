@@ -42,14 +42,14 @@ run_one() {
         [ -d "$d" ] && cp -n "$d"/* "$corpus/" 2>/dev/null || true
     done
     ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        LSAN_OPTIONS=suppressions="$root/tests/fuzz/lsan.supp" ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer \
+        ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer || true)" \
         "$fuzz/fuzz/fuzz_$h" "$corpus" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 \
         -max_len=1048576 -print_final_stats=1 -artifact_prefix="$fuzz/crashes/$h/" -close_fd_mask=3 \
         > "$fuzz/log_$h.txt" 2>&1 || true
 }
 export -f run_one
 export fuzz root seeds seconds
-printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
+printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$1"' _ {}
 
 {
     echo "harness  executions  seconds  corpus  findings"

@@ -28,14 +28,13 @@ sanitizer_build() {
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
         -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" "$@" >/dev/null
 }
-symbolizer=/usr/bin/llvm-symbolizer
-[ -x "$symbolizer" ] || symbolizer="$(command -v llvm-symbolizer || true)"
+# Readable stacks where an llvm-symbolizer is installed.
+symbolizer="$(command -v llvm-symbolizer || true)"
 
 asan="${ASAN_BUILD_DIR:-$root/build-asan}"
 sanitizer_build "$asan" -DQ3L_SANITIZE=ON
 cmake --build "$asan" -j"$jobs"
 (cd "$asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ASAN_SYMBOLIZER_PATH="$symbolizer" \
-    LSAN_OPTIONS=suppressions="$root/tests/fuzz/lsan.supp" \
     ctest --output-on-failure -j"$jobs" -L sanitize)
 
 tsan="${TSAN_BUILD_DIR:-$root/build-tsan}"

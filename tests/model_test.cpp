@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <atomic>
+#include <csignal>
+#include <functional>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -225,27 +228,61 @@ TEST(Model, DamagedMd3sAreRefusedBeforeTheImporterReadsThem) {
     EXPECT_GT(refused, fields.size());
 }
 
-// What the importer itself trips over stays in the child process it reads
-// in: an ase the fuzzer found crashing Assimp is refused with a message
-// naming the file, and the same file whole still reads.
-TEST(Model, ImporterCrashIsARefusalNotACrash) {
+// What the importer trips over stays in the child process it reads in: a
+// crash, an endless loop and a refusal each come back as a ModelError
+// naming the file; a model comes back whole.
+TEST(Model, ImportInAChildProcessTurnsCrashesAndHangsIntoRefusals) {
+    auto refusal = [](const std::function<Model()>& f, IsolationLimits limits = {}) {
+        try {
+            importIsolated("models/fuzz/x.ase", f, limits);
+        } catch (const ModelError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(read)");
+    };
+    EXPECT_NE(refusal([]() -> Model {
+                  std::raise(SIGSEGV);
+                  return {};
+              }).find("models/fuzz/x.ase: the model importer crashed on it"),
+              std::string::npos);
+    IsolationLimits oneSecond;
+    oneSecond.seconds = 1;
+    EXPECT_NE(refusal(
+                  []() -> Model {
+                      std::atomic<uint64_t> spin{0};
+                      for (;;) spin.fetch_add(1, std::memory_order_relaxed);
+                  },
+                  oneSecond)
+                  .find("did not finish within 1 s"),
+              std::string::npos);
+    EXPECT_EQ(refusal([]() -> Model { throw ModelError("models/fuzz/x.ase: no triangles"); }),
+              "models/fuzz/x.ase: no triangles");
+    Model m;
+    m.surfaces.resize(2);
+    m.surfaces[1].material = "textures/a/b";
+    m.surfaces[1].verts.resize(3);
+    m.surfaces[1].verts[2].st = {0.25f, 0.5f};
+    m.surfaces[1].indexes = {0, 1, 2};
+    const Model back = importIsolated("m.ase", [&] { return m; });
+    ASSERT_EQ(back.surfaces.size(), 2u);
+    EXPECT_EQ(back.surfaces[1].material, "textures/a/b");
+    EXPECT_EQ(back.surfaces[1].verts[2].st.y, 0.5f);
+    EXPECT_EQ(back.surfaces[1].indexes, (std::vector<uint32_t>{0, 1, 2}));
+}
+
+// The ase files the fuzzer found crashing Assimp's importer are refused
+// (or, with an importer that no longer trips over them, read); neither
+// ends the process.
+TEST(Model, AseFilesThatCrashedTheImporterDoNotCrashTheCompiler) {
     const std::filesystem::path dir = std::filesystem::path(Q3L_SOURCE_DIR) / "tests" / "fuzz_regressions" / "model";
-    std::vector<uint8_t> bad = q3test::readFile(dir / "ase_assimp_segv");
-    ASSERT_FALSE(bad.empty());
-    bad.erase(bad.begin());  // the harness's format selector
-    try {
-        loadModel(bad, "models/fuzz/bridge.ase");
-        ADD_FAILURE() << "the damaged ase was read";
-    } catch (const ModelError& e) {
-        EXPECT_NE(std::string(e.what()).find("models/fuzz/bridge.ase: the model importer crashed on it"),
-                  std::string::npos)
-            << e.what();
+    for (const char* name : {"ase_assimp_segv", "ase_assimp_segv_2"}) {
+        std::vector<uint8_t> bad = q3test::readFile(dir / name);
+        ASSERT_FALSE(bad.empty());
+        bad.erase(bad.begin());  // the harness's format selector
+        try {
+            loadModel(bad, "models/fuzz/bridge.ase");
+        } catch (const ModelError& e) {
+            EXPECT_NE(std::string(e.what()).find("models/fuzz/bridge.ase: "), std::string::npos) << e.what();
+        }
     }
-    const Model round = deserializeModel(serializeModel(loadModel(
-        std::vector<uint8_t>{'v', ' ', '0', ' ', '0', ' ', '0', '\n', 'v', ' ', '1', ' ', '0', ' ', '0', '\n', 'v', ' ',
-                             '0', ' ', '1', ' ', '0', '\n', 'f', ' ', '1', ' ', '2', ' ', '3', '\n'},
-        "tri.obj")));
-    ASSERT_EQ(round.surfaces.size(), 1u);
-    EXPECT_EQ(round.surfaces[0].indexes.size(), 3u);
-    EXPECT_EQ(round.surfaces[0].verts[1].xyz.x, 1.0f);
 }

@@ -1,7 +1,7 @@
 // Absurd values and small machines: every option whose cost grows without
 // bound is refused with a message naming it, and a job larger than the
 // memory the process may use ends with a message and a non-zero exit, the
-// BSP untouched, never an out-of-memory kill. The memory checks run the
+// BSP untouched, never an out-of-memory kill. Some memory checks run the
 // binary under `ulimit -v` (not in sanitizer builds, whose shadow memory
 // needs terabytes of address space).
 #include <gtest/gtest.h>
@@ -42,7 +42,7 @@ void compile(Compiled& c, const std::string& worldspawnKeys = "", const std::str
     c.bytes = q3test::readFile(c.bsp);
 }
 
-// The light stage under `ulimit -v kib` (0: no limit).
+// The light stage, under `ulimit -v kib` when kib > 0.
 q3test::RunResult light(const Compiled& c, const std::string& options, long kib = 0) {
     std::string cmd = std::string("exec '") + Q3MAP2_BINARY + "' -light -threads 2 " + options + " '" + c.bsp.string() + "'";
     if (kib > 0) cmd = "ulimit -v " + std::to_string(kib) + " && " + cmd;
@@ -95,36 +95,47 @@ TEST(ResourceLimits, RefusedAllocationIsAMessageAndTheBspIsKept) {
 }
 
 TEST(ResourceLimits, LayoutTooLargeForTheMemoryLimitIsRefusedBeforeLighting) {
-    if (sanitized()) GTEST_SKIP() << "ulimit -v and sanitizer shadow memory do not mix";
     Compiled c;
     compile(c);
     // One luxel a unit on 2048 pages: 1.05 M luxels, about 120 MiB to light,
-    // more than the process has left of 240 MiB of address space.
-    const char* options = "-fast -samplescale 0.0625 -lightmapsize 2048";
-    const q3test::RunResult r = light(c, options, 240 * 1024);
+    // more than four fifths of what a 100 MiB limit leaves.
+    const std::string options = "-fast -samplescale 0.0625 -lightmapsize 2048";
+    const q3test::RunResult r = light(c, options + " -maxmemory 100");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_TRUE(std::regex_search(r.output, std::regex("[0-9]+ luxels in [0-9]+ raw lightmaps need about [0-9.]+ (MiB|GiB) "
-                                                       "to light, more than this process has left")))
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("1053702 luxels in 6 raw lightmaps need about 1[0-9][0-9] MiB "
+                                                       "to light, more than this process has left \\([0-9]+ MiB of "
+                                                       "100 MiB, the -maxmemory;")))
         << r.output;
-    EXPECT_NE(r.output.find("1053702 luxels"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("-samplesize"), std::string::npos);
     EXPECT_EQ(q3test::readFile(c.bsp), c.bytes);
     // The same job where the memory is there lights.
-    const q3test::RunResult ok = light(c, options, 3 * 1024 * 1024);
+    const q3test::RunResult ok = light(c, options + " -maxmemory 1000");
     EXPECT_EQ(ok.exitCode, 0) << ok.output;
 }
 
+// Peak resident memory of a light run, from GNU time (KiB).
+long peakKib(const Compiled& c, const std::string& options) {
+    const std::string cmd = "/usr/bin/time -f 'peak %M' '" + std::string(Q3MAP2_BINARY) + "' -light -threads 2 " +
+                            options + " '" + c.bsp.string() + "'";
+    const q3test::RunResult r = q3test::runCommand({"/bin/sh", "-c", cmd});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    std::smatch m;
+    if (!std::regex_search(r.output, m, std::regex("peak ([0-9]+)"))) return -1;
+    return std::stol(m[1]);
+}
+
 TEST(ResourceLimits, SupersamplingHoldsABatchOfSubSamplesNotAllOfThem) {
-    if (sanitized()) GTEST_SKIP() << "ulimit -v and sanitizer shadow memory do not mix";
+    if (sanitized()) GTEST_SKIP() << "sanitizer builds' resident memory is not the product's";
+    if (!fs::exists("/usr/bin/time")) GTEST_SKIP() << "needs GNU time (Debian package time)";
     Compiled c;
     compile(c);
-    // -super 16 -samples 16 is 256 sub-samples a luxel, about 110 MiB for
-    // this room held at once; in batches it lights within 96 MiB more than
-    // the run without supersampling needs.
-    const q3test::RunResult flat = light(c, "-fast", 300 * 1024);
-    ASSERT_EQ(flat.exitCode, 0) << flat.output;
-    const q3test::RunResult super = light(c, "-fast -super 16 -samples 16", 300 * 1024 + 96 * 1024);
-    EXPECT_EQ(super.exitCode, 0) << super.output;
+    // -super 16 -samples 16 is 256 sub-samples a luxel: all of this room's
+    // held at once would be about 110 MiB more than the run without
+    // supersampling; in batches of 65,536 a thread it is under 48 MiB more.
+    const long flat = peakKib(c, "-fast"), super = peakKib(c, "-fast -super 16 -samples 16");
+    ASSERT_GT(flat, 0);
+    ASSERT_GT(super, 0);
+    EXPECT_LT(super - flat, 48 * 1024) << "flat " << flat << " KiB, -super 16 " << super << " KiB";
 }
 
 TEST(ResourceLimits, GridSizeOfOneUnitGrowsToTheGridLimit) {

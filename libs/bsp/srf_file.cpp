@@ -56,11 +56,13 @@ SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& 
             };
             if (iequals(t, "shader")) {
                 // A shader name is one word: a quoted value with white space,
-                // quotes or braces in it is not one (and would not write back).
+                // quotes, braces, parentheses or a comment opener in it is not
+                // one (and would not write back).
                 auto word = [](const std::string& s) {
                     for (unsigned char c : s)
-                        if (c <= ' ' || c == '"' || c == '{' || c == '}' || c == 127) return false;
-                    return true;
+                        if (c <= ' ' || c == '"' || c == '{' || c == '}' || c == '(' || c == ')' || c == 127)
+                            return false;
+                    return s.find("//") == std::string::npos && s.find("/*") == std::string::npos;
                 };
                 if (tok.nextOnLine(v)) {
                     if (word(v))

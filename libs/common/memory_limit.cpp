@@ -10,13 +10,6 @@ namespace q3 {
 
 namespace {
 
-void lower(MemoryLimit& m, uint64_t bytes, const char* source) {
-    if (bytes < m.bytes) {
-        m.bytes = bytes;
-        m.source = source;
-    }
-}
-
 // cgroup v2: the process's group from /proc/self/cgroup, its memory.max.
 uint64_t cgroupLimit() {
     std::ifstream groups("/proc/self/cgroup");
@@ -48,15 +41,23 @@ uint64_t statusBytes(const char* key) {
 
 }  // namespace
 
-MemoryLimit memoryLimit() {
+MemoryLimit memoryLimit(uint64_t ownBytes, const char* ownSource) {
+    // Each limit with what the process uses of it (its address space for
+    // ulimit -v, its resident memory for the others); the one that leaves
+    // the least is the limit.
+    const uint64_t virtualSize = statusBytes("VmSize:"), resident = statusBytes("VmRSS:");
     MemoryLimit m;
+    auto consider = [&](uint64_t bytes, const char* source, uint64_t used) {
+        const uint64_t left = bytes > used ? bytes - used : 0;
+        if (bytes != UINT64_MAX && (m.bytes == UINT64_MAX || left < m.available())) m = {bytes, source, used};
+    };
     const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-    if (pages > 0 && page > 0) lower(m, uint64_t(pages) * uint64_t(page), "physical memory");
+    if (pages > 0 && page > 0) consider(uint64_t(pages) * uint64_t(page), "physical memory", resident);
     rlimit r{};
-    if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY) lower(m, uint64_t(r.rlim_cur), "ulimit -v");
-    if (getrlimit(RLIMIT_DATA, &r) == 0 && r.rlim_cur != RLIM_INFINITY) lower(m, uint64_t(r.rlim_cur), "ulimit -d");
-    lower(m, cgroupLimit(), "cgroup memory.max");
-    m.used = statusBytes(m.source == "ulimit -v" ? "VmSize:" : "VmRSS:");
+    if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY) consider(uint64_t(r.rlim_cur), "ulimit -v", virtualSize);
+    if (getrlimit(RLIMIT_DATA, &r) == 0 && r.rlim_cur != RLIM_INFINITY) consider(uint64_t(r.rlim_cur), "ulimit -d", resident);
+    consider(cgroupLimit(), "cgroup memory.max", resident);
+    if (ownBytes > 0) consider(ownBytes, ownSource, resident);
     return m;
 }
 

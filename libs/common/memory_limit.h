@@ -20,7 +20,9 @@ struct MemoryLimit {
     uint64_t available() const { return bytes > used ? bytes - used : 0; }
 };
 
-MemoryLimit memoryLimit();
+// The limit as the system sets it; `ownBytes` (0: none) is a limit of the
+// caller's, counted against the process's resident memory.
+MemoryLimit memoryLimit(uint64_t ownBytes = 0, const char* ownSource = "");
 
 // "1.5 GiB", "640 MiB".
 std::string byteText(uint64_t bytes);

@@ -1,5 +1,7 @@
 #include "common/strings.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -68,7 +70,8 @@ std::optional<double> parseNumber(std::string_view s) {
     char* end = nullptr;
     errno = 0;
     double v = std::strtod(tmp.c_str(), &end);
-    if (end == tmp.c_str() || errno == ERANGE) return std::nullopt;
+    // "nan" and "inf" are no setting's value.
+    if (end == tmp.c_str() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
     return v;
 }
 

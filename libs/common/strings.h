@@ -21,6 +21,8 @@ std::string stripExtension(std::string_view path);
 // "textures/base/wall.tga" -> ".tga" (lower case), "" when none.
 std::string extensionOf(std::string_view path);
 
+// The number at the start of `s` (strtod), nullopt when there is none or it
+// is not finite.
 std::optional<double> parseNumber(std::string_view s);
 std::optional<long long> parseInteger(std::string_view s);
 std::vector<std::string> splitWhitespace(std::string_view s);

@@ -139,7 +139,7 @@ RgbeSet decodeRgbeSet(const std::vector<uint8_t>& b) {
     RgbeSet s;
     s.pageSize = int(get32(b, 12));
     uint32_t pages = get32(b, 16), layers = get32(b, 20);
-    if (s.pageSize <= 0 || s.pageSize > 4096 || layers > 64) throw std::runtime_error("bad Q3LRGBE header");
+    if (s.pageSize <= 0 || s.pageSize > 8192 || layers < 1 || layers > 64) throw std::runtime_error("bad Q3LRGBE header");
     size_t at = 24;
     for (uint32_t i = 0; i < layers; ++i) {
         if (at + 16 > b.size()) throw std::runtime_error("truncated Q3LRGBE header");
@@ -147,7 +147,8 @@ RgbeSet decodeRgbeSet(const std::vector<uint8_t>& b) {
         at += 16;
     }
     size_t pageBytes = size_t(layers) * size_t(s.pageSize) * size_t(s.pageSize) * 4;
-    if (b.size() != at + pageBytes * pages) throw std::runtime_error("Q3LRGBE size does not match its header");
+    if (pages > (b.size() - at) / pageBytes || b.size() != at + pageBytes * pages)
+        throw std::runtime_error("Q3LRGBE size does not match its header");
     for (uint32_t p = 0; p < pages; ++p) {
         s.pages.emplace_back(b.begin() + long(at), b.begin() + long(at + pageBytes));
         at += pageBytes;

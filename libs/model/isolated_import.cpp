@@ -1,6 +1,11 @@
 #include "model/isolated_import.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <fcntl.h>
+#include <poll.h>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -46,13 +51,22 @@ void writeAll(int fd, const std::string& s) {
     }
 }
 
-std::string readAll(int fd) {
-    std::string s;
+// Everything the child writes, until it closes the pipe or `seconds` pass
+// (false then: the child is stuck without using CPU, say on a lock).
+bool readAll(int fd, unsigned seconds, std::string& s) {
     char buf[1 << 16];
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
     for (;;) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) return false;
+        pollfd p{fd, POLLIN, 0};
+        const int ready = ::poll(&p, 1, int(std::min<long long>(left.count(), 1000)));
+        if (ready < 0 && errno == EINTR) continue;
+        if (ready < 0) return true;
+        if (ready == 0) continue;
         ssize_t r = ::read(fd, buf, sizeof buf);
         if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) return s;
+        if (r <= 0) return true;
         s.append(buf, size_t(r));
     }
 }
@@ -75,10 +89,11 @@ unsigned long long addressSpaceNow() {
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGXCPU}) std::signal(sig, SIG_DFL);
     rlimit cpu{limits.seconds, limits.seconds + 1};
     setrlimit(RLIMIT_CPU, &cpu);
+    // The child may grow by limits.addressSpace beyond what it inherited.
     rlimit as{};
-    if (getrlimit(RLIMIT_AS, &as) == 0 && (as.rlim_cur == RLIM_INFINITY || as.rlim_cur > limits.addressSpace) &&
-        addressSpaceNow() < limits.addressSpace / 2) {
-        as.rlim_cur = limits.addressSpace;
+    const unsigned long long cap = addressSpaceNow() + limits.addressSpace;
+    if (getrlimit(RLIMIT_AS, &as) == 0 && (as.rlim_cur == RLIM_INFINITY || as.rlim_cur > cap)) {
+        as.rlim_cur = cap;
         setrlimit(RLIMIT_AS, &as);
     }
     std::string out(1, 'M');
@@ -95,6 +110,19 @@ unsigned long long addressSpaceNow() {
     writeAll(fd, out);
     ::close(fd);
     ::_exit(0);
+}
+
+// In a sanitizer build an ASan or UBSan report in the child (exit 1) is a
+// defect of this project's code run there, not a damaged file: stop.
+void checkSanitizerExit(int status) {
+#ifdef Q3L_SANITIZED_BUILD
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 1) {
+        std::fprintf(stderr, "model import child: sanitizer report (above); stopping\n");
+        std::abort();
+    }
+#else
+    (void)status;
+#endif
 }
 
 }  // namespace
@@ -130,7 +158,8 @@ Model deserializeModel(const std::string& in) {
 
 Model importIsolated(const std::string& path, const std::function<Model()>& import, const IsolationLimits& limits) {
     int fds[2];
-    if (::pipe(fds) != 0) throw ModelError(path + ": cannot start the model importer (" + std::strerror(errno) + ")");
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+        throw ModelError(path + ": cannot start the model importer (" + std::strerror(errno) + ")");
     const pid_t pid = ::fork();
     if (pid < 0) {
         ::close(fds[0]);
@@ -138,15 +167,23 @@ Model importIsolated(const std::string& path, const std::function<Model()>& impo
         throw ModelError(path + ": cannot start the model importer (" + std::strerror(errno) + ")");
     }
     if (pid == 0) {
+        // Only the pipe's write end stays open in the child.
         ::close(fds[0]);
+        if (fds[1] > 3) ::close_range(3, unsigned(fds[1]) - 1, 0);
+        ::close_range(unsigned(fds[1]) + 1, ~0u, 0);
         runChild(fds[1], path, import, limits);
     }
     ::close(fds[1]);
-    const std::string out = readAll(fds[0]);
+    std::string out;
+    const bool finished = readAll(fds[0], limits.seconds * 2 + 5, out);
     ::close(fds[0]);
+    if (!finished) ::kill(pid, SIGKILL);
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    pid_t waited = -1;
+    while ((waited = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
     }
+    if (waited != pid) throw ModelError(path + ": the model importer's process was lost: refused");
+    checkSanitizerExit(status);
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         if (sig == SIGXCPU || sig == SIGKILL)

@@ -10,9 +10,13 @@
 // raw lightmap's buffers are freed and allocated again, and pages handed
 // back fault and are cleared again on reuse (a tenth of an oa_minia -fast
 // run was the kernel clearing pages; 1.48-1.52 s instead of 1.59-1.88 s,
-// oa_thor's peak 216 MB instead of 201). jemalloc reads this symbol at
+// oa_thor's peak 216 MB instead of 201). One arena for every thread: the
+// large per-lightmap buffers gain nothing from per-thread arenas (oa_ctf2
+// -fast on 2 threads: 0.97 s against 1.01 s), and jemalloc 5.3 crashes
+// creating a worker's arena when the address space is limited (ulimit -v)
+// instead of failing the allocation. jemalloc reads this symbol at
 // start-up; MALLOC_CONF in the environment still overrides it.
 extern "C" {
 // NOLINTNEXTLINE(readability-identifier-naming): the name jemalloc looks up
-const char* malloc_conf = "thp:always,metadata_thp:auto,dirty_decay_ms:-1,muzzy_decay_ms:-1";
+const char* malloc_conf = "thp:always,metadata_thp:auto,dirty_decay_ms:-1,muzzy_decay_ms:-1,narenas:1";
 }

@@ -66,7 +66,8 @@ void layoutPass(const LightInputs& in, const LightOptions& opt, const WorldSetti
         log.warning(format("%zu surfaces were too large for their sample size and %d lightmaps: sample size grown "
                            "(-debugsamplesize lists them)",
                            layout.grownSurfaces, opt.lightmapSize));
-    if (std::string problem = luxelMemoryProblem(layout, {opt.deluxe, opt.hdr}, memoryLimit());
+    if (std::string problem = luxelMemoryProblem(layout, {opt.deluxe, opt.hdr},
+                                                     memoryLimit(uint64_t(opt.maxMemoryMiB * 1048576.0), "-maxmemory"));
         !problem.empty())
         throw std::runtime_error(in.paths.bsp.string() + ": " + problem);
     {

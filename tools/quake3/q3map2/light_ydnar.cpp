@@ -11,7 +11,6 @@
 #include "vertex_samples.h"
 
 #include <algorithm>
-#include <span>
 #include <cmath>
 #include <glm/common.hpp>
 
@@ -27,16 +26,33 @@ float maxDiff(const glm::vec3& a, const glm::vec3& b) {
 }
 
 // Lights n x n sub-samples per luxel and returns their averages; luxels
-// where no sub-sample maps keep their value in `result`. Luxels are taken a
-// batch at a time, so the sub-samples held at once stay near kBatchSamples
-// whatever n is.
+// where no sub-sample maps keep their value in `result`. The sub-samples
+// are lit kBatchSamples at a time, so the memory held does not grow with n;
+// a batch is a whole number of the illuminator's sample blocks, so every
+// sub-sample sits where it would in one call and the light is the same.
 constexpr size_t kBatchSamples = size_t(1) << 16;
+static_assert(kBatchSamples % SampleBlocks::kSize == 0);
 
-void superSampleBatch(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
-                      std::span<const size_t> luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
+struct SubSampleBatch {
     std::vector<SurfaceSample> subs;
-    std::vector<size_t> owner;
+    std::vector<size_t> owner;  // index into the luxel list
+    std::vector<SampleLight> lit;
+
+    void flush(const LuxelLightingContext& ctx, const SampleFlags& flags, const std::vector<uint32_t>& lights,
+               std::vector<SampleLight>& sum) {
+        lit.assign(subs.size(), SampleLight{});
+        ctx.illum.illuminate(subs, flags, lights, lit);
+        for (size_t j = 0; j < subs.size(); ++j) sum[owner[j]] += lit[j];
+        subs.clear();
+        owner.clear();
+    }
+};
+
+void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
+                 const std::vector<size_t>& luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
+    SubSampleBatch batch;
     std::vector<uint32_t> perLuxel(luxels.size(), 0);
+    std::vector<SampleLight> sum(luxels.size());
     for (size_t k = 0; k < luxels.size(); ++k) {
         size_t i = luxels[k];
         int x = int(i % size_t(raw.width)), y = int(i / size_t(raw.width));
@@ -49,26 +65,15 @@ void superSampleBatch(const RawLightmap& raw, const LuxelLightingContext& ctx, c
                     if (darkOutside) ++perLuxel[k];  // counts as black
                     continue;
                 }
-                subs.push_back(s);
-                owner.push_back(k);
+                batch.subs.push_back(s);
+                batch.owner.push_back(k);
                 ++perLuxel[k];
+                if (batch.subs.size() == kBatchSamples) batch.flush(ctx, raw.flags, lights, sum);
             }
     }
-    std::vector<SampleLight> lit(subs.size());
-    ctx.illum.illuminate(subs, raw.flags, lights, lit);
-    std::vector<SampleLight> sum(luxels.size());
-    for (size_t j = 0; j < subs.size(); ++j) sum[owner[j]] += lit[j];
+    batch.flush(ctx, raw.flags, lights, sum);
     for (size_t k = 0; k < luxels.size(); ++k)
         if (perLuxel[k] != 0) result[luxels[k]] = sum[k] / float(perLuxel[k]);
-}
-
-void superSample(const RawLightmap& raw, const LuxelLightingContext& ctx, const std::vector<uint32_t>& lights,
-                 const std::vector<size_t>& luxels, int n, std::vector<SampleLight>& result, bool darkOutside) {
-    const size_t batch = std::max<size_t>(1, kBatchSamples / (size_t(n) * size_t(n)));
-    for (size_t at = 0; at < luxels.size(); at += batch) {
-        const size_t count = std::min(batch, luxels.size() - at);
-        superSampleBatch(raw, ctx, lights, std::span<const size_t>(luxels.data() + at, count), n, result, darkOutside);
-    }
 }
 
 }  // namespace

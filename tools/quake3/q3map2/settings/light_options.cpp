@@ -171,10 +171,10 @@ void sampling(std::vector<S>& t) {
     samples.apply = [](O& o, const Args& a) {
         const auto v = parseNumber(a[0]);
         if (!v) return "-samples: \"" + a[0] + "\" is not a number";
-        if (*v > kMaxSamples)
+        if (!(*v <= kMaxSamples))
             return format("-samples: %s is more than %d levels (each level halves the distance between sub-samples)",
                           a[0].c_str(), kMaxSamples);
-        o.samples = int(*v);
+        o.samples = std::max(1, int(std::max(*v, 1.0)));  // as q3map2: less than 1 is 1
         o.samplesExact = !a[0].empty() && a[0][0] == '+';
         return std::string();
     };
@@ -467,6 +467,10 @@ void debugging(std::vector<S>& t) {
 void own(std::vector<S>& t) {
     t.push_back(flag(kOwn, {"-hdr"}, &O::hdr, true,
                      "also write HDR lightmaps (OpenEXR, RGBE32) and HDR vertex and grid light (docs/formats.md)"));
+    t.push_back(number(kOwn, {"-maxmemory"}, &O::maxMemoryMiB, "MiB",
+                       "refuse a job whose luxels need more memory than this (0: what the machine, ulimit and cgroup "
+                       "allow; docs/reliability.md)",
+                       0, 1e9));
     t.push_back(noted(custom(kOwn, {"-ioq3hdr"},
                              "-hdr and ioquake3 opengl2's files: maps/<map>/lm_NNNN.hdr, lightgrid.raw, vertlight.raw "
                              "(docs/ambient-cubes.md)",

@@ -116,6 +116,7 @@ struct LightOptions {
     int bounceRays = 256;             // rays per patch for the transfers
     // This build's own.
     bool hdr = false;
+    double maxMemoryMiB = 0;  // -maxmemory: a memory limit of the mapper's (0: the machine's)
     bool ioq3Hdr = true;   // with hdr: ioquake3 opengl2's lm_NNNN.hdr, lightgrid.raw, vertlight.raw
     bool rnm = false;      // -rnm: basis lightmaps for bumped surfaces (implies hdr)
     bool areaVertex = false;  // -areavertex: each vertex lit over the part of its triangles it stands for

@@ -107,7 +107,7 @@ Setting<O> number(const char* group, std::vector<const char*> names, F O::*field
     s.apply = [field, min, max, name = std::string(s.options.front())](O& o, const typename Setting<O>::Args& a) {
         std::optional<double> v = parseNumber(a[0]);
         if (!v) return format("option %s: \"%s\" is not a number", name.c_str(), a[0].c_str());
-        if (*v < min || *v > max)
+        if (!(*v >= min && *v <= max))  // NaN is outside too
             return format("option %s: %s is outside %s..%s", name.c_str(), a[0].c_str(), numberText(min).c_str(),
                           numberText(max).c_str());
         o.*field = F(*v);
