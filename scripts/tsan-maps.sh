@@ -26,4 +26,19 @@ run -light -threads 3 -radiosity -hdr -super 2 "$game/maps/cornell_box.bsp"
 run -light -threads 3 -rnm -bounce 2 -dirty -deluxe -samples 2 -hdr "$game/maps/bump_corridor.bsp"
 run -light -threads 3 -fast -bounce 1 -filter "$game/maps/cornell_box.bsp"
 run -light -threads 3 -bounce 1 -hdr "$game/maps/style_room.bsp"
+# A real map's many raw lightmaps and surface lights keep every worker busy
+# and stealing (when Debian's OpenArena packages are installed).
+oa=/usr/share/games/openarena
+if ls "$oa"/baseoa/*.pk3 >/dev/null 2>&1; then
+    mkdir -p "$work/baseoa/maps"
+    for pak in "$oa"/baseoa/*.pk3; do
+        unzip -o -q -j "$pak" maps/oa_minia.bsp -d "$work/baseoa/maps" 2>/dev/null && break
+    done
+    if [ -f "$work/baseoa/maps/oa_minia.bsp" ]; then
+        echo "== q3map2 -light -threads 3 -fast -bounce 1 oa_minia.bsp"
+        "$bin" -fs_basepath "$oa" -fs_game baseoa -light -threads 3 -fast -bounce 1 "$work/baseoa/maps/oa_minia.bsp" \
+            > "$work/log.txt" 2>&1 || { cat "$work/log.txt"; exit 1; }
+        grep -E "threads$|^  total|rays traced" "$work/log.txt" || true
+    fi
+fi
 echo "tsan-maps: no data race reported"
