@@ -10,6 +10,7 @@
 
 #include "support/sample_maps.h"
 #include "support/test_support.h"
+#include "common/memory_limit.h"
 #include "surfaces/luxel_memory.h"
 
 namespace fs = std::filesystem;
@@ -180,4 +181,16 @@ TEST(ResourceLimits, LuxelMemoryEstimateGrowsWithWhatEachLuxelCarries) {
     const std::string refused = q3::luxelMemoryProblem(layout, {}, limit);
     EXPECT_NE(refused.find("20000 luxels in 2 raw lightmaps"), std::string::npos) << refused;
     EXPECT_NE(refused.find("the test limit"), std::string::npos) << refused;
+}
+
+TEST(ResourceLimits, MemoryLimitIsTheSourceThatLeavesTheLeast) {
+    const q3::MemoryLimit machine = q3::memoryLimit();
+    ASSERT_NE(machine.bytes, UINT64_MAX);  // physical memory at least
+    EXPECT_GT(machine.used, 0u);
+    EXPECT_LE(machine.available(), machine.bytes);
+    const q3::MemoryLimit own = q3::memoryLimit(machine.used + (64ull << 20), "-maxmemory");
+    EXPECT_EQ(own.source, "-maxmemory");
+    EXPECT_EQ(own.bytes, machine.used + (64ull << 20));
+    EXPECT_LE(own.available(), 64ull << 20);  // what is used counts against it
+    EXPECT_EQ(q3::memoryLimit(0, "-maxmemory").source, machine.source);
 }
