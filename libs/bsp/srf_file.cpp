@@ -10,6 +10,10 @@
 namespace q3 {
 
 namespace {
+constexpr long long kMaxSrfSurfaces = 1 << 20;
+}  // namespace
+
+namespace {
 
 bool readVector(Tokenizer& tok, Vec3f& out) {
     std::string t;
@@ -35,7 +39,8 @@ SurfaceExtras parseSrf(const std::string& text, const std::string& source, Log& 
             se = &out.defaults;
         } else {
             auto n = parseInteger(t);
-            if (!n || *n < 0 || *n > 10'000'000) {
+            // No BSP has more drawn surfaces than this (q3map2's own limit is 131,072).
+            if (!n || *n < 0 || *n >= kMaxSrfSurfaces) {
                 log.warning(format("%s:%d: \"%s\" is not a surface number; skipping the block",
                                    source.c_str(), tok.line(), t.c_str()));
                 if (tok.next(t) && t == "{") tok.skipBlock();

@@ -182,10 +182,11 @@ std::vector<float> decodeFloatSidecar(const std::vector<uint8_t>& b, std::string
     kind.assign(reinterpret_cast<const char*>(&b[8]), 4);
     uint32_t count = get32(b, 12);
     components = get32(b, 16);
-    size_t n = size_t(count) * components;
-    if (b.size() != 20 + n * 4) throw std::runtime_error("Q3LF size does not match its header");
+    const size_t n = size_t(count) * components;  // both 32-bit: no overflow in 64
+    if (n > (b.size() - 20) / 4 || b.size() != 20 + n * 4)
+        throw std::runtime_error("Q3LF size does not match its header");
     std::vector<float> v(n);
-    std::memcpy(v.data(), b.data() + 20, n * 4);
+    if (n > 0) std::memcpy(v.data(), b.data() + 20, n * 4);
     return v;
 }
 
