@@ -761,3 +761,50 @@ TEST(Q3map2Rules, ALightmapAxisTieGoesToZThenX) {
     EXPECT_EQ(dominantAxis({0.70712f, 0.70709f, 0}), 0);
     EXPECT_EQ(dominantAxis({0.70709f, 0.70712f, 0}), 0) << "within the tolerance x still wins";
 }
+
+// -extravisnudge: q3map2 takes a luxel's cluster a unit further along the
+// plane's normal than its sample, and nudges out of solid from there, keeping
+// the nudged point (the unit included) as the sample; a sample whose first
+// test finds a cluster stays where it was placed. A slab 1.5 units thick on
+// the floor holds the floor's samples (one unit up): with the option their
+// clusters are found above it and the samples stay in the slab; without it
+// they are in solid. A block beside the floor: its edge luxel is nudged half
+// a luxel out, a unit higher with the option.
+TEST(Q3map2Rules, ExtraVisNudgeTakesTheClusterAUnitOutAndNudgesFromThere) {
+    for (bool extra : {false, true}) {
+        TempDir t;
+        writeShaders(t.path(), kWallShader);
+        BoxMap m;
+        m.entities = pointLight("0 -100 100", 300);
+        m.solids.push_back({{-96, -64, 0}, {-32, 64, 1.5f}, "textures/test/wall", false});
+        m.solids.push_back({{108, -64, 0}, {200, 64, 64}, "textures/test/wall", false});
+        LitMap lit = lightMap(m.write(t.path(), extra ? "extra" : "plain"), extra ? "-fast -extravisnudge" : "-fast");
+        // The floor luxel whose sample was placed over (x, 0).
+        auto floorSample = [&](float x) -> std::optional<SurfaceSample> {
+            for (const RawLightmap& raw : lit.run.layout.raws)
+                for (const SurfaceSample& s : raw.samples) {
+                    if (s.normal.z < 0.99f || s.origin.z < 0.5f || s.origin.z > 2.5f) continue;
+                    if (std::fabs(s.origin.x - x) > 0.01f || std::fabs(s.origin.y) > 0.01f) continue;
+                    return s;
+                }
+            return std::nullopt;
+        };
+        auto slab = floorSample(-64), open = floorSample(0), edge = floorSample(104);
+        ASSERT_TRUE(open.has_value());
+        EXPECT_GE(open->cluster, 0);
+        EXPECT_EQ(open->origin.z, 1.0f) << "found at the first test: left where it was placed";
+        ASSERT_TRUE(edge.has_value()) << "the luxel at 112 nudged half a luxel out of the block";
+        EXPECT_GE(edge->cluster, 0);
+        EXPECT_EQ(edge->origin.z, extra ? 2.0f : 1.0f) << "nudged from the point a unit out";
+        if (extra) {
+            ASSERT_TRUE(slab.has_value());
+            EXPECT_GE(slab->cluster, 0) << "the cluster is found above the slab";
+            EXPECT_EQ(slab->origin.z, 1.0f) << "the sample stays in the slab";
+        } else {
+            // Without the option no nudge leaves the slab: the luxel is in solid.
+            if (slab) {
+                EXPECT_LT(slab->cluster, 0);
+            }
+        }
+    }
+}
