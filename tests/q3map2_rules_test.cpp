@@ -808,3 +808,49 @@ TEST(Q3map2Rules, ExtraVisNudgeTakesTheClusterAUnitOutAndNudgesFromThere) {
         }
     }
 }
+
+// q3map2 gives a patch mapped by its rows and columns a luxel for every
+// control column and row at least, however short the patch, and otherwise
+// a luxel every sample size along its mesh plus one: a 9x3 patch 64 units
+// long and 32 high is 9 x 3 luxels (64 / 16 + 1 = 5 would be fewer than its
+// columns), a 3x3 one 256 long and 64 high 17 x 5.
+TEST(Q3map2Rules, APatchHasAtLeastALuxelForEachControlColumnAndRow) {
+    TempDir t;
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("0 0 200", 300);
+    Bsp b = m.build();
+    // A flat patch on the floor at z = 0: `w` x `h` control points over
+    // x0..x0 + length, y0..y0 + height.
+    auto flatPatch = [&](int w, int h, float x0, float y0, float length, float height) {
+        BspSurface s = patchSurface(b, x0, y0, x0 + length, y0 + height, 0, 0, glm::vec3(0));
+        s.firstVert = int(b.drawVerts.size());
+        s.patchWidth = w;
+        s.patchHeight = h;
+        s.numVerts = w * h;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                BspDrawVert dv{};
+                dv.xyz = {x0 + length * float(x) / float(w - 1), y0 + height * float(y) / float(h - 1), 0};
+                dv.normal = {0, 0, 1};
+                dv.st[0] = float(x) / float(w - 1);
+                dv.st[1] = float(y) / float(h - 1);
+                for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+                b.drawVerts.push_back(dv);
+            }
+        return addRoomSurface(b, s);
+    };
+    const size_t shortPatch = flatPatch(9, 3, -200, -200, 64, 32);
+    const size_t longPatch = flatPatch(3, 3, -100, 0, 256, 64);
+    const std::filesystem::path path = writeMap(t.path(), "patchsize", b);
+    writeSrf(path, b, {});
+    LitMap lit = lightMap(path, "-fast");
+    for (auto [surface, width, height] : {std::tuple{shortPatch, 9, 3}, std::tuple{longPatch, 17, 5}}) {
+        const int r = lit.run.layout.surfaceRaw[surface];
+        ASSERT_GE(r, 0);
+        const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+        ASSERT_TRUE(raw.patch);
+        EXPECT_EQ(raw.width, width) << "surface " << surface;
+        EXPECT_EQ(raw.height, height) << "surface " << surface;
+    }
+}

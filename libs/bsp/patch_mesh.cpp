@@ -163,4 +163,58 @@ float patchLongestCurve(const BspDrawVert* ctrl, int width, int height, bool alo
     return best;
 }
 
+namespace {
+
+float distance(const Vec3f& a, const Vec3f& b) {
+    const float dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// How far p lies from the line through a and b (from a when they meet).
+float offLine(const Vec3f& p, const Vec3f& a, const Vec3f& b) {
+    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const double px = p.x - a.x, py = p.y - a.y, pz = p.z - a.z;
+    const double uu = ux * ux + uy * uy + uz * uz;
+    const double t = uu > 0 ? (px * ux + py * uy + pz * uz) / uu : 0.0;
+    const double dx = px - t * ux, dy = py - t * uy, dz = pz - t * uz;
+    return float(std::sqrt(dx * dx + dy * dy + dz * dz));
+}
+
+}  // namespace
+
+MeshSpan meshSpan(const PatchMesh& mesh) {
+    MeshSpan out;
+    if (mesh.width < 1 || mesh.height < 1) return out;
+    std::vector<int> cols, rows;
+    for (int x = 0; x < mesh.width; ++x) cols.push_back(x);
+    for (int y = 0; y < mesh.height; ++y) rows.push_back(y);
+    auto at = [&](int x, int y) -> const Vec3f& { return mesh.verts[size_t(y) * size_t(mesh.width) + size_t(x)].xyz; };
+    constexpr float kLinear = 0.1f;
+    // Columns first, then rows among the columns kept; a dropped column's
+    // successor is tested against the same left neighbour.
+    for (size_t j = 1; j + 1 < cols.size();) {
+        float worst = 0;
+        for (int y : rows) worst = std::max(worst, offLine(at(cols[j], y), at(cols[j - 1], y), at(cols[j + 1], y)));
+        if (worst < kLinear) cols.erase(cols.begin() + std::ptrdiff_t(j));
+        else ++j;
+    }
+    for (size_t j = 1; j + 1 < rows.size();) {
+        float worst = 0;
+        for (int x : cols) worst = std::max(worst, offLine(at(x, rows[j]), at(x, rows[j - 1]), at(x, rows[j + 1])));
+        if (worst < kLinear) rows.erase(rows.begin() + std::ptrdiff_t(j));
+        else ++j;
+    }
+    for (size_t j = 0; j + 1 < cols.size(); ++j) {
+        float step = 0;
+        for (int y : rows) step = std::max(step, distance(at(cols[j], y), at(cols[j + 1], y)));
+        out.alongRows += step;
+    }
+    for (size_t j = 0; j + 1 < rows.size(); ++j) {
+        float step = 0;
+        for (int x : cols) step = std::max(step, distance(at(x, rows[j]), at(x, rows[j + 1])));
+        out.alongColumns += step;
+    }
+    return out;
+}
+
 }  // namespace q3

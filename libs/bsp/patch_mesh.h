@@ -33,4 +33,14 @@ BspDrawVert evaluatePatch(const BspDrawVert* control, int width, int height, flo
 // Length of the longest row (alongU) or column of the tessellated patch.
 float patchLongestCurve(const BspDrawVert* control, int width, int height, bool alongU);
 
+// A mesh's extent along its rows and its columns as q3map2 sizes a patch's
+// lightmap from it: the columns (rows) whose points all lie within 0.1 unit
+// of the line through their neighbours are dropped, then each remaining
+// step between columns counts as its longest segment over the rows, and the
+// steps are summed (rows alike).
+struct MeshSpan {
+    float alongRows = 0, alongColumns = 0;
+};
+MeshSpan meshSpan(const PatchMesh& mesh);
+
 }  // namespace q3

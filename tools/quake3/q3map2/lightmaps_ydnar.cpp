@@ -213,15 +213,14 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
     raw.surfaces.push_back(si);
     if (s.surfaceType == SurfacePatch && !settings[si].projectedPatch) {
         raw.patch = true;
-        const BspDrawVert* ctrl = &b.drawVerts[size_t(s.firstVert)];
-        float lu = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, true);
-        float lv = patchLongestCurve(ctrl, s.patchWidth, s.patchHeight, false);
-        auto size = [&](int ss) {
-            return std::make_pair(std::max(2, int(std::ceil(lu / float(ss))) + 1),
-                                  std::max(2, int(std::ceil(lv / float(ss))) + 1));
-        };
-        if (growToFit(raw.sampleSize, maxSize, size)) ++layout.grownSurfaces;
-        std::tie(raw.width, raw.height) = size(raw.sampleSize);
+        // q3map2 sizes it from its lightmap mesh's extent, at least a luxel
+        // a control column and row and at most a page a side (a patch's
+        // sample size never grows).
+        const MeshSpan span = meshSpan(lightmapPatchMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth,
+                                                         s.patchHeight));
+        const float ss = float(std::max(1, raw.sampleSize));
+        raw.width = std::min(maxSize, std::max(s.patchWidth, int(std::ceil(span.alongRows / ss)) + 1));
+        raw.height = std::min(maxSize, std::max(s.patchHeight, int(std::ceil(span.alongColumns / ss)) + 1));
     } else {
         raw.axis = settings[si].axis;
         projectionAxes(raw.axis, raw.sAxis, raw.tAxis);
