@@ -854,3 +854,70 @@ TEST(Q3map2Rules, APatchHasAtLeastALuxelForEachControlColumnAndRow) {
         EXPECT_EQ(raw.height, height) << "surface " << surface;
     }
 }
+
+// q3map2 cuts an emitting patch into the quads of its light mesh (the
+// lightmap's: each 3x3 piece halved by its longest curve, every other point
+// on the curve), each flat quad one area light facing its corners' mean
+// normal, each with its backsplash. A lamp cylinder 8 units in radius, 9 x 3
+// control points, is 8 lights 45 degrees apart (a 16-unit tessellation had
+// made 4 pieces, each two triangles); alone in the room it is lit by its own
+// backsplash lights facing back at it.
+TEST(Q3map2Rules, AnEmittingPatchIsCutIntoItsLightMeshQuads) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kWallShader) +
+                           "textures/test/lamp\n{\n\tq3map_surfacelight 2000\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    Bsp b = m.build();
+    const int lampShader = int(b.shaders.size());
+    BspShader sh{};
+    std::snprintf(sh.name, sizeof(sh.name), "%s", "textures/test/lamp");
+    b.shaders.push_back(sh);
+    BspSurface s = patchSurface(b, 0, 0, 1, 1, 0, 0, glm::vec3(0));
+    s.shaderNum = lampShader;
+    s.firstVert = int(b.drawVerts.size());
+    s.patchWidth = 9;
+    s.patchHeight = 3;
+    s.numVerts = 27;
+    const float pi = 3.14159265f;
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 9; ++x) {
+            // Even columns on the diagonals 8 units out, odd ones on the axes
+            // at the corners of the square around them (wrackdm17's lamps).
+            const float a = pi / 4 + float(x) * pi / 4, r = x % 2 == 0 ? 8.0f : 8.0f * std::sqrt(2.0f);
+            BspDrawVert dv{};
+            dv.xyz = {r * std::cos(a), r * std::sin(a), 64.0f + 48.0f * float(y)};
+            dv.normal = {std::cos(a), std::sin(a), 0};
+            dv.st[0] = float(x) / 8;
+            dv.st[1] = float(y) / 2;
+            for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+            b.drawVerts.push_back(dv);
+        }
+    const size_t lamp = addRoomSurface(b, s);
+    const std::filesystem::path path = writeMap(t.path(), "lamp", b);
+    writeSrf(path, b, {});
+    LitMap lit = lightMap(path, "-fast");
+    Log log;
+    std::vector<float> angles;
+    size_t splashes = 0;
+    for (const Light& l : createSurfaceLights(lit.inputs, SourceSettings{}, false, log)) {
+        if (l.type != LightType::Area) continue;
+        EXPECT_EQ(l.winding.size(), 4u) << "a flat quad, one light";
+        EXPECT_NEAR(l.normal.z, 0.0f, 1e-4f);
+        // The backsplash lights face back at the lamp from 23 units out.
+        if (glm::dot(l.normal, glm::vec3(l.origin.x, l.origin.y, 0)) < 0) {
+            ++splashes;
+            continue;
+        }
+        angles.push_back(std::atan2(l.normal.y, l.normal.x) * 180.0f / pi);
+    }
+    EXPECT_EQ(splashes, 8u);
+    ASSERT_EQ(angles.size(), 8u);
+    std::sort(angles.begin(), angles.end());
+    for (size_t k = 0; k < angles.size(); ++k)
+        EXPECT_NEAR(angles[k], -157.5f + 45.0f * float(k), 0.01f) << "between two columns' normals";
+    const int r = lit.run.layout.surfaceRaw[lamp];
+    ASSERT_GE(r, 0);
+    float lampLight = 0;
+    for (const glm::vec3& v : lit.run.stores[size_t(r)].light) lampLight = std::max(lampLight, v.x);
+    EXPECT_GT(lampLight, 10.0f) << "lit by its own backsplash";
+}

@@ -182,36 +182,123 @@ float offLine(const Vec3f& p, const Vec3f& a, const Vec3f& b) {
 
 }  // namespace
 
-MeshSpan meshSpan(const PatchMesh& mesh) {
-    MeshSpan out;
-    if (mesh.width < 1 || mesh.height < 1) return out;
-    std::vector<int> cols, rows;
-    for (int x = 0; x < mesh.width; ++x) cols.push_back(x);
-    for (int y = 0; y < mesh.height; ++y) rows.push_back(y);
-    auto at = [&](int x, int y) -> const Vec3f& { return mesh.verts[size_t(y) * size_t(mesh.width) + size_t(x)].xyz; };
+namespace {
+
+// The midpoint of two control points, as q3map2 halves its control net:
+// colours rounded down, the normal renormalised (a's if they cancel).
+BspDrawVert midpoint(const BspDrawVert& a, const BspDrawVert& b) {
+    BspDrawVert o{};
+    for (int i = 0; i < 3; ++i) o.xyz[i] = (a.xyz[i] + b.xyz[i]) * 0.5f;
+    for (int i = 0; i < 2; ++i) {
+        o.st[i] = (a.st[i] + b.st[i]) * 0.5f;
+        o.lightmap[i] = (a.lightmap[i] + b.lightmap[i]) * 0.5f;
+    }
+    for (int i = 0; i < 4; ++i) o.color[i] = uint8_t((int(a.color[i]) + int(b.color[i])) >> 1);
+    const float nx = a.normal.x + b.normal.x, ny = a.normal.y + b.normal.y, nz = a.normal.z + b.normal.z;
+    const float l = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (l > 0) o.normal = {nx / l, ny / l, nz / l};
+    else o.normal = a.normal;
+    return o;
+}
+
+// (prev + 2 mid + next) / 4: the curve's point for the net point `mid`.
+void ontoCurve(const BspDrawVert& prev, BspDrawVert& mid, const BspDrawVert& next) {
+    for (int i = 0; i < 3; ++i) mid.xyz[i] = (prev.xyz[i] + mid.xyz[i] * 2 + next.xyz[i]) * 0.25f;
+    for (int i = 0; i < 2; ++i) {
+        mid.st[i] = (prev.st[i] + mid.st[i] * 2 + next.st[i]) * 0.25f;
+        mid.lightmap[i] = (prev.lightmap[i] + mid.lightmap[i] * 2 + next.lightmap[i]) * 0.25f;
+    }
+}
+
+}  // namespace
+
+PatchMesh q3map2PatchMesh(const BspDrawVert* control, int width, int height, int iterations) {
+    PatchMesh mesh;
+    if (width < 3 || height < 3 || width % 2 == 0 || height % 2 == 0) return mesh;
+    // Rows of the control net, halved piece by piece.
+    std::vector<std::vector<BspDrawVert>> net(static_cast<size_t>(height));
+    for (int y = 0; y < height; ++y) net[size_t(y)].assign(control + size_t(y) * size_t(width), control + size_t(y + 1) * size_t(width));
+    auto halve = [](std::vector<BspDrawVert>& line) {
+        std::vector<BspDrawVert> out{line[0]};
+        for (size_t j = 0; j + 2 < line.size(); j += 2) {
+            const BspDrawVert a = midpoint(line[j], line[j + 1]), b = midpoint(line[j + 1], line[j + 2]);
+            const BspDrawVert m = midpoint(a, b);
+            out.insert(out.end(), {a, m, b, line[j + 2]});
+        }
+        line = std::move(out);
+    };
+    // q3map2 stops halving short of 128 points a side.
+    constexpr size_t kMaxSide = 128;
+    for (int it = 0; it < iterations && 2 * net[0].size() - 1 < kMaxSide && 2 * net.size() - 1 < kMaxSide; ++it) {
+        for (auto& row : net) halve(row);
+        const size_t w = net[0].size();
+        std::vector<std::vector<BspDrawVert>> cols(w);
+        for (size_t x = 0; x < w; ++x) {
+            for (const auto& row : net) cols[x].push_back(row[x]);
+            halve(cols[x]);
+        }
+        net.assign(cols[0].size(), {});
+        for (size_t y = 0; y < net.size(); ++y)
+            for (size_t x = 0; x < w; ++x) net[y].push_back(cols[x][y]);
+    }
+    const size_t w = net[0].size(), h = net.size();
+    for (size_t x = 0; x < w; ++x)
+        for (size_t y = 1; y + 1 < h; y += 2) ontoCurve(net[y - 1][x], net[y][x], net[y + 1][x]);
+    for (size_t y = 0; y < h; ++y)
+        for (size_t x = 1; x + 1 < w; x += 2) ontoCurve(net[y][x - 1], net[y][x], net[y][x + 1]);
+    // Straight columns, then straight rows among the columns kept.
     constexpr float kLinear = 0.1f;
-    // Columns first, then rows among the columns kept; a dropped column's
-    // successor is tested against the same left neighbour.
+    std::vector<size_t> cols, rows;
+    for (size_t x = 0; x < w; ++x) cols.push_back(x);
+    for (size_t y = 0; y < h; ++y) rows.push_back(y);
     for (size_t j = 1; j + 1 < cols.size();) {
         float worst = 0;
-        for (int y : rows) worst = std::max(worst, offLine(at(cols[j], y), at(cols[j - 1], y), at(cols[j + 1], y)));
+        for (size_t y : rows)
+            worst = std::max(worst, offLine(net[y][cols[j]].xyz, net[y][cols[j - 1]].xyz, net[y][cols[j + 1]].xyz));
         if (worst < kLinear) cols.erase(cols.begin() + std::ptrdiff_t(j));
         else ++j;
     }
     for (size_t j = 1; j + 1 < rows.size();) {
         float worst = 0;
-        for (int x : cols) worst = std::max(worst, offLine(at(x, rows[j]), at(x, rows[j - 1]), at(x, rows[j + 1])));
+        for (size_t x : cols)
+            worst = std::max(worst, offLine(net[rows[j]][x].xyz, net[rows[j - 1]][x].xyz, net[rows[j + 1]][x].xyz));
         if (worst < kLinear) rows.erase(rows.begin() + std::ptrdiff_t(j));
         else ++j;
     }
-    for (size_t j = 0; j + 1 < cols.size(); ++j) {
+    mesh.width = int(cols.size());
+    mesh.height = int(rows.size());
+    for (size_t y : rows)
+        for (size_t x : cols) mesh.verts.push_back(net[y][x]);
+    for (int y = 0; y + 1 < mesh.height; ++y)
+        for (int x = 0; x + 1 < mesh.width; ++x) {
+            const uint32_t pw[5] = {uint32_t(y * mesh.width + x), uint32_t((y + 1) * mesh.width + x),
+                                    uint32_t((y + 1) * mesh.width + x + 1), uint32_t(y * mesh.width + x + 1),
+                                    uint32_t(y * mesh.width + x)};
+            const int r = (x + y) & 1;
+            for (uint32_t i : {pw[r], pw[r + 1], pw[r + 2], pw[r], pw[r + 2], pw[r + 3]}) mesh.indexes.push_back(i);
+        }
+    return mesh;
+}
+
+PatchMesh q3map2LightMesh(const BspDrawVert* control, int width, int height) {
+    const float longest = std::max(patchLongestCurve(control, width, height, true),
+                                   patchLongestCurve(control, width, height, false));
+    int iterations = 0;
+    while (iterations < 3 && 128.0f * float(1 << iterations) < longest) ++iterations;
+    return q3map2PatchMesh(control, width, height, iterations);
+}
+
+MeshSpan meshSpan(const PatchMesh& mesh) {
+    MeshSpan out;
+    auto at = [&](int x, int y) -> const Vec3f& { return mesh.verts[size_t(y) * size_t(mesh.width) + size_t(x)].xyz; };
+    for (int x = 0; x + 1 < mesh.width; ++x) {
         float step = 0;
-        for (int y : rows) step = std::max(step, distance(at(cols[j], y), at(cols[j + 1], y)));
+        for (int y = 0; y < mesh.height; ++y) step = std::max(step, distance(at(x, y), at(x + 1, y)));
         out.alongRows += step;
     }
-    for (size_t j = 0; j + 1 < rows.size(); ++j) {
+    for (int y = 0; y + 1 < mesh.height; ++y) {
         float step = 0;
-        for (int x : cols) step = std::max(step, distance(at(x, rows[j]), at(x, rows[j + 1])));
+        for (int x = 0; x < mesh.width; ++x) step = std::max(step, distance(at(x, y), at(x, y + 1)));
         out.alongColumns += step;
     }
     return out;

@@ -75,17 +75,6 @@ Extent surfaceExtent(const Bsp& b, const BspSurface& s, int sAxis, int tAxis) {
 
 }  // namespace
 
-PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height) {
-    // q3map2 subdivides each 3x3 piece into 2, 4, 8 or 16 rows and columns
-    // as the patch's longest curve is at most 128, 256, 512 units or longer
-    // (its light stage's patch subdivisions, 8), the points on the curve.
-    const float longest = std::max(patchLongestCurve(control, width, height, true),
-                                   patchLongestCurve(control, width, height, false));
-    int iterations = 0;
-    while (iterations < 3 && 128.0f * float(1 << iterations) < longest) ++iterations;
-    return tessellatePatchEvenly(control, width, height, 2 << iterations);
-}
-
 namespace {
 
 bool hasPlane(const BspSurface& s) {
@@ -216,7 +205,7 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
         // q3map2 sizes it from its lightmap mesh's extent, at least a luxel
         // a control column and row and at most a page a side (a patch's
         // sample size never grows).
-        const MeshSpan span = meshSpan(lightmapPatchMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth,
+        const MeshSpan span = meshSpan(q3map2LightMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth,
                                                          s.patchHeight));
         const float ss = float(std::max(1, raw.sampleSize));
         raw.width = std::min(maxSize, std::max(s.patchWidth, int(std::ceil(span.alongRows / ss)) + 1));
@@ -291,7 +280,7 @@ void completeRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings, con
         const BspSurface& s = b.surfaces[si];
         const bool fromMesh = s.surfaceType == SurfacePatch;
         // A projected patch maps luxels from its tessellated mesh.
-        auto mesh = [&] { return lightmapPatchMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight); };
+        auto mesh = [&] { return q3map2LightMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight); };
         forEachTriangle(b, s, mesh, [&](const SurfaceTriangle& tri) {
             const LightmapTriangle t = lightmapTriangle(b, raw, si, tri, fromMesh, normals, ss.planeNormal);
             // q3map2 maps no luxel from a plane-less surface's triangle

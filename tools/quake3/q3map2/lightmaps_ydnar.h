@@ -48,11 +48,6 @@ struct StoreSettings {
     }
 };
 
-// The mesh q3map2's light stage maps a projected patch's luxels from: each
-// 3x3 piece evaluated on a grid of 2, 4, 8 or 16 steps per side by the
-// patch's longest curve, each quad split in two along alternating diagonals.
-PatchMesh lightmapPatchMesh(const BspDrawVert* control, int width, int height);
-
 // Builds raw lightmaps for every lightmapped surface: planar surfaces with
 // the same shader, plane, sample size and entity share one while it fits
 // the page; other surfaces and patches get their own.

@@ -266,9 +266,9 @@ void forEachWinding(const Bsp& b, uint32_t surface, const RawLightmap* raw, cons
         control[size_t(i)].lightmap[0] = float(i % s.patchWidth);
         control[size_t(i)].lightmap[1] = float(i / s.patchWidth);
     }
-    const PatchMesh mesh = tessellatePatch(control.data(), s.patchWidth, s.patchHeight);
-    auto vert = [&](int x, int y) {
-        const BspDrawVert& d = mesh.verts[size_t(y) * size_t(mesh.width) + size_t(x)];
+    const PatchMesh mesh = q3map2LightMesh(control.data(), s.patchWidth, s.patchHeight);
+    auto vert = [&](uint32_t i) {
+        const BspDrawVert& d = mesh.verts[i];
         const glm::vec2 grid(d.lightmap[0], d.lightmap[1]);
         glm::vec2 lx(0);
         if (raw && raw->patch)
@@ -280,19 +280,14 @@ void forEachWinding(const Bsp& b, uint32_t surface, const RawLightmap* raw, cons
         const int cy = std::clamp(int(grid.y + 0.5f), 0, s.patchHeight - 1);
         return radVert(d, lx, vertexColor(first + size_t(cy * s.patchWidth + cx)));
     };
-    for (int y = 0; y + 1 < mesh.height; ++y)
-        for (int x = 0; x + 1 < mesh.width; ++x) {
-            const RadVert q[4] = {vert(x, y), vert(x + 1, y), vert(x + 1, y + 1), vert(x, y + 1)};
-            const glm::vec3 n = glm::cross(q[1].xyz - q[0].xyz, q[2].xyz - q[0].xyz);
-            const float len = glm::length(n);
-            const bool planar = len > 0 && std::fabs(glm::dot(n / len, q[3].xyz - q[0].xyz)) < 0.1f;
-            if (planar) {
-                fn(RadWinding{q[0], q[1], q[2], q[3]});
-            } else {
-                fn(RadWinding{q[0], q[1], q[2]});
-                fn(RadWinding{q[0], q[2], q[3]});
-            }
+    forEachMeshQuad(mesh, [&](const uint32_t (&q)[4], bool flat) {
+        if (flat) {
+            fn(RadWinding{vert(q[0]), vert(q[1]), vert(q[2]), vert(q[3])});
+        } else {
+            fn(RadWinding{vert(q[0]), vert(q[1]), vert(q[2])});
+            fn(RadWinding{vert(q[0]), vert(q[2]), vert(q[3])});
         }
+    });
 }
 
 // Whether q3map2 bounces light off a surface with this shader.

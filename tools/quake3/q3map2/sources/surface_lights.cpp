@@ -211,8 +211,8 @@ Light spriteLight(const Bsp& b, const BspSurface& s, const ShaderInfo& si, const
     return l;
 }
 
-// A surface's area lights: each of its triangles, subdivided (an emitting
-// patch from a mesh of at most 16 units of error).
+// A surface's area lights: each of its triangles, subdivided (a patch's from
+// q3map2's light mesh).
 void surfaceAreaLights(const Bsp& b, size_t i, const ShaderInfo& si, const SourceSettings& opt, ImageCache& images,
                        std::vector<Light>& out) {
     const BspSurface& s = b.surfaces[i];
@@ -224,6 +224,30 @@ void surfaceAreaLights(const Bsp& b, size_t i, const ShaderInfo& si, const Sourc
                    int32_t(i),
                    si.has(ParmFog) || si.twoSided};
     const float subdivide = si.lightSubdivide > 0 ? si.lightSubdivide : 999.0f;
+    if (s.surfaceType == SurfacePatch) {
+        // q3map2's light mesh: each flat quad one light, the others two
+        // triangles, facing their corners' mean normal.
+        const PatchMesh mesh = q3map2LightMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight);
+        auto emit = [&](std::initializer_list<uint32_t> corners) {
+            Polygon w;
+            glm::vec3 n(0);
+            for (uint32_t c : corners) {
+                w.push_back(vec(mesh.verts[c].xyz));
+                n += vec(mesh.verts[c].normal);
+            }
+            const float l = glm::length(n);
+            if (l > 1e-6f) emitArea(out, src, w, n / l, opt, subdivide, 0);
+        };
+        forEachMeshQuad(mesh, [&](const uint32_t (&q)[4], bool flat) {
+            if (flat) {
+                emit({q[0], q[1], q[2], q[3]});
+            } else {
+                emit({q[0], q[1], q[2]});
+                emit({q[0], q[2], q[3]});
+            }
+        });
+        return;
+    }
     forEachTriangle(
         b, s, [&] { return tessellatePatch(&b.drawVerts[size_t(s.firstVert)], s.patchWidth, s.patchHeight, 16.0f); },
         [&](const SurfaceTriangle& t) {
