@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <tuple>
 
 #include "support/box_map.h"
@@ -920,4 +921,45 @@ TEST(Q3map2Rules, AnEmittingPatchIsCutIntoItsLightMeshQuads) {
     float lampLight = 0;
     for (const glm::vec3& v : lit.run.stores[size_t(r)].light) lampLight = std::max(lampLight, v.x);
     EXPECT_GT(lampLight, 10.0f) << "lit by its own backsplash";
+}
+
+// q3map2 merges touching coplanar surfaces into one lightmap whatever their
+// shaders, as long as what a lightmap keeps once agrees (here the sample
+// offset): a strip of one shader bridges two of another that do not touch,
+// and the three share one lightmap, its sample size grown for all of them
+// (hydronex's floors, joined by their metal trims); a strip whose shader
+// pushes its samples further off stays apart.
+TEST(Q3map2Rules, TouchingSurfacesShareALightmapWhateverTheirShaders) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kWallShader) +
+                           "textures/test/trim\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                           "textures/test/offset\n{\n\tq3map_lightmapSampleOffset 4\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.mins = {-1200, -300, 0};
+    m.maxs = {1200, 300, 300};
+    m.entities = pointLight("0 0 200", 300);
+    auto strip = [&](float x0, float x1, float y0, const char* shader) {
+        m.polygons.push_back({{{x0, y0, 50}, {x1, y0, 50}, {x1, y0 + 128, 50}, {x0, y0 + 128, 50}}, {0, 0, 1}, shader});
+    };
+    strip(-1100, -100, -64, "textures/test/wall");
+    strip(-100, 100, -64, "textures/test/trim");
+    strip(100, 1100, -64, "textures/test/wall");
+    strip(-500, 500, 64, "textures/test/offset");
+    LitMap lit = lightMap(m.write(t.path(), "mixed"), "-fast");
+    const Bsp& b = lit.run.bsp;
+    std::map<std::string, std::vector<int>> raws;
+    for (size_t si = 0; si < b.surfaces.size(); ++si) {
+        const BspSurface& s = b.surfaces[si];
+        if (s.surfaceType != SurfacePlanar || std::fabs(b.drawVerts[size_t(s.firstVert)].xyz.z - 50.0f) > 0.01f) continue;
+        raws[b.shaders[size_t(s.shaderNum)].nameString()].push_back(lit.run.layout.surfaceRaw[si]);
+    }
+    ASSERT_EQ(raws["textures/test/wall"].size(), 2u);
+    ASSERT_EQ(raws["textures/test/trim"].size(), 1u);
+    ASSERT_EQ(raws["textures/test/offset"].size(), 1u);
+    const int shared = raws["textures/test/trim"][0];
+    ASSERT_GE(shared, 0);
+    EXPECT_EQ(raws["textures/test/wall"][0], shared);
+    EXPECT_EQ(raws["textures/test/wall"][1], shared) << "joined through the trim";
+    EXPECT_NE(raws["textures/test/offset"][0], shared) << "its own sample offset keeps it apart";
+    EXPECT_GT(lit.run.layout.raws[size_t(shared)].sampleSize, 16) << "2200 units do not fit 128 luxels of 16";
 }

@@ -81,15 +81,36 @@ bool hasPlane(const BspSurface& s) {
     return s.lightmapVecs[2].x != 0 || s.lightmapVecs[2].y != 0 || s.lightmapVecs[2].z != 0;
 }
 
-// Planar surfaces grouped by what must agree to share a projection: shader,
-// sample size, axis, entity, shadow reception, plane and fog; the rest
+// Planar surfaces grouped by what must agree to share a projection, as
+// q3map2 merges them whatever their shaders: sample size, axis, entity,
+// shadow reception and plane, and the settings a raw lightmap keeps once
+// for all its luxels (the shader's sample offset, brightness, filter radius,
+// bounce patch size, sunlight, two-sidedness, dirt and sky flags; a bumped
+// surface's shader itself, for its tangents and normal map). The rest
 // (patches mapped by their rows and columns, non-planar surfaces, curved
-// patches projected along an axis, and planar surfaces written without a
-// plane, which q3map2 treats as non-planar) each alone. A flat patch with an
-// axis joins the faces of its plane, as in q3map2.
-using PlaneKey = std::tuple<int, int, int, int, int, long, long, long, long, int>;
+// patches and planar surfaces without a plane, which q3map2 treats as
+// non-planar) each alone. A flat patch with an axis joins the faces of its
+// plane, as in q3map2.
+using PlaneKey = std::tuple<int, int, int, int, int, long, long, long, long>;
+using RawKind = std::tuple<int, float, float, float, int, bool, bool, bool, bool, bool>;
+int rawKindOf(const SurfaceSettings& ss, int shaderNum, std::map<RawKind, int>& kinds) {
+    const ShaderInfo* si = ss.shader;
+    RawKind k{ss.bumped ? shaderNum : -1,
+              si ? si->lightmapSampleOffset : 1.0f,
+              si ? si->lightmapBrightness : 1.0f,
+              si && si->lightmapFilterRadius ? *si->lightmapFilterRadius : -1.0f,
+              si && si->bouncePatchSize ? *si->bouncePatchSize : -1,
+              si && si->forceSunlight,
+              si && si->twoSided,
+              si && si->noDirty,
+              si && si->has(ParmSky),
+              ss.collisionOnly};
+    return kinds.emplace(k, int(kinds.size())).first->second;
+}
+
 void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
                    std::map<PlaneKey, std::vector<uint32_t>>& groups, std::vector<uint32_t>& singles) {
+    std::map<RawKind, int> kinds;
     for (uint32_t i = 0; i < b.surfaces.size(); ++i) {
         const SurfaceSettings& ss = settings[i];
         if (ss.lighting != SurfaceLighting::Lightmap) continue;
@@ -97,9 +118,9 @@ void groupSurfaces(const Bsp& b, const std::vector<SurfaceSettings>& settings,
         if ((s.surfaceType == SurfacePlanar || (s.surfaceType == SurfacePatch && ss.projectedPatch)) && hasPlane(s)) {
             const Vec3f& p0 = b.drawVerts[size_t(s.firstVert)].xyz;
             float dist = glm::dot(ss.planeNormal, gv(p0));
-            PlaneKey k{s.shaderNum, ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
+            PlaneKey k{rawKindOf(ss, s.shaderNum, kinds), ss.sampleSize, ss.axis, ss.entity, ss.receiveShadows ? 1 : 0,
                        std::lround(ss.planeNormal.x * 1000), std::lround(ss.planeNormal.y * 1000),
-                       std::lround(ss.planeNormal.z * 1000), std::lround(dist * 8), s.fogNum};
+                       std::lround(ss.planeNormal.z * 1000), std::lround(dist * 8)};
             groups[k].push_back(i);
         } else {
             singles.push_back(i);

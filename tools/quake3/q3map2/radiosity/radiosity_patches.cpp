@@ -124,7 +124,14 @@ void rawPatches(const Bsp& b, const std::vector<SurfaceSettings>& settings, cons
     cells.cellsY = (raw.height + n - 1) / n;
     cells.patchOfCell.assign(size_t(cells.cellsX) * size_t(cells.cellsY), -1);
     if (raw.collisionOnly || (raw.shader && raw.shader->has(ParmSky))) return;
-    const glm::vec3 reflectivity = reflect.of(raw.shader);
+    // Surfaces of different shaders may share a lightmap: each luxel
+    // reflects as its own surface's shader does.
+    auto reflectivityOf = [&](size_t luxel) {
+        const int ti = raw.luxelTri[luxel];
+        const ShaderInfo* shader = raw.shader;
+        if (ti >= 0 && size_t(ti) < raw.tris.size()) shader = settings[raw.tris[size_t(ti)].surface].shader;
+        return reflect.of(shader);
+    };
     const glm::vec4 plane = rawPlaneOf(b, settings, raw);
     if (!raw.patch && !raw.surfaces.empty()) {
         set.rawPlane.resize(layout.raws.size(), glm::vec4(0));
@@ -142,6 +149,7 @@ void rawPatches(const Bsp& b, const std::vector<SurfaceSettings>& settings, cons
         p.origin += (s.origin - s.normal * raw.sampleOffset) * a;
         p.normal += s.normal * a;
         p.direct += st.direct[i] * a;
+        p.reflectivity += reflectivityOf(i) * a;
     }
     for (size_t c = 0; c < cellPatch.size(); ++c) {
         Patch& p = cellPatch[c];
@@ -150,7 +158,7 @@ void rawPatches(const Bsp& b, const std::vector<SurfaceSettings>& settings, cons
         p.direct /= p.area;
         p.normal = glm::normalize(p.normal);
         p.size = std::sqrt(p.area);
-        p.reflectivity = reflectivity;
+        p.reflectivity /= p.area;
         if (!raw.patch && std::fabs(plane[raw.axis]) > 0.2f)
             cellQuad(raw, plane, n, int(c % size_t(cells.cellsX)), int(c / size_t(cells.cellsX)), p);
         cells.patchOfCell[c] = int32_t(set.patches.size());
