@@ -963,3 +963,35 @@ TEST(Q3map2Rules, TouchingSurfacesShareALightmapWhateverTheirShaders) {
     EXPECT_NE(raws["textures/test/offset"][0], shared) << "its own sample offset keeps it apart";
     EXPECT_GT(lit.run.layout.raws[size_t(shared)].sampleSize, 16) << "2200 units do not fit 128 luxels of 16";
 }
+
+// q3map2's BSP stage takes a face's lightmap axis from the face's plane (the
+// one the BSP keeps as its lightmap normal), not from its triangles: a
+// strip sloping at 40 degrees from the vertical whose first triangle is a
+// sliver between two nearly coincident corners (hydronex's light trims:
+// that sliver faces -y) is projected along x, as its plane says, without a
+// .srf and in the .srf srf_for_bsp writes for upstream.
+TEST(Q3map2Rules, AFacesLightmapAxisComesFromItsPlaneNotItsFirstTriangle) {
+    TempDir t;
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("0 0 200", 300);
+    Bsp b = m.build();
+    const glm::vec3 n = glm::normalize(glm::vec3(0.7557f, 0, 0.6549f));
+    // Corners on the plane through (100, 0, 100) with normal n, but the
+    // second, a fifth of a unit from the first and a twentieth off the
+    // plane (as a compiler's rounding leaves them), so the first triangle
+    // faces about -y.
+    auto onPlane = [&](float y, float z) { return glm::vec3(100 - (z - 100) * n.z / n.x, y, z); };
+    const glm::vec3 a = onPlane(0, 160), a2 = a + glm::vec3(0, 0.05f, 0.2f), c = onPlane(8, 160), d = onPlane(0, 60),
+                    e = onPlane(8, 60);
+    const size_t strip = addRoomTriangles(b, SurfacePlanar, 0, {a, a2, d, c, e}, {n}, {0, 1, 2, 1, 3, 2, 3, 4, 2});
+    b.surfaces[strip].lightmapVecs[2] = {n.x, n.y, n.z};
+    const std::filesystem::path path = writeMap(t.path(), "sliver", b);
+    LitMap lit = lightMap(path, "-fast");
+    Log log;
+    std::vector<SurfaceSettings> ss = resolveSurfaceSettings(lit.inputs, LightOptions{}, log);
+    ASSERT_GT(ss.size(), strip);
+    EXPECT_EQ(ss[strip].axis, 0) << "x, the plane's dominant axis";
+    EXPECT_NEAR(ss[strip].planeNormal.x, n.x, 1e-4f);
+    EXPECT_NEAR(ss[strip].planeNormal.y, 0.0f, 1e-4f);
+}

@@ -34,6 +34,15 @@ namespace {
 
 glm::vec3 averageNormal(const Bsp& b, const BspSurface& s) {
     glm::vec3 n(0);
+    // A face's plane as the BSP stage wrote it: q3map2's BSP stage takes
+    // its lightmap axis from that plane, however thin the face's triangles
+    // (a sliver's first triangle may face anywhere).
+    const Vec3f& plane = s.lightmapVecs[2];
+    if (s.surfaceType == SurfacePlanar && (plane.x != 0 || plane.y != 0 || plane.z != 0)) {
+        const glm::vec3 p(plane.x, plane.y, plane.z);
+        const float l = glm::length(p);
+        if (l > 1e-6f) return p / l;
+    }
     if (s.surfaceType == SurfacePlanar) {
         // The plane of the first non-degenerate triangle.
         bool found = false;
