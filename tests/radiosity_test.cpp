@@ -302,3 +302,44 @@ TEST(Radiosity, BounceScaleMultipliesTheModesReflectivityScale) {
     EXPECT_FLOAT_EQ(scale("-radiosity"), 1.0f);
     EXPECT_FLOAT_EQ(scale("-radiosity -bouncescale 0.25"), 0.25f);
 }
+
+// Surfaces of different shaders share a lightmap when they touch on one
+// plane (as q3map2 merges them); each luxel's patch then reflects as its own
+// surface's shader does: half the floor with q3map_bounceScale 0 reflects
+// nothing, the other half a mid grey.
+TEST(Radiosity, EachLuxelOfASharedLightmapReflectsAsItsOwnShader) {
+    TempDir t;
+    writeShaders(t.path(), "textures/test/wall\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n"
+                           "textures/test/black\n{\n\tq3map_bounceScale 0\n\t{\n\t\tmap $lightmap\n\t}\n}\n");
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 200\"\n\"light\" \"300\"\n}\n";
+    m.polygons.push_back({{{-200, -64, 40}, {0, -64, 40}, {0, 64, 40}, {-200, 64, 40}}, {0, 0, 1}, "textures/test/black"});
+    m.polygons.push_back({{{0, -64, 40}, {200, -64, 40}, {200, 64, 40}, {0, 64, 40}}, {0, 0, 1}, "textures/test/wall"});
+    LitMap lit = lightMap(m.write(t.path(), "halves"), "-fast");
+    const Bsp& b = lit.run.bsp;
+    std::vector<int> raws;
+    for (size_t si = 0; si < b.surfaces.size(); ++si)
+        if (std::fabs(b.drawVerts[size_t(b.surfaces[si].firstVert)].xyz.z - 40.0f) < 0.01f)
+            raws.push_back(lit.run.layout.surfaceRaw[si]);
+    ASSERT_EQ(raws.size(), 2u);
+    ASSERT_EQ(raws[0], raws[1]) << "one lightmap for both halves";
+    CaptureLog log;
+    std::unique_ptr<TraceScene> scene = buildLightTraceScene(lit.inputs, LightOptions{}, log);
+    PatchSettings ps;
+    ps.patchSize = 2;
+    PatchSet set = buildPatches(lit.inputs, lit.run.settings, lit.run.layout, lit.run.stores, lit.run.vertexes,
+                                scene->geometry(), ps);
+    size_t black = 0, grey = 0;
+    for (const Patch& p : set.patches) {
+        if (p.normal.z < 0.9f || std::fabs(p.origin.z - 40) > 1 || std::fabs(p.origin.y) > 48) continue;
+        if (p.origin.x < -40) {
+            ++black;
+            EXPECT_EQ(p.reflectivity.x, 0.0f) << "at x " << p.origin.x;
+        } else if (p.origin.x > 40) {
+            ++grey;
+            EXPECT_NEAR(p.reflectivity.x, 0.5f, 1e-4f) << "at x " << p.origin.x;
+        }
+    }
+    EXPECT_GT(black, 4u);
+    EXPECT_GT(grey, 4u);
+}
