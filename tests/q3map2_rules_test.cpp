@@ -995,3 +995,41 @@ TEST(Q3map2Rules, AFacesLightmapAxisComesFromItsPlaneNotItsFirstTriangle) {
     EXPECT_NEAR(ss[strip].planeNormal.x, n.x, 1e-4f);
     EXPECT_NEAR(ss[strip].planeNormal.y, 0.0f, 1e-4f);
 }
+
+// q3map2 maps a patch's luxels from the triangles of its light mesh, so a
+// luxel between two mesh points lies on the chord between them, not on the
+// curve: an arch 128 wide and 64 high (its mesh a point every quarter of the
+// curve) has its second luxel of 11 at 9.6 units up where the curve is at
+// 11.5.
+TEST(Q3map2Rules, APatchLuxelLiesOnItsLightMeshNotOnTheCurve) {
+    TempDir t;
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("0 0 200", 300);
+    Bsp b = m.build();
+    BspSurface s = patchSurface(b, -64, -32, 64, 32, 0, 0, glm::vec3(0));
+    s.firstVert = int(b.drawVerts.size());
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) {
+            BspDrawVert dv{};
+            dv.xyz = {-64.0f + 64.0f * float(x), -32.0f + 32.0f * float(y), x == 1 ? 64.0f : 0.0f};
+            dv.normal = {0, 0, 1};
+            dv.st[0] = float(x) * 0.5f;
+            dv.st[1] = float(y) * 0.5f;
+            for (int k = 0; k < 4; ++k) dv.color[k] = 255;
+            b.drawVerts.push_back(dv);
+        }
+    const size_t arch = addRoomSurface(b, s);
+    const std::filesystem::path path = writeMap(t.path(), "arch", b);
+    writeSrf(path, b, {});
+    LitMap lit = lightMap(path, "-fast");
+    const int r = lit.run.layout.surfaceRaw[arch];
+    ASSERT_GE(r, 0);
+    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+    ASSERT_TRUE(raw.patch);
+    ASSERT_EQ(raw.width, 11) << "the arch is about 147 units along its curve";
+    const SurfaceSample& smp = raw.samples[size_t(raw.width) * 1 + 1];  // second row, second luxel
+    const glm::vec3 onSurface = smp.origin - smp.normal * raw.sampleOffset;
+    EXPECT_NEAR(onSurface.x, -51.2f, 0.01f);
+    EXPECT_NEAR(onSurface.z, 9.6f, 0.01f) << "on the chord (the curve is at 11.52)";
+}

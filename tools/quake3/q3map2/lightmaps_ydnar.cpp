@@ -231,6 +231,14 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
         const float ss = float(std::max(1, raw.sampleSize));
         raw.width = std::min(maxSize, std::max(s.patchWidth, int(std::ceil(span.alongRows / ss)) + 1));
         raw.height = std::min(maxSize, std::max(s.patchHeight, int(std::ceil(span.alongColumns / ss)) + 1));
+        // Its luxels lie on that mesh (q3map2 maps them from its triangles):
+        // the control grid is linear in the lightmap.
+        std::vector<BspDrawVert> control(b.drawVerts.begin() + s.firstVert, b.drawVerts.begin() + s.firstVert + s.numVerts);
+        for (int k = 0; k < s.numVerts; ++k) {
+            control[size_t(k)].lightmap[0] = float(k % s.patchWidth) / float(s.patchWidth - 1) * float(raw.width - 1);
+            control[size_t(k)].lightmap[1] = float(k / s.patchWidth) / float(s.patchHeight - 1) * float(raw.height - 1);
+        }
+        raw.patchMesh = q3map2LightMesh(control.data(), s.patchWidth, s.patchHeight);
     } else {
         raw.axis = settings[si].axis;
         projectionAxes(raw.axis, raw.sAxis, raw.tAxis);

@@ -46,6 +46,9 @@ struct RawLightmap {
     // Plane-less raws: per luxel, the sum of the normals of the triangle
     // corners in it (zero where none is), which stands for its normal.
     std::vector<glm::vec3> cornerNormals;
+    // A patch mapped by its rows and columns: q3map2's light mesh of it, each
+    // vertex's lightmap coordinates in this lightmap's luxels.
+    PatchMesh patchMesh;
     std::vector<SurfaceSample> samples;  // per luxel, the sample point (cluster -1: unlit)
     SampleFlags flags;
     bool collisionOnly = false;  // see SurfaceSettings::collisionOnly
