@@ -75,24 +75,25 @@ TEST(PatchMesh, FlatPatchStaysFlatAndCurvedPatchFollowsTheCurve) {
     EXPECT_NEAR(arch.verts[1].st[0], 1.0f, 1e-6);  // attributes interpolated
     EXPECT_TRUE(tessellatePatch(ctrl, 2, 3).verts.empty());
 
-    // Evenly: 4 steps a side whatever the curve, every vertex on it, the
-    // quads' diagonals alternating.
-    PatchMesh even = tessellatePatchEvenly(ctrl, 3, 3, 4);
-    ASSERT_EQ(even.width, 5);
-    ASSERT_EQ(even.height, 5);
-    ASSERT_EQ(even.indexes.size(), 4u * 4u * 6u);
-    for (const BspDrawVert& v : even.verts) {
+    // q3map2's light mesh, halved once: 5 points along the curve, each on
+    // it, the straight direction's middle points dropped; the quads'
+    // diagonals alternate.
+    PatchMesh light = q3map2PatchMesh(ctrl, 3, 3, 1);
+    ASSERT_EQ(light.width, 2);
+    ASSERT_EQ(light.height, 5);
+    ASSERT_EQ(light.indexes.size(), 1u * 4u * 6u);
+    for (const BspDrawVert& v : light.verts) {
         float t = v.xyz.y / 128.0f;
         EXPECT_NEAR(v.xyz.z, 2 * t * (1 - t) * 64, 1e-3);
     }
-    // Quad (0, 0) splits along vertex (0, 0) to (1, 1); quad (1, 0) along
-    // the other diagonal, (1, 1) to (2, 0).
-    auto corner = [&](size_t k) { return even.indexes[k]; };
+    // Quad (0, 0) splits along vertex (0, 0) to (1, 1); quad (0, 1) along
+    // the other diagonal, (0, 2) to (1, 1).
+    auto corner = [&](size_t k) { return light.indexes[k]; };
     EXPECT_EQ(corner(0), 0u);
-    EXPECT_EQ(corner(2), uint32_t(even.width + 1));
-    EXPECT_EQ(corner(6), uint32_t(even.width + 1));
-    EXPECT_EQ(corner(8), 2u);
-    EXPECT_TRUE(tessellatePatchEvenly(ctrl, 2, 3, 4).verts.empty());
+    EXPECT_EQ(corner(2), uint32_t(light.width + 1));
+    EXPECT_EQ(corner(6), uint32_t(2 * light.width));
+    EXPECT_EQ(corner(8), uint32_t(light.width + 1));
+    EXPECT_TRUE(q3map2PatchMesh(ctrl, 2, 3, 1).verts.empty());
 }
 
 TEST(FastMath, AtanPolynomialMatchesLibmOnTheUnitInterval) {

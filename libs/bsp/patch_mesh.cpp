@@ -61,30 +61,21 @@ int levelFor(float dev, float tolerance, int maxLevel) {
     return std::clamp(int(std::ceil(std::sqrt(dev / tolerance))), 1, maxLevel);
 }
 
-}  // namespace
-
-PatchMesh tessellatePatchEvenly(const BspDrawVert* control, int width, int height, int stepsPerPiece) {
-    PatchMesh mesh;
-    if (width < 3 || height < 3 || width % 2 == 0 || height % 2 == 0 || stepsPerPiece < 1) return mesh;
-    mesh.width = (width - 1) / 2 * stepsPerPiece + 1;
-    mesh.height = (height - 1) / 2 * stepsPerPiece + 1;
-    mesh.verts.reserve(size_t(mesh.width) * size_t(mesh.height));
-    for (int y = 0; y < mesh.height; ++y)
-        for (int x = 0; x < mesh.width; ++x)
-            mesh.verts.push_back(evaluatePatch(control, width, height, float(x) / float(mesh.width - 1),
-                                               float(y) / float(mesh.height - 1)));
+// Two triangles a quad, as q3map2 splits its meshes' quads: each quad's
+// corners from (x, y) down, across and up, every other quad starting a
+// corner on, the first triangle q0 q1 q2 and the second q0 q2 q3.
+void addAlternatingQuads(PatchMesh& mesh) {
     for (int y = 0; y + 1 < mesh.height; ++y)
         for (int x = 0; x + 1 < mesh.width; ++x) {
-            // The quad's corners in turn from (x, y) down then across, its
-            // first corner again after them; odd quads start one corner on.
             const uint32_t pw[5] = {uint32_t(y * mesh.width + x), uint32_t((y + 1) * mesh.width + x),
                                     uint32_t((y + 1) * mesh.width + x + 1), uint32_t(y * mesh.width + x + 1),
                                     uint32_t(y * mesh.width + x)};
             const int r = (x + y) & 1;
             for (uint32_t i : {pw[r], pw[r + 1], pw[r + 2], pw[r], pw[r + 2], pw[r + 3]}) mesh.indexes.push_back(i);
         }
-    return mesh;
 }
+
+}  // namespace
 
 PatchMesh tessellatePatch(const BspDrawVert* ctrl, int width, int height, float tolerance, int maxLevel) {
     PatchMesh m;
@@ -269,14 +260,7 @@ PatchMesh q3map2PatchMesh(const BspDrawVert* control, int width, int height, int
     mesh.height = int(rows.size());
     for (size_t y : rows)
         for (size_t x : cols) mesh.verts.push_back(net[y][x]);
-    for (int y = 0; y + 1 < mesh.height; ++y)
-        for (int x = 0; x + 1 < mesh.width; ++x) {
-            const uint32_t pw[5] = {uint32_t(y * mesh.width + x), uint32_t((y + 1) * mesh.width + x),
-                                    uint32_t((y + 1) * mesh.width + x + 1), uint32_t(y * mesh.width + x + 1),
-                                    uint32_t(y * mesh.width + x)};
-            const int r = (x + y) & 1;
-            for (uint32_t i : {pw[r], pw[r + 1], pw[r + 2], pw[r], pw[r + 2], pw[r + 3]}) mesh.indexes.push_back(i);
-        }
+    addAlternatingQuads(mesh);
     return mesh;
 }
 

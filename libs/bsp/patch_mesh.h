@@ -22,11 +22,6 @@ struct PatchMesh {
 PatchMesh tessellatePatch(const BspDrawVert* control, int width, int height, float tolerance = 4.0f,
                           int maxLevel = 16);
 
-// Evaluates each 3x3 piece on an even grid of `stepsPerPiece` steps a side
-// (no flatness test), each quad split in two along diagonals that alternate
-// like a checkerboard, as q3map2 lays a patch's mesh over its lightmap.
-PatchMesh tessellatePatchEvenly(const BspDrawVert* control, int width, int height, int stepsPerPiece);
-
 // The patch surface at parameters (u, v) in [0,1] across the whole control
 // grid, each 3x3 piece taking an equal share (the engine's lightmap mapping).
 BspDrawVert evaluatePatch(const BspDrawVert* control, int width, int height, float u, float v);
@@ -39,15 +34,15 @@ float patchLongestCurve(const BspDrawVert* control, int width, int height, bool 
 // `iterations` times by midpoints of the control net (normals and colours
 // stay on the net), then every other point moved onto the curve (position,
 // st and lightmap st only), then the columns and rows within 0.1 unit of
-// the line through their neighbours dropped. Quads are split along
-// alternating diagonals as tessellatePatchEvenly splits them.
+// the line through their neighbours dropped. Each quad is two triangles in
+// `indexes`, the diagonals alternating like a checkerboard (forEachMeshQuad).
 PatchMesh q3map2PatchMesh(const BspDrawVert* control, int width, int height, int iterations);
 // q3map2PatchMesh at the light stage's iterations: 0 to 3 as the patch's
 // longest curve is at most 128, 256, 512 units or longer (its patch
 // subdivisions, 8).
 PatchMesh q3map2LightMesh(const BspDrawVert* control, int width, int height);
 
-// The quads of a mesh built by tessellatePatchEvenly or q3map2PatchMesh, as
+// The quads of a mesh built by q3map2PatchMesh, as
 // q3map2 walks them: row by row, each from its corner (x, y) down, across and
 // up, every other quad starting a corner on (so its first triangle is q[0],
 // q[1], q[2] and its second q[0], q[2], q[3]). `flat`: the fourth corner

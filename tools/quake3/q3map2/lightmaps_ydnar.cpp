@@ -223,22 +223,26 @@ RawLightmap singleRaw(const Bsp& b, const std::vector<SurfaceSettings>& settings
     raw.surfaces.push_back(si);
     if (s.surfaceType == SurfacePatch && !settings[si].projectedPatch) {
         raw.patch = true;
-        // q3map2 sizes it from its lightmap mesh's extent, at least a luxel
-        // a control column and row and at most a page a side (a patch's
-        // sample size never grows).
-        const MeshSpan span = meshSpan(q3map2LightMesh(&b.drawVerts[size_t(s.firstVert)], s.patchWidth,
-                                                         s.patchHeight));
+        // q3map2 sizes it from its light mesh's extent, at least a luxel a
+        // control column and row and at most a page a side (a patch's sample
+        // size never grows), and maps its luxels from that mesh. The control
+        // grid's (column, row) rides through the mesh in the lightmap
+        // coordinates, which the lightmap is linear in.
+        std::vector<BspDrawVert> control(b.drawVerts.begin() + s.firstVert, b.drawVerts.begin() + s.firstVert + s.numVerts);
+        for (int k = 0; k < s.numVerts; ++k) {
+            control[size_t(k)].lightmap[0] = float(k % s.patchWidth);
+            control[size_t(k)].lightmap[1] = float(k / s.patchWidth);
+        }
+        raw.patchMesh = q3map2LightMesh(control.data(), s.patchWidth, s.patchHeight);
+        const MeshSpan span = meshSpan(raw.patchMesh);
         const float ss = float(std::max(1, raw.sampleSize));
         raw.width = std::min(maxSize, std::max(s.patchWidth, int(std::ceil(span.alongRows / ss)) + 1));
         raw.height = std::min(maxSize, std::max(s.patchHeight, int(std::ceil(span.alongColumns / ss)) + 1));
-        // Its luxels lie on that mesh (q3map2 maps them from its triangles):
-        // the control grid is linear in the lightmap.
-        std::vector<BspDrawVert> control(b.drawVerts.begin() + s.firstVert, b.drawVerts.begin() + s.firstVert + s.numVerts);
-        for (int k = 0; k < s.numVerts; ++k) {
-            control[size_t(k)].lightmap[0] = float(k % s.patchWidth) / float(s.patchWidth - 1) * float(raw.width - 1);
-            control[size_t(k)].lightmap[1] = float(k / s.patchWidth) / float(s.patchHeight - 1) * float(raw.height - 1);
+        const float toX = float(raw.width - 1) / float(s.patchWidth - 1), toY = float(raw.height - 1) / float(s.patchHeight - 1);
+        for (BspDrawVert& v : raw.patchMesh.verts) {
+            v.lightmap[0] *= toX;
+            v.lightmap[1] *= toY;
         }
-        raw.patchMesh = q3map2LightMesh(control.data(), s.patchWidth, s.patchHeight);
     } else {
         raw.axis = settings[si].axis;
         projectionAxes(raw.axis, raw.sAxis, raw.tAxis);

@@ -88,32 +88,32 @@ glm::vec3 axisDir(int axis) {
 }
 
 // The point of a patch's light mesh at lightmap coordinates (fx, fy), on
-// the mesh triangle (split as q3map2 splits its quads) that holds it: its
+// the mesh triangle that holds it (the quad's two, as q3map2 splits it): its
 // position and normal interpolated from the triangle's corners.
 bool onPatchMesh(const PatchMesh& m, float fx, float fy, glm::vec3& pos, glm::vec3& normal) {
-    if (m.width < 2 || m.height < 2) return false;
-    auto at = [&](int x, int y) -> const BspDrawVert& { return m.verts[size_t(y) * size_t(m.width) + size_t(x)]; };
+    if (m.width < 2 || m.height < 2 || m.indexes.size() < size_t(m.width - 1) * size_t(m.height - 1) * 6) return false;
+    auto column = [&](int x) { return m.verts[size_t(x)].lightmap[0]; };
+    auto row = [&](int y) { return m.verts[size_t(y) * size_t(m.width)].lightmap[1]; };
     int x = 0, y = 0;
-    while (x + 2 < m.width && at(x + 1, 0).lightmap[0] <= fx) ++x;
-    while (y + 2 < m.height && at(0, y + 1).lightmap[1] <= fy) ++y;
-    const BspDrawVert* pw[5] = {&at(x, y), &at(x, y + 1), &at(x + 1, y + 1), &at(x + 1, y), &at(x, y)};
-    const int r = (x + y) & 1;
-    const BspDrawVert* tris[2][3] = {{pw[r], pw[r + 1], pw[r + 2]}, {pw[r], pw[r + 2], pw[r + 3]}};
+    while (x + 2 < m.width && column(x + 1) <= fx) ++x;
+    while (y + 2 < m.height && row(y + 1) <= fy) ++y;
+    const uint32_t* quad = &m.indexes[(size_t(y) * size_t(m.width - 1) + size_t(x)) * 6];
     float best = -1e30f;
-    for (const auto& t : tris) {
-        const glm::vec2 a(t[0]->lightmap[0], t[0]->lightmap[1]), b(t[1]->lightmap[0], t[1]->lightmap[1]),
-            c(t[2]->lightmap[0], t[2]->lightmap[1]), p(fx, fy);
-        const float d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-        if (std::fabs(d) < 1e-12f) continue;
-        const float l1 = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / d;
-        const float l2 = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / d;
+    for (int t = 0; t < 2; ++t) {
+        const BspDrawVert* c[3] = {&m.verts[quad[3 * t]], &m.verts[quad[3 * t + 1]], &m.verts[quad[3 * t + 2]]};
+        const glm::vec2 a(c[0]->lightmap[0], c[0]->lightmap[1]), b(c[1]->lightmap[0], c[1]->lightmap[1]),
+            d(c[2]->lightmap[0], c[2]->lightmap[1]);
+        const float det = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
+        if (std::fabs(det) < 1e-12f) continue;
+        const float l1 = ((fx - a.x) * (d.y - a.y) - (d.x - a.x) * (fy - a.y)) / det;
+        const float l2 = ((b.x - a.x) * (fy - a.y) - (fx - a.x) * (b.y - a.y)) / det;
         const float l0 = 1 - l1 - l2;
         // The triangle it lies in, else the one it is least outside.
         const float inside = std::min({l0, l1, l2});
         if (inside <= best) continue;
         best = inside;
-        pos = gv(t[0]->xyz) * l0 + gv(t[1]->xyz) * l1 + gv(t[2]->xyz) * l2;
-        normal = gv(t[0]->normal) * l0 + gv(t[1]->normal) * l1 + gv(t[2]->normal) * l2;
+        pos = gv(c[0]->xyz) * l0 + gv(c[1]->xyz) * l1 + gv(c[2]->xyz) * l2;
+        normal = gv(c[0]->normal) * l0 + gv(c[1]->normal) * l1 + gv(c[2]->normal) * l2;
         const float len = glm::length(normal);
         normal = len > 1e-6f ? normal / len : glm::vec3(0);
     }
