@@ -1033,3 +1033,76 @@ TEST(Q3map2Rules, APatchLuxelLiesOnItsLightMeshNotOnTheCurve) {
     EXPECT_NEAR(onSurface.x, -51.2f, 0.01f);
     EXPECT_NEAR(onSurface.z, 9.6f, 0.01f) << "on the chord (the curve is at 11.52)";
 }
+
+namespace {
+
+// The raw lightmap of the surface with shader `shader`.
+const RawLightmap* rawOf(const LitMap& lit, const std::string& shader) {
+    const Bsp& b = lit.run.bsp;
+    for (size_t i = 0; i < b.surfaces.size(); ++i) {
+        if (b.shaders[size_t(b.surfaces[i].shaderNum)].nameString() != shader) continue;
+        const int r = lit.run.layout.surfaceRaw[i];
+        return r < 0 ? nullptr : &lit.run.layout.raws[size_t(r)];
+    }
+    return nullptr;
+}
+
+constexpr const char* kSlopeShader = "textures/test/slope\n{\n\t{\n\t\tmap $lightmap\n\t}\n}\n";
+
+}  // namespace
+
+// q3map2 nudges a planar luxel out of solid along the lightmap's axes carried
+// onto the plane, so a nudged sample stays one unit above a sloped surface.
+// A 45-degree slope whose top column of luxels lies in a wall: those samples
+// move half a luxel down the slope, and every sample stays on the plane
+// pushed one unit up (nudged along the bare x axis they would float 8 units
+// above it).
+TEST(Q3map2Rules, ASlopedLuxelInSolidIsNudgedAlongItsPlane) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kWallShader) + kSlopeShader);
+    BoxMap m;
+    m.entities = pointLight("64 0 200", 400);
+    m.solids.push_back({{-100, -64, 0}, {4, 64, 200}, "textures/test/wall", false});
+    const float s = 0.70710678f;
+    m.polygons.push_back({{{0, -32, 100}, {64, -32, 36}, {64, 32, 36}, {0, 32, 100}}, {s, 0, s}, "textures/test/slope"});
+    LitMap lit = lightMap(m.write(t.path(), "slopewall"), "-fast");
+    const RawLightmap* raw = rawOf(lit, "textures/test/slope");
+    ASSERT_NE(raw, nullptr);
+    int nudged = 0, open = 0;
+    for (const SurfaceSample& smp : raw->samples) {
+        if (smp.cluster < 0) continue;
+        ++open;
+        EXPECT_NEAR(smp.origin.z - (100.0f - smp.origin.x), 1.0f, 0.01f)
+            << "sample at " << smp.origin.x << " " << smp.origin.y << " " << smp.origin.z;
+        if (std::fabs(smp.origin.x - 8.0f) < 0.01f) ++nudged;
+    }
+    EXPECT_GT(open, 10);
+    EXPECT_GE(nudged, 3) << "the top column, in the wall at x = 0, nudged to x = 8";
+}
+
+// q3map2 maps every luxel next to one its surface falls in, however far its
+// centre lies from the surface, and lights it from its own sample: a right
+// triangle 64 units a side has luxel (3, 3) (1.4 luxels beyond its long
+// edge, beside (2, 2), which the edge crosses) sampled at its own place on
+// the plane, and luxel (4, 4) (beside none) left off the surface.
+TEST(Q3map2Rules, ALuxelNextToOneItsSurfaceCrossesIsSampledWhereverItLies) {
+    TempDir t;
+    writeShaders(t.path(), std::string(kWallShader) + kSlopeShader);
+    BoxMap m;
+    m.entities = pointLight("32 32 200", 400);
+    m.polygons.push_back({{{0, 0, 32}, {64, 0, 32}, {0, 64, 32}}, {0, 0, 1}, "textures/test/slope"});
+    LitMap lit = lightMap(m.write(t.path(), "corner"), "-fast");
+    const RawLightmap* raw = rawOf(lit, "textures/test/slope");
+    ASSERT_NE(raw, nullptr);
+    ASSERT_GE(raw->width, 5);
+    ASSERT_GE(raw->height, 5);
+    auto at = [&](int x, int y) { return size_t(y) * size_t(raw->width) + size_t(x); };
+    const size_t beyond = at(3, 3), corner = at(4, 4);
+    ASSERT_GE(raw->luxelTri[beyond], 0) << "luxel (3, 3) is mapped";
+    const SurfaceSample& smp = raw->samples[beyond];
+    EXPECT_GE(smp.cluster, 0);
+    EXPECT_NEAR(smp.origin.x, 48.0f, 0.01f);
+    EXPECT_NEAR(smp.origin.y, 48.0f, 0.01f);
+    EXPECT_NEAR(smp.origin.z, 33.0f, 0.01f) << "q3map2's default push of one unit";
+    EXPECT_LT(raw->luxelTri[corner], 0) << "luxel (4, 4) is beside no luxel the triangle crosses";
+}

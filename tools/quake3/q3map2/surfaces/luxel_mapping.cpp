@@ -54,11 +54,12 @@ void fromTriangle(const LightmapTriangle& t, float l0, float l1, float l2, glm::
 
 // Moves a sample out of solid, as q3map2 does: as placed, then (unless
 // `nudge` is off: q3map2's -dark leaves a luxel in solid dark) nudged half
-// of `luxelSize` each way along sDir and tDir, then at `lastResort`.
+// of `luxelSize` each way along sDir and tDir, then at `lastResort` (if
+// given).
 // With `extra` (-extravisnudge, q3map2's) the cluster and the nudges are
 // taken a unit further along `extra`, the sample kept where it was placed
 // when that first test finds a cluster.
-int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastResort, const glm::vec3& sDir,
+int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3* lastResort, const glm::vec3& sDir,
                 const glm::vec3& tDir, float luxelSize, bool nudge, const glm::vec3& extra = glm::vec3(0)) {
     const glm::vec3 at = origin + extra;
     float p[3] = {at.x, at.y, at.z};
@@ -75,9 +76,10 @@ int placeSample(const BspTree& tree, glm::vec3& origin, const glm::vec3& lastRes
             return c;
         }
     }
-    float q[3] = {lastResort.x, lastResort.y, lastResort.z};
+    if (!lastResort) return c;
+    float q[3] = {lastResort->x, lastResort->y, lastResort->z};
     c = tree.clusterForPoint(q, 0.125f);
-    if (c >= 0) origin = lastResort;
+    if (c >= 0) origin = *lastResort;
     return c;
 }
 
@@ -122,8 +124,19 @@ bool onPatchMesh(const PatchMesh& m, float fx, float fy, glm::vec3& pos, glm::ve
 
 }  // namespace
 
-bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
-               SurfaceSample& out, bool extraVisNudge) {
+namespace {
+
+// How a sample leaves the surface and solid: the push off it, and the last
+// resort out of solid (the point pushed along the normal unless given;
+// none with `noLastResort`).
+struct Placement {
+    float offset;
+    const glm::vec3* lastResort = nullptr;
+    bool noLastResort = false;
+};
+
+bool placeLuxelSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
+                      SurfaceSample& out, bool extraVisNudge, const Placement& how) {
     glm::vec3 pos, normal, sDir, tDir, facing = raw.planeNormal;
     if (raw.patch) {
         if (!onPatchMesh(raw.patchMesh, fx, fy, pos, normal)) {
@@ -150,8 +163,12 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
             planeVectors(t.plane, sDir, tDir);
             facing = t.plane;
         } else {
-            sDir = axisDir(raw.sAxis);
-            tDir = axisDir(raw.tAxis);
+            // q3map2 nudges along the lightmap's axes carried onto the plane
+            // (each axis tilted along the projection axis), so a nudged
+            // sample stays on the surface.
+            const glm::vec3 up = axisDir(raw.axis) / facing[raw.axis];
+            sDir = axisDir(raw.sAxis) - up * facing[raw.sAxis];
+            tDir = axisDir(raw.tAxis) - up * facing[raw.tAxis];
         }
     }
     out.normal = normal;
@@ -164,22 +181,31 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
         push = axisDir(raw.axis);
         if (facing[raw.axis] < 0) push = -push;
     }
-    out.origin = pos + push * raw.sampleOffset;
+    out.origin = pos + push * how.offset;
     // The nudges out of solid are half a luxel on a planar surface, half a
     // unit on a patch or a plane-less surface (q3map2 steps along unit
     // tangents there).
     // -extravisnudge's unit step: along the plane for a planar lightmap,
     // else along the triangle's plane or the normal.
     const glm::vec3 extra = !extraVisNudge ? glm::vec3(0) : raw.patch || raw.planeless ? normal : raw.planeNormal;
-    out.cluster = placeSample(tree, out.origin, pos + normal * raw.sampleOffset, sDir, tDir,
+    const glm::vec3 pushed = pos + normal * how.offset;
+    const glm::vec3* lastResort = how.noLastResort ? nullptr : how.lastResort ? how.lastResort : &pushed;
+    out.cluster = placeSample(tree, out.origin, lastResort, sDir, tDir,
                               raw.patch || raw.planeless ? 1.0f : float(raw.sampleSize), raw.nudgeOutOfSolid, extra);
     return true;
 }
 
+}  // namespace
+
+bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int luxel, float fx, float fy,
+               SurfaceSample& out, bool extraVisNudge) {
+    return placeLuxelSample(raw, bsp, tree, luxel, fx, fy, out, extraVisNudge, Placement{raw.sampleOffset});
+}
+
 namespace {
 
-// Each luxel's triangle: the one it lies in, else the nearest within a
-// luxel (`best`: how far outside it lies).
+// Each luxel's triangle on a plane-less lightmap: the one it lies in, else
+// the nearest within a luxel (`best`: how far outside it lies).
 void assignTriangles(RawLightmap& raw, std::vector<float>& best) {
     const size_t n = raw.luxelCount();
     std::vector<uint8_t> inside(n, 0);
@@ -226,8 +252,8 @@ void claimCornerLuxels(RawLightmap& raw, std::vector<float>& best) {
         }
 }
 
-// Luxels the surface touches (centre within half a luxel) are mapped
-// whatever their sample; the ring beyond them only next to a touched luxel
+// Plane-less lightmaps: luxels the surface touches (centre within half a
+// luxel) are mapped whatever their sample; the ring beyond them only next to a touched luxel
 // whose sample is out of solid, as q3map2 fills it from such neighbours. A
 // sliver in solid (a pad's side sunk into the floor) so gets no light from
 // a sample placed off its face.
@@ -269,12 +295,148 @@ void sampleBounds(RawLightmap& raw) {
     raw.clusters.erase(std::unique(raw.clusters.begin(), raw.clusters.end()), raw.clusters.end());
 }
 
+// q3map2's mapping of a planar lightmap. Each surface in turn: its
+// triangles' corners, then their axial edges and then the triangles
+// themselves split at the longest edge until no edge is longer than a luxel,
+// each split point mapping the luxel it falls in if none did yet. A luxel is
+// sampled where the grid puts it on the plane; out of solid by the nudges or,
+// as a last resort, at the point that first fell in it; else it is in solid
+// (a later surface on the lightmap may map it again). Then each luxel left
+// unmapped next to a mapped one is sampled the same way, with q3map2's
+// default push off the surface and no last resort.
+class PlanarMapper {
+public:
+    PlanarMapper(RawLightmap& raw, const Bsp& bsp, const BspTree& tree)
+        : raw_(raw), bsp_(bsp), tree_(tree), state_(raw.luxelCount(), Unmapped) {}
+
+    void run() {
+        for (size_t k = 0; k < raw_.surfaces.size(); ++k) {
+            if (k > 0)
+                for (size_t i = 0; i < state_.size(); ++i)
+                    if (state_[i] == InSolid) {
+                        state_[i] = Unmapped;
+                        raw_.luxelTri[i] = -1;
+                        raw_.samples[i] = SurfaceSample{};
+                    }
+            for (int splitWhole = 0; splitWhole < 2; ++splitWhole)
+                for (size_t ti = 0; ti < raw_.tris.size(); ++ti) {
+                    if (raw_.tris[ti].surface != raw_.surfaces[k]) continue;
+                    mapTriangle(int(ti), splitWhole != 0);
+                }
+        }
+        mapRing();
+    }
+
+private:
+    enum State : uint8_t { Unmapped, Mapped, InSolid, RingMapped };
+    struct Point {
+        glm::vec2 luxel;
+        glm::vec3 pos, normal;
+    };
+
+    void mapTriangle(int ti, bool splitWhole) {
+        const LightmapTriangle& t = raw_.tris[size_t(ti)];
+        Point c[3];
+        for (int k = 0; k < 3; ++k) c[k] = Point{t.p[k], t.w[k], t.n[k]};
+        for (const Point& p : c) mapPoint(p, ti);
+        if (splitWhole) {
+            split(c[0], c[1], c[2], ti);
+            return;
+        }
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec2 a = c[k].luxel, b = c[(k + 1) % 3].luxel;
+            if (std::fabs(a.x - b.x) <= 0.01f || std::fabs(a.y - b.y) <= 0.01f)
+                split(c[k], c[(k + 1) % 3], c[(k + 1) % 3], ti);
+        }
+    }
+
+    void split(const Point& a, const Point& b, const Point& c, int ti) {
+        const Point* v[3] = {&a, &b, &c};
+        int longest = -1;
+        float most = 0;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec2 d = v[k]->luxel - v[(k + 1) % 3]->luxel;
+            const float len2 = glm::dot(d, d);
+            if (len2 > most) {
+                most = len2;
+                longest = k;
+            }
+        }
+        if (longest < 0 || most <= 1.0f) return;
+        const Point& p = *v[longest];
+        const Point& q = *v[(longest + 1) % 3];
+        const Point mid{(p.luxel + q.luxel) * 0.5f, (p.pos + q.pos) * 0.5f, (p.normal + q.normal) * 0.5f};
+        mapPoint(mid, ti);
+        const Point* first[3] = {v[0], v[1], v[2]};
+        first[longest] = &mid;
+        split(*first[0], *first[1], *first[2], ti);
+        const Point* second[3] = {v[0], v[1], v[2]};
+        second[(longest + 1) % 3] = &mid;
+        split(*second[0], *second[1], *second[2], ti);
+    }
+
+    void mapPoint(const Point& p, int ti) {
+        // The luxel whose cell holds the point (luxel centres are whole
+        // coordinates), clamped to the lightmap.
+        const int x = std::clamp(int(std::floor(p.luxel.x + 0.5f)), 0, raw_.width - 1);
+        const int y = std::clamp(int(std::floor(p.luxel.y + 0.5f)), 0, raw_.height - 1);
+        const size_t i = size_t(y) * size_t(raw_.width) + size_t(x);
+        if (state_[i] != Unmapped) return;
+        raw_.luxelTri[i] = ti;
+        const float len = glm::length(p.normal);
+        const glm::vec3 lastResort = p.pos + (len > 1e-6f ? p.normal / len : raw_.planeNormal) * raw_.sampleOffset;
+        state_[i] = place(i, x, y, Placement{raw_.sampleOffset, &lastResort}) ? Mapped : InSolid;
+    }
+
+    void mapRing() {
+        const int w = raw_.width, h = raw_.height;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const size_t i = size_t(y) * size_t(w) + size_t(x);
+                if (state_[i] != Unmapped) continue;
+                int from = -1;
+                for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1) && from < 0; ++ny)
+                    for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1) && from < 0; ++nx) {
+                        const size_t j = size_t(ny) * size_t(w) + size_t(nx);
+                        if (state_[j] == Mapped) from = raw_.luxelTri[j];
+                    }
+                if (from < 0) continue;
+                raw_.luxelTri[i] = from;
+                Placement how{kDefaultSampleOffset};
+                how.noLastResort = true;
+                state_[i] = place(i, x, y, how) ? RingMapped : InSolid;
+            }
+    }
+
+    bool place(size_t i, int x, int y, const Placement& how) {
+        SurfaceSample s;
+        if (!placeLuxelSample(raw_, bsp_, tree_, int(i), float(x), float(y), s, raw_.extraVisNudge, how)) {
+            s = SurfaceSample{};
+        }
+        raw_.samples[i] = s;
+        return s.cluster >= 0;
+    }
+
+    // q3map2's push off the surface where no shader gives one.
+    static constexpr float kDefaultSampleOffset = 1.0f;
+
+    RawLightmap& raw_;
+    const Bsp& bsp_;
+    const BspTree& tree_;
+    std::vector<State> state_;
+};
+
 }  // namespace
 
 void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
     const size_t n = raw.luxelCount();
     raw.samples.assign(n, SurfaceSample{});
     raw.luxelTri.assign(n, -1);
+    if (!raw.patch && !raw.planeless) {
+        PlanarMapper(raw, bsp, tree).run();
+        sampleBounds(raw);
+        return;
+    }
     std::vector<float> best(raw.patch ? 0 : n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
     if (!raw.patch) {
         assignTriangles(raw, best);
