@@ -1106,3 +1106,28 @@ TEST(Q3map2Rules, ALuxelNextToOneItsSurfaceCrossesIsSampledWhereverItLies) {
     EXPECT_NEAR(smp.origin.z, 33.0f, 0.01f) << "q3map2's default push of one unit";
     EXPECT_LT(raw->luxelTri[corner], 0) << "luxel (4, 4) is beside no luxel the triangle crosses";
 }
+
+// A lightmap axis (from a .srf) that lies in a face's plane gives q3map2 no
+// way to project the face: it maps none of its luxels, and the light stage
+// neither, rather than dividing by the axis's zero share of the plane.
+TEST(Q3map2Rules, AFaceWhoseLightmapAxisLiesInItsPlaneMapsNoLuxel) {
+    TempDir t;
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("0 0 200", 300);
+    Bsp b = m.build();
+    const size_t floor = addRoomTriangles(b, SurfacePlanar, 0, {{-32, -32, 40}, {32, -32, 40}, {32, 32, 40}, {-32, 32, 40}},
+                                          {glm::vec3(0, 0, 1)}, {0, 1, 2, 0, 2, 3});
+    b.surfaces[floor].lightmapVecs[2] = {0, 0, 1};
+    const std::filesystem::path path = writeMap(t.path(), "inplane", b);
+    writeSrf(path, b, {{floor, Vec3f{1, 0, 0}}});
+    LitMap lit = lightMap(path, "-fast");
+    const int r = lit.run.layout.surfaceRaw[floor];
+    ASSERT_GE(r, 0);
+    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+    ASSERT_EQ(raw.axis, 0);
+    for (size_t i = 0; i < raw.luxelCount(); ++i) {
+        EXPECT_LT(raw.luxelTri[i], 0);
+        EXPECT_TRUE(std::isfinite(raw.samples[i].origin.x));
+    }
+}

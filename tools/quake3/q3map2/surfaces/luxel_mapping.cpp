@@ -166,7 +166,7 @@ bool placeLuxelSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tre
             // q3map2 nudges along the lightmap's axes carried onto the plane
             // (each axis tilted along the projection axis), so a nudged
             // sample stays on the surface.
-            const glm::vec3 up = axisDir(raw.axis) / facing[raw.axis];
+            const glm::vec3 up = facing[raw.axis] != 0 ? axisDir(raw.axis) / facing[raw.axis] : glm::vec3(0);
             sDir = axisDir(raw.sAxis) - up * facing[raw.sAxis];
             tDir = axisDir(raw.tAxis) - up * facing[raw.tAxis];
         }
@@ -310,6 +310,9 @@ public:
         : raw_(raw), bsp_(bsp), tree_(tree), state_(raw.luxelCount(), Unmapped) {}
 
     void run() {
+        // q3map2 maps nothing onto a plane its projection axis lies in (a
+        // lightmap axis given by a .srf may be one).
+        if (raw_.planeNormal[raw_.axis] == 0) return;
         for (size_t k = 0; k < raw_.surfaces.size(); ++k) {
             if (k > 0)
                 for (size_t i = 0; i < state_.size(); ++i)
