@@ -14,6 +14,7 @@
 #   grid       the light grid and its ambient cubes
 #   radiosity  patches, transfers, the solution, gathering
 #   output     finishing terms, encoders, the files a run writes
+#   incremental  the cache of an incremental relight and its keys
 #   (this folder) the light stage itself in q3map2's file roles
 #   bsp, preview, utilities: the other stages
 #   commands   the q3map2 command over all of them
@@ -55,6 +56,10 @@ q3_stage_library(q3l_output output
           vertex_colors.cpp grid_encode.cpp light_files.cpp
   LINKS q3l_surfaces q3l_grid q3hdr q3image)
 
+q3_stage_library(q3l_incremental incremental
+  SOURCES light_cache.cpp work_keys.cpp incremental_run.cpp
+  LINKS q3l_sources q3l_inputs)
+
 # The light stage: q3map2's file roles (light.cpp the pass order,
 # light_ydnar.cpp illumination of luxels and vertexes, lightmaps_ydnar.cpp
 # layout and storage, light_bounce.cpp bounced light, light_trace.cpp the
@@ -62,7 +67,7 @@ q3_stage_library(q3l_output output
 add_library(q3light STATIC
   light.cpp light_main.cpp light_ydnar.cpp lightmaps_ydnar.cpp light_bounce.cpp light_trace.cpp)
 target_include_directories(q3light PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(q3light PUBLIC q3l_output q3l_radiosity q3l_grid q3l_surfaces q3l_utilities q3threads q3net)
+target_link_libraries(q3light PUBLIC q3l_output q3l_radiosity q3l_grid q3l_surfaces q3l_incremental q3l_utilities q3threads q3net)
 
 q3_stage_library(q3l_bspstage bsp
   SOURCES bsp.cpp bsp_shaders.cpp bsp_brushes.cpp bsp_origin_brushes.cpp bsp_faces.cpp bsp_texture.cpp bsp_surfaces.cpp bsp_tree_build.cpp

@@ -3,6 +3,9 @@
 // and vertexes -> bounced light -> finishing terms -> light grid -> encoders.
 #include "light.h"
 
+#include "light_cache.h"
+#include "work_keys.h"
+
 #include <chrono>
 #include <stdexcept>
 
@@ -100,9 +103,54 @@ struct LightLayer {
     int style = 0;
 };
 
-// Light from every light source of the layer on luxels.
+// A raw lightmap's direct light as the cache keeps it: colour, then the
+// direction (parts bit 1) and the three RNM basis colours (bit 2).
+CacheEntry cachedStore(const LuxelStore& st, uint32_t raw, uint64_t key) {
+    CacheEntry e;
+    e.key = key;
+    e.kind = CachedWork::RawDirect;
+    e.index = raw;
+    e.width = uint32_t(st.width);
+    e.height = uint32_t(st.height);
+    e.parts = (st.directional() ? 1u : 0u) | (st.bumped() ? 2u : 0u);
+    auto add = [&](const std::vector<glm::vec3>& v) {
+        for (const glm::vec3& c : v) e.data.insert(e.data.end(), {c.x, c.y, c.z});
+    };
+    add(st.direct);
+    if (st.directional()) add(st.dir);
+    if (st.bumped())
+        for (const auto& b : st.basis) add(b);
+    return e;
+}
+
+// The store back from a cache entry; false when it does not fit (then the
+// raw lightmap is lit).
+bool restoreStore(const CacheEntry& e, const RawLightmap& raw, bool directional, LuxelStore& st) {
+    const bool dir = (e.parts & 1u) != 0, bumped = (e.parts & 2u) != 0;
+    const size_t n = raw.luxelCount();
+    if (int(e.width) != raw.width || int(e.height) != raw.height || dir != directional || bumped != raw.flags.bumped ||
+        e.data.size() != n * 3 * (1 + (dir ? 1 : 0) + (bumped ? 3 : 0)))
+        return false;
+    st.resize(raw.width, raw.height, directional, bumped);
+    const float* p = e.data.data();
+    auto take = [&](std::vector<glm::vec3>& v) {
+        for (glm::vec3& c : v) {
+            c = glm::vec3(p[0], p[1], p[2]);
+            p += 3;
+        }
+    };
+    take(st.direct);
+    if (dir) take(st.dir);
+    if (bumped)
+        for (auto& b : st.basis) take(b);
+    return true;
+}
+
+// Light from every light source of the layer on luxels; with `inc`, each
+// raw lightmap's taken from the cache when its key is there.
 void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
-                ThreadPool& pool, Log& log, const LightmapLayout& layout, LightLayer layer) {
+                ThreadPool& pool, Log& log, const LightmapLayout& layout, LightLayer layer,
+                IncrementalRun* inc = nullptr) {
     layer.stores.resize(layout.raws.size());
     size_t luxels = 0;
     for (const RawLightmap& r : layout.raws) luxels += r.luxelCount();
@@ -110,10 +158,36 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
         LuxelLightingContext ctx{in.bsp, tree, illum, LuxelSettings::from(opt)};
         Progress progress(log, layer.style ? format("illuminating luxels, style %d", layer.style) : "illuminating luxels",
                           luxels);
+        const uint64_t treeKey = inc ? lightTreeKey(illum.lights()) : 0;
+        std::vector<CacheEntry> made(inc ? layout.raws.size() : 0);
+        std::vector<uint8_t> reused(made.size(), 0);
         pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
-            lightLuxelsDirect(layout.raws[i], layer.stores[i], ctx);
-            progress.advance(layout.raws[i].luxelCount());
+            const RawLightmap& raw = layout.raws[i];
+            uint64_t key = 0;
+            if (inc) {
+                std::vector<uint32_t> cand;
+                if (!raw.clusters.empty() && !raw.collisionOnly)
+                    cand = illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
+                key = rawDirectKey(inc->inputs, uint32_t(i), illum.lights(), cand,
+                                   cand.size() >= Illuminator::kMinCutLights ? treeKey : 0);
+                const CacheEntry* e = inc->previous ? inc->previous->find(CachedWork::RawDirect, uint32_t(i), key) : nullptr;
+                if (e && restoreStore(*e, raw, opt.deluxe, layer.stores[i])) {
+                    made[i] = *e;
+                    reused[i] = 1;
+                    progress.advance(raw.luxelCount());
+                    return;
+                }
+            }
+            lightLuxelsDirect(raw, layer.stores[i], ctx);
+            if (inc) made[i] = cachedStore(layer.stores[i], uint32_t(i), key);
+            progress.advance(raw.luxelCount());
         }, 1);
+        if (inc) {
+            for (size_t i = 0; i < made.size(); ++i) {
+                inc->next.add(std::move(made[i]));
+                ++(reused[i] ? inc->reused : inc->computed);
+            }
+        }
     } else {
         for (size_t i = 0; i < layout.raws.size(); ++i)
             layer.stores[i].resize(layout.raws[i].width, layout.raws[i].height, opt.deluxe);
@@ -370,7 +444,8 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
 
 // The passes, in the order later passes rely on: layout; direct light on
 // luxels and vertexes; (bounce); finishing terms; grid; encoders.
-LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log) {
+LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log,
+                  IncrementalRun* incremental) {
     LightRun run;
     StageClock clock(run.summary);
     const WorldSettings world = readWorldSettings(in.entities, opt.srgbColors);
@@ -410,7 +485,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     const LightLayer staticLayer{run.stores, run.vertexes, 0};
     setupEnvelopes(lights, in.bsp, tree, opt.fast, opt.noFastPoint, &counts);
     Illuminator illum(*scene, tree, lights, IlluminationSettings::from(opt));
-    directPass(in, opt, tree, illum, pool, log, run.layout, staticLayer);
+    directPass(in, opt, tree, illum, pool, log, run.layout, staticLayer, incremental);
     std::vector<std::unique_ptr<Illuminator>> styleIllum =
         styledDirectPass(in, opt, *scene, tree, styled, pool, log, counts, run);
     clock.end("direct light");

@@ -5,6 +5,7 @@
 
 #include "command_line.h"
 #include "common/log.h"
+#include "incremental_run.h"
 #include "light_inputs.h"
 #include "light_options.h"
 #include "light_run.h"
@@ -12,8 +13,11 @@
 
 namespace q3 {
 
-// Lights the map in memory.
-LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log);
+// Lights the map in memory. With `incremental` (-incremental), pieces of
+// work its previous cache holds under the same key are taken from it, and
+// every piece made goes into its next cache.
+LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& pool, Log& log,
+                  IncrementalRun* incremental = nullptr);
 
 // The command: options, inputs, the run, the files (light_main.cpp).
 int lightMain(const CommandLine& cl, Log& log);

@@ -3,6 +3,7 @@
 #include "common/memory_limit.h"
 #include "light.h"
 
+#include <optional>
 #include <fstream>
 #include <iterator>
 
@@ -55,9 +56,12 @@ int lightMain(const CommandLine& cl, Log& log) {
     ThreadPool pool(unsigned(std::max(0, cl.common.threads)));
     log.info(format("%s: %zu surfaces, %zu shaders, %u threads", in.paths.bsp.string().c_str(), in.bsp.surfaces.size(),
                     in.bsp.shaders.size(), pool.size()));
+    std::optional<IncrementalRun> incremental;
+    if (opt.incremental)
+        incremental = openIncrementalRun(in, cl.stageArgs, cl.common.profile->name, opt.cacheDir, log);
     LightRun run;
     try {
-        run = runLight(in, opt, pool, log);
+        run = runLight(in, opt, pool, log, incremental ? &*incremental : nullptr);
     } catch (const std::exception& e) {
         log.error(errorMessage(e));
         return 1;
@@ -74,6 +78,7 @@ int lightMain(const CommandLine& cl, Log& log) {
         log.error(errorMessage(e));
         return 1;
     }
+    if (incremental) closeIncrementalRun(*incremental, log);
     run.summary.addStage("load", loadSeconds);
     run.summary.addStage("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
     log.info(format("wrote %s: %zu lightmap pages (%.1f%% of texels used; %zu uniform collapsed, %zu shared)%s",

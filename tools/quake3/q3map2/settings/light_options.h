@@ -103,6 +103,10 @@ struct LightOptions {
     bool deluxe = false;
     int deluxeMode = 0;  // the game's: 1 tangent space
     bool noStyles = false;  // -nostyle, or the game's: suns, skies and surface lights static
+    // -incremental: pieces of work whose inputs did not change since the last
+    // run are taken from its cache (maps/<map>/lightcache, or -cachedir).
+    bool incremental = false;
+    std::string cacheDir;
     bool noGrid = false, noLightmaps = false, noVertex = false;
     std::optional<float> constantVertexLight;
     // Bounced light (light_bounce.h).
