@@ -30,13 +30,13 @@ void hashGeometry(StableHash& h, const Bsp& b) {
     }
 }
 
-// Every entity but the lights, without the compile record the stage adds.
+// Every entity but the lights, without the compile record the stages add.
 void hashEntities(StableHash& h, const std::vector<Entity>& entities) {
     for (const Entity& e : entities) {
         if (isLightEntity(e)) continue;
         h.text("{");
         for (const auto& [k, v] : e.pairs) {
-            if (iequals(k, "_q3map2_cmdline")) continue;
+            if (iequals(k, "_q3map2_cmdline") || iequals(k, "_q3map2_version")) continue;
             h.text(k).text(v);
         }
     }
@@ -49,8 +49,11 @@ void hashFileStamp(StableHash& h, const std::filesystem::path& p) {
     h.value(int64_t(std::filesystem::last_write_time(p, ec).time_since_epoch().count()));
 }
 
-// Each game source: an archive by its stamp, a folder by every file in it.
-void hashGameFiles(StableHash& h, const Vfs& vfs) {
+// Each game source: an archive by its stamp, a folder by every file in it
+// but those under maps/ (the BSPs, and what the stages write beside them)
+// and the map's custom shader script, which this stage writes.
+void hashGameFiles(StableHash& h, const Vfs& vfs, const std::string& map) {
+    const std::string custom = toLower("scripts/q3map2_" + map + ".shader");
     for (const Vfs::Source& s : vfs.sources()) {
         const std::filesystem::path p(s.description);
         if (s.archive) {
@@ -63,13 +66,13 @@ void hashGameFiles(StableHash& h, const Vfs& vfs) {
              !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
             if (it->is_regular_file(ec)) files.push_back(it->path());
         std::sort(files.begin(), files.end());
-        h.text(p.generic_string()).value(uint64_t(files.size()));
+        h.text(p.generic_string());
         for (const auto& f : files) {
-            // The map's own folder holds what this stage writes (and the cache).
-            const std::string ext = toLower(f.extension().string());
-            if (ext == ".bsp" || ext == ".q3lc" || ext == ".srf") continue;
+            const std::string rel = toLower(f.lexically_relative(p).generic_string());
+            if (istartsWith(rel, "maps/") || rel == custom) continue;
             hashFileStamp(h, f);
         }
+        h.text("end of folder");
     }
 }
 
@@ -92,7 +95,7 @@ uint64_t inputsKey(const LightInputs& in, const std::vector<std::string>& option
     hashGeometry(h, in.bsp);
     hashEntities(h, in.entities);
     h.value(in.haveSrf).text(formatSrf(in.extras, "cache"));
-    if (in.vfs) hashGameFiles(h, *in.vfs);
+    if (in.vfs) hashGameFiles(h, *in.vfs, in.paths.name);
     h.text(game).value(uint64_t(options.size()));
     for (const std::string& o : options) h.text(o);
     return h.get();

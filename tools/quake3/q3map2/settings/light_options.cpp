@@ -344,23 +344,6 @@ void files(std::vector<S>& t) {
     };
     dir.show = [](const O& o) { return o.lightmapDir; };
     t.push_back(dir);
-    t.push_back(flag(kOwn, {"-incremental"}, &O::incremental, true,
-                     "relight only what changed since the last run (its cache: maps/<map>/lightcache); "
-                     "byte-identical to a full relight"));
-    S cache;
-    cache.group = kOwn;
-    cache.options = {"-cachedir"};
-    cache.kind = SettingKind::Word;
-    cache.unit = "folder";
-    cache.help = "where -incremental keeps its cache";
-    cache.defaultNote = "maps/<map>/lightcache";
-    cache.example = "lightcache";
-    cache.apply = [](O& o, const Args& a) {
-        o.cacheDir = a[0];
-        return std::string();
-    };
-    cache.show = [](const O& o) { return o.cacheDir; };
-    t.push_back(cache);
     t.push_back(flag(kFiles, {"-deluxe", "-deluxemap"}, &O::deluxe, true, "deluxe maps (light directions) after each page"));
     t.push_back(flag(kFiles, {"-nodeluxe", "-nodeluxemap"}, &O::deluxe, false, "no deluxe maps"));
     S mode = number(kFiles, {"-deluxemode"}, &O::deluxeMode, "0|1",
@@ -497,6 +480,23 @@ void own(std::vector<S>& t) {
                      "light each vertex of a vertex-lit surface over the part of its triangles it stands for, not at "
                      "one point beside it as q3map2 does (docs/models.md)"));
     t.push_back(flag(kOwn, {"-noioq3hdr"}, &O::ioq3Hdr, false, "with -hdr, leave out ioquake3 opengl2's files"));
+    t.push_back(flag(kOwn, {"-incremental"}, &O::incremental, true,
+                     "relight only what changed since the last run (its cache: maps/<map>/lightcache); "
+                     "byte-identical to a full relight"));
+    S cache;
+    cache.group = kOwn;
+    cache.options = {"-cachedir"};
+    cache.kind = SettingKind::Word;
+    cache.unit = "folder";
+    cache.help = "where -incremental keeps its cache";
+    cache.defaultNote = "maps/<map>/lightcache";
+    cache.example = "lightcache";
+    cache.apply = [](O& o, const Args& a) {
+        o.cacheDir = a[0];
+        return std::string();
+    };
+    cache.show = [](const O& o) { return o.cacheDir; };
+    t.push_back(cache);
     S fit;
     fit.group = kOwn;
     fit.options = {"-gridfit"};
