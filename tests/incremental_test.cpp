@@ -68,6 +68,14 @@ std::pair<int, int> reuse(const std::string& log) {
     return {std::stoi(m[1]), std::stoi(m[2])};
 }
 
+// The light grid's blocks the run took from its cache and lit.
+std::pair<int, int> gridReuse(const std::string& log) {
+    std::smatch m;
+    static const std::regex re("(\\d+) light grid blocks reused, (\\d+) lit");
+    if (!std::regex_search(log, m, re)) return {-1, -1};
+    return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
 // Rewrites the BSP's entities through `edit`.
 void editEntities(const std::filesystem::path& bsp, const std::function<void(std::vector<Entity>&)>& edit) {
     Bsp b = readBspFile(bsp);
@@ -119,6 +127,8 @@ TEST(Incremental, ASecondRunOfTheSameInputsTakesEveryRawLightmap) {
     auto [reused, lit] = reuse(inc.log);
     EXPECT_GT(reused, 5) << inc.log;
     EXPECT_EQ(lit, 0);
+    EXPECT_GT(gridReuse(inc.log).first, 10);
+    EXPECT_EQ(gridReuse(inc.log).second, 0);
 }
 
 TEST(Incremental, MovingALightRelightsOnlyWhatItReachesAndMatchesAFullRelight) {
@@ -128,6 +138,9 @@ TEST(Incremental, MovingALightRelightsOnlyWhatItReachesAndMatchesAFullRelight) {
     auto [reused, lit] = reuse(inc.log);
     EXPECT_GT(reused, 0) << "lightmaps the light never reaches are taken from the cache";
     EXPECT_GT(lit, 0);
+    auto [gridReused, gridLit] = gridReuse(inc.log);
+    EXPECT_GT(gridReused, 0) << "grid blocks out of the light's reach are taken from the cache";
+    EXPECT_GT(gridLit, 0);
 }
 
 TEST(Incremental, ChangingALightsColourMatchesAFullRelight) {

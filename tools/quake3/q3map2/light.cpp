@@ -3,8 +3,8 @@
 // and vertexes -> bounced light -> finishing terms -> light grid -> encoders.
 #include "light.h"
 
-#include "light_cache.h"
-#include "work_keys.h"
+#include "grid_blocks.h"
+#include "luxel_pieces.h"
 
 #include <chrono>
 #include <stdexcept>
@@ -103,49 +103,6 @@ struct LightLayer {
     int style = 0;
 };
 
-// A raw lightmap's direct light as the cache keeps it: colour, then the
-// direction (parts bit 1) and the three RNM basis colours (bit 2).
-CacheEntry cachedStore(const LuxelStore& st, uint32_t raw, uint64_t key) {
-    CacheEntry e;
-    e.key = key;
-    e.kind = CachedWork::RawDirect;
-    e.index = raw;
-    e.width = uint32_t(st.width);
-    e.height = uint32_t(st.height);
-    e.parts = (st.directional() ? 1u : 0u) | (st.bumped() ? 2u : 0u);
-    auto add = [&](const std::vector<glm::vec3>& v) {
-        for (const glm::vec3& c : v) e.data.insert(e.data.end(), {c.x, c.y, c.z});
-    };
-    add(st.direct);
-    if (st.directional()) add(st.dir);
-    if (st.bumped())
-        for (const auto& b : st.basis) add(b);
-    return e;
-}
-
-// The store back from a cache entry; false when it does not fit (then the
-// raw lightmap is lit).
-bool restoreStore(const CacheEntry& e, const RawLightmap& raw, bool directional, LuxelStore& st) {
-    const bool dir = (e.parts & 1u) != 0, bumped = (e.parts & 2u) != 0;
-    const size_t n = raw.luxelCount();
-    if (int(e.width) != raw.width || int(e.height) != raw.height || dir != directional || bumped != raw.flags.bumped ||
-        e.data.size() != n * 3 * (1 + (dir ? 1 : 0) + (bumped ? 3 : 0)))
-        return false;
-    st.resize(raw.width, raw.height, directional, bumped);
-    const float* p = e.data.data();
-    auto take = [&](std::vector<glm::vec3>& v) {
-        for (glm::vec3& c : v) {
-            c = glm::vec3(p[0], p[1], p[2]);
-            p += 3;
-        }
-    };
-    take(st.direct);
-    if (dir) take(st.dir);
-    if (bumped)
-        for (auto& b : st.basis) take(b);
-    return true;
-}
-
 // Light from every light source of the layer on luxels; with `inc`, each
 // raw lightmap's taken from the cache when its key is there.
 void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& tree, const Illuminator& illum,
@@ -158,35 +115,19 @@ void directPass(const LightInputs& in, const LightOptions& opt, const BspTree& t
         LuxelLightingContext ctx{in.bsp, tree, illum, LuxelSettings::from(opt)};
         Progress progress(log, layer.style ? format("illuminating luxels, style %d", layer.style) : "illuminating luxels",
                           luxels);
-        const uint64_t treeKey = inc ? lightTreeKey(illum.lights()) : 0;
-        std::vector<CacheEntry> made(inc ? layout.raws.size() : 0);
-        std::vector<uint8_t> reused(made.size(), 0);
+        std::optional<LuxelPieces> pieces;
+        if (inc) pieces.emplace(*inc, illum, layout.raws.size(), 0);
         pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
             const RawLightmap& raw = layout.raws[i];
-            uint64_t key = 0;
-            if (inc) {
-                std::vector<uint32_t> cand;
-                if (!raw.clusters.empty() && !raw.collisionOnly)
-                    cand = illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
-                key = rawDirectKey(inc->inputs, uint32_t(i), illum.lights(), cand,
-                                   cand.size() >= Illuminator::kMinCutLights ? treeKey : 0);
-                const CacheEntry* e = inc->previous ? inc->previous->find(CachedWork::RawDirect, uint32_t(i), key) : nullptr;
-                if (e && restoreStore(*e, raw, opt.deluxe, layer.stores[i])) {
-                    made[i] = *e;
-                    reused[i] = 1;
-                    progress.advance(raw.luxelCount());
-                    return;
-                }
-            }
-            lightLuxelsDirect(raw, layer.stores[i], ctx);
-            if (inc) made[i] = cachedStore(layer.stores[i], uint32_t(i), key);
+            auto light = [&](LuxelStore& st) { lightLuxelsDirect(raw, st, ctx); };
+            if (pieces) pieces->fill(raw, uint32_t(i), opt.deluxe, layer.stores[i], light);
+            else light(layer.stores[i]);
             progress.advance(raw.luxelCount());
         }, 1);
-        if (inc) {
-            for (size_t i = 0; i < made.size(); ++i) {
-                inc->next.add(std::move(made[i]));
-                ++(reused[i] ? inc->reused : inc->computed);
-            }
+        if (pieces) {
+            const size_t reused = pieces->commit();
+            inc->reused += reused;
+            inc->computed += layout.raws.size() - reused;
         }
     } else {
         for (size_t i = 0; i < layout.raws.size(); ++i)
@@ -267,12 +208,14 @@ PassLight firstPassLight(const LightInputs& in, const LightOptions& opt, const T
 // own layer: its bounce is never static light, and the grid has none of it.
 std::unique_ptr<BouncedLight> bounceStage(const LightInputs& in, const LightOptions& opt, const TraceScene& scene,
                                           const BspTree& tree, const WorldSettings& world, ThreadPool& pool, Log& log,
-                                          std::vector<Light>& gridLights, LightRun& run, LightLayer layer) {
+                                          std::vector<Light>& gridLights, LightRun& run, LightLayer layer,
+                                          IncrementalRun* inc = nullptr) {
     if (opt.sunOnly) return nullptr;
     if (std::optional<Q3map2BounceSettings> qb = Q3map2BounceSettings::from(opt)) {
         PassLight first = firstPassLight(in, opt, scene, tree, world, pool, run, layer);
         Q3map2BounceStats st = q3map2Bounce(in, run.settings, run.layout, layer.stores, layer.vertexes, scene, tree,
-                                            std::move(first), *qb, pool, log, layer.style ? nullptr : &gridLights);
+                                            std::move(first), *qb, pool, log, layer.style ? nullptr : &gridLights,
+                                            layer.style ? nullptr : inc);
         if (layer.style) return nullptr;
         run.summary.addCount("bounces", uint64_t(st.bounces));
         run.summary.addCount("bounce lights", st.lights);
@@ -297,7 +240,7 @@ std::unique_ptr<BouncedLight> bounceStage(const LightInputs& in, const LightOpti
 // follow -fastgrid rather than -fast. Returns the rays it traced.
 uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
                   std::vector<Light> gridLights, const WorldSettings& world, const BouncedLight* bounced,
-                  ThreadPool& pool, Log& log, LightRun& run) {
+                  ThreadPool& pool, Log& log, LightRun& run, IncrementalRun* inc) {
     if (opt.noGrid || in.bsp.models.empty()) return 0;
     GridLayout grid = layoutGrid(in.bsp, world.gridSize);
     if (grid.sizeChanged && !run.entities.empty()) {
@@ -318,7 +261,14 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
         bounce = [&](const glm::vec3& p) { return bounced->atPoint(p, run.layout, in.bsp, scene); };
     const GridSettings gs{opt.gridDirectionality, opt.gridAmbientDirectionality, world.ambient, world.minGrid,
                           opt.gridFitCube};
-    run.grid = computeGrid(grid, gridIllum, gs, pool, log, bounce);
+    std::optional<CachedGridBlocks> blocks;
+    if (inc && !bounced) blocks.emplace(*inc, gridLights);
+    run.grid = computeGrid(grid, gridIllum, gs, pool, log, bounce, blocks ? &*blocks : nullptr);
+    if (blocks) {
+        blocks->finish();
+        inc->gridReused = blocks->reused();
+        inc->gridLit = blocks->lit();
+    }
     run.summary.addCount("grid points", run.grid.size());
     return gridIllum.raysTraced();
 }
@@ -502,7 +452,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     clock.end("vertex light");
 
     std::unique_ptr<BouncedLight> bounced =
-        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, staticLayer);
+        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, staticLayer, incremental);
     for (StyleLight& sl : run.styles)
         bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, {sl.stores, sl.vertexes, sl.style});
     if (opt.radiosity || opt.bounce > 0) clock.end("bounced light");
@@ -511,7 +461,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     for (StyleLight& sl : run.styles) finishPass(in, opt, *scene, tree, world, pool, run, {sl.stores, sl.vertexes, sl.style});
     clock.end("finishing");
 
-    uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run);
+    uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run, incremental);
     rays += styleGridPass(in, opt, *scene, tree, styledGridLights, world, pool, log, run);
     clock.end("light grid");
 

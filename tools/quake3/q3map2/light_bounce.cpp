@@ -1,4 +1,7 @@
 #include "light_bounce.h"
+#include "luxel_pieces.h"
+
+#include <optional>
 
 #include <cmath>
 #include <fstream>
@@ -37,16 +40,21 @@ constexpr float kBounceDeluxeScale = 0.25f;
 
 // One bounce pass on the luxels: each raw lightmap lit by `illum`, added to
 // its bounced light; returns the pass's light as the next pass reads it.
+// With `pieces` (-incremental), a raw lightmap's pass light is taken from
+// the cache when the bounce lights that may reach it are those it was made
+// from.
 std::vector<std::vector<glm::vec3>> bounceLuxels(const LightInputs& in, const LightmapLayout& layout,
                                                  std::vector<LuxelStore>& stores, const BspTree& tree,
                                                  const Illuminator& illum, const Q3map2BounceSettings& bs,
-                                                 ThreadPool& pool) {
+                                                 ThreadPool& pool, LuxelPieces* pieces) {
     std::vector<std::vector<glm::vec3>> next(layout.raws.size());
     LuxelLightingContext ctx{in.bsp, tree, illum, bs.luxels};
     pool.forEach(layout.raws.size(), [&](size_t i, unsigned) {
         const RawLightmap& raw = layout.raws[i];
         LuxelStore pass;
-        lightLuxelsDirect(raw, pass, ctx);
+        auto light = [&](LuxelStore& st) { lightLuxelsDirect(raw, st, ctx); };
+        if (pieces) pieces->fill(raw, uint32_t(i), bs.luxels.deluxe, pass, light);
+        else light(pass);
         LuxelStore& st = stores[i];
         if (st.indirect.size() != st.size()) st.indirect.assign(st.size(), glm::vec3(0));
         for (size_t k = 0; k < st.size() && k < pass.direct.size(); ++k) st.indirect[k] += pass.direct[k];
@@ -98,7 +106,7 @@ Q3map2BounceStats q3map2Bounce(const LightInputs& in, const std::vector<SurfaceS
                                const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
                                const TraceScene& scene, const BspTree& tree, PassLight source,
                                const Q3map2BounceSettings& bs, ThreadPool& pool, Log& log,
-                               std::vector<Light>* gridLights) {
+                               std::vector<Light>* gridLights, IncrementalRun* inc) {
     Q3map2BounceStats stats;
     for (int b = 1; b <= bs.bounces; ++b) {
         std::vector<Light> lights = createBounceLights(in, settings, layout, source, bs.lights, pool);
@@ -116,7 +124,14 @@ Q3map2BounceStats q3map2Bounce(const LightInputs& in, const std::vector<SurfaceS
         setupEnvelopes(lights, in.bsp, tree, bs.fast, bs.noFastPoint, nullptr);
         if (gridLights && bs.grid) gridLights->insert(gridLights->end(), lights.begin(), lights.end());
         Illuminator illum(scene, tree, lights, bs.illumination);
-        source.luxels = bounceLuxels(in, layout, stores, tree, illum, bs, pool);
+        std::optional<LuxelPieces> pieces;
+        if (inc) pieces.emplace(*inc, illum, layout.raws.size(), uint32_t(b));
+        source.luxels = bounceLuxels(in, layout, stores, tree, illum, bs, pool, pieces ? &*pieces : nullptr);
+        if (pieces) {
+            const size_t reused = pieces->commit();
+            inc->bounceReused += reused;
+            inc->bounceLit += layout.raws.size() - reused;
+        }
         source.vertexes = bounceVertexes(in, settings, vertexes, tree, illum, bs, pool);
         log.info(format("bounce %d of %d: %zu area lights from the last pass's light", b, bs.bounces, lights.size()));
         stats.bounces = b;

@@ -10,6 +10,8 @@
 // light and dirt, so only light bounces. docs/radiosity.md.
 #pragma once
 
+#include "incremental_run.h"
+
 #include <memory>
 #include <optional>
 
@@ -61,12 +63,13 @@ struct Q3map2BounceStats {
 // keeps it: with ambient, floodlight and dirt, without minimum light) and
 // adds each pass's light to the stores' `indirect` (and, with -deluxe, a
 // quarter of its direction to `dir`). With `gridLights`, each pass's lights
-// are appended to it for the grid (-bouncegrid).
+// are appended to it for the grid (-bouncegrid). With `inc` (-incremental),
+// each raw lightmap's pass light is taken from the cache where its key is.
 Q3map2BounceStats q3map2Bounce(const LightInputs& in, const std::vector<SurfaceSettings>& settings,
                                const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
                                const TraceScene& scene, const BspTree& tree, PassLight first,
                                const Q3map2BounceSettings& bs, ThreadPool& pool, Log& log,
-                               std::vector<Light>* gridLights);
+                               std::vector<Light>* gridLights, IncrementalRun* inc = nullptr);
 
 struct BounceSettings {
     int maxBounces = 0;

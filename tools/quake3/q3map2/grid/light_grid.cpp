@@ -211,7 +211,31 @@ public:
         }
     }
 
+    // The block's key in `store`: each cluster its points are in (in the
+    // order met) and the lights listed for it.
+    uint64_t key(const GridBlockStore& store) {
+        std::vector<uint32_t> seq;
+        std::vector<int> met;
+        bool all = false;
+        const BspTree& tree = vis_.tree();
+        for (int cluster : clusters_) {
+            if (cluster < 0 || std::find(met.begin(), met.end(), cluster) != met.end()) continue;
+            met.push_back(cluster);
+            if (tree.clusterCount() > 0 && cluster >= tree.clusterCount()) {
+                all = true;
+                continue;
+            }
+            seq.push_back(kClusterMarker);
+            seq.push_back(uint32_t(cluster));
+            const std::vector<uint32_t>& list = listFor(cluster);
+            seq.insert(seq.end(), list.begin(), list.end());
+        }
+        return store.key(begin_, seq, !illum_.lightTree().empty(), all);
+    }
+
 private:
+    static constexpr uint32_t kClusterMarker = ~0u;
+
     // Each cluster's lights for this block: the ones the tree does not hold
     // that may reach the block, in light order.
     const std::vector<uint32_t>& listFor(int cluster) {
@@ -273,7 +297,7 @@ private:
 }  // namespace
 
 std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const GridSettings& settings,
-                                    ThreadPool& pool, Log& log, const GridBounce& bounce) {
+                                    ThreadPool& pool, Log& log, const GridBounce& bounce, GridBlockStore* store) {
     std::vector<GridSample> out(grid.points());
     Progress progress(log, "light grid", out.size());
     const GridLights lights(illum);
@@ -284,7 +308,18 @@ std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& i
     pool.parallelFor(out.size(), kBlock, [&](size_t begin, size_t end, unsigned thread) {
         for (size_t b = begin; b < end; b = std::min(end, (b / kBlock + 1) * kBlock)) {
             const size_t blockEnd = std::min(end, (b / kBlock + 1) * kBlock);
-            GridBlock(grid, illum, lights, b, blockEnd, seenBy[thread]).light(out, settings, bounce);
+            GridBlock block(grid, illum, lights, b, blockEnd, seenBy[thread]);
+            const std::span<GridSample> part(out.data() + b, blockEnd - b);
+            uint64_t key = 0;
+            if (store && !bounce) {
+                key = block.key(*store);
+                if (store->take(b, key, part)) {
+                    progress.advance(blockEnd - b);
+                    continue;
+                }
+            }
+            block.light(out, settings, bounce);
+            if (store && !bounce) store->keep(b, key, part);
             progress.advance(blockEnd - b);
         }
     });

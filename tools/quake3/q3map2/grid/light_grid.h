@@ -4,6 +4,7 @@
 
 #include <array>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -74,9 +75,25 @@ struct GridSettings {
     bool cubeFit = false;
 };
 
+// Finished blocks of grid points kept from run to run (-incremental). A
+// block's key covers what lit it: `lights`, the lights its points' clusters
+// may receive (each cluster's list after a marker with the cluster), with
+// `tree` when the light tree's cuts lit it too and `all` when a point in a
+// cluster the tree does not know took every light. `take` fills a block kept
+// under its key; `keep` stores one just lit (from any worker).
+class GridBlockStore {
+public:
+    virtual ~GridBlockStore() = default;
+    virtual uint64_t key(size_t firstPoint, const std::vector<uint32_t>& lights, bool tree, bool all) const = 0;
+    virtual bool take(size_t firstPoint, uint64_t key, std::span<GridSample> out) = 0;
+    virtual void keep(size_t firstPoint, uint64_t key, std::span<const GridSample> block) = 0;
+};
+
 // Float grid values: what the lump encoder (grid_encode.h) and the HDR
-// sidecars read.
+// sidecars read. With `store`, blocks whose key it holds are taken from it
+// (not with `bounce`, whose light the keys do not cover).
 std::vector<GridSample> computeGrid(const GridLayout& grid, const Illuminator& illum, const GridSettings& settings,
-                                    ThreadPool& pool, Log& log, const GridBounce& bounce = {});
+                                    ThreadPool& pool, Log& log, const GridBounce& bounce = {},
+                                    GridBlockStore* store = nullptr);
 
 }  // namespace q3

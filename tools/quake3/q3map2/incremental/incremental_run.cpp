@@ -37,7 +37,9 @@ void closeIncrementalRun(const IncrementalRun& run, Log& log) {
         log.warning(format("incremental: the cache %s was not written (%s); the next run lights everything",
                            run.file.string().c_str(), e.what()));
     }
-    log.info(format("incremental: %zu raw lightmaps' direct light reused, %zu lit", run.reused, run.computed));
+    log.info(format("incremental: %zu raw lightmaps' direct light reused, %zu lit; %zu light grid blocks reused, %zu "
+                    "lit; %zu raw lightmap bounce passes reused, %zu lit",
+                    run.reused, run.computed, run.gridReused, run.gridLit, run.bounceReused, run.bounceLit));
 }
 
 }  // namespace q3

@@ -19,7 +19,9 @@ struct IncrementalRun {
     uint64_t inputs = 0;
     std::optional<LightCache> previous;
     LightCache next{0, 0};
-    size_t reused = 0, computed = 0;
+    size_t reused = 0, computed = 0;        // raw lightmaps' direct light
+    size_t gridReused = 0, gridLit = 0;     // light grid blocks
+    size_t bounceReused = 0, bounceLit = 0; // raw lightmaps' bounce passes
 };
 
 // Where the cache lives: <cacheDir>/<map>.q3lc with -cachedir, else

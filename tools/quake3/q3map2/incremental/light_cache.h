@@ -18,13 +18,14 @@
 namespace q3 {
 
 enum class CachedWork : uint32_t {
-    RawDirect = 1,  // a raw lightmap's direct light (static style): colour, direction, RNM basis
+    RawLight = 1,   // a raw lightmap's light in one pass (static style): colour, direction, RNM basis
+    GridBlock = 2,  // a block of light grid points (static style), finished
 };
 
 struct CacheEntry {
     uint64_t key = 0;
-    CachedWork kind = CachedWork::RawDirect;
-    uint32_t index = 0;            // which piece (a raw lightmap's number)
+    CachedWork kind = CachedWork::RawLight;
+    uint32_t index = 0;            // which piece (pass << 22 | raw lightmap; a grid block's first point)
     uint32_t width = 0, height = 0;
     uint32_t parts = 0;            // what `data` holds beyond the colour (kind-specific bits)
     std::vector<float> data;
@@ -44,7 +45,7 @@ public:
 
     // The piece stored for (kind, index) under `key`, if any.
     const CacheEntry* find(CachedWork kind, uint32_t index, uint64_t key) const;
-    void add(CacheEntry e);
+    void add(CacheEntry e);  // not from several threads at once
     size_t size() const { return entries_.size(); }
 
 private:

@@ -101,25 +101,19 @@ uint64_t inputsKey(const LightInputs& in, const std::vector<std::string>& option
     return h.get();
 }
 
-uint64_t rawDirectKey(uint64_t inputs, uint32_t raw, const std::vector<Light>& lights,
-                      const std::vector<uint32_t>& candidates, uint64_t treeKey) {
+uint64_t rawLightKey(uint64_t inputs, uint32_t pass, uint32_t raw, const std::vector<Light>& lights,
+                     const std::vector<uint32_t>& candidates, uint64_t treeKey) {
     StableHash h;
-    h.text("raw direct").value(inputs).value(raw).value(treeKey).value(uint64_t(candidates.size()));
-    for (uint32_t li : candidates) {
-        h.value(li);
-        hashLight(h, lights[li]);
-    }
+    h.text("raw light").value(inputs).value(pass).value(raw).value(treeKey).value(uint64_t(candidates.size()));
+    for (uint32_t li : candidates) hashLight(h, lights[li]);
     return h.get();
 }
 
 uint64_t lightTreeKey(const std::vector<Light>& lights) {
     StableHash h;
     h.text("tree");
-    for (uint32_t i = 0; i < lights.size(); ++i)
-        if (lights[i].type == LightType::Area) {
-            h.value(i);
-            hashLight(h, lights[i]);
-        }
+    for (const Light& l : lights)
+        if (l.type == LightType::Area) hashLight(h, l);
     return h.get();
 }
 

@@ -1,0 +1,92 @@
+#include "luxel_pieces.h"
+
+#include "common/stable_hash.h"
+#include "light_cache.h"
+#include "work_keys.h"
+
+namespace q3 {
+
+namespace {
+
+// The cache's index of a piece: the pass above the raw lightmap's number.
+uint32_t pieceIndex(uint32_t pass, uint32_t raw) { return (pass << 22) | raw; }
+
+// A store as the cache keeps it: colour, then the direction (parts bit 0)
+// and the three RNM basis colours (bit 1).
+CacheEntry cachedStore(const LuxelStore& st, uint32_t index, uint64_t key) {
+    CacheEntry e;
+    e.key = key;
+    e.kind = CachedWork::RawLight;
+    e.index = index;
+    e.width = uint32_t(st.width);
+    e.height = uint32_t(st.height);
+    e.parts = (st.directional() ? 1u : 0u) | (st.bumped() ? 2u : 0u);
+    auto add = [&](const std::vector<glm::vec3>& v) {
+        for (const glm::vec3& c : v) e.data.insert(e.data.end(), {c.x, c.y, c.z});
+    };
+    add(st.direct);
+    if (st.directional()) add(st.dir);
+    if (st.bumped())
+        for (const auto& b : st.basis) add(b);
+    return e;
+}
+
+// The store back from a cache entry; false when it does not fit (then the
+// piece is lit).
+bool restoreStore(const CacheEntry& e, const RawLightmap& raw, bool directional, LuxelStore& st) {
+    const bool dir = (e.parts & 1u) != 0, bumped = (e.parts & 2u) != 0;
+    const size_t n = raw.luxelCount();
+    if (int(e.width) != raw.width || int(e.height) != raw.height || dir != directional || bumped != raw.flags.bumped ||
+        e.data.size() != n * 3 * (1 + (dir ? 1 : 0) + (bumped ? 3 : 0)))
+        return false;
+    st.resize(raw.width, raw.height, directional, bumped);
+    const float* p = e.data.data();
+    auto take = [&](std::vector<glm::vec3>& v) {
+        for (glm::vec3& c : v) {
+            c = glm::vec3(p[0], p[1], p[2]);
+            p += 3;
+        }
+    };
+    take(st.direct);
+    if (dir) take(st.dir);
+    if (bumped)
+        for (auto& b : st.basis) take(b);
+    return true;
+}
+
+}  // namespace
+
+LuxelPieces::LuxelPieces(IncrementalRun& run, const Illuminator& illum, size_t raws, uint32_t pass)
+    : run_(run), illum_(illum), pass_(pass), treeKey_(lightTreeKey(illum.lights())), made_(raws), reused_(raws, 0) {}
+
+bool LuxelPieces::fill(const RawLightmap& raw, uint32_t index, bool directional, LuxelStore& store,
+                       const std::function<void(LuxelStore&)>& light) {
+    // The same candidates the luxels are lit with (lightLuxelsDirect).
+    std::vector<uint32_t> cand;
+    if (!raw.clusters.empty() && !raw.collisionOnly)
+        cand = illum_.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
+    const uint64_t key = rawLightKey(run_.inputs, pass_, index, illum_.lights(), cand,
+                                     cand.size() >= Illuminator::kMinCutLights ? treeKey_ : 0);
+    const uint32_t at = pieceIndex(pass_, index);
+    const CacheEntry* e = run_.previous ? run_.previous->find(CachedWork::RawLight, at, key) : nullptr;
+    if (e && restoreStore(*e, raw, directional, store)) {
+        made_[index] = *e;
+        reused_[index] = 1;
+        return true;
+    }
+    light(store);
+    made_[index] = cachedStore(store, at, key);
+    return false;
+}
+
+size_t LuxelPieces::commit() {
+    size_t reused = 0;
+    for (size_t i = 0; i < made_.size(); ++i) {
+        run_.next.add(std::move(made_[i]));
+        reused += reused_[i];
+    }
+    made_.clear();
+    return reused;
+}
+
+}  // namespace q3
