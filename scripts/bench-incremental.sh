@@ -22,21 +22,30 @@ recorded() {
     strings "$work/orig/$1.bsp" | grep -o '"_q3map2_cmdline" "[^"]*"' | head -1 |
         sed -E 's/.*-light //; s/;.*//; s/"$//; s/(^| )-dirt( |$)/ /g'
 }
-# Moves the first point light (classname light, no target) 64 units along x.
+# Moves the first point light (classname light, no target) 64 units along x;
+# with "add", a map without one (oa_thor's BSP keeps none) first gets a
+# light of 300 64 units above its first player spawn.
 move_light() {
-    python3 - "$1" <<'PY'
+    python3 - "$1" "${2:-move}" <<'PY'
 import re, struct, sys
-p = sys.argv[1]
+p, what = sys.argv[1], sys.argv[2]
 d = bytearray(open(p, 'rb').read())
 off, ln = struct.unpack_from('<ii', d, 8)
 text = d[off:off + ln].rstrip(b'\0').decode('latin1')
 blocks = text.split('}')
-for i, b in enumerate(blocks):
-    if '"classname" "light"' in b and '"target"' not in b:
-        m = re.search(r'"origin" "([-\d.e]+) ([-\d.e]+) ([-\d.e]+)"', b)
-        if m:
-            blocks[i] = b[:m.start()] + '"origin" "%g %s %s"' % (float(m.group(1)) + 64, m.group(2), m.group(3)) + b[m.end():]
-            break
+lights = [i for i, b in enumerate(blocks) if '"classname" "light"' in b and '"target"' not in b and '"origin"' in b]
+if what == 'add':
+    if lights:
+        sys.exit(0)
+    spawns = [b for b in blocks if re.search(r'"classname" "(info_player_deathmatch|team_CTF_\w*spawn)"', b)]
+    spawn = (spawns or [b for b in blocks if '"origin"' in b])[0]
+    o = [float(v) for v in re.search(r'"origin" "([^"]+)"', spawn).group(1).split()]
+    blocks.insert(len(blocks) - 1, '\n{\n"classname" "light"\n"light" "300"\n"origin" "%g %g %g"\n' % (o[0], o[1], o[2] + 64))
+else:
+    i = lights[0]
+    b = blocks[i]
+    m = re.search(r'"origin" "([-\d.e]+) ([-\d.e]+) ([-\d.e]+)"', b)
+    blocks[i] = b[:m.start()] + '"origin" "%g %s %s"' % (float(m.group(1)) + 64, m.group(2), m.group(3)) + b[m.end():]
 new = '}'.join(blocks).encode('latin1') + b'\0'
 while len(d) % 4:
     d.append(0)
@@ -59,6 +68,7 @@ for job in "oa_ctf2|$(recorded oa_ctf2)" "oa_thor|-fast" "oa_thor|-fast -bounce 
         inc="$work/inc/baseoa/maps"; full="$work/full/baseoa/maps"
         rm -rf "$work/inc" "$work/full"; mkdir -p "$inc" "$full"
         cp "$work/orig/$m.bsp" "$inc/"
+        move_light "$inc/$m.bsp" add
         light "$opts" "$inc/$m.bsp" > /dev/null 2>&1       # the map as last lit
         cp "$inc/$m.bsp" "$work/lit.bsp"
         light "$opts" "$inc/$m.bsp" > /dev/null 2>&1       # relit in place: the cache for this input

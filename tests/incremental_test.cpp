@@ -237,10 +237,11 @@ TEST(Incremental, ATruncatedCorruptOrForeignCacheIsRefusedWithANote) {
     }
 }
 
-// Bounced light is solved again from the updated direct light, and the
-// deluxe maps and the RNM basis come from the cache with the colour.
-TEST(Incremental, MovingALightWithBounceDeluxeAndRnmMatchesAFullRelight) {
-    const std::vector<std::string> opts = {"-fast", "-bounce", "2", "-deluxe", "-rnm"};
+// Bounced light is solved again from the updated direct light, the deluxe
+// maps and the RNM basis come from the cache with the colour, and dirt and
+// floodlight (which no light changes) from the cache too.
+TEST(Incremental, MovingALightWithBounceDeluxeRnmDirtAndFloodlightMatchesAFullRelight) {
+    const std::vector<std::string> opts = {"-fast", "-bounce", "2", "-deluxe", "-rnm", "-dirty", "-floodlight"};
     Relight inc = changedAgainstFull(
         [](const auto&, const std::filesystem::path& bsp) {
             editEntities(bsp, [](std::vector<Entity>& e) { nthLight(e, 1)->set("origin", "836 900 64"); });
@@ -249,4 +250,7 @@ TEST(Incremental, MovingALightWithBounceDeluxeAndRnmMatchesAFullRelight) {
     auto [reused, lit] = reuse(inc.log);
     EXPECT_GT(reused, 0);
     EXPECT_GT(lit, 0);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(inc.log, m, std::regex("(\\d+) raw lightmaps' dirt and floodlight reused"))) << inc.log;
+    EXPECT_GT(std::stoi(m[1]), 5);
 }

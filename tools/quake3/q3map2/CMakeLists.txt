@@ -58,7 +58,7 @@ q3_stage_library(q3l_output output
 
 q3_stage_library(q3l_incremental incremental
   SOURCES light_cache.cpp work_keys.cpp incremental_run.cpp grid_blocks.cpp luxel_pieces.cpp
-  LINKS q3l_sources q3l_inputs q3l_grid q3l_surfaces)
+  LINKS q3l_sources q3l_inputs q3l_grid q3l_surfaces q3l_output)
 
 # The light stage: q3map2's file roles (light.cpp the pass order,
 # light_ydnar.cpp illumination of luxels and vertexes, lightmaps_ydnar.cpp

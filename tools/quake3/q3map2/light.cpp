@@ -156,14 +156,14 @@ struct FinishInputs {
 void finishStores(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
                   const WorldSettings& world, const FinishInputs& fi, const std::vector<SurfaceSettings>& surfaces,
                   const LightmapLayout& layout, std::vector<LuxelStore>& stores, VertexStore& vertexes,
-                  ThreadPool& pool) {
+                  ThreadPool& pool, SampleTerms* terms) {
     std::optional<Floodlight> flood = floodlightSettings(world, opt.floodlight, opt.srgbColors, opt.floodlightLowQuality);
     if (fi.styled) flood.reset();
     FinishSettings settings = FinishSettings::from(opt);
     settings.bounceOnly = fi.bounceOnly;
     if (fi.styled) settings.debug = {};
     const glm::vec3 ambient = fi.styled ? glm::vec3(0) : world.ambient;
-    FinishContext ctx{scene, settings, ambient, fi.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages};
+    FinishContext ctx{scene, settings, ambient, fi.minLight, flood ? &*flood : nullptr, {}, opt.keepLightStages, terms};
     ctx.solidAt = [&](const glm::vec3& p) {
         const float q[3] = {p.x, p.y, p.z};
         const int leaf = tree.leafForPoint(q);
@@ -176,10 +176,10 @@ void finishStores(const LightInputs& in, const LightOptions& opt, const TraceSce
 // Ambient, floodlight, dirt, minimum light and seams, once, after all light
 // (a light style's layer: dirt and seams only).
 void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                const WorldSettings& world, ThreadPool& pool, LightRun& run, LightLayer layer) {
+                const WorldSettings& world, ThreadPool& pool, LightRun& run, LightLayer layer, SampleTerms* terms) {
     FinishInputs fi{world.minLight, world.minVertex, opt.bounceOnly};
     if (layer.style) fi = {glm::vec3(0), glm::vec3(0), opt.bounceOnly, true};
-    finishStores(in, opt, scene, tree, world, fi, run.settings, run.layout, layer.stores, layer.vertexes, pool);
+    finishStores(in, opt, scene, tree, world, fi, run.settings, run.layout, layer.stores, layer.vertexes, pool, terms);
     // q3map2's colour for the smallest lightmaps (-nocollapse, and any
     // styled light in the map, keep their luxels).
     if (!opt.noCollapse && run.styles.empty() && !layer.style) flattenSmallLightmaps(run.layout, layer.stores);
@@ -189,12 +189,13 @@ void finishPass(const LightInputs& in, const LightOptions& opt, const TraceScene
 // floodlight and dirt (not minimum light, which q3map2 applies as it writes
 // the lightmaps), finished on a copy of the stores.
 PassLight firstPassLight(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
-                         const WorldSettings& world, ThreadPool& pool, const LightRun& run, LightLayer layer) {
+                         const WorldSettings& world, ThreadPool& pool, const LightRun& run, LightLayer layer,
+                         SampleTerms* terms) {
     std::vector<LuxelStore> stores = layer.stores;
     VertexStore vertexes = layer.vertexes;
     FinishInputs fi;
     fi.styled = layer.style != 0;
-    finishStores(in, opt, scene, tree, world, fi, run.settings, run.layout, stores, vertexes, pool);
+    finishStores(in, opt, scene, tree, world, fi, run.settings, run.layout, stores, vertexes, pool, terms);
     PassLight p;
     p.luxels.resize(stores.size());
     for (size_t i = 0; i < stores.size(); ++i) p.luxels[i] = passLuxels(run.layout.raws[i], stores[i].light);
@@ -209,10 +210,10 @@ PassLight firstPassLight(const LightInputs& in, const LightOptions& opt, const T
 std::unique_ptr<BouncedLight> bounceStage(const LightInputs& in, const LightOptions& opt, const TraceScene& scene,
                                           const BspTree& tree, const WorldSettings& world, ThreadPool& pool, Log& log,
                                           std::vector<Light>& gridLights, LightRun& run, LightLayer layer,
-                                          IncrementalRun* inc = nullptr) {
+                                          SampleTerms* terms, IncrementalRun* inc = nullptr) {
     if (opt.sunOnly) return nullptr;
     if (std::optional<Q3map2BounceSettings> qb = Q3map2BounceSettings::from(opt)) {
-        PassLight first = firstPassLight(in, opt, scene, tree, world, pool, run, layer);
+        PassLight first = firstPassLight(in, opt, scene, tree, world, pool, run, layer, terms);
         Q3map2BounceStats st = q3map2Bounce(in, run.settings, run.layout, layer.stores, layer.vertexes, scene, tree,
                                             std::move(first), *qb, pool, log, layer.style ? nullptr : &gridLights,
                                             layer.style ? nullptr : inc);
@@ -451,14 +452,20 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
                    {run.styles[k].stores, run.styles[k].vertexes, run.styles[k].style});
     clock.end("vertex light");
 
+    // Dirt and floodlight, made once and read by every finishing below.
+    SampleTerms terms(run.layout.raws.size());
+    if (incremental) takeSampleTerms(*incremental, terms);
     std::unique_ptr<BouncedLight> bounced =
-        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, staticLayer, incremental);
+        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, staticLayer, &terms, incremental);
     for (StyleLight& sl : run.styles)
-        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, {sl.stores, sl.vertexes, sl.style});
+        bounceStage(in, opt, *scene, tree, world, pool, log, gridLights, run, {sl.stores, sl.vertexes, sl.style},
+                    &terms);
     if (opt.radiosity || opt.bounce > 0) clock.end("bounced light");
 
-    finishPass(in, opt, *scene, tree, world, pool, run, staticLayer);
-    for (StyleLight& sl : run.styles) finishPass(in, opt, *scene, tree, world, pool, run, {sl.stores, sl.vertexes, sl.style});
+    finishPass(in, opt, *scene, tree, world, pool, run, staticLayer, &terms);
+    for (StyleLight& sl : run.styles)
+        finishPass(in, opt, *scene, tree, world, pool, run, {sl.stores, sl.vertexes, sl.style}, &terms);
+    if (incremental) keepSampleTerms(*incremental, terms);
     clock.end("finishing");
 
     uint64_t rays = gridPass(in, opt, *scene, tree, gridLights, world, bounced.get(), pool, log, run, incremental);

@@ -38,8 +38,9 @@ void closeIncrementalRun(const IncrementalRun& run, Log& log) {
                            run.file.string().c_str(), e.what()));
     }
     log.info(format("incremental: %zu raw lightmaps' direct light reused, %zu lit; %zu light grid blocks reused, %zu "
-                    "lit; %zu raw lightmap bounce passes reused, %zu lit",
-                    run.reused, run.computed, run.gridReused, run.gridLit, run.bounceReused, run.bounceLit));
+                    "lit; %zu raw lightmap bounce passes reused, %zu lit; %zu raw lightmaps' dirt and floodlight reused",
+                    run.reused, run.computed, run.gridReused, run.gridLit, run.bounceReused, run.bounceLit,
+                    run.termsReused));
 }
 
 }  // namespace q3

@@ -22,6 +22,7 @@ struct IncrementalRun {
     size_t reused = 0, computed = 0;        // raw lightmaps' direct light
     size_t gridReused = 0, gridLit = 0;     // light grid blocks
     size_t bounceReused = 0, bounceLit = 0; // raw lightmaps' bounce passes
+    size_t termsReused = 0;                 // raw lightmaps' dirt and floodlight
 };
 
 // Where the cache lives: <cacheDir>/<map>.q3lc with -cachedir, else

@@ -20,6 +20,7 @@ namespace q3 {
 enum class CachedWork : uint32_t {
     RawLight = 1,   // a raw lightmap's light in one pass (static style): colour, direction, RNM basis
     GridBlock = 2,  // a block of light grid points (static style), finished
+    SampleTerms = 3,  // a raw lightmap's dirt and floodlight (which no light changes)
 };
 
 struct CacheEntry {

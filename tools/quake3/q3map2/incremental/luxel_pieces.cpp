@@ -79,6 +79,57 @@ bool LuxelPieces::fill(const RawLightmap& raw, uint32_t index, bool directional,
     return false;
 }
 
+namespace {
+
+uint64_t termsKey(uint64_t inputs, uint32_t raw) { return StableHash().text("sample terms").value(inputs).value(raw).get(); }
+
+}  // namespace
+
+void takeSampleTerms(IncrementalRun& run, SampleTerms& terms) {
+    if (!run.previous) return;
+    for (uint32_t i = 0; i < terms.dirt.size(); ++i) {
+        const CacheEntry* e = run.previous->find(CachedWork::SampleTerms, i, termsKey(run.inputs, i));
+        if (!e) continue;
+        const size_t n = size_t(e->width) * size_t(e->height);
+        const bool dirt = (e->parts & 1u) != 0, flood = (e->parts & 2u) != 0;
+        if (e->data.size() != n * ((dirt ? 1 : 0) + (flood ? 3 : 0))) continue;
+        const float* p = e->data.data();
+        if (dirt) {
+            terms.dirt[i].assign(p, p + n);
+            terms.haveDirt[i] = 1;
+            p += n;
+        }
+        if (flood) {
+            terms.flood[i].resize(n);
+            for (glm::vec3& c : terms.flood[i]) {
+                c = glm::vec3(p[0], p[1], p[2]);
+                p += 3;
+            }
+            terms.haveFlood[i] = 1;
+        }
+        ++run.termsReused;
+    }
+}
+
+void keepSampleTerms(IncrementalRun& run, const SampleTerms& terms) {
+    for (uint32_t i = 0; i < terms.dirt.size(); ++i) {
+        const bool dirt = terms.haveDirt[i] != 0, flood = terms.haveFlood[i] != 0;
+        if (!dirt && !flood) continue;
+        CacheEntry e;
+        e.key = termsKey(run.inputs, i);
+        e.kind = CachedWork::SampleTerms;
+        e.index = i;
+        e.width = uint32_t(dirt ? terms.dirt[i].size() : terms.flood[i].size());
+        e.height = 1;
+        e.parts = (dirt ? 1u : 0u) | (flood ? 2u : 0u);
+        if (dirt) e.data = terms.dirt[i];
+        if (flood)
+            for (const glm::vec3& c : terms.flood[i]) e.data.insert(e.data.end(), {c.x, c.y, c.z});
+        if (dirt && flood && terms.flood[i].size() != terms.dirt[i].size()) continue;
+        run.next.add(std::move(e));
+    }
+}
+
 size_t LuxelPieces::commit() {
     size_t reused = 0;
     for (size_t i = 0; i < made_.size(); ++i) {

@@ -9,6 +9,7 @@
 
 #include "illuminator.h"
 #include "incremental_run.h"
+#include "light_finish.h"
 #include "light_store.h"
 #include "raw_lightmap.h"
 
@@ -41,5 +42,11 @@ private:
     std::vector<CacheEntry> made_;
     std::vector<uint8_t> reused_;
 };
+
+// Each raw lightmap's dirt and floodlight from the previous cache (their key:
+// the run's inputs and the raw lightmap's number, as nothing else bears on
+// them), and back into the next one once the run has made them all.
+void takeSampleTerms(IncrementalRun& run, SampleTerms& terms);
+void keepSampleTerms(IncrementalRun& run, const SampleTerms& terms);
 
 }  // namespace q3

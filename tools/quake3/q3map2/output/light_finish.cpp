@@ -101,13 +101,30 @@ void debugMarks(const RawLightmap& raw, LuxelStore& store, const std::vector<uin
 void finishLuxels(const RawLightmap& raw, size_t rawIndex, LuxelStore& store, const FinishContext& ctx) {
     const FinishSettings& opt = ctx.settings;
     const size_t n = raw.luxelCount();
-    std::vector<float> dirt;
+    SampleTerms* kept = ctx.terms && rawIndex < ctx.terms->dirt.size() ? ctx.terms : nullptr;
+    std::vector<float> ownDirt;
+    const std::vector<float>* dirtOf = &ownDirt;
     if (opt.dirty && !(raw.shader && raw.shader->noDirty)) {
-        dirt = dirtForSamples(raw.samples, ctx.scene, opt.dirt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
-        filterDirt(dirt, raw.width, raw.height, raw.samples);
+        std::vector<float>& dirt = kept ? kept->dirt[rawIndex] : ownDirt;
+        if (!kept || !kept->haveDirt[rawIndex]) {
+            dirt = dirtForSamples(raw.samples, ctx.scene, opt.dirt, uint64_t(rawIndex) * 0x9e3779b97f4a7c15ull);
+            filterDirt(dirt, raw.width, raw.height, raw.samples);
+            if (kept) kept->haveDirt[rawIndex] = 1;
+        }
+        dirtOf = &dirt;
     }
-    std::vector<glm::vec3> flood;
-    if (ctx.floodlight) flood = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight, ctx.solidAt);
+    const std::vector<float>& dirt = *dirtOf;
+    std::vector<glm::vec3> ownFlood;
+    const std::vector<glm::vec3>* floodOf = &ownFlood;
+    if (ctx.floodlight) {
+        std::vector<glm::vec3>& f = kept ? kept->flood[rawIndex] : ownFlood;
+        if (!kept || !kept->haveFlood[rawIndex]) {
+            f = floodlightForSamples(raw.samples, ctx.scene, *ctx.floodlight, ctx.solidAt);
+            if (kept) kept->haveFlood[rawIndex] = 1;
+        }
+        floodOf = &f;
+    }
+    const std::vector<glm::vec3>& flood = *floodOf;
     // The finished light goes into the direct light's memory unless the
     // stages are kept for whoever reads them after the run.
     std::vector<glm::vec3> finished;

@@ -39,6 +39,18 @@ struct FinishSettings {
     }
 };
 
+// Each raw lightmap's dirt and floodlight, which depend on its samples and
+// the scene but not on its light: made once a run and read by every
+// finishing of its stores (the copy the first bounce reflects, the stores
+// themselves, each light style's layer). Sized to the raw lightmaps; each
+// worker fills only the entries of the raw lightmaps it finishes.
+struct SampleTerms {
+    std::vector<std::vector<float>> dirt;
+    std::vector<std::vector<glm::vec3>> flood;
+    std::vector<uint8_t> haveDirt, haveFlood;
+    explicit SampleTerms(size_t raws) : dirt(raws), flood(raws), haveDirt(raws, 0), haveFlood(raws, 0) {}
+};
+
 struct FinishContext {
     const TraceScene& scene;  // dirt and floodlight rays
     FinishSettings settings;
@@ -49,6 +61,7 @@ struct FinishContext {
     // Keep `direct` and `indirect` after finishing (tests and tools that read
     // them); otherwise the finished light takes the direct light's memory.
     bool keepStages = false;
+    SampleTerms* terms = nullptr;  // optional: dirt and floodlight kept for the next finishing
 };
 
 // Fills store.light from store.direct/indirect (and completes store.dir on
