@@ -391,6 +391,24 @@ void encodePass(const LightInputs& in, const LightOptions& opt, const WorldSetti
     run.summary.addCount("lightmap pages", run.stored.pages.size());
 }
 
+// Vertex light of static light and of each light style's layer (with
+// -cpma, lightmapped surfaces' vertexes unshadowed).
+void vertexPasses(const LightInputs& in, const LightOptions& opt, const TraceScene& scene, const BspTree& tree,
+                  const std::vector<Light>& lights, const Illuminator& illum,
+                  const std::vector<std::unique_ptr<Illuminator>>& styleIllum, ThreadPool& pool, LightRun& run) {
+    std::unique_ptr<Illuminator> unshadowed;
+    if (opt.cpma) {
+        IlluminationSettings flat = IlluminationSettings::from(opt);
+        flat.notrace = true;
+        unshadowed = std::make_unique<Illuminator>(scene, tree, lights, flat);
+    }
+    const LightLayer staticLayer{run.stores, run.vertexes, 0};
+    run.summary.addCount("vertexes lit", vertexPass(in, opt, tree, illum, unshadowed.get(), pool, run.settings, staticLayer));
+    for (size_t k = 0; k < run.styles.size(); ++k)
+        vertexPass(in, opt, tree, *styleIllum[k], nullptr, pool, run.settings,
+                   {run.styles[k].stores, run.styles[k].vertexes, run.styles[k].style});
+}
+
 }  // namespace
 
 // The passes, in the order later passes rely on: layout; direct light on
@@ -440,16 +458,7 @@ LightRun runLight(const LightInputs& in, const LightOptions& opt, ThreadPool& po
     std::vector<std::unique_ptr<Illuminator>> styleIllum =
         styledDirectPass(in, opt, *scene, tree, styled, pool, log, counts, run);
     clock.end("direct light");
-    std::unique_ptr<Illuminator> unshadowed;  // -cpma: lightmapped surfaces' vertexes, no shadows
-    if (opt.cpma) {
-        IlluminationSettings flat = IlluminationSettings::from(opt);
-        flat.notrace = true;
-        unshadowed = std::make_unique<Illuminator>(*scene, tree, lights, flat);
-    }
-    run.summary.addCount("vertexes lit", vertexPass(in, opt, tree, illum, unshadowed.get(), pool, run.settings, staticLayer));
-    for (size_t k = 0; k < run.styles.size(); ++k)
-        vertexPass(in, opt, tree, *styleIllum[k], nullptr, pool, run.settings,
-                   {run.styles[k].stores, run.styles[k].vertexes, run.styles[k].style});
+    vertexPasses(in, opt, *scene, tree, lights, illum, styleIllum, pool, run);
     clock.end("vertex light");
 
     // Dirt and floodlight, made once and read by every finishing below.
