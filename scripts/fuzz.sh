@@ -15,7 +15,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 minutes="${1:-10}"
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(bsp map text vfs model image hdr pages)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(bsp map text vfs model image hdr pages cache)
 jobs="${FUZZ_JOBS:-$(nproc)}"
 fuzz="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 

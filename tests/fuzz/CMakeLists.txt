@@ -2,7 +2,7 @@
 # build each links replay_main.cpp and a unit test replays its regression
 # files and seed inputs; with -DQ3L_FUZZ=ON (clang, scripts/fuzz.sh) each
 # links libFuzzer instead and explores.
-set(Q3L_FUZZ_HARNESSES bsp map text vfs model image hdr pages)
+set(Q3L_FUZZ_HARNESSES bsp map text vfs model image hdr pages cache)
 set(fuzz_libs_bsp q3bsp)
 set(fuzz_libs_map q3map)
 set(fuzz_libs_text q3bsp q3shaders)
@@ -11,6 +11,7 @@ set(fuzz_libs_model q3map)
 set(fuzz_libs_image q3image)
 set(fuzz_libs_hdr q3hdr)
 set(fuzz_libs_pages q3l_utilities q3image)
+set(fuzz_libs_cache q3l_incremental)
 
 add_library(q3fuzzscratch STATIC fuzz_scratch.cpp)
 target_include_directories(q3fuzzscratch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -36,7 +36,7 @@ public:
     bool floats(std::vector<float>& v, uint64_t n) {
         if (n > (end_ - at_) / sizeof(float)) return false;
         v.resize(size_t(n));
-        std::memcpy(v.data(), b_.data() + at_, size_t(n) * sizeof(float));
+        if (n > 0) std::memcpy(v.data(), b_.data() + at_, size_t(n) * sizeof(float));
         at_ += size_t(n) * sizeof(float);
         return true;
     }
