@@ -170,3 +170,29 @@ TEST(FeedbackStream, ALeakIsSentAsAPathFromTheEntityOut) {
     ASSERT_EQ(std::sscanf(path->children.c_str() + std::strlen("point:0 0 32;point:"), "%f %f %f", &x, &y, &z), 3);
     EXPECT_GT(z, 272.0f);
 }
+
+// An incremental relight tells the editor what it took from its cache and how
+// long the relight took, on the same stream.
+TEST(FeedbackStream, AnIncrementalRelightReportsWhatItReusedToTheEditor) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    BoxMap m;
+    m.entities = "{\n\"classname\" \"light\"\n\"origin\" \"0 0 128\"\n\"light\" \"300\"\n}\n";
+    std::filesystem::path bsp = m.write(t.path(), "room");
+    const std::vector<std::string> argv = {"-fs_basepath", t.path().string(), "-light", "-fast", "-incremental",
+                                           bsp.string()};
+    std::vector<std::string> first = {q3map2Binary().string()};
+    first.insert(first.end(), argv.begin(), argv.end());
+    ASSERT_EQ(runCommand(first).exitCode, 0);
+    FeedbackListener editor;
+    std::vector<std::string> second = {q3map2Binary().string(), "-connect", editor.address()};
+    second.insert(second.end(), argv.begin(), argv.end());
+    RunResult r = runCommand(second);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::string normal;
+    for (const FeedbackElement& e : parseFeedback(editor.packets()).elements)
+        if (e.level == 1) normal += e.text;
+    EXPECT_NE(normal.find("raw lightmaps' direct light reused, 0 lit"), std::string::npos) << normal;
+    EXPECT_NE(normal.find("light grid blocks reused, 0 lit"), std::string::npos) << normal;
+    EXPECT_NE(normal.find("total "), std::string::npos) << normal;
+}
