@@ -254,3 +254,16 @@ TEST(Incremental, MovingALightWithBounceDeluxeRnmDirtAndFloodlightMatchesAFullRe
     ASSERT_TRUE(std::regex_search(inc.log, m, std::regex("(\\d+) raw lightmaps' dirt and floodlight reused"))) << inc.log;
     EXPECT_GT(std::stoi(m[1]), 5);
 }
+
+// With -radiosity the patch solution is solved again from the updated direct
+// light (the grid, which gathers it, is lit again in full).
+TEST(Incremental, MovingALightWithRadiosityMatchesAFullRelight) {
+    const std::vector<std::string> opts = {"-fast", "-radiosity", "-bounce", "2"};
+    Relight inc = changedAgainstFull(
+        [](const auto&, const std::filesystem::path& bsp) {
+            editEntities(bsp, [](std::vector<Entity>& e) { nthLight(e, 0)->set("origin", "-836 -900 64"); });
+        },
+        opts, opts);
+    EXPECT_GT(reuse(inc.log).first, 0);
+    EXPECT_EQ(gridReuse(inc.log).first, 0);
+}
