@@ -45,11 +45,11 @@ void getPoint(const float* p, GridSample& g) {
 
 }  // namespace
 
-CachedGridBlocks::CachedGridBlocks(IncrementalRun& run, const std::vector<Light>& lights) : run_(run), lights_(lights) {
-    treeKey_ = lightTreeKey(lights);
+CachedGridBlocks::CachedGridBlocks(IncrementalRun& run, const std::vector<Light>& lights)
+    : run_(run), lightHashes_(lightHashes(lights)) {
+    treeKey_ = lightTreeKey(lights, lightHashes_);
     StableHash all;
-    all.text("every grid light");
-    for (const Light& l : lights) hashLight(all, l);
+    all.text("every grid light").values(lightHashes_);
     allKey_ = all.get();
 }
 
@@ -66,19 +66,19 @@ uint64_t CachedGridBlocks::key(size_t firstPoint, const std::vector<uint32_t>& l
             clusterNext = li == ~0u;
             continue;
         }
-        hashLight(h, lights_[li]);
+        h.value(lightHashes_[li]);
     }
     return h.get();
 }
 
 bool CachedGridBlocks::take(size_t firstPoint, uint64_t key, std::span<GridSample> out) {
     if (!run_.previous) return false;
-    const CacheEntry* e = run_.previous->find(CachedWork::GridBlock, uint32_t(firstPoint), key);
+    std::optional<CacheEntry> e = run_.previous->take(CachedWork::GridBlock, uint32_t(firstPoint), key);
     if (!e || e->width != out.size() || e->data.size() != out.size() * kFloatsPerPoint) return false;
     for (size_t i = 0; i < out.size(); ++i) getPoint(e->data.data() + i * kFloatsPerPoint, out[i]);
     std::lock_guard<std::mutex> lock(mutex_);
     ++reused_;
-    kept_.push_back(*e);
+    kept_.push_back(std::move(*e));
     return true;
 }
 

@@ -25,7 +25,7 @@ public:
 
 private:
     IncrementalRun& run_;
-    const std::vector<Light>& lights_;
+    std::vector<uint64_t> lightHashes_;
     uint64_t treeKey_ = 0, allKey_ = 0;
     std::mutex mutex_;
     size_t reused_ = 0, lit_ = 0;

@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 #include "common/stable_hash.h"
 
@@ -56,7 +55,14 @@ std::optional<LightCache> LightCache::read(const std::filesystem::path& path, ui
         why = "no cache yet";
         return std::nullopt;
     }
-    const std::vector<uint8_t> b((std::istreambuf_iterator<char>(f)), {});
+    f.seekg(0, std::ios::end);
+    const std::streamoff length = f.tellg();
+    f.seekg(0, std::ios::beg);
+    std::vector<uint8_t> b(length > 0 ? size_t(length) : 0);
+    if (!b.empty() && !f.read(reinterpret_cast<char*>(b.data()), std::streamsize(b.size()))) {
+        why = "could not be read";
+        return std::nullopt;
+    }
     if (b.size() < sizeof kMagic + 8 || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0) {
         why = "not a light cache";
         return std::nullopt;
@@ -110,6 +116,9 @@ std::optional<LightCache> LightCache::read(const std::filesystem::path& path, ui
 
 std::vector<uint8_t> LightCache::bytes() const {
     std::vector<uint8_t> out;
+    size_t size = 64;
+    for (const auto& [where, e] : entries_) size += 48 + e.data.size() * sizeof(float);
+    out.reserve(size);
     put(out, kMagic, sizeof kMagic);
     put(out, kFormatVersion);
     put(out, uint32_t(0));
@@ -134,6 +143,16 @@ std::vector<uint8_t> LightCache::bytes() const {
 const CacheEntry* LightCache::find(CachedWork kind, uint32_t index, uint64_t key) const {
     auto it = entries_.find({uint32_t(kind), index});
     return it != entries_.end() && it->second.key == key ? &it->second : nullptr;
+}
+
+std::optional<CacheEntry> LightCache::take(CachedWork kind, uint32_t index, uint64_t key) {
+    auto it = entries_.find({uint32_t(kind), index});
+    if (it == entries_.end() || it->second.key != key) return std::nullopt;
+    // The map's node stays (it is not erased), so other threads' lookups
+    // see a stable tree; only this piece's data moves.
+    CacheEntry e = std::move(it->second);
+    it->second.key = ~e.key;
+    return e;
 }
 
 void LightCache::add(CacheEntry e) {

@@ -57,7 +57,8 @@ bool restoreStore(const CacheEntry& e, const RawLightmap& raw, bool directional,
 }  // namespace
 
 LuxelPieces::LuxelPieces(IncrementalRun& run, const Illuminator& illum, size_t raws, uint32_t pass)
-    : run_(run), illum_(illum), pass_(pass), treeKey_(lightTreeKey(illum.lights())), made_(raws), reused_(raws, 0) {}
+    : run_(run), illum_(illum), pass_(pass), lightHashes_(lightHashes(illum.lights())),
+      treeKey_(lightTreeKey(illum.lights(), lightHashes_)), made_(raws), reused_(raws, 0) {}
 
 bool LuxelPieces::fill(const RawLightmap& raw, uint32_t index, bool directional, LuxelStore& store,
                        const std::function<void(LuxelStore&)>& light) {
@@ -65,12 +66,13 @@ bool LuxelPieces::fill(const RawLightmap& raw, uint32_t index, bool directional,
     std::vector<uint32_t> cand;
     if (!raw.clusters.empty() && !raw.collisionOnly)
         cand = illum_.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
-    const uint64_t key = rawLightKey(run_.inputs, pass_, index, illum_.lights(), cand,
+    const uint64_t key = rawLightKey(run_.inputs, pass_, index, lightHashes_, cand,
                                      cand.size() >= Illuminator::kMinCutLights ? treeKey_ : 0);
     const uint32_t at = pieceIndex(pass_, index);
-    const CacheEntry* e = run_.previous ? run_.previous->find(CachedWork::RawLight, at, key) : nullptr;
+    std::optional<CacheEntry> e;
+    if (run_.previous) e = run_.previous->take(CachedWork::RawLight, at, key);
     if (e && restoreStore(*e, raw, directional, store)) {
-        made_[index] = *e;
+        made_[index] = std::move(*e);
         reused_[index] = 1;
         return true;
     }

@@ -38,6 +38,7 @@ private:
     IncrementalRun& run_;
     const Illuminator& illum_;
     uint32_t pass_;
+    std::vector<uint64_t> lightHashes_;
     uint64_t treeKey_;
     std::vector<CacheEntry> made_;
     std::vector<uint8_t> reused_;

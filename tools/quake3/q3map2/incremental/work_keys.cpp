@@ -101,19 +101,29 @@ uint64_t inputsKey(const LightInputs& in, const std::vector<std::string>& option
     return h.get();
 }
 
-uint64_t rawLightKey(uint64_t inputs, uint32_t pass, uint32_t raw, const std::vector<Light>& lights,
+std::vector<uint64_t> lightHashes(const std::vector<Light>& lights) {
+    std::vector<uint64_t> out(lights.size());
+    for (size_t i = 0; i < lights.size(); ++i) {
+        StableHash h;
+        hashLight(h, lights[i]);
+        out[i] = h.get();
+    }
+    return out;
+}
+
+uint64_t rawLightKey(uint64_t inputs, uint32_t pass, uint32_t raw, const std::vector<uint64_t>& lightHashes,
                      const std::vector<uint32_t>& candidates, uint64_t treeKey) {
     StableHash h;
     h.text("raw light").value(inputs).value(pass).value(raw).value(treeKey).value(uint64_t(candidates.size()));
-    for (uint32_t li : candidates) hashLight(h, lights[li]);
+    for (uint32_t li : candidates) h.value(lightHashes[li]);
     return h.get();
 }
 
-uint64_t lightTreeKey(const std::vector<Light>& lights) {
+uint64_t lightTreeKey(const std::vector<Light>& lights, const std::vector<uint64_t>& lightHashes) {
     StableHash h;
     h.text("tree");
-    for (const Light& l : lights)
-        if (l.type == LightType::Area) hashLight(h, l);
+    for (size_t i = 0; i < lights.size(); ++i)
+        if (lights[i].type == LightType::Area) h.value(lightHashes[i]);
     return h.get();
 }
 

@@ -24,17 +24,20 @@ uint64_t inputsKey(const LightInputs& in, const std::vector<std::string>& option
 
 // One light with every parameter.
 void hashLight(class StableHash& h, const Light& l);
+// Each light's hash (hashLight alone), once for all the keys that name it.
+std::vector<uint64_t> lightHashes(const std::vector<Light>& lights);
 
 // A raw lightmap's light in pass `pass` (0 direct, b the b-th bounce): the
 // inputs, the pass, its number, and its candidate lights' parameters in
 // order (not their numbers in the light list: lights added or removed
 // elsewhere leave the piece's key alone); `treeKey` when it may take the
 // light tree's cuts (which depend on every light the tree holds).
-uint64_t rawLightKey(uint64_t inputs, uint32_t pass, uint32_t raw, const std::vector<Light>& lights,
+uint64_t rawLightKey(uint64_t inputs, uint32_t pass, uint32_t raw, const std::vector<uint64_t>& lightHashes,
                      const std::vector<uint32_t>& candidates, uint64_t treeKey);
 
-// The key of the light tree's lights (all area lights that feed it).
-uint64_t lightTreeKey(const std::vector<Light>& lights);
+// The key of the light tree's lights (all area lights that feed it), from
+// every light and its hash.
+uint64_t lightTreeKey(const std::vector<Light>& lights, const std::vector<uint64_t>& lightHashes);
 
 // The arguments of a light stage run that bear on its result: all but
 // -incremental and -cachedir with its folder.
