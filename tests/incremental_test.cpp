@@ -267,3 +267,19 @@ TEST(Incremental, MovingALightWithRadiosityMatchesAFullRelight) {
     EXPECT_GT(reuse(inc.log).first, 0);
     EXPECT_EQ(gridReuse(inc.log).first, 0);
 }
+
+// A cache that cannot be written (here a file stands where its folder goes)
+// costs only the next run's reuse: a warning naming it, the BSP written, exit 0.
+TEST(Incremental, ACacheThatCannotBeWrittenIsAWarningNotAFailure) {
+    TempDir t;
+    writeShaders(t.path(), kShaders);
+    const std::filesystem::path bsp = room().write(t.path(), "inc");
+    std::filesystem::create_directories(t.path() / "baseq3" / "maps" / "inc");
+    std::ofstream(t.path() / "baseq3" / "maps" / "inc" / "lightcache") << "in the way\n";
+    const std::vector<uint8_t> before = readFile(bsp);
+    Relight r = relight(t.path(), bsp);
+    EXPECT_EQ(r.exitCode, 0) << r.log;
+    EXPECT_NE(r.log.find("WARNING: incremental: the cache"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("was not written"), std::string::npos) << r.log;
+    EXPECT_FALSE(r.bsp == before) << "the map is lit all the same";
+}
