@@ -56,6 +56,24 @@ S& keys(S& s, std::vector<const MapKey*> k) {
     return s;
 }
 S withKeys(S s, std::vector<const MapKey*> k) { return keys(s, std::move(k)); }
+// A folder given on the command line, kept as written.
+S folder(const char* group, const char* option, std::string O::*field, const char* help, const char* defaultNote,
+         const char* example) {
+    S s;
+    s.group = group;
+    s.options = {option};
+    s.kind = SettingKind::Word;
+    s.unit = "folder";
+    s.help = help;
+    s.defaultNote = defaultNote;
+    s.example = example;
+    s.apply = [field](O& o, const Args& a) {
+        o.*field = a[0];
+        return std::string();
+    };
+    s.show = [field](const O& o) { return o.*field; };
+    return s;
+}
 S noted(S s, const char* note) {
     s.defaultNote = note;
     return s;
@@ -330,20 +348,7 @@ void files(std::vector<S>& t) {
     };
     t.push_back(size);
     t.push_back(flag(kFiles, {"-external"}, &O::external, true, "lightmaps as maps/<map>/lm_NNNN.tga, lump 14 empty"));
-    S dir;
-    dir.group = kFiles;
-    dir.options = {"-lightmapdir"};
-    dir.kind = SettingKind::Word;
-    dir.unit = "folder";
-    dir.help = "where external lightmaps go";
-    dir.defaultNote = "maps/<map>";
-    dir.example = "lightmaps";
-    dir.apply = [](O& o, const Args& a) {
-        o.lightmapDir = a[0];
-        return std::string();
-    };
-    dir.show = [](const O& o) { return o.lightmapDir; };
-    t.push_back(dir);
+    t.push_back(folder(kFiles, "-lightmapdir", &O::lightmapDir, "where external lightmaps go", "maps/<map>", "lightmaps"));
     t.push_back(flag(kFiles, {"-deluxe", "-deluxemap"}, &O::deluxe, true, "deluxe maps (light directions) after each page"));
     t.push_back(flag(kFiles, {"-nodeluxe", "-nodeluxemap"}, &O::deluxe, false, "no deluxe maps"));
     S mode = number(kFiles, {"-deluxemode"}, &O::deluxeMode, "0|1",
@@ -483,20 +488,8 @@ void own(std::vector<S>& t) {
     t.push_back(flag(kOwn, {"-incremental"}, &O::incremental, true,
                      "relight only what changed since the last run (its cache: maps/<map>/lightcache); "
                      "byte-identical to a full relight"));
-    S cache;
-    cache.group = kOwn;
-    cache.options = {"-cachedir"};
-    cache.kind = SettingKind::Word;
-    cache.unit = "folder";
-    cache.help = "where -incremental keeps its cache";
-    cache.defaultNote = "maps/<map>/lightcache";
-    cache.example = "lightcache";
-    cache.apply = [](O& o, const Args& a) {
-        o.cacheDir = a[0];
-        return std::string();
-    };
-    cache.show = [](const O& o) { return o.cacheDir; };
-    t.push_back(cache);
+    t.push_back(folder(kOwn, "-cachedir", &O::cacheDir, "where -incremental keeps its cache", "maps/<map>/lightcache",
+                       "lightcache"));
     S fit;
     fit.group = kOwn;
     fit.options = {"-gridfit"};
