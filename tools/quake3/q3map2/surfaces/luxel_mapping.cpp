@@ -253,10 +253,10 @@ void claimCornerLuxels(RawLightmap& raw, std::vector<float>& best) {
 }
 
 // Plane-less lightmaps: luxels the surface touches (centre within half a
-// luxel) are mapped whatever their sample; the ring beyond them only next to a touched luxel
-// whose sample is out of solid, as q3map2 fills it from such neighbours. A
-// sliver in solid (a pad's side sunk into the floor) so gets no light from
-// a sample placed off its face.
+// luxel) are mapped whatever their sample; the ring beyond them only next
+// to a touched luxel whose sample is out of solid, as q3map2 fills it from
+// such neighbours. A sliver in solid (a pad's side sunk into the floor) so
+// gets no light from a sample placed off its face.
 void dropUnfedRing(RawLightmap& raw, const std::vector<float>& best) {
     constexpr float kTouched = 0.5f + 1e-3f;
     std::vector<size_t> drop;
