@@ -1,13 +1,12 @@
 #include "light_bounce.h"
-#include "luxel_pieces.h"
-
-#include <optional>
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 
 #include "common/strings.h"
 #include "directions.h"
+#include "luxel_pieces.h"
 #include "radiosity_gather.h"
 #include "radiosity_transfers.h"
 

@@ -107,9 +107,7 @@ void lightLuxelsDirect(const RawLightmap& raw, LuxelStore& store, const LuxelLig
     store.resize(raw.width, raw.height, opt.deluxe, raw.flags.bumped);
     const bool directional = store.directional();
     const size_t n = raw.luxelCount();
-    std::vector<uint32_t> lights;
-    if (!raw.clusters.empty() && !raw.collisionOnly)
-        lights = ctx.illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
+    const std::vector<uint32_t> lights = candidateLights(raw, ctx.illum);
 
     std::vector<size_t> mapped;
     for (size_t i = 0; i < n; ++i)

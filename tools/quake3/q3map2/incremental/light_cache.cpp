@@ -140,11 +140,6 @@ std::vector<uint8_t> LightCache::bytes() const {
     return out;
 }
 
-const CacheEntry* LightCache::find(CachedWork kind, uint32_t index, uint64_t key) const {
-    auto it = entries_.find({uint32_t(kind), index});
-    return it != entries_.end() && it->second.key == key ? &it->second : nullptr;
-}
-
 std::optional<CacheEntry> LightCache::take(CachedWork kind, uint32_t index, uint64_t key) {
     auto it = entries_.find({uint32_t(kind), index});
     if (it == entries_.end() || it->second.key != key) return std::nullopt;

@@ -44,10 +44,9 @@ public:
                                           std::string& why);
     std::vector<uint8_t> bytes() const;
 
-    // The piece stored for (kind, index) under `key`, if any.
-    const CacheEntry* find(CachedWork kind, uint32_t index, uint64_t key) const;
-    // The same, moved out of the cache (each piece is taken once; safe from
-    // several threads at once, each taking its own pieces).
+    // The piece stored for (kind, index) under `key`, if any, moved out of
+    // the cache (each piece is taken once; safe from several threads at
+    // once, each taking its own pieces).
     std::optional<CacheEntry> take(CachedWork kind, uint32_t index, uint64_t key);
     void add(CacheEntry e);  // not from several threads at once
     size_t size() const { return entries_.size(); }

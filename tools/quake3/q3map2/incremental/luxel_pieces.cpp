@@ -63,9 +63,7 @@ LuxelPieces::LuxelPieces(IncrementalRun& run, const Illuminator& illum, size_t r
 bool LuxelPieces::fill(const RawLightmap& raw, uint32_t index, bool directional, LuxelStore& store,
                        const std::function<void(LuxelStore&)>& light) {
     // The same candidates the luxels are lit with (lightLuxelsDirect).
-    std::vector<uint32_t> cand;
-    if (!raw.clusters.empty() && !raw.collisionOnly)
-        cand = illum_.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
+    const std::vector<uint32_t> cand = candidateLights(raw, illum_);
     const uint64_t key = rawLightKey(run_.inputs, pass_, index, lightHashes_, cand,
                                      cand.size() >= Illuminator::kMinCutLights ? treeKey_ : 0);
     const uint32_t at = pieceIndex(pass_, index);
@@ -90,7 +88,7 @@ uint64_t termsKey(uint64_t inputs, uint32_t raw) { return StableHash().text("sam
 void takeSampleTerms(IncrementalRun& run, SampleTerms& terms) {
     if (!run.previous) return;
     for (uint32_t i = 0; i < terms.dirt.size(); ++i) {
-        const CacheEntry* e = run.previous->find(CachedWork::SampleTerms, i, termsKey(run.inputs, i));
+        const std::optional<CacheEntry> e = run.previous->take(CachedWork::SampleTerms, i, termsKey(run.inputs, i));
         if (!e) continue;
         const size_t n = size_t(e->width) * size_t(e->height);
         const bool dirt = (e->parts & 1u) != 0, flood = (e->parts & 2u) != 0;

@@ -1,5 +1,7 @@
 #include "raw_lightmap.h"
 
+#include "illuminator.h"
+
 namespace q3 {
 
 namespace {
@@ -20,6 +22,11 @@ glm::vec2 RawLightmap::vertexLuxel(const Bsp& bsp, uint32_t surface, int vert) c
 
 glm::vec2 RawLightmap::pointLuxel(const glm::vec3& p) const {
     return {float(double(p[sAxis]) / sampleSize - baseS), float(double(p[tAxis]) / sampleSize - baseT)};
+}
+
+std::vector<uint32_t> candidateLights(const RawLightmap& raw, const Illuminator& illum) {
+    if (raw.clusters.empty() || raw.collisionOnly) return {};
+    return illum.candidates(raw.mins - glm::vec3(1), raw.maxs + glm::vec3(1), raw.clusters);
 }
 
 }  // namespace q3

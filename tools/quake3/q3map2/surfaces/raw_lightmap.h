@@ -67,6 +67,12 @@ struct RawLightmap {
     glm::vec2 pointLuxel(const glm::vec3& p) const;
 };
 
+class Illuminator;
+// The lights that may reach a raw lightmap's samples (none for a lightmap
+// with no sample out of solid, or one that only takes collisions): what its
+// luxels are lit with, and what an incremental relight keys them by.
+std::vector<uint32_t> candidateLights(const RawLightmap& raw, const Illuminator& illum);
+
 struct LightmapLayout {
     std::vector<RawLightmap> raws;
     std::vector<int32_t> surfaceRaw;  // per BSP surface, -1 when not lightmapped
