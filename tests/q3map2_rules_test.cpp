@@ -713,13 +713,13 @@ TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
     }
 }
 
-// A plane-less surface's luxel with a triangle corner in it takes its normal
-// from the corners in it (q3map2 sums their normals), not from the normal
-// interpolated at the luxel's centre: a flat plane-less quad at z = 32 whose
-// corner (8, 8) has the normal (0.6, 0, 0.8) and the others (0, 0, 1) gets,
-// at the luxel of that corner, the light a receiver with (0.6, 0, 0.8) gets
-// from a light straight above it.
-TEST(Q3map2Rules, APlanelessLuxelWithACornerInItTakesTheCornersNormal) {
+// A plane-less surface's luxel takes for its normal the sum of the normals of
+// the points that fell in it once it was mapped (q3map2's), not the normal
+// interpolated at the luxel's centre: a small flat plane-less quad at z = 32,
+// all in luxel (1, 1), is mapped by its two triangles' corners in both
+// passes, so corner (8, 8) (normal (0.6, 0, 0.8)) falls in it four times and
+// the others (normal (0, 0, 1)) eight times between them.
+TEST(Q3map2Rules, APlanelessLuxelsNormalIsTheSumOfThePointsThatFellInIt) {
     TempDir t;
     writeShaders(t.path(), kWallShader);
     BoxMap m;
@@ -728,25 +728,57 @@ TEST(Q3map2Rules, APlanelessLuxelWithACornerInItTakesTheCornersNormal) {
     const glm::vec3 tilted = glm::normalize(glm::vec3(0.6f, 0, 0.8f)), up(0, 0, 1);
     // No plane (lightmapVecs[2] stays zero); clockwise seen from above, as a
     // BSP stage winds a face.
-    const size_t quad = addRoomTriangles(b, SurfacePlanar, 0, {{8, 8, 32}, {8, 40, 32}, {40, 40, 32}, {40, 8, 32}},
+    const size_t quad = addRoomTriangles(b, SurfacePlanar, 0, {{8, 8, 32}, {8, 16, 32}, {16, 16, 32}, {16, 8, 32}},
                                          {tilted, up, up, up}, {0, 1, 2, 0, 2, 3});
     LitMap lit = lightMap(writeMap(t.path(), "corners", b), "-fast");
     const int r = lit.run.layout.surfaceRaw[quad];
     ASSERT_GE(r, 0);
     const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
     ASSERT_TRUE(raw.planeless);
-    // The corner (8, 8) is at luxel coordinates (0.5, 0.5) of the world
-    // grid, so in luxel (1, 1), whose centre is (16, 16).
+    // The corners (8, 8) and (16, 16) are at luxel coordinates (0.5, 0.5)
+    // and (1, 1) of the world grid, both in luxel (1, 1).
     const glm::vec2 at = raw.vertexLuxel(lit.run.bsp, uint32_t(quad), 0);
     ASSERT_FLOAT_EQ(at.x, 0.5f);
     ASSERT_FLOAT_EQ(at.y, 0.5f);
     const size_t luxel = size_t(raw.width) + 1;
     const SurfaceSample& smp = raw.samples[luxel];
     ASSERT_GE(smp.cluster, 0);
-    EXPECT_NEAR(glm::dot(smp.normal, tilted), 1.0f, 1e-4f);
+    const glm::vec3 normal = glm::normalize(4.0f * tilted + 8.0f * up);
+    EXPECT_NEAR(glm::dot(smp.normal, normal), 1.0f, 1e-5f);
     const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
     const float d = glm::length(toLight);
-    const float expected = 300.0f * 7500.0f / (d * d) * glm::dot(tilted, toLight / d);
+    const float expected = 300.0f * 7500.0f / (d * d) * glm::dot(normal, toLight / d);
+    EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
+}
+
+// On a plane-less lightmap a luxel whose first sample is in solid is mapped
+// again by any later point that falls in it (q3map2 keeps only a planar
+// lightmap's luxels in solid): a plane-less surface of two triangles over the
+// same ground, the first sunk in the floor and the second at z = 32, has its
+// luxels sampled on the second, lit as a face at z = 32 is.
+TEST(Q3map2Rules, APlanelessLuxelInSolidIsMappedAgainByALaterTriangle) {
+    TempDir t;
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("16 16 200", 300);
+    Bsp b = m.build();
+    const glm::vec3 up(0, 0, 1);
+    const size_t surf = addRoomTriangles(
+        b, SurfacePlanar, 0, {{8, 8, -8}, {8, 40, -8}, {40, 40, -8}, {8, 8, 32}, {8, 40, 32}, {40, 40, 32}},
+        {up, up, up, up, up, up}, {0, 1, 2, 3, 4, 5});
+    LitMap lit = lightMap(writeMap(t.path(), "sunk", b), "-fast");
+    const int r = lit.run.layout.surfaceRaw[surf];
+    ASSERT_GE(r, 0);
+    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+    ASSERT_TRUE(raw.planeless);
+    // Luxel (1, 1): centre (16, 16), inside both triangles' ground.
+    const size_t luxel = size_t(raw.width) + 1;
+    const SurfaceSample& smp = raw.samples[luxel];
+    ASSERT_GE(smp.cluster, 0) << "left in solid by the sunk triangle";
+    EXPECT_NEAR(smp.origin.z, 33.0f, 1e-3f);
+    const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
+    const float d = glm::length(toLight);
+    const float expected = 300.0f * 7500.0f / (d * d) * (toLight.z / d);
     EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
 }
 

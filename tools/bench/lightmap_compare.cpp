@@ -3,7 +3,7 @@
 // at each lightmapped drawvert's lightmap st, and the Rec. 709 luminance of
 // the bytes is compared over vertices where either value exceeds 2.
 //
-//   lightmap_compare reference.bsp relit.bsp [-bins | -worst N | -shaders N | -png prefix] [-page 512]
+//   lightmap_compare reference.bsp relit.bsp [-bins | -ratios | -black N | -worst N | -shaders N | -png prefix] [-page 512]
 //
 // -page N: the pages' side (the game's: 512 for tenebrae and qfusion).
 // -shaders N lists the N shaders whose vertices differ most in summed light
@@ -65,6 +65,37 @@ int main(int argc, char** argv) {
             std::printf("  ref %3.0f..%3.0f: %6zu vertices, relit mean %.1f\n", edges[k], edges[k + 1], cnt,
                         cnt ? sum / double(cnt) : 0.0);
         }
+    }
+    if (argc >= 4 && std::string(argv[3]) == "-ratios") {
+        // Where the median ratio comes from: the spread of relit/ref, and how
+        // many vertices are black (or all but) in the reference.
+        std::vector<double> ratios;
+        size_t black = 0, faint = 0;
+        for (size_t i = 0; i < n; ++i) {
+            ratios.push_back(rb[i] / std::max(ra[i], 1e-6));
+            black += ra[i] == 0;
+            faint += ra[i] > 0 && ra[i] <= 2;
+        }
+        std::sort(ratios.begin(), ratios.end());
+        std::printf("  reference black %zu, faint (0..2] %zu\n", black, faint);
+        for (int q : {10, 25, 40, 45, 50, 55, 60, 75, 90})
+            std::printf("  p%-2d ratio %.3f\n", q, ratios[std::min(n - 1, n * size_t(q) / 100)]);
+    }
+    if (argc >= 5 && std::string(argv[3]) == "-black") {
+        // Shaders of the vertices black in one BSP and lit in the other.
+        std::map<std::string, std::pair<size_t, size_t>> byShader;
+        for (size_t i = 0; i < n; ++i) {
+            if (ra[i] != 0 && rb[i] != 0) continue;
+            auto& c = byShader[a.shaders[size_t(a.surfaces[m.surface[i]].shaderNum)].nameString()];
+            (ra[i] == 0 ? c.first : c.second)++;
+        }
+        std::vector<std::pair<std::string, std::pair<size_t, size_t>>> rows(byShader.begin(), byShader.end());
+        std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+            return x.second.first + x.second.second > y.second.first + y.second.second;
+        });
+        for (size_t k = 0; k < std::min<size_t>(rows.size(), size_t(std::atoi(argv[4]))); ++k)
+            std::printf("  %-48s black in reference %6zu, in relit %6zu\n", rows[k].first.c_str(),
+                        rows[k].second.first, rows[k].second.second);
     }
     if (argc >= 5 && std::string(argv[3]) == "-worst") {
         std::vector<size_t> idx(n);

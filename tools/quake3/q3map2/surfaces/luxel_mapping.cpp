@@ -155,8 +155,8 @@ bool placeLuxelSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tre
         float l0, l1, l2, outside;
         if (!barycentric(t, {fx, fy}, l0, l1, l2, outside)) return false;
         fromTriangle(t, l0, l1, l2, pos, normal);
-        if (!raw.cornerNormals.empty()) {
-            const glm::vec3 sum = raw.cornerNormals[size_t(luxel)];
+        if (!raw.pointNormals.empty()) {
+            const glm::vec3 sum = raw.pointNormals[size_t(luxel)];
             if (glm::length(sum) > 1e-6f) normal = glm::normalize(sum);
         }
         if (raw.planeless) {
@@ -187,7 +187,7 @@ bool placeLuxelSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tre
     // tangents there).
     // -extravisnudge's unit step: along the plane for a planar lightmap,
     // else along the triangle's plane or the normal.
-    const glm::vec3 extra = !extraVisNudge ? glm::vec3(0) : raw.patch || raw.planeless ? normal : raw.planeNormal;
+    const glm::vec3 extra = !extraVisNudge ? glm::vec3(0) : raw.patch ? normal : facing;
     const glm::vec3 pushed = pos + normal * how.offset;
     const glm::vec3* lastResort = how.noLastResort ? nullptr : how.lastResort ? how.lastResort : &pushed;
     out.cluster = placeSample(tree, out.origin, lastResort, sDir, tDir,
@@ -204,82 +204,6 @@ bool subSample(const RawLightmap& raw, const Bsp& bsp, const BspTree& tree, int 
 
 namespace {
 
-// Each luxel's triangle on a plane-less lightmap: the one it lies in, else
-// the nearest within a luxel (`best`: how far outside it lies).
-void assignTriangles(RawLightmap& raw, std::vector<float>& best) {
-    const size_t n = raw.luxelCount();
-    std::vector<uint8_t> inside(n, 0);
-    for (size_t ti = 0; ti < raw.tris.size(); ++ti) {
-        const LightmapTriangle& t = raw.tris[ti];
-        float minx = std::min({t.p[0].x, t.p[1].x, t.p[2].x}), maxx = std::max({t.p[0].x, t.p[1].x, t.p[2].x});
-        float miny = std::min({t.p[0].y, t.p[1].y, t.p[2].y}), maxy = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
-        int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(raw.width - 1, int(std::ceil(maxx)) + 1);
-        int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(raw.height - 1, int(std::ceil(maxy)) + 1);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-                float l0, l1, l2, outside;
-                if (!barycentric(t, {float(x), float(y)}, l0, l1, l2, outside)) continue;
-                size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-                bool in = outside <= 1e-4f;
-                if (inside[i] && !in) continue;
-                if ((in && !inside[i]) || outside < best[i]) {
-                    best[i] = outside;
-                    inside[i] = in;
-                    raw.luxelTri[i] = int32_t(ti);
-                }
-            }
-    }
-}
-
-// q3map2 places a plane-less surface's luxel with a triangle corner in it
-// from the first such triangle (in index order), and takes the corners'
-// normals together for its normal.
-void claimCornerLuxels(RawLightmap& raw, std::vector<float>& best) {
-    const size_t n = raw.luxelCount();
-    std::vector<uint8_t> claimed(n, 0);
-    raw.cornerNormals.assign(n, glm::vec3(0));
-    for (size_t ti = 0; ti < raw.tris.size(); ++ti)
-        for (int k = 0; k < 3; ++k) {
-            const glm::vec2& c = raw.tris[ti].p[k];
-            const int x = int(std::floor(c.x + 0.5f)), y = int(std::floor(c.y + 0.5f));
-            if (x < 0 || y < 0 || x >= raw.width || y >= raw.height) continue;
-            const size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-            raw.cornerNormals[i] += raw.tris[ti].n[k];
-            if (claimed[i]) continue;
-            claimed[i] = 1;
-            raw.luxelTri[i] = int32_t(ti);
-            best[i] = 0;
-        }
-}
-
-// Plane-less lightmaps: luxels the surface touches (centre within half a
-// luxel) are mapped whatever their sample; the ring beyond them only next
-// to a touched luxel whose sample is out of solid, as q3map2 fills it from
-// such neighbours. A sliver in solid (a pad's side sunk into the floor) so
-// gets no light from a sample placed off its face.
-void dropUnfedRing(RawLightmap& raw, const std::vector<float>& best) {
-    constexpr float kTouched = 0.5f + 1e-3f;
-    std::vector<size_t> drop;
-    for (int y = 0; y < raw.height; ++y)
-        for (int x = 0; x < raw.width; ++x) {
-            size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-            if (raw.luxelTri[i] < 0 || best[i] <= kTouched) continue;
-            bool fed = false;
-            for (int dy = -1; dy <= 1 && !fed; ++dy)
-                for (int dx = -1; dx <= 1 && !fed; ++dx) {
-                    int nx = x + dx, ny = y + dy;
-                    if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= raw.width || ny >= raw.height) continue;
-                    size_t j = size_t(ny) * size_t(raw.width) + size_t(nx);
-                    fed = raw.luxelTri[j] >= 0 && best[j] <= kTouched && raw.samples[j].cluster >= 0;
-                }
-            if (!fed) drop.push_back(i);
-        }
-    for (size_t i : drop) {
-        raw.luxelTri[i] = -1;
-        raw.samples[i] = SurfaceSample{};
-    }
-}
-
 // The bounds and the distinct clusters of the lit samples.
 void sampleBounds(RawLightmap& raw) {
     raw.mins = glm::vec3(1e30f);
@@ -295,24 +219,31 @@ void sampleBounds(RawLightmap& raw) {
     raw.clusters.erase(std::unique(raw.clusters.begin(), raw.clusters.end()), raw.clusters.end());
 }
 
-// q3map2's mapping of a planar lightmap. Each surface in turn: its
+// q3map2's mapping of a lightmap's surfaces. Each surface in turn: its
 // triangles' corners, then their axial edges and then the triangles
 // themselves split at the longest edge until no edge is longer than a luxel,
 // each split point mapping the luxel it falls in if none did yet. A luxel is
-// sampled where the grid puts it on the plane; out of solid by the nudges or,
-// as a last resort, at the point that first fell in it; else it is in solid
-// (a later surface on the lightmap may map it again). Then each luxel left
-// unmapped next to a mapped one is sampled the same way, with q3map2's
-// default push off the surface and no last resort.
-class PlanarMapper {
+// sampled where the grid puts it on the plane (a plane-less lightmap's: on
+// the plane of the triangle that maps it); out of solid by the nudges or,
+// as a last resort, at the point that fell in it; else it is in solid.
+// On a planar lightmap a luxel in solid waits for a later surface, and then
+// each luxel left unmapped next to a mapped one is sampled the same way, with
+// q3map2's default push off the surface and no last resort. On a plane-less
+// one any later point may map a luxel in solid again, there is no ring, and
+// a luxel's normal is the sum of those of the points that fell in it once
+// it was mapped.
+class WalkMapper {
 public:
-    PlanarMapper(RawLightmap& raw, const Bsp& bsp, const BspTree& tree)
-        : raw_(raw), bsp_(bsp), tree_(tree), state_(raw.luxelCount(), Unmapped) {}
+    WalkMapper(RawLightmap& raw, const Bsp& bsp, const BspTree& tree)
+        : raw_(raw), bsp_(bsp), tree_(tree), state_(raw.luxelCount(), Unmapped) {
+        if (raw_.planeless) raw_.pointNormals.assign(raw_.luxelCount(), glm::vec3(0));
+    }
 
     void run() {
         // q3map2 maps nothing onto a plane its projection axis lies in (a
-        // lightmap axis given by a .srf may be one).
-        if (raw_.planeNormal[raw_.axis] == 0) return;
+        // lightmap axis given by a .srf may be one); a plane-less lightmap's
+        // triangles are each checked alike where they are made.
+        if (!raw_.planeless && raw_.planeNormal[raw_.axis] == 0) return;
         for (size_t k = 0; k < raw_.surfaces.size(); ++k) {
             if (k > 0)
                 for (size_t i = 0; i < state_.size(); ++i)
@@ -327,7 +258,12 @@ public:
                     mapTriangle(int(ti), splitWhole != 0);
                 }
         }
-        mapRing();
+        if (!raw_.planeless) {
+            mapRing();
+            return;
+        }
+        for (size_t i = 0; i < state_.size(); ++i)
+            if (state_[i] == Mapped) raw_.samples[i].normal = glm::normalize(raw_.pointNormals[i]);
     }
 
 private:
@@ -368,7 +304,11 @@ private:
         if (longest < 0 || most <= 1.0f) return;
         const Point& p = *v[longest];
         const Point& q = *v[(longest + 1) % 3];
-        const Point mid{(p.luxel + q.luxel) * 0.5f, (p.pos + q.pos) * 0.5f, (p.normal + q.normal) * 0.5f};
+        // q3map2's midpoint: the normals' sum made unit (the first one's
+        // where they cancel).
+        const glm::vec3 sum = p.normal + q.normal;
+        const float len = glm::length(sum);
+        const Point mid{(p.luxel + q.luxel) * 0.5f, (p.pos + q.pos) * 0.5f, len > 0 ? sum / len : p.normal};
         mapPoint(mid, ti);
         const Point* first[3] = {v[0], v[1], v[2]};
         first[longest] = &mid;
@@ -384,11 +324,18 @@ private:
         const int x = std::clamp(int(std::floor(p.luxel.x + 0.5f)), 0, raw_.width - 1);
         const int y = std::clamp(int(std::floor(p.luxel.y + 0.5f)), 0, raw_.height - 1);
         const size_t i = size_t(y) * size_t(raw_.width) + size_t(x);
-        if (state_[i] != Unmapped) return;
-        raw_.luxelTri[i] = ti;
         const float len = glm::length(p.normal);
-        const glm::vec3 lastResort = p.pos + (len > 1e-6f ? p.normal / len : raw_.planeNormal) * raw_.sampleOffset;
+        const glm::vec3 normal = len > 1e-6f ? p.normal / len : raw_.planeNormal;
+        if (state_[i] == Mapped) {
+            if (raw_.planeless) raw_.pointNormals[i] += normal;
+            return;
+        }
+        if (state_[i] != Unmapped && !raw_.planeless) return;
+        raw_.luxelTri[i] = ti;
+        if (raw_.planeless) raw_.pointNormals[i] = normal;
+        const glm::vec3 lastResort = p.pos + normal * raw_.sampleOffset;
         state_[i] = place(i, x, y, Placement{raw_.sampleOffset, &lastResort}) ? Mapped : InSolid;
+        if (state_[i] == InSolid && raw_.planeless) raw_.pointNormals[i] = glm::vec3(0);
     }
 
     void mapRing() {
@@ -435,26 +382,20 @@ void mapLuxels(RawLightmap& raw, const Bsp& bsp, const BspTree& tree) {
     const size_t n = raw.luxelCount();
     raw.samples.assign(n, SurfaceSample{});
     raw.luxelTri.assign(n, -1);
-    if (!raw.patch && !raw.planeless) {
-        PlanarMapper(raw, bsp, tree).run();
+    raw.pointNormals.clear();
+    if (!raw.patch) {
+        WalkMapper(raw, bsp, tree).run();
         sampleBounds(raw);
         return;
-    }
-    std::vector<float> best(raw.patch ? 0 : n, 1.0f + 1e-3f);  // accept luxels up to one luxel outside
-    if (!raw.patch) {
-        assignTriangles(raw, best);
-        if (raw.planeless) claimCornerLuxels(raw, best);
     }
     for (int y = 0; y < raw.height; ++y)
         for (int x = 0; x < raw.width; ++x) {
             size_t i = size_t(y) * size_t(raw.width) + size_t(x);
-            if (!raw.patch && raw.luxelTri[i] < 0) continue;
             SurfaceSample s;
             if (!subSample(raw, bsp, tree, int(i), float(x), float(y), s, raw.extraVisNudge)) continue;
             raw.samples[i] = s;
-            if (raw.patch) raw.luxelTri[i] = 0;
+            raw.luxelTri[i] = 0;
         }
-    if (!raw.patch) dropUnfedRing(raw, best);
     sampleBounds(raw);
 }
 

@@ -43,9 +43,10 @@ struct RawLightmap {
     int sAxis = 0, tAxis = 1;
     std::vector<LightmapTriangle> tris;
     std::vector<int32_t> luxelTri;  // per luxel: triangle that maps it, -1 unmapped
-    // Plane-less raws: per luxel, the sum of the normals of the triangle
-    // corners in it (zero where none is), which stands for its normal.
-    std::vector<glm::vec3> cornerNormals;
+    // Plane-less raws: per luxel, the sum of the normals of the mapping
+    // points that fell in it once it was mapped (zero where none did), which
+    // stands for its normal.
+    std::vector<glm::vec3> pointNormals;
     // A patch mapped by its rows and columns: q3map2's light mesh of it, each
     // vertex's lightmap coordinates in this lightmap's luxels.
     PatchMesh patchMesh;
