@@ -751,6 +751,35 @@ TEST(Q3map2Rules, APlanelessLuxelsNormalIsTheSumOfThePointsThatFellInIt) {
     EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
 }
 
+// Where the normals of the points that fell in a plane-less luxel cancel
+// (two triangles over the same ground, one with its normals up, one down),
+// the luxel keeps the first point's normal: lit as a face up, never NaN
+// (which a bounce would carry to every surface it reaches).
+TEST(Q3map2Rules, APlanelessLuxelWhoseNormalsCancelKeepsTheFirst) {
+    TempDir t;
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("16 16 200", 300);
+    Bsp b = m.build();
+    const glm::vec3 up(0, 0, 1), down(0, 0, -1);
+    const size_t surf = addRoomTriangles(
+        b, SurfacePlanar, 0, {{8, 8, 32}, {8, 16, 32}, {16, 16, 32}, {8, 8, 32}, {8, 16, 32}, {16, 16, 32}},
+        {up, up, up, down, down, down}, {0, 1, 2, 3, 4, 5});
+    LitMap lit = lightMap(writeMap(t.path(), "cancel", b), "-fast");
+    const int r = lit.run.layout.surfaceRaw[surf];
+    ASSERT_GE(r, 0);
+    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
+    ASSERT_TRUE(raw.planeless);
+    const size_t luxel = size_t(raw.width) + 1;
+    const SurfaceSample& smp = raw.samples[luxel];
+    ASSERT_GE(smp.cluster, 0);
+    EXPECT_NEAR(glm::dot(smp.normal, up), 1.0f, 1e-5f);
+    const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
+    const float d = glm::length(toLight);
+    const float expected = 300.0f * 7500.0f / (d * d) * (toLight.z / d);
+    EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
+}
+
 // On a plane-less lightmap a luxel whose first sample is in solid is mapped
 // again by any later point that falls in it (q3map2 keeps only a planar
 // lightmap's luxels in solid): a plane-less surface of two triangles over the

@@ -262,8 +262,11 @@ public:
             mapRing();
             return;
         }
-        for (size_t i = 0; i < state_.size(); ++i)
-            if (state_[i] == Mapped) raw_.samples[i].normal = glm::normalize(raw_.pointNormals[i]);
+        // (where the normals cancel, the first point's stays)
+        for (size_t i = 0; i < state_.size(); ++i) {
+            const float len = glm::length(raw_.pointNormals[i]);
+            if (state_[i] == Mapped && len > 1e-6f) raw_.samples[i].normal = raw_.pointNormals[i] / len;
+        }
     }
 
 private:
