@@ -22,7 +22,7 @@ TEST(AmbientCubeCorpus, UpFacesAboveFloorsAgreeWithTheFloorBelow) {
     q3test::TempDir t;
     const std::filesystem::path bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
     const char* extra = std::getenv("Q3L_CUBE_OPTS");
-    const q3test::LitMap lit = q3test::lightMap(bsp, extra ? extra : "-fast", 2, q3test::openArenaBasePath());
+    const q3test::LitMap lit = q3test::lightMap(bsp, extra ? extra : "-fast -hdr", 2, q3test::openArenaBasePath());
     const GridLayout g = layoutGrid(lit.run.bsp, {64, 64, 128});
     const LuxelLocator floors(lit.run.layout);
     std::vector<double> ratios;

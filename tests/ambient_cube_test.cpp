@@ -52,7 +52,7 @@ size_t cellAt(const GridLayout& g, const glm::vec3& p) {
     return (size_t(z) * size_t(g.bounds[1]) + size_t(y)) * size_t(g.bounds[0]) + size_t(x);
 }
 
-LitMap pointRoom(TempDir& t, const glm::vec3& light, const std::string& opts = "", unsigned threads = 2) {
+LitMap pointRoom(TempDir& t, const glm::vec3& light, const std::string& opts = "-hdr", unsigned threads = 2) {
     writeShaders(t.path(), kShaders);
     BoxMap m;  // interior -256..256 x -256..256 x 0..256
     m.entities = format("{\n\"classname\" \"light\"\n\"origin\" \"%g %g %g\"\n\"light\" \"300\"\n}\n", light.x, light.y,
@@ -104,6 +104,24 @@ TEST(AmbientCube, ALightAlongPlusXLightsOnlyThePlusXFaceByTheInverseSquare) {
     EXPECT_NEAR(evaluateCube(s.cube, glm::normalize(glm::vec3(1, 0, 1))).x, 0.5f * expect, 0.01f * expect);
 }
 
+// The cubes are made where something reads them (-hdr's sidecars, -gridfit
+// cube); without them the grid lump is the same bytes and the cube holds the
+// ambient alone (an area light's six clipped form factors are most of a grid
+// point's cost).
+TEST(AmbientCube, TheGridLumpIsTheSameWithoutTheCubes) {
+    TempDir a, b;
+    LitMap with = pointRoom(a, {100, 0, 128});
+    LitMap without = pointRoom(b, {100, 0, 128}, "");
+    EXPECT_TRUE(with.run.bsp.lightGrid == without.run.bsp.lightGrid);
+    const GridLayout g = layoutGrid(with.run.bsp, {64, 64, 128});
+    const size_t i = cellAt(g, {0, 0, 128});
+    ASSERT_LT(i, with.run.grid.size());
+    const float expect = 300.0f * 7500.0f / (100.0f * 100.0f);
+    EXPECT_NEAR(with.run.grid[i].cube[0].x, expect, 0.01f * expect);
+    EXPECT_EQ(without.run.grid[i].cube[0].x, 0.0f);
+    EXPECT_NEAR(without.run.grid[i].directed.x, expect, 0.01f * expect);
+}
+
 TEST(AmbientCube, ADiagonalLightSplitsByTheDirectionCosines) {
     TempDir t;
     // From (0 0 128) the light at (60 -80 128): direction (0.6, -0.8, 0), distance 100.
@@ -123,7 +141,7 @@ TEST(AmbientCube, ASkyOverACourtyardLightsTheSidesAlikeAndTheTopMost) {
     m.mins = {-512, -512, 0};
     m.maxs = {512, 512, 256};
     m.ceilingShader = "textures/test/sky";
-    LitMap lit = lightMap(m.write(t.path(), "court"), "");
+    LitMap lit = lightMap(m.write(t.path(), "court"), "-hdr");
     const GridLayout g = layoutGrid(lit.run.bsp, {64, 64, 128});
     const GridSample& s = lit.run.grid[cellAt(g, {0, 0, 128})];
     ASSERT_TRUE(s.valid);
@@ -195,7 +213,7 @@ TEST(AmbientCube, BouncedLightReachesTheFacesTheLightMisses) {
     TempDir t;
     LitMap direct = pointRoom(t, {100, 0, 128});
     // The patch solver (-radiosity, here at q3map2's scale and two bounces).
-    LitMap bounced = lightMap(t / "baseq3" / "maps" / "cube.bsp", "-radiosity -bouncescale 0.25 -bounce 2");
+    LitMap bounced = lightMap(t / "baseq3" / "maps" / "cube.bsp", "-hdr -radiosity -bouncescale 0.25 -bounce 2");
     const GridLayout g = layoutGrid(direct.run.bsp, {64, 64, 128});
     const size_t i = cellAt(g, {0, 0, 128});
     const GridSample &d = direct.run.grid[i], &b = bounced.run.grid[i];
@@ -224,7 +242,7 @@ std::filesystem::path furnaceMap(const TempDir& t, uint8_t grey) { return furnac
 TEST(AmbientCube, TheFurnaceLightsEveryFaceOfEveryCellAlike) {
     TempDir t;
     const std::filesystem::path bsp = furnaceMap(t, 128);
-    LitMap direct = lightMap(bsp, ""), bounced = lightMap(bsp, "-radiosity");
+    LitMap direct = lightMap(bsp, "-hdr"), bounced = lightMap(bsp, "-hdr -radiosity");
     const GridLayout g = layoutGrid(direct.run.bsp, {64, 64, 128});
     // A wall luxel's direct light: the irradiance every face should have.
     auto wall = probeLuxel(direct.run, direct.inputs.bsp, {0, 0, 0}, {0, 0, 1});
@@ -275,7 +293,7 @@ TEST(AmbientCube, ASquareEmitterLightsTheFacesByItsFormFactors) {
     m.polygons.push_back({{c + glm::vec3(-a, -a, h), c + glm::vec3(a, -a, h), c + glm::vec3(a, a, h), c + glm::vec3(-a, a, h)},
                           {0, 0, -1},
                           "textures/test/panel"});
-    LitMap lit = lightMap(m.write(t.path(), "panel"), "");
+    LitMap lit = lightMap(m.write(t.path(), "panel"), "-hdr");
     const GridLayout g = layoutGrid(lit.run.bsp, {64, 64, 128});
     ASSERT_EQ(cellAt(g, c), i);
     const GridSample& s = lit.run.grid[i];

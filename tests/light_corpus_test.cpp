@@ -130,8 +130,8 @@ TEST(LightCorpus, TheLightTreeGridStaysWithinItsErrorOnOaCtf2) {
     SKIP_WITHOUT_CORPUS();
     q3test::TempDir t;
     std::filesystem::path bsp = q3test::extractCorpusMap("oa_ctf2", t.path());
-    q3test::LitMap exhaustive = q3test::lightMap(bsp, "-nolighttree", 2, q3test::openArenaBasePath());
-    q3test::LitMap cut = q3test::lightMap(bsp, "", 2, q3test::openArenaBasePath());
+    q3test::LitMap exhaustive = q3test::lightMap(bsp, "-hdr -nolighttree", 2, q3test::openArenaBasePath());
+    q3test::LitMap cut = q3test::lightMap(bsp, "-hdr", 2, q3test::openArenaBasePath());
     EXPECT_GT(cut.run.summary.count("lights"), 1000u);
     EXPECT_LT(cut.run.summary.count("rays traced"), exhaustive.run.summary.count("rays traced") / 2);
     q3test::GridLightError err;

@@ -244,8 +244,8 @@ TEST(LightTree, ACutWithErrorZeroIsTheExhaustiveAnswer) {
     TempDir t;
     writeShaders(t.path(), kShaders);
     const auto bsp = hall().write(t.path(), "hall");
-    LitMap exhaustive = lightMap(bsp, "-nolighttree");
-    LitMap exact = lightMap(bsp, "-lighttreeerror 0");
+    LitMap exhaustive = lightMap(bsp, "-hdr -nolighttree");
+    LitMap exact = lightMap(bsp, "-hdr -lighttreeerror 0");
     GridLightError err;
     ASSERT_TRUE(gridLightError(exhaustive.run.grid, exact.run.grid, err));
     EXPECT_GT(err.cells, 100u);
@@ -263,9 +263,9 @@ TEST(LightTree, TheDefaultCutOnHundredsOfLightsStaysWithinItsErrorWithFewerRays)
     // Without -fast (which, as in q3map2, cuts the grid's area lights off at
     // their falloff tolerance too), every area light reaches every cell.
     const uint64_t luxelRays = lightMap(bsp, "-nogrid").run.summary.count("rays traced");
-    LitMap exhaustive = lightMap(bsp, "-nolighttree");
-    LitMap cut = lightMap(bsp, "");
-    LitMap cut1 = lightMap(bsp, "", 1);
+    LitMap exhaustive = lightMap(bsp, "-hdr -nolighttree");
+    LitMap cut = lightMap(bsp, "-hdr");
+    LitMap cut1 = lightMap(bsp, "-hdr", 1);
     const uint64_t lights = cut.run.summary.count("lights");
     EXPECT_GT(lights, 300u) << "the hall has hundreds of area lights";
     const uint64_t exhaustiveLuxelRays = lightMap(bsp, "-nolighttree -nogrid").run.summary.count("rays traced");

@@ -256,6 +256,7 @@ uint64_t gridPass(const LightInputs& in, const LightOptions& opt, const TraceSce
     // cuts (oa_ctf2 0.62 s against 1.05 s, wrackdm17 6.1 s against 10.0 s).
     IlluminationSettings gridSettings = IlluminationSettings::from(opt);
     if (opt.fastGrid) gridSettings.lightTree = false;
+    gridSettings.cubeFaces = opt.hdr || opt.gridFitCube;
     Illuminator gridIllum(scene, tree, gridLights, gridSettings);
     GridBounce bounce;
     if (bounced)

@@ -43,7 +43,9 @@ struct GridSample {
     // The cell's ambient cube from the same light: every light's arrival
     // projected on the six faces, the ambient and minimum light on all six,
     // bounced light gathered per face. Solid cells take their lit
-    // neighbours' mean (fillSolidCubes); `cubeFilled` says so.
+    // neighbours' mean (fillSolidCubes); `cubeFilled` says so. Without an
+    // illuminator's cube faces (IlluminationSettings::cubeFaces) it holds
+    // only the ambient, minimum and bounced light.
     AmbientCube cube{};
     bool cubeFilled = false;
     // With -gridfit cube: the fit's RMS error over its cube's mean

@@ -61,6 +61,10 @@ struct IlluminationSettings {
     bool lightTree = true;        // -nolighttree turns the cuts off
     float lightTreeError = 0.01f; // -lighttreeerror
     bool halfLambert = false;     // -lightanglehl
+    // The grid's ambient-cube faces (PointContribution::face), only where
+    // something reads the cubes (-hdr's sidecars, -gridfit cube): an area
+    // light's six clipped form factors are most of a grid point's cost.
+    bool cubeFaces = true;
     static IlluminationSettings from(const LightOptions& opt) {
         return {opt.faster, opt.notrace, opt.lightTree, opt.lightTreeError, opt.lightAngleHL};
     }

@@ -329,7 +329,12 @@ void Illuminator::pointCut(const glm::vec3& p, const CutCandidates& cand, float 
     // standing for many is far and small enough to arrive from one direction.
     for (const CutEntry& e : sc.entries)
         if (e.gives()) {
-            PointContribution c{e.color * e.trans, e.dir, projectedFaces(e.dir)};
+            PointContribution c{e.color * e.trans, e.dir, {}};
+            if (!settings_.cubeFaces) {
+                out.push_back(c);
+                continue;
+            }
+            c.face = projectedFaces(e.dir);
             const LightTreeNode& n = lightTree_.node(e.node);
             if (n.leaf()) {
                 const Light& l = lights_[n.rep];

@@ -124,8 +124,10 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
                 PointContribution& c = out[k][kept++];
                 c.color = pending[i].arrival.color * sc.trans[i].color;
                 c.dir = pending[i].arrival.dir;
-                c.face = pending[i].light == ~0u ? projectedFaces(c.dir)
-                                                 : areaFaces(lights_[pending[i].light], pending[i].point, pending[i].factor);
+                if (settings_.cubeFaces)
+                    c.face = pending[i].light == ~0u
+                                 ? projectedFaces(c.dir)
+                                 : areaFaces(lights_[pending[i].light], pending[i].point, pending[i].factor);
             }
         out[k].resize(kept);
     }
