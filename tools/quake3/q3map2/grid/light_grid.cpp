@@ -147,12 +147,12 @@ void finishCell(GridSample& g, const std::vector<Illuminator::PointContribution>
 // What every block shares: the grid lights the tree does not hold (in
 // light order) and the cluster of each of the tree's lights (tree order).
 struct GridLights {
-    std::vector<uint32_t> untreed;
+    std::vector<uint8_t> untreed;  // by light index
     std::vector<int> treeClusters;
-    explicit GridLights(const Illuminator& illum) {
+    explicit GridLights(const Illuminator& illum) : untreed(illum.lights().size(), 0) {
         const LightTree& tree = illum.lightTree();
         for (uint32_t li = 0; li < illum.lights().size(); ++li)
-            if (illum.lights()[li].grid && (tree.empty() || tree.position()[li] == ~0u)) untreed.push_back(li);
+            untreed[li] = illum.lights()[li].grid && (tree.empty() || tree.position()[li] == ~0u);
         for (uint32_t li : tree.order()) treeClusters.push_back(illum.lights()[li].cluster);
     }
 };
@@ -237,12 +237,18 @@ private:
     static constexpr uint32_t kClusterMarker = ~0u;
 
     // Each cluster's lights for this block: the ones the tree does not hold
-    // that may reach the block, in light order.
+    // that may reach the block, in light order (from the lights whose
+    // envelope reaches the block's box).
     const std::vector<uint32_t>& listFor(int cluster) {
         for (const auto& [c, list] : blockLists_)
             if (c == cluster) return list;
+        if (!nearFound_) {
+            illum_.gridLightsNear(mins_, maxs_, near_);
+            nearFound_ = true;
+        }
         std::vector<uint32_t> list;
-        for (uint32_t li : lights_.untreed) {
+        for (uint32_t li : near_) {
+            if (!lights_.untreed[li]) continue;
             const Light& l = illum_.lights()[li];
             if (l.type != LightType::Sun && !vis_.clusterSees(cluster, l.cluster)) continue;
             // A point's pushed position lies within 16 units of it.
@@ -287,6 +293,8 @@ private:
     std::vector<int> clusters_;
     glm::vec3 mins_{kWorldEnvelope}, maxs_{-kWorldEnvelope};
     std::vector<std::pair<int, std::vector<uint32_t>>> blockLists_;
+    std::vector<uint32_t> near_;
+    bool nearFound_ = false;
     Illuminator::PointScratch scratch_;
     std::vector<Illuminator::PointContribution> contribs_[4];
     CutScratch cutScratch_;

@@ -14,7 +14,7 @@ namespace q3 {
 Illuminator::Illuminator(const TraceScene& scene, const BspTree& tree, const std::vector<Light>& lights,
                          const IlluminationSettings& settings)
     : lights_(lights), settings_(settings), visibility_(tree, &scene, settings.faster), model_(visibility_, settings.halfLambert),
-      reach_(lights) {
+      reach_(lights), gridReach_(lights, LightReachIndex::Receivers::Grid) {
     if (settings.lightTree) lightTree_ = LightTree(lights, settings.faster);
 }
 

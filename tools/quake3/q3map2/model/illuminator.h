@@ -78,6 +78,12 @@ public:
     // Indices of the lights that may reach samples inside [mins, maxs] in any
     // of `clusters` (envelope, PVS and plane culling).
     std::vector<uint32_t> candidates(const glm::vec3& mins, const glm::vec3& maxs, const std::vector<int>& clusters) const;
+    // The grid lights whose envelope may reach [mins, maxs] (suns and
+    // unbounded lights too), in index order: a superset for the grid's exact
+    // tests, without a pass over every light.
+    void gridLightsNear(const glm::vec3& mins, const glm::vec3& maxs, std::vector<uint32_t>& out) const {
+        gridReach_.query(mins, maxs, out);
+    }
 
     // Adds every candidate light's contribution to out[i] for samples[i].
     // Lights are taken in index order, so results do not depend on threads.
@@ -195,7 +201,7 @@ private:
     IlluminationSettings settings_;
     LightVisibility visibility_;
     LightModel model_;
-    LightReachIndex reach_;
+    LightReachIndex reach_, gridReach_;
     LightTree lightTree_;
     mutable std::atomic<uint64_t> rays_{0};
 };

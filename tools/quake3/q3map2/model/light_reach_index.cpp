@@ -16,11 +16,10 @@ bool overlaps(const glm::vec3& amin, const glm::vec3& amax, const glm::vec3& bmi
 
 }  // namespace
 
-LightReachIndex::LightReachIndex(const std::vector<Light>& lights) {
-    std::vector<glm::vec3> lo, hi;
+LightReachIndex::LightReachIndex(const std::vector<Light>& lights, Receivers receivers) {
     for (uint32_t i = 0; i < lights.size(); ++i) {
         const Light& l = lights[i];
-        if (!l.surfaces) continue;
+        if (!(receivers == Receivers::Grid ? l.grid : l.surfaces)) continue;
         if (l.type == LightType::Sun || !(l.envelope < kWorldEnvelope)) {
             unbounded_.push_back(i);
             continue;

@@ -1,6 +1,7 @@
 // Which lights may reach a box, without a pass over every light.
 //
-// Each light that lights surfaces and has a finite envelope reaches no
+// Each light that lights surfaces (or, for the grid's index, grid points)
+// and has a finite envelope reaches no
 // further than the cube of half-side `envelope` around its origin; those
 // cubes are held in a bounding-volume hierarchy, so a query visits the
 // lights near the box (a few dozen on maps with tens of thousands of
@@ -20,9 +21,12 @@ namespace q3 {
 class LightReachIndex {
 public:
     LightReachIndex() = default;
-    explicit LightReachIndex(const std::vector<Light>& lights);
+    // Which lights it holds: those with `surfaces`, or with `grid` for the
+    // light grid's index.
+    enum class Receivers { Surfaces, Grid };
+    explicit LightReachIndex(const std::vector<Light>& lights, Receivers receivers = Receivers::Surfaces);
 
-    // Every light with `surfaces` whose reach cube overlaps [mins, maxs],
+    // Every light held whose reach cube overlaps [mins, maxs],
     // with the unbounded ones, in ascending index order (a superset of the
     // lights whose envelope reaches the box: the caller applies the exact
     // tests).
