@@ -326,6 +326,9 @@ TEST(LightTree, TheLuxelsCutsOnHundredsOfLightsStayWithinTheirErrorWithFewerRays
 // reaches the box (the brute-force answer), suns and lights without an
 // envelope always, lights that light no surface never, in index order and
 // without repeats.
+// The surfaces' index holds the lights that light surfaces, the grid's those
+// that light grid points; each returns every light it holds whose envelope
+// reaches the box, in index order, and nothing it does not hold.
 TEST(LightReachIndex, ReturnsEveryLightWhoseEnvelopeReachesTheBoxInOrder) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> pos(-4096, 4096), reach(16, 700), size(0, 300);
@@ -336,38 +339,43 @@ TEST(LightReachIndex, ReturnsEveryLightWhoseEnvelopeReachesTheBoxInOrder) {
         l.origin = glm::vec3(pos(rng), pos(rng), pos(rng) * 0.25f);
         l.envelope = i % 211 == 0 ? kWorldEnvelope : reach(rng);
         l.surfaces = i % 13 != 0;
+        l.grid = i % 7 != 0;
     }
-    const LightReachIndex index(lights);
-    size_t found = 0;
-    for (int q = 0; q < 300; ++q) {
-        const glm::vec3 mins(pos(rng), pos(rng), pos(rng) * 0.25f);
-        const glm::vec3 maxs = mins + glm::vec3(size(rng), size(rng), size(rng));
-        std::vector<uint32_t> got;
-        index.query(mins, maxs, got);
-        ASSERT_TRUE(std::is_sorted(got.begin(), got.end()));
-        ASSERT_EQ(std::adjacent_find(got.begin(), got.end()), got.end());
-        std::vector<uint8_t> in(lights.size(), 0);
-        for (uint32_t i : got) in[i] = 1;
-        for (uint32_t i = 0; i < lights.size(); ++i) {
-            const Light& l = lights[i];
-            const glm::vec3 d = glm::max(glm::max(mins - l.origin, l.origin - maxs), glm::vec3(0));
-            const bool must = l.surfaces && (l.type == LightType::Sun || glm::length(d) < l.envelope);
-            if (!l.surfaces) {
-                ASSERT_FALSE(in[i]) << "light " << i << " lights no surface";
+    for (const auto receivers : {LightReachIndex::Receivers::Surfaces, LightReachIndex::Receivers::Grid}) {
+        const bool grid = receivers == LightReachIndex::Receivers::Grid;
+        auto held = [&](const Light& l) { return grid ? l.grid : l.surfaces; };
+        const LightReachIndex index(lights, receivers);
+        size_t found = 0;
+        for (int q = 0; q < 300; ++q) {
+            const glm::vec3 mins(pos(rng), pos(rng), pos(rng) * 0.25f);
+            const glm::vec3 maxs = mins + glm::vec3(size(rng), size(rng), size(rng));
+            std::vector<uint32_t> got;
+            index.query(mins, maxs, got);
+            ASSERT_TRUE(std::is_sorted(got.begin(), got.end()));
+            ASSERT_EQ(std::adjacent_find(got.begin(), got.end()), got.end());
+            std::vector<uint8_t> in(lights.size(), 0);
+            for (uint32_t i : got) in[i] = 1;
+            for (uint32_t i = 0; i < lights.size(); ++i) {
+                const Light& l = lights[i];
+                const glm::vec3 d = glm::max(glm::max(mins - l.origin, l.origin - maxs), glm::vec3(0));
+                const bool must = held(l) && (l.type == LightType::Sun || glm::length(d) <= l.envelope);
+                if (!held(l)) {
+                    ASSERT_FALSE(in[i]) << "light " << i << " is not held (grid index: " << grid << ")";
+                }
+                if (must) {
+                    ASSERT_TRUE(in[i]) << "query " << q << ": light " << i << " reaches the box";
+                }
+                found += must && l.type != LightType::Sun && l.envelope < kWorldEnvelope;
             }
-            if (must) {
-                ASSERT_TRUE(in[i]) << "query " << q << ": light " << i << " reaches the box";
+            // A superset, but a tight one: nothing beyond the cube of its envelope.
+            for (uint32_t i : got) {
+                const Light& l = lights[i];
+                if (l.type == LightType::Sun || l.envelope >= kWorldEnvelope) continue;
+                const glm::vec3 d = glm::max(glm::max(mins - l.origin, l.origin - maxs), glm::vec3(0));
+                ASSERT_LE(std::max({d.x, d.y, d.z}), l.envelope) << "light " << i;
             }
-            found += must && l.type != LightType::Sun && l.envelope < kWorldEnvelope;
         }
-        // A superset, but a tight one: nothing beyond the cube of its envelope.
-        for (uint32_t i : got) {
-            const Light& l = lights[i];
-            if (l.type == LightType::Sun || l.envelope >= kWorldEnvelope) continue;
-            const glm::vec3 d = glm::max(glm::max(mins - l.origin, l.origin - maxs), glm::vec3(0));
-            ASSERT_LE(std::max({d.x, d.y, d.z}), l.envelope) << "light " << i;
-        }
+        std::printf("bounded lights reaching the boxes (grid index: %d): %zu\n", int(grid), found);
+        EXPECT_GT(found, 300u);  // the boxes do meet lights of finite reach
     }
-    std::printf("bounded lights reaching the boxes: %zu\n", found);
-    EXPECT_GT(found, 300u);  // the boxes do meet lights of finite reach
 }
