@@ -1,6 +1,11 @@
 // Light envelopes and the polygon form factor shared by every light type.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "form_factor.h"
@@ -61,17 +66,41 @@ float falloffEnvelope(const Light& l) {
     return l.attenLinear ? (intensity * kLinearScale) / l.fade : kWorldEnvelope;
 }
 
+// The bounds of the leaves each cluster sees, found once a cluster (lights
+// share clusters by the hundred).
+class ClusterBounds {
+public:
+    ClusterBounds(const Bsp& bsp, const BspTree& tree) : bsp_(bsp), tree_(tree) {}
+    const std::pair<glm::vec3, glm::vec3>& of(int cluster) {
+        if (size_t(cluster) >= bounds_.size()) {
+            bounds_.resize(size_t(cluster) + 1);
+            found_.resize(size_t(cluster) + 1, 0);
+        }
+        auto& b = bounds_[size_t(cluster)];
+        if (found_[size_t(cluster)]) return b;
+        found_[size_t(cluster)] = 1;
+        b = {glm::vec3(1e30f), glm::vec3(-1e30f)};
+        for (const BspLeaf& leaf : bsp_.leafs) {
+            if (leaf.cluster < 0 || !tree_.clusterVisible(cluster, leaf.cluster)) continue;
+            b.first = glm::min(b.first, glm::vec3(float(leaf.mins[0]), float(leaf.mins[1]), float(leaf.mins[2])));
+            b.second = glm::max(b.second, glm::vec3(float(leaf.maxs[0]), float(leaf.maxs[1]), float(leaf.maxs[2])));
+        }
+        return b;
+    }
+
+private:
+    const Bsp& bsp_;
+    const BspTree& tree_;
+    std::vector<std::pair<glm::vec3, glm::vec3>> bounds_;
+    std::vector<uint8_t> found_;
+};
+
 // The bounds of every leaf the light's cluster sees, with the light; and
 // the radius they allow, reflected about the light.
-float pvsBounds(Light& l, const Bsp& bsp, const BspTree& tree) {
-    glm::vec3 mins(1e30f), maxs(-1e30f);
-    for (const BspLeaf& leaf : bsp.leafs) {
-        if (leaf.cluster < 0 || !tree.clusterVisible(l.cluster, leaf.cluster)) continue;
-        mins = glm::min(mins, glm::vec3(float(leaf.mins[0]), float(leaf.mins[1]), float(leaf.mins[2])));
-        maxs = glm::max(maxs, glm::vec3(float(leaf.maxs[0]), float(leaf.maxs[1]), float(leaf.maxs[2])));
-    }
-    mins = glm::min(mins, l.origin);
-    maxs = glm::max(maxs, l.origin);
+float pvsBounds(Light& l, ClusterBounds& clusters) {
+    const auto& [leafMins, leafMaxs] = clusters.of(l.cluster);
+    const glm::vec3 mins = glm::min(leafMins, l.origin);
+    const glm::vec3 maxs = glm::max(leafMaxs, l.origin);
     l.pvsMins = mins;
     l.pvsMaxs = maxs;
     const glm::vec3 rmaxs = glm::max(maxs, l.origin * 2.0f - mins);
@@ -85,6 +114,7 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
     std::vector<Light> kept;
     kept.reserve(lights.size());
     size_t culled = 0;
+    ClusterBounds clusters(bsp, tree);
     for (Light& l : lights) {
         if (l.type == LightType::Sun) {
             l.cluster = 0;
@@ -100,7 +130,7 @@ void setupEnvelopes(std::vector<Light>& lights, const Bsp& bsp, const BspTree& t
         l.fast = fastFlag || (!noFastPoint && l.type != LightType::Area);
         l.envelope = falloffEnvelope(l);
         if (l.fadeEnd > 0) l.envelope = std::min(l.envelope, l.fadeEnd);
-        l.envelope = std::min(l.envelope, pvsBounds(l, bsp, tree));
+        l.envelope = std::min(l.envelope, pvsBounds(l, clusters));
         if (l.envelope <= 0) {
             ++culled;
             continue;
