@@ -713,6 +713,37 @@ TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
     }
 }
 
+// A plane-less surface (lightmapVecs[2] left zero; clockwise seen from
+// above, as a BSP stage winds a face) lit -fast in the test room by a light
+// of 300 at (16, 16, 200); its raw lightmap, checked to be plane-less.
+struct PlanelessLit {
+    LitMap lit;
+    size_t surface = 0;
+    int raw = -1;
+    const RawLightmap& lightmap() const { return lit.run.layout.raws[size_t(raw)]; }
+    // Luxel (1, 1), centre (16, 16) on the world grid.
+    size_t luxel() const { return size_t(lightmap().width) + 1; }
+    float light() const { return lit.run.stores[size_t(raw)].light[luxel()].x; }
+};
+PlanelessLit lightPlaneless(TempDir& t, const std::string& name, const std::vector<glm::vec3>& points,
+                            const std::vector<glm::vec3>& normals, const std::vector<int32_t>& indexes) {
+    writeShaders(t.path(), kWallShader);
+    BoxMap m;
+    m.entities = pointLight("16 16 200", 300);
+    Bsp b = m.build();
+    PlanelessLit out;
+    out.surface = addRoomTriangles(b, SurfacePlanar, 0, points, normals, indexes);
+    out.lit = lightMap(writeMap(t.path(), name, b), "-fast");
+    out.raw = out.lit.run.layout.surfaceRaw[out.surface];
+    return out;
+}
+// The light a sample with normal n gets from the room's light.
+float fromRoomLight(const SurfaceSample& s, const glm::vec3& n) {
+    const glm::vec3 toLight = glm::vec3(16, 16, 200) - s.origin;
+    const float d = glm::length(toLight);
+    return 300.0f * 7500.0f / (d * d) * glm::dot(n, toLight / d);
+}
+
 // A plane-less surface's luxel takes for its normal the sum of the normals of
 // the points that fell in it once it was mapped (q3map2's), not the normal
 // interpolated at the luxel's centre: a small flat plane-less quad at z = 32,
@@ -721,34 +752,22 @@ TEST(Q3map2Rules, APlanarSurfaceWithoutAPlaneIsLaidOutAloneOnTheWorldGrid) {
 // the others (normal (0, 0, 1)) eight times between them.
 TEST(Q3map2Rules, APlanelessLuxelsNormalIsTheSumOfThePointsThatFellInIt) {
     TempDir t;
-    writeShaders(t.path(), kWallShader);
-    BoxMap m;
-    m.entities = pointLight("16 16 200", 300);
-    Bsp b = m.build();
     const glm::vec3 tilted = glm::normalize(glm::vec3(0.6f, 0, 0.8f)), up(0, 0, 1);
-    // No plane (lightmapVecs[2] stays zero); clockwise seen from above, as a
-    // BSP stage winds a face.
-    const size_t quad = addRoomTriangles(b, SurfacePlanar, 0, {{8, 8, 32}, {8, 16, 32}, {16, 16, 32}, {16, 8, 32}},
-                                         {tilted, up, up, up}, {0, 1, 2, 0, 2, 3});
-    LitMap lit = lightMap(writeMap(t.path(), "corners", b), "-fast");
-    const int r = lit.run.layout.surfaceRaw[quad];
-    ASSERT_GE(r, 0);
-    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
-    ASSERT_TRUE(raw.planeless);
+    const PlanelessLit p = lightPlaneless(t, "corners", {{8, 8, 32}, {8, 16, 32}, {16, 16, 32}, {16, 8, 32}},
+                                          {tilted, up, up, up}, {0, 1, 2, 0, 2, 3});
+    ASSERT_GE(p.raw, 0);
+    ASSERT_TRUE(p.lightmap().planeless);
     // The corners (8, 8) and (16, 16) are at luxel coordinates (0.5, 0.5)
     // and (1, 1) of the world grid, both in luxel (1, 1).
-    const glm::vec2 at = raw.vertexLuxel(lit.run.bsp, uint32_t(quad), 0);
+    const glm::vec2 at = p.lightmap().vertexLuxel(p.lit.run.bsp, uint32_t(p.surface), 0);
     ASSERT_FLOAT_EQ(at.x, 0.5f);
     ASSERT_FLOAT_EQ(at.y, 0.5f);
-    const size_t luxel = size_t(raw.width) + 1;
-    const SurfaceSample& smp = raw.samples[luxel];
+    const SurfaceSample& smp = p.lightmap().samples[p.luxel()];
     ASSERT_GE(smp.cluster, 0);
     const glm::vec3 normal = glm::normalize(4.0f * tilted + 8.0f * up);
     EXPECT_NEAR(glm::dot(smp.normal, normal), 1.0f, 1e-5f);
-    const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
-    const float d = glm::length(toLight);
-    const float expected = 300.0f * 7500.0f / (d * d) * glm::dot(normal, toLight / d);
-    EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
+    const float expected = fromRoomLight(smp, normal);
+    EXPECT_NEAR(p.light(), expected, 0.01f * expected);
 }
 
 // Where the normals of the points that fell in a plane-less luxel cancel
@@ -757,27 +776,17 @@ TEST(Q3map2Rules, APlanelessLuxelsNormalIsTheSumOfThePointsThatFellInIt) {
 // (which a bounce would carry to every surface it reaches).
 TEST(Q3map2Rules, APlanelessLuxelWhoseNormalsCancelKeepsTheFirst) {
     TempDir t;
-    writeShaders(t.path(), kWallShader);
-    BoxMap m;
-    m.entities = pointLight("16 16 200", 300);
-    Bsp b = m.build();
     const glm::vec3 up(0, 0, 1), down(0, 0, -1);
-    const size_t surf = addRoomTriangles(
-        b, SurfacePlanar, 0, {{8, 8, 32}, {8, 16, 32}, {16, 16, 32}, {8, 8, 32}, {8, 16, 32}, {16, 16, 32}},
-        {up, up, up, down, down, down}, {0, 1, 2, 3, 4, 5});
-    LitMap lit = lightMap(writeMap(t.path(), "cancel", b), "-fast");
-    const int r = lit.run.layout.surfaceRaw[surf];
-    ASSERT_GE(r, 0);
-    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
-    ASSERT_TRUE(raw.planeless);
-    const size_t luxel = size_t(raw.width) + 1;
-    const SurfaceSample& smp = raw.samples[luxel];
+    const PlanelessLit p =
+        lightPlaneless(t, "cancel", {{8, 8, 32}, {8, 16, 32}, {16, 16, 32}, {8, 8, 32}, {8, 16, 32}, {16, 16, 32}},
+                       {up, up, up, down, down, down}, {0, 1, 2, 3, 4, 5});
+    ASSERT_GE(p.raw, 0);
+    ASSERT_TRUE(p.lightmap().planeless);
+    const SurfaceSample& smp = p.lightmap().samples[p.luxel()];
     ASSERT_GE(smp.cluster, 0);
     EXPECT_NEAR(glm::dot(smp.normal, up), 1.0f, 1e-5f);
-    const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
-    const float d = glm::length(toLight);
-    const float expected = 300.0f * 7500.0f / (d * d) * (toLight.z / d);
-    EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
+    const float expected = fromRoomLight(smp, up);
+    EXPECT_NEAR(p.light(), expected, 0.01f * expected);
 }
 
 // On a plane-less lightmap a luxel whose first sample is in solid is mapped
@@ -787,28 +796,18 @@ TEST(Q3map2Rules, APlanelessLuxelWhoseNormalsCancelKeepsTheFirst) {
 // luxels sampled on the second, lit as a face at z = 32 is.
 TEST(Q3map2Rules, APlanelessLuxelInSolidIsMappedAgainByALaterTriangle) {
     TempDir t;
-    writeShaders(t.path(), kWallShader);
-    BoxMap m;
-    m.entities = pointLight("16 16 200", 300);
-    Bsp b = m.build();
     const glm::vec3 up(0, 0, 1);
-    const size_t surf = addRoomTriangles(
-        b, SurfacePlanar, 0, {{8, 8, -8}, {8, 40, -8}, {40, 40, -8}, {8, 8, 32}, {8, 40, 32}, {40, 40, 32}},
-        {up, up, up, up, up, up}, {0, 1, 2, 3, 4, 5});
-    LitMap lit = lightMap(writeMap(t.path(), "sunk", b), "-fast");
-    const int r = lit.run.layout.surfaceRaw[surf];
-    ASSERT_GE(r, 0);
-    const RawLightmap& raw = lit.run.layout.raws[size_t(r)];
-    ASSERT_TRUE(raw.planeless);
+    const PlanelessLit p =
+        lightPlaneless(t, "sunk", {{8, 8, -8}, {8, 40, -8}, {40, 40, -8}, {8, 8, 32}, {8, 40, 32}, {40, 40, 32}},
+                       {up, up, up, up, up, up}, {0, 1, 2, 3, 4, 5});
+    ASSERT_GE(p.raw, 0);
+    ASSERT_TRUE(p.lightmap().planeless);
     // Luxel (1, 1): centre (16, 16), inside both triangles' ground.
-    const size_t luxel = size_t(raw.width) + 1;
-    const SurfaceSample& smp = raw.samples[luxel];
+    const SurfaceSample& smp = p.lightmap().samples[p.luxel()];
     ASSERT_GE(smp.cluster, 0) << "left in solid by the sunk triangle";
     EXPECT_NEAR(smp.origin.z, 33.0f, 1e-3f);
-    const glm::vec3 toLight = glm::vec3(16, 16, 200) - smp.origin;
-    const float d = glm::length(toLight);
-    const float expected = 300.0f * 7500.0f / (d * d) * (toLight.z / d);
-    EXPECT_NEAR(lit.run.stores[size_t(r)].light[luxel].x, expected, 0.01f * expected);
+    const float expected = fromRoomLight(smp, up);
+    EXPECT_NEAR(p.light(), expected, 0.01f * expected);
 }
 
 // q3map2's lightmap axis: within 0.0001 the z axis wins, then x, then y, so
