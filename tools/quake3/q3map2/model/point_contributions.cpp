@@ -124,6 +124,8 @@ void Illuminator::pointContributions4(std::span<const glm::vec3> points, std::sp
                 PointContribution& c = out[k][kept++];
                 c.color = pending[i].arrival.color * sc.trans[i].color;
                 c.dir = pending[i].arrival.dir;
+                // (the slot may hold an earlier point's contribution)
+                c.face = {};
                 if (settings_.cubeFaces)
                     c.face = pending[i].light == ~0u
                                  ? projectedFaces(c.dir)
